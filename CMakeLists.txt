@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(stylefocus VERSION 0.1.0 LANGUAGES C CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are refused: use `make build` or `cmake --preset dev`.")
+endif()
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SF_BUILD_TESTS "Build the test suite" ON)
+option(SF_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+include(cmake/warnings.cmake)
+include(cmake/dependencies.cmake)
+
+add_subdirectory(core)
+add_subdirectory(gl)
+add_subdirectory(apps/cli)
+
+if(SF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

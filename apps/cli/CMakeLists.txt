@@ -1,0 +1,11 @@
+# The `stylefocus` executable: a thin main over the library, one file per subcommand.
+add_executable(stylefocus
+  main.cpp
+  cli_util.cpp
+  cmd_info.cpp
+  cmd_params.cpp
+  cmd_render.cpp
+  cmd_compose.cpp
+)
+target_link_libraries(stylefocus PRIVATE sf::core sf::gl CLI11::CLI11 sf::warnings)
+target_compile_features(stylefocus PRIVATE cxx_std_20)

@@ -1,0 +1,13 @@
+// Each subcommand registers itself on the app; its callback stores the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace sf::cli {
+
+void addInfoCommand(CLI::App& app, int& exitCode);
+void addParamsCommand(CLI::App& app, int& exitCode);
+void addRenderCommand(CLI::App& app, int& exitCode);
+void addComposeCommand(CLI::App& app, int& exitCode);
+
+}  // namespace sf::cli

@@ -1,0 +1,18 @@
+# Every dependency comes from Debian 12's packages (scripts/install-deps.sh); nothing is
+# downloaded at configure or build time.
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio photo saliency ximgproc)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+if(SF_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(SF_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

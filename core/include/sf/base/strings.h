@@ -1,0 +1,30 @@
+// Small string helpers used by parsers and error messages.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sf {
+
+std::vector<std::string> split(std::string_view s, char sep);
+std::string trim(std::string_view s);
+std::string toLower(std::string_view s);
+
+// Shell-style glob: '*' any run, '?' one character, case-sensitive.
+bool globMatch(std::string_view pattern, std::string_view text);
+
+std::size_t editDistance(std::string_view a, std::string_view b);
+// The candidate nearest to `word` (for "did you mean ...?"), or nullopt if none is close.
+std::optional<std::string> nearestWord(std::string_view word,
+                                       const std::vector<std::string>& candidates);
+
+// Parses a float / int strictly (the whole string); nullopt on junk.
+std::optional<double> parseDouble(std::string_view s);
+std::optional<long> parseInt(std::string_view s);
+// "a,b,c" -> numbers; nullopt when any part is not a number or the count differs from `n`
+// (n = 0: any count).
+std::optional<std::vector<double>> parseNumberList(std::string_view s, std::size_t n = 0);
+
+}  // namespace sf

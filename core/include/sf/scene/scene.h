@@ -1,0 +1,85 @@
+// The in-memory scene: one merged, world-space triangle mesh, authored line primitives, and the
+// components (node / mesh / material) that a segmentation focus addresses. Plain data: no GL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace sf::scene {
+
+struct Bounds {
+  glm::vec3 lo{1e30f};
+  glm::vec3 hi{-1e30f};
+
+  bool empty() const { return lo.x > hi.x; }
+  void extend(const glm::vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  glm::vec3 centre() const { return 0.5f * (lo + hi); }
+  glm::vec3 size() const { return hi - lo; }
+  float diameter() const { return empty() ? 0.f : glm::length(hi - lo); }
+};
+
+// An RGBA8 image owned by the scene (a material's diffuse texture).
+struct Texture {
+  std::string name;  // file name as the model gives it
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;  // width*height*4, top row first
+};
+
+// One addressable part of the model: an instance of a mesh under a node, with its material.
+// Its triangles are indices [firstIndex, firstIndex + indexCount) of Mesh::indices.
+struct Component {
+  std::string name;          // node name (or mesh name when the node has none)
+  std::string meshName;
+  std::string materialName;
+  glm::vec3 materialColour{0.8f};  // the file's diffuse colour
+  bool hasMaterialColour = false;  // false when the file gives none (most OBJ / CAD exports)
+  int textureIndex = -1;           // into Scene::textures, or -1
+  std::uint32_t firstIndex = 0;
+  std::uint32_t indexCount = 0;
+};
+
+// Merged triangles in world space (after the file's up axis and units are applied).
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;      // smooth vertex normals (flat shading derives its own)
+  std::vector<glm::vec2> uvs;          // empty when no component is textured
+  std::vector<std::uint32_t> componentOfVertex;  // per vertex, index into Scene::components
+  std::vector<std::uint32_t> indices;  // 3 per triangle
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+};
+
+// Line primitives authored in the file (SketchUp COLLADA <lines>), world space.
+struct AuthoredLines {
+  std::vector<glm::vec3> points;
+  std::vector<std::uint32_t> segments;           // 2 per segment, into points
+  std::vector<std::uint32_t> componentOfSegment;  // per segment
+  std::size_t segmentCount() const { return segments.size() / 2; }
+};
+
+enum class UpAxis { Y, Z, X };
+
+struct Scene {
+  std::string sourcePath;
+  Mesh mesh;
+  AuthoredLines lines;
+  std::vector<Component> components;
+  std::vector<Texture> textures;
+  Bounds bounds;
+
+  UpAxis sourceUp = UpAxis::Y;  // what the file declared (or the scene file overrode)
+  float unitScale = 1.f;        // file units -> metres, where the file says
+
+  float diameter() const { return bounds.diameter(); }
+};
+
+const char* upAxisName(UpAxis a);
+
+}  // namespace sf::scene

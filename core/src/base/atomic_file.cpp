@@ -1,0 +1,83 @@
+#include "sf/base/atomic_file.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace sf {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path tempPathFor(const fs::path& path) {
+  static std::atomic<unsigned> counter{0};
+  fs::path tmp = path;
+  // Keep the extension last: some writers pick the format from it.
+  tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
+                       std::to_string(counter++) + path.extension().string());
+  return tmp;
+}
+
+Status ensureParent(const fs::path& path) {
+  fs::path parent = path.parent_path();
+  if (parent.empty()) return okStatus();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) return Error::at(parent.string(), "cannot create folder: " + ec.message());
+  return okStatus();
+}
+}  // namespace
+
+Status produceFileAtomic(const fs::path& path,
+                         const std::function<Status(const fs::path& tmp)>& produce) {
+  SF_TRY(ensureParent(path));
+  fs::path tmp = tempPathFor(path);
+  Status st = produce(tmp);
+  std::error_code ec;
+  if (!st.ok()) {
+    fs::remove(tmp, ec);
+    return st;
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return Error::at(path.string(), "cannot write: " + ec.message());
+  }
+  return okStatus();
+}
+
+Status writeFileAtomic(const fs::path& path, std::span<const std::uint8_t> bytes) {
+  return produceFileAtomic(path, [&](const fs::path& tmp) -> Status {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return Error::at(path.string(), std::string("cannot open for writing: ") +
+                                                  std::strerror(errno));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) return Error::at(path.string(), "write failed (disk full?)");
+    return okStatus();
+  });
+}
+
+Status writeFileAtomic(const fs::path& path, const std::string& text) {
+  return writeFileAtomic(
+      path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                          text.size()));
+}
+
+Result<std::string> readFileText(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Error::at(path.string(), "no such file");
+  if (fs::is_directory(path, ec)) return Error::at(path.string(), "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Error::at(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace sf

@@ -1,0 +1,6 @@
+list(APPEND SF_CORE_SOURCES
+  base/atomic_file.cpp
+  base/params.cpp
+  base/paths.cpp
+  base/strings.cpp
+)

@@ -1,0 +1,47 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+namespace sf::test {
+namespace fs = std::filesystem;
+
+fs::path sharedAsset(const std::string& rel) {
+  fs::path p = fs::path(SF_TEST_SHARED_DIR) / "assets" / rel;
+  std::error_code ec;
+  return fs::exists(p, ec) ? p : fs::path();
+}
+
+fs::path testData(const std::string& rel) { return fs::path(SF_TEST_DATA_DIR) / rel; }
+
+fs::path outputDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path p = fs::path(SF_TEST_OUTPUT_DIR);
+  if (info) p = p / info->test_suite_name() / info->name();
+  fs::create_directories(p);
+  return p;
+}
+
+static cv::Mat to8(const cv::Mat& m) {
+  if (m.depth() == CV_8U) return m;
+  cv::Mat o;
+  m.convertTo(o, CV_8U, 255.0);
+  return o;
+}
+
+fs::path dumpImages(const std::string& name, const cv::Mat& actual, const cv::Mat& expected) {
+  fs::path dir = outputDir() / name;
+  fs::create_directories(dir);
+  cv::imwrite((dir / "actual.png").string(), to8(actual));
+  if (!expected.empty()) {
+    cv::imwrite((dir / "expected.png").string(), to8(expected));
+    cv::Mat d;
+    cv::absdiff(to8(actual), to8(expected), d);
+    cv::imwrite((dir / "diff.png").string(), d * 4);
+  }
+  return dir;
+}
+
+}  // namespace sf::test
