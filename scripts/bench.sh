@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# make bench: runs every benchmark, prints the table, writes out/bench.json.
+set -euo pipefail
+BUILD_DIR=${1:-build}
+mkdir -p out
+rm -f out/bench.json
+"$BUILD_DIR/bin/sf_bench" --json out/bench.json
