@@ -1,9 +1,38 @@
-#include "commands.h"
+// stylefocus info MODEL: what was loaded.
+#include <cstdio>
+
 #include "cli_util.h"
+#include "commands.h"
+#include "sf/scene/load_model.h"
 
 namespace sf::cli {
+
 void addInfoCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("info", "(under construction)");
-  cmd->callback([&exitCode] { exitCode = fail("'info' is under construction"); });
+  auto* cmd = app.add_subcommand("info", "Print what a model file contains: counts, bounds, up axis, components, materials");
+  cmd->footer(
+      "Examples:\n"
+      "  stylefocus info house.obj\n"
+      "  stylefocus info fallingwater.dae --brief\n"
+      "  stylefocus info kuka.obj --up z");
+  auto path = std::make_shared<std::string>();
+  auto brief = std::make_shared<bool>(false);
+  auto up = std::make_shared<std::string>();
+  cmd->add_option("model", *path, "Model file (anything Assimp reads)")->required();
+  cmd->add_flag("--brief", *brief, "Counts only, no component list");
+  cmd->add_option("--up", *up, "Override the file's up axis")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->callback([=, &exitCode] {
+    scene::LoadOptions opt;
+    if (*up == "z") opt.upAxis = scene::UpAxis::Z;
+    if (*up == "x") opt.upAxis = scene::UpAxis::X;
+    if (*up == "y") opt.upAxis = scene::UpAxis::Y;
+    auto s = scene::loadModel(*path, opt);
+    if (!s) {
+      exitCode = fail(s.error());
+      return;
+    }
+    std::fputs(scene::describeScene(*s, !*brief).c_str(), stdout);
+    exitCode = 0;
+  });
 }
+
 }  // namespace sf::cli

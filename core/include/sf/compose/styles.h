@@ -1,0 +1,115 @@
+// Chen et al., §V.B: spatially varying styles. Each style's kernel scales with the style's
+// weight W_i(x) from eq. 8 and vanishes where the weight is zero, which is what removes the
+// ghosting of a blend of globally filtered images (the paper's Fig. 4).
+//
+// Every style's tunable parameters are declared once below (key, type, default, range, unit,
+// help); the option structs, `--set style.key=value`, JSON and `stylefocus params` derive from
+// those tables.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "sf/base/params.h"
+#include "sf/base/result.h"
+
+namespace sf::compose {
+
+enum class StyleKind { Original, Desaturate, Enhance, Smooth, Bilateral, Lines, Quantize };
+
+// "original", "desaturate", ... (the names the CLI takes).
+const char* styleName(StyleKind k);
+std::vector<std::string> styleNames();
+// Parses one name (a few aliases: "gaussian", "blur" -> smooth; "dog", "xdog" -> lines;
+// "toon" -> quantize); the error lists the valid names and the nearest one.
+Result<StyleKind> parseStyle(const std::string& name);
+// "original,desaturate,lines" -> kinds; at least one.
+Result<std::vector<StyleKind>> parseStyleList(const std::string& text,
+                                              const std::string& where = "--styles");
+
+// X(type, member, key, default, lo, hi, unit, help): one line per parameter.
+#define SF_DESATURATE_PARAMS(X)                                                                  \
+  X(float, amount, "desaturate.amount", 1.f, 0, 1, "",                                          \
+    "fraction of the CIE Lab chroma (a*, b*) removed; L* is kept (0 = identity, 1 = grey)")
+#define SF_ENHANCE_PARAMS(X)                                                                     \
+  X(float, amount, "enhance.amount", 1.2f, 0, 5, "",                                            \
+    "unsharp-mask gain: out = I + amount * (I - G_sigma * I) (0 = identity)")                  \
+  X(float, sigmaPx, "enhance.sigma_px", 2.5f, 0, 10, "px",                                      \
+    "Gaussian sigma of the unsharp mask at full weight; scales with the weight")
+#define SF_SMOOTH_PARAMS(X)                                                                      \
+  X(float, sigmaPx, "smooth.sigma_px", 5.f, 0, 16, "px",                                        \
+    "Gaussian sigma at full weight; scales with the weight (0 = identity)")
+#define SF_BILATERAL_PARAMS(X)                                                                   \
+  X(int, diameterPx, "bilateral.diameter_px", 9, 0, 25, "px",                                   \
+    "filter diameter at full weight; scales with the weight (below 3 = identity)")             \
+  X(float, sigmaColor, "bilateral.sigma_color", 35.f, 1, 255, "8-bit levels",                   \
+    "range sigma: colour differences above this are preserved as edges")                       \
+  X(int, passes, "bilateral.passes", 1, 1, 4, "", "iterations of the filter (more = flatter)")
+#define SF_LINES_PARAMS(X)                                                                       \
+  X(float, sigmaPx, "lines.sigma_px", 1.2f, 0, 5, "px",                                         \
+    "DoG centre sigma at full weight; scales with the weight, so lines thin out")               \
+  X(float, k, "lines.k", 1.6f, 1.1f, 5, "", "surround sigma = k * centre sigma")              \
+  X(float, tau, "lines.tau", 0.985f, 0.8f, 1, "", "DoG sensitivity: D = G_s - tau * G_ks")   \
+  X(float, epsilon, "lines.epsilon", 0.f, -0.2f, 0.2f, "", "threshold on D (line where D < epsilon)") \
+  X(bool, xdog, "lines.xdog", false, 0, 1, "",                                                  \
+    "XDoG soft threshold 1 + tanh(phi (D - epsilon)) instead of a hard one")                    \
+  X(float, phi, "lines.phi", 40.f, 1, 500, "", "XDoG sharpness of the soft threshold")          \
+  X(float, paperMix, "lines.paper_mix", 0.f, 0, 1, "",                                          \
+    "background under the lines: 0 = paper colour, 1 = the image itself")                      \
+  X(glm::vec3, ink, "lines.ink", glm::vec3(0.08f), 0, 1, "rgb", "line colour")                 \
+  X(glm::vec3, paper, "lines.paper", glm::vec3(1.f), 0, 1, "rgb", "paper colour")              \
+  X(std::string, source, "lines.source", "image", "image|geometry|both", 0, "",                \
+    "what the lines are found in: the image's luminance, a render's normals and depth, or both")
+#define SF_QUANTIZE_PARAMS(X)                                                                    \
+  X(int, levels, "quantize.levels", 6, 2, 64, "", "number of lightness bands (toon look)")     \
+  X(float, sharpness, "quantize.sharpness", 12.f, 0, 100, "",                                   \
+    "softness of the band edges (Winnemoller's phi_q; larger = harder)")                        \
+  X(float, sigmaPx, "quantize.sigma_px", 2.f, 0, 8, "px",                                       \
+    "pre-smoothing of lightness at full weight; scales with the weight")
+
+#define SF_PARAM_FIELD_(type, name, key, def, lo, hi, unit, help) type name = def;
+struct DesaturateOptions { SF_DESATURATE_PARAMS(SF_PARAM_FIELD_) };
+struct EnhanceOptions { SF_ENHANCE_PARAMS(SF_PARAM_FIELD_) };
+struct SmoothOptions { SF_SMOOTH_PARAMS(SF_PARAM_FIELD_) };
+struct BilateralOptions { SF_BILATERAL_PARAMS(SF_PARAM_FIELD_) };
+struct LinesOptions { SF_LINES_PARAMS(SF_PARAM_FIELD_) };
+struct QuantizeOptions { SF_QUANTIZE_PARAMS(SF_PARAM_FIELD_) };
+#undef SF_PARAM_FIELD_
+
+const ParamTable<DesaturateOptions>& desaturateParams();
+const ParamTable<EnhanceOptions>& enhanceParams();
+const ParamTable<SmoothOptions>& smoothParams();
+const ParamTable<BilateralOptions>& bilateralParams();
+const ParamTable<LinesOptions>& linesParams();
+const ParamTable<QuantizeOptions>& quantizeParams();
+
+// The options of every style (a style used twice shares its options).
+struct StyleSettings {
+  DesaturateOptions desaturate;
+  EnhanceOptions enhance;
+  SmoothOptions smooth;
+  BilateralOptions bilateral;
+  LinesOptions lines;
+  QuantizeOptions quantize;
+};
+
+// `--set lines.sigma_px=2`: routes the key to its style's table. Unknown keys get a
+// "did you mean" over every style key.
+Status setStyleParam(StyleSettings& s, const std::string& key, const std::string& value);
+// "key=value" (as given to --set).
+Status setStyleParam(StyleSettings& s, const std::string& assignment);
+// Every style parameter (for `stylefocus params` and docs).
+std::vector<ParamInfo> allStyleParams();
+nlohmann::json styleSettingsToJson(const StyleSettings& s);
+
+// What a style reads: the photo (8-bit BGR), and for renders optionally the normals (CV_32FC3
+// in [-1, 1] or 8-bit) and depth (CV_32F, any range) for lines from geometry (§V.B).
+struct StyleInput {
+  cv::Mat image;
+  cv::Mat normals;
+  cv::Mat depth;
+};
+
+}  // namespace sf::compose

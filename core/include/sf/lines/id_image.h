@@ -1,0 +1,51 @@
+// ID images (Cole et al. 2006, §3.3: item buffer and priority buffer) on the CPU: a read-only
+// view over a read-back buffer, and a rasterizer that draws paths as thick lines with their IDs —
+// for tests (synthetic item and priority buffers) and as the reference for the GL passes.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include <opencv2/core.hpp>
+
+#include "sf/lines/screen_samples.h"
+
+namespace sf::lines {
+
+// Row-major 32-bit IDs, top row first (flip a glReadPixels result, or read it as is and set
+// bottomUp). 0 = polygon or empty; paths carry their id (index + 1).
+struct IdImageView {
+  const std::uint32_t* data = nullptr;
+  int width = 0, height = 0;
+  std::size_t strideElems = 0;  // elements per row
+  bool bottomUp = false;        // row 0 is the bottom row (OpenGL read-back order)
+
+  std::uint32_t at(int x, int y) const {
+    const int row = bottomUp ? height - 1 - y : y;
+    return data[static_cast<std::size_t>(row) * strideElems + static_cast<std::size_t>(x)];
+  }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+};
+
+IdImageView viewOf(const cv::Mat& ids);  // CV_32SC1 (or CV_32FC1 reinterpreted is refused)
+IdImageView viewOf(std::span<const std::uint32_t> ids, int width, int height, bool bottomUp);
+
+struct RasterOptions {
+  // Depth-test against `depth` (CV_32FC1 view depths, +inf = empty) when it is given: a line
+  // pixel is written where its depth <= depth + depthOffset × depth, and then writes its depth.
+  // The offset keeps lines lying on their own faces (DESIGN.md step 2).
+  float depthOffset = 2e-3f;
+  float minWidthPx = 1.f;  // narrower lines are drawn (and expected) this wide
+};
+
+// Draws each path of `drawOrder` (path indices, lowest priority first: later paths overwrite) as
+// a chain of capsules between consecutive samples (radius = width/2, linearly varying along a
+// segment with the per-sample widths `widthPx`; pixel centres at +0.5). With `sampleMask`, only
+// segments whose two samples are set are drawn (the priority buffer draws visible parts only).
+// Segments across a kSampleBreakBefore gap are never drawn. `ids` must be CV_32SC1.
+void drawPathsIntoIdImage(cv::Mat& ids, const ScreenSamples& samples,
+                          std::span<const float> widthPx, std::span<const std::uint32_t> drawOrder,
+                          std::span<const std::uint8_t> sampleMask = {},
+                          cv::Mat* depth = nullptr, const RasterOptions& opt = {});
+
+}  // namespace sf::lines
