@@ -84,7 +84,7 @@ class ParamTable {
     push(key, ParamType::Colour, nlohmann::json::array({def.r, def.g, def.b}), 0, 1, unit, help,
          std::function<glm::vec3&(T&)>([m](T& t) -> glm::vec3& { return t.*m; }));
   }
-  void add(std::string T::*m, const char* key, const char* def, const char* choices, double,
+  void add(std::string T::*m, const char* key, const char* def, const char* choices, int,
            const char* unit, const char* help) {
     Entry e;
     e.info = ParamInfo{key, ParamType::String, 0, 0, {}, unit, help, std::string(def)};

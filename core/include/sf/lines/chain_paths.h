@@ -33,7 +33,10 @@ struct ChainOptions {
 // Edges that join the same two vertices collapse to one (their kinds OR-ed) before chaining, so
 // an authored edge on a crease or coincident duplicate geometry yields one path.
 // Degenerate edges (v0 == v1, or zero length) are dropped.
+// pathOfEdge, when given, receives for each input edge the index of the path it went into
+// (~0u for dropped degenerate edges).
 LinePaths chainEdges(std::span<const FeatureEdge> edges, std::span<const glm::vec3> vertices,
-                     const ChainOptions& opt = {});
+                     const ChainOptions& opt = {},
+                     std::vector<std::uint32_t>* pathOfEdge = nullptr);
 
 }  // namespace sf::lines

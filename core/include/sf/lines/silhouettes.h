@@ -15,8 +15,8 @@ struct SilhouetteLines {
   // Silhouettes on smooth surfaces (edges that are no static feature line), chained into paths,
   // all marked kSilhouette. Their ids in a frame follow the static paths'.
   LinePaths paths;
-  // Per static path: 1 when one of its edges is a silhouette from this eye (for priority rules
-  // that rank silhouettes first). Sized FeatureLines::paths.pathCount().
+  // Per static path: kSilhouette when one of its edges is a silhouette from this eye, else 0 —
+  // the `frameKinds` of computePriority(). Sized FeatureLines::paths.pathCount().
   std::vector<std::uint8_t> staticOnSilhouette;
 };
 

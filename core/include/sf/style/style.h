@@ -1,0 +1,86 @@
+// A style: every tunable number of a stylized-focus render, declared once in SF_STYLE_PARAMS.
+// From that one table come the Style struct, JSON load/save, `--set key=value`, the studio's
+// sliders and `stylefocus params` (see sf/base/params.h).
+//
+// Cole et al. 2006, §3.1–3.2: the emphasis transfer (d0, d1, e0, e1) plus one four-parameter
+// transfer function of emphasis E per effect, and the style's background, paper and colours.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "sf/base/params.h"
+#include "sf/base/result.h"
+
+namespace sf::style {
+
+// X(type, member, key, default, lo, hi, unit, help). For strings `lo` lists the choices.
+#define SF_STYLE_PARAMS(X)                                                                        \
+  /* Emphasis: T = clamp((f - d0)/(d1 - d0)), E = (1 - T) e0 + T e1 (§3.1, slip fixed). */       \
+  X(float, d0, "focus.d0", 0.05f, 0, 2, "", "normalised focus distance inside which emphasis is e0")  \
+  X(float, d1, "focus.d1", 0.45f, 0, 2, "", "normalised focus distance beyond which emphasis is e1")  \
+  X(float, e0, "focus.e0", 1.f, 0, 1, "E", "emphasis at the focus (the strongest)")                   \
+  X(float, e1, "focus.e1", 0.f, 0, 1, "E", "emphasis far from the focus (the weakest)")               \
+  /* Colour effects (§3.2). */                                                                   \
+  X(Transfer, desaturation, "desaturation", Transfer(0.f, 1.f, 0.85f, 0.f), 0, 1, "",             \
+    "desaturation D(E): 0 keeps the colour, 1 is grey")                                           \
+  X(Transfer, fade, "fade", Transfer(0.f, 1.f, 0.6f, 0.f), 0, 1, "",                              \
+    "fade F(E) toward the background colour: 0 none, 1 all the way")                             \
+  X(Transfer, blur, "blur", Transfer(0.f, 1.f, 4.f, 0.f), 0, 8, "px",                             \
+    "blur radius B(E) at 720 lines (blends the two nearest of four pre-blurred images)")          \
+  X(int, quantize, "colour.quantize", 0, 0, 16, "levels",                                         \
+    "quantize shading into this many tone levels (0 = off): counters the fog look (Cole §5.1)")   \
+  /* Model colours and lighting. */                                                              \
+  X(std::string, colourSource, "colour.source", "auto", "auto|material|palette|white", 0, "",      \
+    "auto: the file's material colours where it has them, else a palette per component")          \
+  X(std::string, palette, "colour.palette", "workbench", "workbench|pastel|earth", 0, "",          \
+    "the palette for components without colours")                                                 \
+  X(float, paletteVariation, "colour.variation", 0.35f, 0, 1, "",                                 \
+    "how much palette colours vary between components (0 = one colour)")                          \
+  X(bool, flatShading, "shading.flat", true, 0, 0, "", "facet (flat) shading, which suits architecture") \
+  X(float, lightAzimuthDeg, "light.azimuth_deg", -35.f, -180, 180, "deg",                         \
+    "key light direction around the view axis (0 = from the camera)")                             \
+  X(float, lightElevationDeg, "light.elevation_deg", 40.f, -90, 90, "deg", "key light above the view") \
+  X(float, ambient, "light.ambient", 0.45f, 0, 1, "", "ambient light level")                      \
+  X(float, keyIntensity, "light.key", 0.6f, 0, 2, "", "key light intensity")                      \
+  /* Paper and background (§3.2). */                                                             \
+  X(glm::vec3, background, "background", glm::vec3(0.97f, 0.96f, 0.93f), 0, 0, "rgb",             \
+    "background colour (the paper's colour; fade goes toward it)")                                \
+  X(std::string, paperTexture, "paper.texture", "cold-press", "none|cold-press|rough|smooth", 0, "", \
+    "procedural paper texture")                                                                   \
+  X(float, paperOpacity, "paper.opacity", 0.35f, 0, 1, "", "how strongly the paper grain shows")  \
+  X(float, paperScale, "paper.scale", 1.f, 0.25f, 4, "", "paper grain size (1 = natural at 720 lines)")
+
+struct Style {
+#define SF_STYLE_FIELD_(type, member, key, def, lo, hi, unit, help) type member = def;
+  SF_STYLE_PARAMS(SF_STYLE_FIELD_)
+#undef SF_STYLE_FIELD_
+  std::string name = "custom";  // not a parameter: the style's name in files and menus
+};
+
+const ParamTable<Style>& styleParams();
+
+// Emphasis disabled: e0 = e1, so every effect sits at one level (the paper's control condition).
+bool isUniform(const Style& s);
+
+// JSON: {"format": "stylefocus-style", "version": 1, "name": ..., "params": {...}}.
+// Keys missing from "params" keep their defaults; unknown keys and bad values are errors
+// naming the file, line, key and nearest valid key.
+Result<Style> parseStyle(const std::string& text, const std::string& where);
+Result<Style> loadStyleFile(const std::filesystem::path& path);
+std::string styleToJson(const Style& s);
+Status saveStyleFile(const std::filesystem::path& path, const Style& s);
+
+// Built-in styles live in assets/styles/<name>.json.
+std::vector<std::string> builtinStyleNames();
+// A built-in name or a file path.
+Result<Style> resolveStyle(const std::string& nameOrPath);
+
+// Markdown table of every parameter (for docs/params.md and `stylefocus params --markdown`).
+std::string paramsMarkdown();
+std::string paramsText();
+
+}  // namespace sf::style

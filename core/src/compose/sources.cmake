@@ -1,0 +1,6 @@
+list(APPEND SF_CORE_SOURCES
+  compose/compose.cpp
+  compose/levels.cpp
+  compose/style_eval.cpp
+  compose/styles.cpp
+)

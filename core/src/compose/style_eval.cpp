@@ -1,0 +1,214 @@
+// Chen et al., §V.B: spatially varying styles — colour desaturation in CIE Lab, enhancement by
+// unsharp masking, Gaussian smoothing, edge-preserving (bilateral) smoothing, lines by
+// difference of Gaussians (with Winnemoller et al.'s XDoG soft threshold as an option), and,
+// beyond the paper, colour quantization (Winnemoller et al. 2006's soft lightness bands).
+// Each kernel is given a scale in [0, 1]; the composition sets it from the style's weight.
+#include "style_eval.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace sf::compose::detail {
+
+namespace {
+
+cv::Rect padded(const cv::Rect& r, int pad, const cv::Size& size) {
+  cv::Rect p(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad);
+  return p & cv::Rect(0, 0, size.width, size.height);
+}
+cv::Rect inner(const cv::Rect& r, const cv::Rect& pad) {
+  return cv::Rect(r.x - pad.x, r.y - pad.y, r.width, r.height);
+}
+
+cv::Mat desaturate(const cv::Mat& bgr, const DesaturateOptions& o) {
+  cv::Mat lab;
+  cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);  // 8-bit: L*255/100, a* + 128, b* + 128
+  const float keep = 1.f - o.amount;
+  for (int y = 0; y < lab.rows; ++y) {
+    auto* p = lab.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < lab.cols; ++x) {
+      p[x][1] = cv::saturate_cast<uchar>(128.f + (static_cast<float>(p[x][1]) - 128.f) * keep);
+      p[x][2] = cv::saturate_cast<uchar>(128.f + (static_cast<float>(p[x][2]) - 128.f) * keep);
+    }
+  }
+  cv::Mat out;
+  cv::cvtColor(lab, out, cv::COLOR_Lab2BGR);
+  return out;
+}
+
+// Lines: D = G_s * g - tau G_ks * g (DoG); T = 1 where D >= epsilon, else 0 (hard) or
+// 1 + tanh(phi (D - epsilon)) (XDoG). Returns T (CV_32F) over the padded rect.
+cv::Mat dogTone(const cv::Mat& guide, float sigma, const LinesOptions& o) {
+  cv::Mat g1, g2;
+  cv::GaussianBlur(guide, g1, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(guide, g2, cv::Size(), sigma * o.k, sigma * o.k, cv::BORDER_REFLECT_101);
+  cv::Mat T(guide.size(), CV_32F);
+  const int ch = guide.channels();
+  for (int y = 0; y < guide.rows; ++y) {
+    const float* a = g1.ptr<float>(y);
+    const float* b = g2.ptr<float>(y);
+    float* t = T.ptr<float>(y);
+    for (int x = 0; x < guide.cols; ++x) {
+      float D = 1e9f;  // the most line-like channel wins (geometry guides have several)
+      for (int c = 0; c < ch; ++c) D = std::min(D, a[x * ch + c] - o.tau * b[x * ch + c]);
+      float v = 1.f;
+      if (D < o.epsilon) v = o.xdog ? 1.f + std::tanh(o.phi * (D - o.epsilon)) : 0.f;
+      t[x] = v;
+    }
+  }
+  return T;
+}
+
+cv::Mat lines(const StyleInput& in, const Guides& g, const LinesOptions& o, const cv::Rect& rect,
+              const cv::Rect& pr, float scale) {
+  const float sigma = scale * o.sigmaPx;
+  cv::Mat T;
+  if (sigma >= 0.25f) {
+    const cv::Rect ir = inner(rect, pr);
+    const bool useGeometry = o.source != "image" && !g.geometry.empty();
+    const bool useImage = o.source != "geometry" || g.geometry.empty();
+    if (useImage) T = dogTone(g.grey(pr), sigma, o)(ir).clone();
+    if (useGeometry) {
+      cv::Mat Tg = dogTone(g.geometry(pr), sigma, o)(ir);
+      if (T.empty()) T = Tg.clone();
+      else cv::min(T, Tg, T);
+    }
+  }
+  const cv::Vec3f ink(o.ink.b * 255.f, o.ink.g * 255.f, o.ink.r * 255.f);
+  const cv::Vec3f paper(o.paper.b * 255.f, o.paper.g * 255.f, o.paper.r * 255.f);
+  cv::Mat out(rect.size(), CV_8UC3);
+  for (int y = 0; y < rect.height; ++y) {
+    const auto* src = in.image.ptr<cv::Vec3b>(rect.y + y) + rect.x;
+    const float* t = T.empty() ? nullptr : T.ptr<float>(y);
+    auto* d = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < rect.width; ++x) {
+      const float tone = t ? t[x] : 1.f;
+      for (int c = 0; c < 3; ++c) {
+        const float bg = paper[c] + o.paperMix * (static_cast<float>(src[x][c]) - paper[c]);
+        d[x][c] = cv::saturate_cast<uchar>(ink[c] + tone * (bg - ink[c]));
+      }
+    }
+  }
+  return out;
+}
+
+cv::Mat quantize(const cv::Mat& bgrPadded, const cv::Rect& ir, const QuantizeOptions& o,
+                 float scale) {
+  cv::Mat lab;
+  cv::cvtColor(bgrPadded, lab, cv::COLOR_BGR2Lab);
+  cv::Mat L;
+  cv::extractChannel(lab, L, 0);
+  L.convertTo(L, CV_32F, 100.0 / 255.0);
+  const float sigma = scale * o.sigmaPx;
+  if (sigma >= 0.25f) cv::GaussianBlur(L, L, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+  cv::Mat labIn = lab(ir).clone();
+  cv::Mat Li = L(ir);
+  const float dq = 100.f / static_cast<float>(o.levels - 1);
+  for (int y = 0; y < labIn.rows; ++y) {
+    auto* p = labIn.ptr<cv::Vec3b>(y);
+    const float* l = Li.ptr<float>(y);
+    for (int x = 0; x < labIn.cols; ++x) {
+      const float qn = dq * std::floor(l[x] / dq + 0.5f);
+      const float q = qn + 0.5f * dq * std::tanh(o.sharpness * (l[x] - qn) / dq);
+      p[x][0] = cv::saturate_cast<uchar>(q * 2.55f);
+    }
+  }
+  cv::Mat out;
+  cv::cvtColor(labIn, out, cv::COLOR_Lab2BGR);
+  return out;
+}
+
+}  // namespace
+
+Result<Guides> makeGuides(const StyleInput& in, const StyleSettings& s, bool needLines) {
+  Guides g;
+  if (!needLines) return g;
+  cv::Mat grey;
+  cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
+  grey.convertTo(g.grey, CV_32F, 1.0 / 255.0);
+  if (s.lines.source == "image" || (in.normals.empty() && in.depth.empty())) return g;
+  const cv::Size size = in.image.size();
+  std::vector<cv::Mat> ch;
+  if (!in.normals.empty()) {
+    if (in.normals.size() != size || in.normals.channels() != 3)
+      return Error{"the normal layer must be a 3-channel image of the colour image's size"};
+    cv::Mat n;
+    if (in.normals.depth() == CV_8U) in.normals.convertTo(n, CV_32F, 1.0 / 255.0);
+    else in.normals.convertTo(n, CV_32F, 0.5, 0.5);  // [-1, 1] -> [0, 1]
+    cv::split(n, ch);
+  }
+  if (!in.depth.empty()) {
+    if (in.depth.size() != size || in.depth.channels() != 1)
+      return Error{"the depth layer must be a 1-channel image of the colour image's size"};
+    cv::Mat d;
+    in.depth.convertTo(d, CV_32F);
+    cv::Mat finite = (d == d);  // not NaN
+    double lo = 0, hi = 1;
+    cv::minMaxLoc(d, &lo, &hi, nullptr, nullptr, finite);
+    d = (d - lo) / std::max(hi - lo, 1e-12);
+    cv::patchNaNs(d, 1.0);
+    ch.push_back(d);
+  }
+  while (ch.size() < 4) ch.push_back(ch.back());
+  cv::merge(ch, g.geometry);
+  return g;
+}
+
+bool hasKernel(StyleKind k) { return k != StyleKind::Original && k != StyleKind::Desaturate; }
+
+int paddingPx(StyleKind k, const StyleSettings& s) {
+  switch (k) {
+    case StyleKind::Original:
+    case StyleKind::Desaturate: return 0;
+    case StyleKind::Enhance: return static_cast<int>(std::ceil(4.f * s.enhance.sigmaPx)) + 1;
+    case StyleKind::Smooth: return static_cast<int>(std::ceil(4.f * s.smooth.sigmaPx)) + 1;
+    case StyleKind::Bilateral: return s.bilateral.passes * (s.bilateral.diameterPx / 2 + 1);
+    case StyleKind::Lines:
+      return static_cast<int>(std::ceil(4.f * s.lines.k * s.lines.sigmaPx)) + 1;
+    case StyleKind::Quantize: return static_cast<int>(std::ceil(4.f * s.quantize.sigmaPx)) + 1;
+  }
+  return 0;
+}
+
+cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const StyleSettings& s,
+                  const cv::Rect& rect, float scale) {
+  const cv::Mat& img = in.image;
+  const cv::Rect pr = padded(rect, paddingPx(k, s), img.size());
+  const cv::Rect ir = inner(rect, pr);
+  switch (k) {
+    case StyleKind::Original: return img(rect).clone();
+    case StyleKind::Desaturate: return desaturate(img(rect), s.desaturate);
+    case StyleKind::Enhance: {
+      const float sigma = scale * s.enhance.sigmaPx;
+      if (sigma < 0.25f || s.enhance.amount == 0.f) return img(rect).clone();
+      cv::Mat blur, out;
+      cv::GaussianBlur(img(pr), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+      cv::addWeighted(img(rect), 1.0 + s.enhance.amount, blur(ir), -s.enhance.amount, 0.0, out);
+      return out;
+    }
+    case StyleKind::Smooth: {
+      const float sigma = scale * s.smooth.sigmaPx;
+      if (sigma < 0.25f) return img(rect).clone();
+      cv::Mat blur;
+      cv::GaussianBlur(img(pr), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+      return blur(ir).clone();
+    }
+    case StyleKind::Bilateral: {
+      const int d = static_cast<int>(std::lround(scale * static_cast<float>(s.bilateral.diameterPx)));
+      if (d < 3) return img(rect).clone();
+      cv::Mat cur = img(pr).clone(), next;
+      for (int p = 0; p < s.bilateral.passes; ++p) {
+        cv::bilateralFilter(cur, next, d, s.bilateral.sigmaColor, d / 2.0, cv::BORDER_REFLECT_101);
+        std::swap(cur, next);
+      }
+      return cur(ir).clone();
+    }
+    case StyleKind::Lines: return lines(in, g, s.lines, rect, pr, scale);
+    case StyleKind::Quantize: return quantize(img(pr), ir, s.quantize, scale);
+  }
+  return img(rect).clone();
+}
+
+}  // namespace sf::compose::detail

@@ -1,0 +1,29 @@
+// Internal: one style evaluated on one tile at one kernel size (Chen et al., §V.B).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "sf/compose/styles.h"
+
+namespace sf::compose::detail {
+
+// Whole-image inputs computed once per composition.
+struct Guides {
+  cv::Mat grey;      // CV_32F in [0, 1]: luminance, for lines from the image
+  cv::Mat geometry;  // CV_32FC4 in [0, 1]: normals * 0.5 + 0.5 and normalised depth, or empty
+};
+Result<Guides> makeGuides(const StyleInput& in, const StyleSettings& s, bool needLines);
+
+// Does the style have a kernel that scales with the weight? (Desaturation and the original
+// are per pixel; §V.B: "it's a pixel-wise conversion".)
+bool hasKernel(StyleKind k);
+
+// Kernel radius at full weight (how far a tile must read beyond its edges).
+int paddingPx(StyleKind k, const StyleSettings& s);
+
+// The style at kernel scale `scale` in [0, 1] (1 = full size from the options, 0 = no kernel)
+// on `rect`; returns an 8-bit BGR image of rect's size. Reads up to paddingPx() beyond rect.
+cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const StyleSettings& s,
+                  const cv::Rect& rect, float scale);
+
+}  // namespace sf::compose::detail

@@ -1,0 +1,141 @@
+#include "sf/focus/focus.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sf/base/strings.h"
+
+namespace sf::focus {
+
+const char* focusModelName(FocusModel m) {
+  switch (m) {
+    case FocusModel::Segmentation: return "segment";
+    case FocusModel::FocalPlane: return "plane";
+    case FocusModel::Point2D: return "2d";
+    case FocusModel::Point3D: return "3d";
+  }
+  return "?";
+}
+
+Result<FocusFrame> makeFocusFrame(const Focus& f, const scene::Scene& s, const scene::Camera& cam,
+                                  int width, int height) {
+  FocusFrame ff;
+  ff.model = f.model;
+  ff.point = f.point;
+  ff.pointPx = glm::vec2(f.point2d.x * static_cast<float>(width), f.point2d.y * static_cast<float>(height));
+  ff.viewDir = cam.viewDir();
+  ff.modelDiameter = std::max(s.diameter(), 1e-6f);
+  ff.imageDiameterPx = std::sqrt(static_cast<float>(width) * static_cast<float>(width) +
+                                 static_cast<float>(height) * static_cast<float>(height));
+  if (f.model == FocusModel::Segmentation) {
+    ff.componentFocus.assign(s.components.size(), f.segmentDefault);
+    std::vector<bool> assigned(s.components.size(), false);
+    for (const auto& rule : f.segments) {
+      bool any = false;
+      for (std::size_t i = 0; i < s.components.size(); ++i) {
+        const auto& c = s.components[i];
+        if (globMatch(rule.pattern, c.name) || globMatch(rule.pattern, c.meshName) ||
+            globMatch(rule.pattern, c.materialName)) {
+          any = true;
+          if (!assigned[i]) ff.componentFocus[i] = rule.value;  // first matching rule wins
+          assigned[i] = true;
+        }
+      }
+      if (!any && rule.pattern != "*") {
+        std::vector<std::string> names;
+        for (const auto& c : s.components) names.push_back(c.name);
+        auto near = nearestWord(rule.pattern, names);
+        return Error{"focus: no component matches \"" + rule.pattern + "\"" +
+                     (near ? " (did you mean \"" + *near + "\"?)" : "") +
+                     "; `stylefocus info MODEL` lists the components"};
+      }
+    }
+  }
+  return ff;
+}
+
+float focusValue(const FocusFrame& ff, const glm::vec3& p, const glm::vec2& pixel,
+                 std::uint32_t component) {
+  switch (ff.model) {
+    case FocusModel::Segmentation:
+      return component < ff.componentFocus.size() ? 1.f - ff.componentFocus[component] : 1.f;
+    case FocusModel::FocalPlane: return std::abs(glm::dot(p - ff.point, ff.viewDir)) / ff.modelDiameter;
+    case FocusModel::Point2D: return glm::length(pixel - ff.pointPx) / ff.imageDiameterPx;
+    case FocusModel::Point3D: return glm::length(p - ff.point) / ff.modelDiameter;
+  }
+  return 0.f;
+}
+
+float transferT(float f, const EmphasisParams& e) {
+  if (e.d1 <= e.d0) return f <= e.d0 ? 0.f : 1.f;
+  return std::clamp((f - e.d0) / (e.d1 - e.d0), 0.f, 1.f);
+}
+
+float emphasis(float f, const EmphasisParams& e) {
+  float T = transferT(f, e);
+  return (1.f - T) * e.e0 + T * e.e1;
+}
+
+Result<Focus> parseFocus(const std::string& text) {
+  auto colon = text.find(':');
+  if (colon == std::string::npos)
+    return Error{"--focus \"" + text + "\": expected 3d:X,Y,Z | 2d:U,V | plane:X,Y,Z | segment:PATTERN=F,..."};
+  std::string kind = toLower(text.substr(0, colon)), rest = text.substr(colon + 1);
+  Focus f;
+  if (kind == "3d" || kind == "plane") {
+    auto v = parseNumberList(rest, 3);
+    if (!v) return Error{"--focus " + kind + ": expected three numbers X,Y,Z, got \"" + rest + "\""};
+    f.model = kind == "3d" ? FocusModel::Point3D : FocusModel::FocalPlane;
+    f.point = glm::vec3((*v)[0], (*v)[1], (*v)[2]);
+    return f;
+  }
+  if (kind == "2d") {
+    auto v = parseNumberList(rest, 2);
+    if (!v) return Error{"--focus 2d: expected U,V (fractions of the image from the top left), got \"" + rest + "\""};
+    if ((*v)[0] < 0 || (*v)[0] > 1 || (*v)[1] < 0 || (*v)[1] > 1)
+      return Error{"--focus 2d: U and V must lie in [0, 1], got \"" + rest + "\""};
+    f.model = FocusModel::Point2D;
+    f.point2d = glm::vec2((*v)[0], (*v)[1]);
+    return f;
+  }
+  if (kind == "segment") {
+    f.model = FocusModel::Segmentation;
+    for (const auto& part : split(rest, ',')) {
+      auto eq = part.rfind('=');
+      std::string pat = trim(part.substr(0, eq));
+      std::optional<double> val = eq == std::string::npos ? std::optional<double>(1.0) : parseDouble(part.substr(eq + 1));
+      if (pat.empty() || !val || *val < 0 || *val > 1)
+        return Error{"--focus segment: \"" + part + "\" should be PATTERN=F with F in [0, 1]"};
+      if (pat == "*") f.segmentDefault = static_cast<float>(*val);
+      else f.segments.push_back({pat, static_cast<float>(*val)});
+    }
+    if (f.segments.empty()) return Error{"--focus segment: name at least one component pattern"};
+    return f;
+  }
+  return Error{"--focus: unknown focus model \"" + kind + "\" (use 3d, 2d, plane or segment)"};
+}
+
+std::string focusToString(const Focus& f) {
+  char buf[160];
+  switch (f.model) {
+    case FocusModel::Point3D:
+    case FocusModel::FocalPlane:
+      std::snprintf(buf, sizeof buf, "%s:%g,%g,%g", focusModelName(f.model), f.point.x, f.point.y, f.point.z);
+      return buf;
+    case FocusModel::Point2D:
+      std::snprintf(buf, sizeof buf, "2d:%g,%g", f.point2d.x, f.point2d.y);
+      return buf;
+    case FocusModel::Segmentation: {
+      std::string s = "segment:";
+      for (std::size_t i = 0; i < f.segments.size(); ++i) {
+        std::snprintf(buf, sizeof buf, "%g", f.segments[i].value);
+        s += (i ? "," : "") + f.segments[i].pattern + "=" + buf;
+      }
+      std::snprintf(buf, sizeof buf, "%g", f.segmentDefault);
+      return s + ",*=" + buf;
+    }
+  }
+  return "";
+}
+
+}  // namespace sf::focus

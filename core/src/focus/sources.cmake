@@ -1,0 +1,3 @@
+list(APPEND SF_CORE_SOURCES
+  focus/focus.cpp
+)

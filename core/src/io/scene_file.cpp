@@ -1,0 +1,260 @@
+#include "sf/io/scene_file.h"
+
+#include <algorithm>
+
+#include "sf/base/atomic_file.h"
+#include "sf/base/params.h"
+#include "sf/base/strings.h"
+
+namespace sf::io {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool CameraSpec::operator==(const CameraSpec& o) const {
+  if (automatic != o.automatic) return false;
+  if (automatic)
+    return framing.azimuthDeg == o.framing.azimuthDeg && framing.elevationDeg == o.framing.elevationDeg &&
+           framing.fovYDeg == o.framing.fovYDeg && framing.margin == o.framing.margin;
+  return camera.eye == o.camera.eye && camera.target == o.camera.target && camera.up == o.camera.up &&
+         camera.fovYDeg == o.camera.fovYDeg;
+}
+
+fs::path SceneFile::modelPath() const {
+  fs::path m(model);
+  return m.is_absolute() ? m : baseDir / m;
+}
+
+namespace {
+
+struct Ctx {
+  const std::string& text;
+  const std::string& where;
+  std::string loc(const std::string& dottedKey) const {
+    int line = detail::lineOfKey(text, dottedKey);
+    return line > 0 ? where + ":" + std::to_string(line) : where;
+  }
+};
+
+Status checkKeys(const Ctx& c, const json& j, const std::string& prefix,
+                 const std::vector<std::string>& allowed) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
+      std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+      std::vector<std::string> full;
+      for (const auto& a : allowed) full.push_back(prefix.empty() ? a : prefix + "." + a);
+      return Error::at(c.loc(key), detail::unknownKeyMessage(key, full));
+    }
+  }
+  return okStatus();
+}
+
+Result<glm::vec3> vec3At(const Ctx& c, const json& j, const std::string& key) {
+  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
+    return Error::at(c.loc(key), "\"" + key + "\" must be [x, y, z]");
+  return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
+}
+
+Result<float> numberAt(const Ctx& c, const json& j, const std::string& key, float lo, float hi) {
+  if (!j.is_number()) return Error::at(c.loc(key), "\"" + key + "\" must be a number");
+  float v = j.get<float>();
+  if (!(v >= lo && v <= hi))
+    return Error::at(c.loc(key), "\"" + key + "\" = " + j.dump() + " is out of range [" +
+                                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+json v3(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+Result<SceneFile> parseSceneFile(const std::string& text, const std::string& where,
+                                 const fs::path& baseDir) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    int line = 1;
+    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
+    return Error::at(where, line, "invalid JSON");
+  }
+  Ctx c{text, where};
+  if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object");
+  SF_TRY(checkKeys(c, j, "", {"format", "version", "model", "up", "camera", "light", "focus", "style",
+                              "set", "colour_rules", "output"}));
+  if (j.value("format", "") != "stylefocus-scene")
+    return Error::at(c.loc("format"), "\"format\" must be \"stylefocus-scene\"");
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
+    return Error::at(c.loc("version"), "\"version\" must be 1");
+  SceneFile s;
+  s.baseDir = baseDir;
+  if (!j.contains("model") || !j["model"].is_string())
+    return Error::at(where, "\"model\" (the model file, relative to the scene file) is required");
+  s.model = j["model"].get<std::string>();
+  if (j.contains("up")) {
+    std::string u = j["up"].is_string() ? toLower(j["up"].get<std::string>()) : "";
+    if (u == "y") s.up = scene::UpAxis::Y;
+    else if (u == "z") s.up = scene::UpAxis::Z;
+    else if (u == "x") s.up = scene::UpAxis::X;
+    else return Error::at(c.loc("up"), "\"up\" must be \"x\", \"y\" or \"z\"");
+  }
+  if (j.contains("camera")) {
+    const json& cj = j["camera"];
+    if (!cj.is_object()) return Error::at(c.loc("camera"), "\"camera\" must be an object");
+    if (cj.contains("auto")) {
+      SF_TRY(checkKeys(c, cj, "camera", {"auto"}));
+      const json& a = cj["auto"];
+      if (!a.is_object()) return Error::at(c.loc("camera.auto"), "\"camera.auto\" must be an object");
+      SF_TRY(checkKeys(c, a, "camera.auto", {"azimuth_deg", "elevation_deg", "fov_deg", "margin"}));
+      if (a.contains("azimuth_deg")) { SF_ASSIGN(s.camera.framing.azimuthDeg, numberAt(c, a["azimuth_deg"], "camera.auto.azimuth_deg", -360, 360)); }
+      if (a.contains("elevation_deg")) { SF_ASSIGN(s.camera.framing.elevationDeg, numberAt(c, a["elevation_deg"], "camera.auto.elevation_deg", -89, 89)); }
+      if (a.contains("fov_deg")) { SF_ASSIGN(s.camera.framing.fovYDeg, numberAt(c, a["fov_deg"], "camera.auto.fov_deg", 1, 170)); }
+      if (a.contains("margin")) { SF_ASSIGN(s.camera.framing.margin, numberAt(c, a["margin"], "camera.auto.margin", 0, 0.9f)); }
+    } else {
+      SF_TRY(checkKeys(c, cj, "camera", {"eye", "target", "up", "fov_deg"}));
+      s.camera.automatic = false;
+      if (!cj.contains("eye") || !cj.contains("target"))
+        return Error::at(c.loc("camera"), "an explicit camera needs \"eye\" and \"target\" (or use {\"auto\": {}})");
+      SF_ASSIGN(s.camera.camera.eye, vec3At(c, cj["eye"], "camera.eye"));
+      SF_ASSIGN(s.camera.camera.target, vec3At(c, cj["target"], "camera.target"));
+      if (cj.contains("up")) { SF_ASSIGN(s.camera.camera.up, vec3At(c, cj["up"], "camera.up")); }
+      if (cj.contains("fov_deg")) { SF_ASSIGN(s.camera.camera.fovYDeg, numberAt(c, cj["fov_deg"], "camera.fov_deg", 1, 170)); }
+      if (glm::length(s.camera.camera.eye - s.camera.camera.target) <= 0.f)
+        return Error::at(c.loc("camera.eye"), "camera eye and target coincide");
+    }
+  }
+  if (j.contains("light")) {
+    const json& l = j["light"];
+    if (!l.is_object()) return Error::at(c.loc("light"), "\"light\" must be an object");
+    SF_TRY(checkKeys(c, l, "light", {"azimuth_deg", "elevation_deg"}));
+    if (l.contains("azimuth_deg")) { SF_ASSIGN(s.lightAzimuthDeg, numberAt(c, l["azimuth_deg"], "light.azimuth_deg", -180, 180)); }
+    if (l.contains("elevation_deg")) { SF_ASSIGN(s.lightElevationDeg, numberAt(c, l["elevation_deg"], "light.elevation_deg", -90, 90)); }
+  }
+  if (j.contains("focus")) {
+    const json& f = j["focus"];
+    if (!f.is_object() || !f.contains("model") || !f["model"].is_string())
+      return Error::at(c.loc("focus"), "\"focus\" needs a \"model\": 3d, 2d, plane or segment");
+    SF_TRY(checkKeys(c, f, "focus", {"model", "point", "values", "default"}));
+    std::string m = f["model"].get<std::string>();
+    focus::Focus fo;
+    if (m == "3d" || m == "plane") {
+      fo.model = m == "3d" ? focus::FocusModel::Point3D : focus::FocusModel::FocalPlane;
+      if (!f.contains("point")) return Error::at(c.loc("focus"), "focus \"" + m + "\" needs \"point\": [x, y, z]");
+      SF_ASSIGN(fo.point, vec3At(c, f["point"], "focus.point"));
+    } else if (m == "2d") {
+      fo.model = focus::FocusModel::Point2D;
+      const json& p = f.value("point", json());
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+        return Error::at(c.loc("focus.point"), "focus \"2d\" needs \"point\": [u, v] in [0, 1]");
+      fo.point2d = glm::vec2(p[0].get<float>(), p[1].get<float>());
+      if (fo.point2d.x < 0 || fo.point2d.x > 1 || fo.point2d.y < 0 || fo.point2d.y > 1)
+        return Error::at(c.loc("focus.point"), "focus \"2d\" point must lie in [0, 1]");
+    } else if (m == "segment") {
+      fo.model = focus::FocusModel::Segmentation;
+      const json& v = f.value("values", json());
+      if (!v.is_array() || v.empty())
+        return Error::at(c.loc("focus"), "focus \"segment\" needs \"values\": [{\"pattern\": ..., \"value\": ...}]");
+      for (const auto& r : v) {
+        if (!r.is_object() || !r.contains("pattern") || !r["pattern"].is_string())
+          return Error::at(c.loc("focus.values"), "each focus value needs a \"pattern\" string");
+        SF_ASSIGN(float val, numberAt(c, r.value("value", json(1.0)), "focus.values", 0, 1));
+        fo.segments.push_back({r["pattern"].get<std::string>(), val});
+      }
+      if (f.contains("default")) { SF_ASSIGN(fo.segmentDefault, numberAt(c, f["default"], "focus.default", 0, 1)); }
+    } else {
+      return Error::at(c.loc("focus.model"), "unknown focus model \"" + m + "\" (3d, 2d, plane or segment)");
+    }
+    s.focus = fo;
+  }
+  if (j.contains("style")) {
+    if (!j["style"].is_string()) return Error::at(c.loc("style"), "\"style\" must be a name or a file path");
+    s.style = j["style"].get<std::string>();
+  }
+  if (j.contains("set")) {
+    if (!j["set"].is_object()) return Error::at(c.loc("set"), "\"set\" must be an object of style keys");
+    s.styleOverrides = j["set"];
+  }
+  if (j.contains("colour_rules")) {
+    const json& r = j["colour_rules"];
+    if (!r.is_array()) return Error::at(c.loc("colour_rules"), "\"colour_rules\" must be a list");
+    for (const auto& e : r) {
+      if (!e.is_object() || !e.contains("pattern") || !e["pattern"].is_string() || !e.contains("colour"))
+        return Error::at(c.loc("colour_rules"), "each colour rule needs \"pattern\" and \"colour\"");
+      SF_ASSIGN(glm::vec3 col, vec3At(c, e["colour"], "colour_rules"));
+      if (glm::any(glm::lessThan(col, glm::vec3(0.f))) || glm::any(glm::greaterThan(col, glm::vec3(1.f))))
+        return Error::at(c.loc("colour_rules"), "colour channels must lie in [0, 1]");
+      s.colourRules.push_back({e["pattern"].get<std::string>(), col});
+    }
+  }
+  if (j.contains("output")) {
+    const json& o = j["output"];
+    SF_TRY(checkKeys(c, o, "output", {"width", "height"}));
+    for (const char* k : {"width", "height"}) {
+      if (!o.contains(k)) continue;
+      if (!o[k].is_number_integer() || o[k].get<int>() < 1 || o[k].get<int>() > 16384)
+        return Error::at(c.loc(std::string("output.") + k), std::string("\"output.") + k + "\" must be a whole number in [1, 16384]");
+    }
+    s.width = o.value("width", s.width);
+    s.height = o.value("height", s.height);
+  }
+  return s;
+}
+
+Result<SceneFile> loadSceneFile(const fs::path& path) {
+  SF_ASSIGN(std::string text, readFileText(path));
+  return parseSceneFile(text, path.string(), path.parent_path());
+}
+
+std::string sceneFileToJson(const SceneFile& s) {
+  json j;
+  j["format"] = "stylefocus-scene";
+  j["version"] = 1;
+  j["model"] = s.model;
+  if (s.up) j["up"] = toLower(scene::upAxisName(*s.up));
+  if (s.camera.automatic) {
+    j["camera"]["auto"] = {{"azimuth_deg", s.camera.framing.azimuthDeg},
+                           {"elevation_deg", s.camera.framing.elevationDeg},
+                           {"fov_deg", s.camera.framing.fovYDeg},
+                           {"margin", s.camera.framing.margin}};
+  } else {
+    j["camera"] = {{"eye", v3(s.camera.camera.eye)}, {"target", v3(s.camera.camera.target)},
+                   {"up", v3(s.camera.camera.up)}, {"fov_deg", s.camera.camera.fovYDeg}};
+  }
+  if (s.lightAzimuthDeg) j["light"]["azimuth_deg"] = *s.lightAzimuthDeg;
+  if (s.lightElevationDeg) j["light"]["elevation_deg"] = *s.lightElevationDeg;
+  if (s.focus) {
+    const auto& f = *s.focus;
+    json fj;
+    fj["model"] = focus::focusModelName(f.model);
+    switch (f.model) {
+      case focus::FocusModel::Point3D:
+      case focus::FocusModel::FocalPlane: fj["point"] = v3(f.point); break;
+      case focus::FocusModel::Point2D: fj["point"] = {f.point2d.x, f.point2d.y}; break;
+      case focus::FocusModel::Segmentation:
+        fj["values"] = json::array();
+        for (const auto& r : f.segments) fj["values"].push_back({{"pattern", r.pattern}, {"value", r.value}});
+        fj["default"] = f.segmentDefault;
+        break;
+    }
+    j["focus"] = fj;
+  }
+  j["style"] = s.style;
+  if (!s.styleOverrides.empty()) j["set"] = s.styleOverrides;
+  if (!s.colourRules.empty()) {
+    j["colour_rules"] = json::array();
+    for (const auto& r : s.colourRules) j["colour_rules"].push_back({{"pattern", r.pattern}, {"colour", v3(r.colour)}});
+  }
+  j["output"] = {{"width", s.width}, {"height", s.height}};
+  return j.dump(2) + "\n";
+}
+
+Status saveSceneFile(const fs::path& path, const SceneFile& s) {
+  return writeFileAtomic(path, sceneFileToJson(s));
+}
+
+bool isSceneFile(const fs::path& path) {
+  if (toLower(path.extension().string()) != ".json") return false;
+  auto t = readFileText(path);
+  return t.ok() && t->find("stylefocus-scene") != std::string::npos;
+}
+
+}  // namespace sf::io

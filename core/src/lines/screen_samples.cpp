@@ -1,0 +1,163 @@
+// Cole et al. 2006, §3.3: "we step along each line at a small, fixed screen space interval".
+// Paths are clipped to the near plane (in clip space) and to the viewport grown by a margin (in
+// screen space, Liang–Barsky); attributes follow perspective-correctly.
+#include "sf/lines/screen_samples.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "sf/base/check.h"
+
+namespace sf::lines {
+
+namespace {
+
+struct Walker {
+  ScreenSamples& s;
+  glm::mat4 mvp;
+  float width, height;
+  SampleOptions opt;
+
+  void emit(const glm::vec2& px, float depth, const glm::vec3& world, float arcPx, float arc3d,
+            std::uint32_t id, std::uint8_t flags) {
+    s.pixel.push_back(px);
+    s.depth.push_back(depth);
+    s.world.push_back(world);
+    s.arcPx.push_back(arcPx);
+    s.arc3d.push_back(arc3d);
+    s.pathId.push_back(id);
+    s.flags.push_back(flags);
+  }
+  glm::vec2 toScreen(const glm::vec4& c) const {
+    return {(c.x / c.w * 0.5f + 0.5f) * width, (0.5f - c.y / c.w * 0.5f) * height};
+  }
+
+  void walkPath(std::span<const glm::vec3> pts, std::uint32_t id) {
+    float arcPx = 0.f, arc3d = 0.f;
+    bool open = false;  // the previous segment's end was emitted and continues into this one
+    const float lo = -opt.marginPx, hiX = width + opt.marginPx, hiY = height + opt.marginPx;
+    const float spacing = std::max(opt.spacingPx, 1e-3f);
+    glm::vec4 cNext = mvp * glm::vec4(pts[0], 1.f);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const glm::vec4 c0 = cNext;
+      cNext = mvp * glm::vec4(pts[i + 1], 1.f);
+      const glm::vec4 c1 = cNext;
+      const float len3d = glm::length(pts[i + 1] - pts[i]);
+      // Near plane z >= -w.
+      const float d0 = c0.z + c0.w, d1 = c1.z + c1.w;
+      if (d0 < 0.f && d1 < 0.f) {
+        open = false;
+        arc3d += len3d;
+        continue;
+      }
+      float tA = 0.f, tB = 1.f;
+      if (d0 < 0.f) tA = d0 / (d0 - d1);
+      if (d1 < 0.f) tB = d0 / (d0 - d1);
+      const glm::vec4 cA = glm::mix(c0, c1, tA), cB = glm::mix(c0, c1, tB);
+      const glm::vec2 sA = toScreen(cA), sB = toScreen(cB);
+      const glm::vec2 ds = sB - sA;
+      const float lenPx = glm::length(ds);
+      // Viewport clip in the screen parameter u.
+      float u0 = 0.f, u1 = 1.f;
+      auto clip = [&](float p, float q) {  // p·u <= q
+        if (p == 0.f) return q >= 0.f;
+        const float r = q / p;
+        if (p < 0.f) u0 = std::max(u0, r);
+        else u1 = std::min(u1, r);
+        return true;
+      };
+      const bool in = clip(-ds.x, sA.x - lo) && clip(ds.x, hiX - sA.x) && clip(-ds.y, sA.y - lo) &&
+                      clip(ds.y, hiY - sA.y) && u0 <= u1;
+      if (!in) {
+        open = false;
+        arcPx += lenPx;
+        arc3d += len3d;
+        continue;
+      }
+      auto at = [&](float u, std::uint8_t flags) {
+        // Screen-linear u -> clip-linear t' between cA and cB (1/w is linear in screen space).
+        const float tp = (u / cB.w) / ((1.f - u) / cA.w + u / cB.w);
+        const float t = tA + (tB - tA) * tp;
+        emit(sA + ds * u, cA.w + (cB.w - cA.w) * tp, glm::mix(pts[i], pts[i + 1], t), arcPx + u * lenPx,
+             arc3d + t * len3d, id, flags);
+      };
+      const bool startsAtVertex = u0 == 0.f && tA == 0.f;
+      if (!(open && startsAtVertex))
+        at(u0, static_cast<std::uint8_t>(kSampleBreakBefore | (startsAtVertex ? kSampleCorner : 0)));
+      if (lenPx > 0.f) {
+        const float a0 = arcPx + u0 * lenPx, a1 = arcPx + u1 * lenPx;
+        for (float k = std::floor(a0 / spacing) + 1.f; k * spacing < a1; k += 1.f) at((k * spacing - arcPx) / lenPx, 0);
+      }
+      const bool endsAtVertex = u1 == 1.f && tB == 1.f;
+      if (u1 > u0 && lenPx > 0.f) at(u1, endsAtVertex ? kSampleCorner : 0);
+      open = endsAtVertex;
+      arcPx += lenPx;
+      arc3d += len3d;
+    }
+  }
+};
+
+}  // namespace
+
+ScreenSamples sampleScreenPaths(const LinePaths& paths, const scene::Camera& cam, int width,
+                                int height, const SampleOptions& opt, std::uint32_t firstPathId) {
+  SF_CHECK_GT(width, 0);
+  SF_CHECK_GT(height, 0);
+  SF_CHECK_GE(firstPathId, 1u);
+  const glm::mat4 mvp = cam.projection(static_cast<float>(width) / static_cast<float>(height)) * cam.view();
+  const std::size_t n = paths.pathCount();
+  const std::size_t grain = 512;
+  const std::size_t chunks = (n + grain - 1) / grain;
+  std::vector<ScreenSamples> parts(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    ScreenSamples& part = parts[c];
+    part.pathSampleStart.clear();
+    Walker w{part, mvp, static_cast<float>(width), static_cast<float>(height), opt};
+    for (std::size_t p = c * grain; p < std::min(n, (c + 1) * grain); ++p) {
+      part.pathSampleStart.push_back(static_cast<std::uint32_t>(part.size()));
+      w.walkPath(paths.pathPoints(p), firstPathId + static_cast<std::uint32_t>(p));
+    }
+  });
+  ScreenSamples out;
+  out.firstPathId = firstPathId;
+  out.pathSampleStart.clear();
+  std::size_t total = 0;
+  for (const auto& p : parts) total += p.size();
+  out.pixel.reserve(total);
+  out.depth.reserve(total);
+  out.world.reserve(total);
+  out.arcPx.reserve(total);
+  out.arc3d.reserve(total);
+  out.pathId.reserve(total);
+  out.flags.reserve(total);
+  for (const auto& p : parts) {
+    const auto base = static_cast<std::uint32_t>(out.size());
+    for (std::uint32_t st : p.pathSampleStart) out.pathSampleStart.push_back(base + st);
+    out.pixel.insert(out.pixel.end(), p.pixel.begin(), p.pixel.end());
+    out.depth.insert(out.depth.end(), p.depth.begin(), p.depth.end());
+    out.world.insert(out.world.end(), p.world.begin(), p.world.end());
+    out.arcPx.insert(out.arcPx.end(), p.arcPx.begin(), p.arcPx.end());
+    out.arc3d.insert(out.arc3d.end(), p.arc3d.begin(), p.arc3d.end());
+    out.pathId.insert(out.pathId.end(), p.pathId.begin(), p.pathId.end());
+    out.flags.insert(out.flags.end(), p.flags.begin(), p.flags.end());
+  }
+  out.pathSampleStart.push_back(static_cast<std::uint32_t>(out.size()));
+  return out;
+}
+
+void appendSamples(ScreenSamples& dst, const ScreenSamples& src) {
+  SF_CHECK_EQ(src.firstPathId, dst.firstPathId + static_cast<std::uint32_t>(dst.pathCount()));
+  const auto base = static_cast<std::uint32_t>(dst.size());
+  for (std::size_t i = 1; i < src.pathSampleStart.size(); ++i) dst.pathSampleStart.push_back(base + src.pathSampleStart[i]);
+  dst.pixel.insert(dst.pixel.end(), src.pixel.begin(), src.pixel.end());
+  dst.depth.insert(dst.depth.end(), src.depth.begin(), src.depth.end());
+  dst.world.insert(dst.world.end(), src.world.begin(), src.world.end());
+  dst.arcPx.insert(dst.arcPx.end(), src.arcPx.begin(), src.arcPx.end());
+  dst.arc3d.insert(dst.arc3d.end(), src.arc3d.begin(), src.arc3d.end());
+  dst.pathId.insert(dst.pathId.end(), src.pathId.begin(), src.pathId.end());
+  dst.flags.insert(dst.flags.end(), src.flags.begin(), src.flags.end());
+}
+
+}  // namespace sf::lines

@@ -1,0 +1,5 @@
+list(APPEND SF_CORE_SOURCES
+  style/style.cpp
+  style/palette.cpp
+  style/paper.cpp
+)
