@@ -1,6 +1,31 @@
+set(SF_GL_SHADERS
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/emphasis.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene_colour.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/downsample.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/blur.frag
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/composite.frag
+)
+string(REPLACE ";" "|" SF_GL_SHADER_ARG "${SF_GL_SHADERS}")
+set(SF_GL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
+add_custom_command(
+  OUTPUT ${SF_GL_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} "-DSHADERS=${SF_GL_SHADER_ARG}" -DOUTPUT=${SF_GL_EMBEDDED}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${SF_GL_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders" VERBATIM)
+
 add_library(sf_gl STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/src/context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/shader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gpu_scene.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
+  ${SF_GL_EMBEDDED}
 )
 add_library(sf::gl ALIAS sf_gl)
+target_compile_features(sf_gl PUBLIC cxx_std_20)
 target_include_directories(sf_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sf_gl PUBLIC sf::core PkgConfig::EPOXY PRIVATE OpenGL::EGL sf::warnings)
+target_link_libraries(sf_gl PUBLIC sf::core PkgConfig::EPOXY PRIVATE sf::warnings)

@@ -1,9 +1,242 @@
-#include "commands.h"
+// stylefocus render: a stylized-focus still of a model or scene file (Cole et al. 2006).
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+
 #include "cli_util.h"
+#include "commands.h"
+#include "sf/base/paths.h"
+#include "sf/base/strings.h"
+#include "sf/focus/focus.h"
+#include "sf/gl/colour_renderer.h"
+#include "sf/gl/context.h"
+#include "sf/io/image_io.h"
+#include "sf/io/render_setup.h"
+#include "sf/io/scene_file.h"
+#include "sf/scene/load_model.h"
 
 namespace sf::cli {
-void addRenderCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("render", "(under construction)");
-  cmd->callback([&exitCode] { exitCode = fail("'render' is under construction"); });
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RenderArgs {
+  std::string input;
+  std::string output;
+  std::string size;
+  std::string focus;
+  std::string focusAtPixel;
+  std::string pickModel = "3d";
+  std::string style;
+  std::vector<std::string> set;
+  std::string camera;
+  std::string emphasisOut;
+  std::string saveScene;
+  std::string up;
+  int msaa = 4;
+  bool quiet = false;
+  std::optional<float> d0, d1, e0, e1;
+};
+
+// Everything that can fail on input is checked here, before the GL context is made.
+Result<io::SceneFile> sceneFileFor(const RenderArgs& a) {
+  fs::path in = a.input.empty() ? assetDir() / "scenes" / "default.json" : fs::path(a.input);
+  std::error_code ec;
+  if (!fs::exists(in, ec)) return Error::at(in.string(), "no such file");
+  if (io::isSceneFile(in)) return io::loadSceneFile(in);
+  io::SceneFile s;
+  s.model = fs::absolute(in, ec).string();
+  s.baseDir = in.parent_path();
+  return s;
 }
+
+Result<io::Overrides> overridesFor(const RenderArgs& a) {
+  io::Overrides o;
+  if (!a.style.empty()) o.style = a.style;
+  for (const auto& kv : a.set) {
+    auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) return Error{"--set \"" + kv + "\": expected key=value"};
+    o.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (!a.focus.empty()) { SF_ASSIGN(o.focus, focus::parseFocus(a.focus)); }
+  if (!a.size.empty()) {
+    SF_ASSIGN(auto wh, io::parseSize(a.size));
+    o.width = wh.first;
+    o.height = wh.second;
+  }
+  if (!a.camera.empty()) { SF_ASSIGN(o.camera, io::parseCamera(a.camera)); }
+  o.d0 = a.d0;
+  o.d1 = a.d1;
+  o.e0 = a.e0;
+  o.e1 = a.e1;
+  return o;
+}
+
+Status checkOutputPath(const std::string& path, const std::vector<std::string>& exts, const char* flag) {
+  std::string ext = fs::path(path).extension().string();
+  for (const auto& e : exts)
+    if (ext == e) return okStatus();
+  std::string all;
+  for (const auto& e : exts) all += (all.empty() ? "" : ", ") + e;
+  return Error{std::string(flag) + " " + path + ": the extension must be one of " + all};
+}
+
+int runRender(const RenderArgs& a) {
+  if (a.output.empty()) return fail("render: give an output image with -o OUT.png");
+  if (auto st = checkOutputPath(a.output, {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}, "-o"); !st.ok()) return fail(st.error());
+  if (!a.emphasisOut.empty())
+    if (auto st = checkOutputPath(a.emphasisOut, {".pfm", ".exr"}, "--emphasis-out"); !st.ok()) return fail(st.error());
+  if (a.msaa < 1 || a.msaa > 16) return fail("--msaa must lie in 1..16");
+  auto sceneFile = sceneFileFor(a);
+  if (!sceneFile) return fail(sceneFile.error());
+  if (!a.up.empty()) sceneFile->up = a.up == "z" ? scene::UpAxis::Z : a.up == "x" ? scene::UpAxis::X : scene::UpAxis::Y;
+  auto over = overridesFor(a);
+  if (!over) return fail(over.error());
+  // Validate the style before the (slow) model import.
+  if (auto st = io::resolveStyle(*sceneFile, *over); !st.ok()) return fail(st.error());
+
+  scene::LoadOptions lo;
+  lo.upAxis = sceneFile->up;
+  auto t0 = std::chrono::steady_clock::now();
+  auto model = scene::loadModel(sceneFile->modelPath(), lo);
+  if (!model) return fail(model.error());
+  double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  auto setup = io::resolveSetup(*sceneFile, *model, *over);
+  if (!setup) return fail(setup.error());
+
+  auto ctx = gl::createHeadlessContext();
+  if (!ctx) return fail(ctx.error());
+  auto renderer = gl::ColourRenderer::create();
+  if (!renderer) return fail(renderer.error());
+  (*renderer)->setScene(*model);
+
+  auto specFor = [&](const io::RenderSetup& s) {
+    gl::ColourFrameSpec spec;
+    spec.camera = s.camera;
+    spec.focus = s.focusFrame;
+    spec.style = s.style;
+    spec.componentColours = s.componentColours;
+    spec.width = s.width;
+    spec.height = s.height;
+    spec.msaa = a.msaa;
+    return spec;
+  };
+
+  if (!a.focusAtPixel.empty()) {
+    auto xy = parseNumberList(a.focusAtPixel, 2);
+    if (!xy) return fail("--focus-at-pixel \"" + a.focusAtPixel + "\": expected X,Y in pixels");
+    int px = static_cast<int>((*xy)[0]), py = static_cast<int>((*xy)[1]);
+    if (px < 0 || py < 0 || px >= setup->width || py >= setup->height)
+      return fail("--focus-at-pixel " + a.focusAtPixel + ": outside the " + std::to_string(setup->width) + "x" +
+                  std::to_string(setup->height) + " image");
+    auto spec = specFor(*setup);
+    spec.readAux = true;
+    auto probe = (*renderer)->render(spec);
+    if (!probe) return fail(probe.error());
+    if (probe->ids.at<int>(py, px) == 0)
+      return fail("--focus-at-pixel " + a.focusAtPixel + ": no model under that pixel (background)");
+    cv::Vec3f p = probe->positions.at<cv::Vec3f>(py, px);
+    focus::Focus f;
+    f.model = a.pickModel == "plane" ? focus::FocusModel::FocalPlane : focus::FocusModel::Point3D;
+    f.point = glm::vec3(p[0], p[1], p[2]);
+    over->focus = f;
+    setup = io::resolveSetup(*sceneFile, *model, *over);
+    if (!setup) return fail(setup.error());
+    if (!a.quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px, py, focus::focusToString(f).c_str());
+  }
+
+  auto spec = specFor(*setup);
+  spec.readEmphasis = !a.emphasisOut.empty();
+  auto frame = (*renderer)->render(spec);
+  if (!frame) return fail(frame.error());
+
+  // Encode everything before writing anything; each file is written atomically.
+  if (auto st = io::writeImage(a.output, frame->image); !st.ok()) return fail(st.error());
+  std::vector<std::string> written{a.output};
+  if (!a.emphasisOut.empty()) {
+    fs::path ep(a.emphasisOut);
+    fs::path png = ep;
+    png.replace_extension(".png");
+    cv::Mat e8;
+    frame->emphasis.convertTo(e8, CV_8U, 255.0);
+    Status st = io::writeFloatImage(ep, frame->emphasis);
+    if (st.ok()) st = io::writeImage(png, e8);
+    if (!st.ok()) {
+      std::error_code ec;
+      fs::remove(a.output, ec);
+      return fail(st.error());
+    }
+    written.push_back(ep.string());
+    written.push_back(png.string());
+  }
+  if (!a.saveScene.empty()) {
+    io::SceneFile out = *sceneFile;
+    out.focus = setup->focus;
+    out.width = setup->width;
+    out.height = setup->height;
+    if (over->style) out.style = *over->style;
+    for (const auto& [k, v] : over->set) {
+      const auto* e = style::styleParams().find(k);
+      if (e) out.styleOverrides[k] = style::styleParams().get(setup->style, *e);
+    }
+    if (over->camera) {
+      out.camera.automatic = false;
+      out.camera.camera = *over->camera;
+    }
+    std::error_code ec;
+    out.model = fs::absolute(sceneFile->modelPath(), ec).string();
+    if (auto st = io::saveSceneFile(a.saveScene, out); !st.ok()) return fail(st.error());
+    written.push_back(a.saveScene);
+  }
+  if (!a.quiet) {
+    std::fprintf(stderr, "%s: %zu triangles, %dx%d, style \"%s\", focus %s\n", sceneFile->modelPath().string().c_str(),
+                 model->mesh.triangleCount(), setup->width, setup->height, setup->style.name.c_str(),
+                 focus::focusToString(setup->focus).c_str());
+    std::fprintf(stderr, "load %.0f ms, colour pass %.1f ms\n", loadMs, frame->milliseconds);
+    for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, int& exitCode) {
+  auto a = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Render a stylized-focus still of a model or scene file");
+  cmd->footer(
+      "Focus models (Cole et al. 2006, §3.1):\n"
+      "  3d:X,Y,Z          a 3D focal point (world units)\n"
+      "  2d:U,V            a 2D focal point, fractions of the image from the top left\n"
+      "  plane:X,Y,Z       a focal plane through the point, perpendicular to the view\n"
+      "  segment:P=F,...   per-component focus values (glob patterns over component,\n"
+      "                    mesh and material names; *=F sets the rest)\n"
+      "\nExamples:\n"
+      "  stylefocus render -o out/house.png                 (the embedded default scene)\n"
+      "  stylefocus render model.obj -o a.png --focus 2d:0.3,0.5 --style muted\n"
+      "  stylefocus render house.obj -o a.png --focus 'segment:IfcDoor*=1,*=0'\n"
+      "  stylefocus render scene.json -o a.png --set blur.at_lo=6 --emphasis-out e.pfm\n"
+      "  stylefocus render city.obj -o a.png --focus-at-pixel 400,300 --size 1920x1080");
+  cmd->add_option("input", a->input, "Model (any Assimp format) or scene file (.json); default: the embedded scene");
+  cmd->add_option("-o,--output", a->output, "Output image (.png, .jpg)")->required();
+  cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT (default 1280x720 or the scene's)");
+  cmd->add_option("--focus", a->focus, "Focus: 3d:X,Y,Z | 2d:U,V | plane:X,Y,Z | segment:PATTERN=F,...");
+  cmd->add_option("--focus-at-pixel", a->focusAtPixel, "Focus on the 3D point under pixel X,Y");
+  cmd->add_option("--pick-model", a->pickModel, "Focus model for --focus-at-pixel")->check(CLI::IsMember({"3d", "plane"}));
+  cmd->add_option("--d0", a->d0, "Emphasis transfer: distance inside which E = e0");
+  cmd->add_option("--d1", a->d1, "Emphasis transfer: distance beyond which E = e1");
+  cmd->add_option("--e0", a->e0, "Emphasis at the focus");
+  cmd->add_option("--e1", a->e1, "Emphasis far from the focus");
+  cmd->add_option("--style", a->style, "Built-in style name or style file (.json)");
+  cmd->add_option("--set", a->set, "Override a style parameter, key=value (repeatable; see `stylefocus params`)");
+  cmd->add_option("--camera", a->camera, "Explicit camera EX,EY,EZ,TX,TY,TZ[,FOV_DEG] (default: automatic 3/4 view)");
+  cmd->add_option("--up", a->up, "Override the model's up axis")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--msaa", a->msaa, "Anti-aliasing samples (1 = off)");
+  cmd->add_option("--emphasis-out", a->emphasisOut, "Also write E(p) as a float image (.pfm or .exr) and as an 8-bit .png beside it");
+  cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
+  cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
+  cmd->callback([a, &exitCode] { exitCode = runRender(*a); });
+}
+
 }  // namespace sf::cli

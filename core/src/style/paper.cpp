@@ -32,17 +32,18 @@ cv::Mat makePaperTexture(const std::string& kind, int size, unsigned seed) {
   // Octave weights per paper kind: fine tooth for smooth, coarse for rough.
   struct Oct { int cells; float w; };
   std::vector<Oct> oct;
-  if (kind == "smooth") oct = {{256, 0.5f}, {128, 0.3f}, {32, 0.2f}};
+  if (kind == "smooth") oct = {{256, 0.6f}, {128, 0.3f}, {32, 0.1f}};
   else if (kind == "rough") oct = {{128, 0.35f}, {64, 0.35f}, {16, 0.3f}};
-  else oct = {{256, 0.3f}, {128, 0.35f}, {64, 0.2f}, {16, 0.15f}};  // cold-press
+  else oct = {{256, 0.45f}, {128, 0.3f}, {64, 0.15f}, {16, 0.1f}};  // cold-press
   for (const auto& o : oct) acc += o.w * tileNoise(size, std::min(o.cells, size), rng);
   if (kind == "cold-press") {
     // Faint horizontal fibres.
     cv::Mat fib = tileNoise(size, 64, rng);
     cv::Mat k = cv::getGaussianKernel(31, 8.0, CV_32F).t();
-    cv::Mat blurred;
-    cv::filter2D(fib, blurred, -1, k, cv::Point(-1, -1), 0, cv::BORDER_WRAP);
-    acc += 0.25f * blurred;
+    cv::Mat padded, blurred;
+    cv::copyMakeBorder(fib, padded, 0, 0, 16, 16, cv::BORDER_WRAP);  // filters don't wrap
+    cv::filter2D(padded, blurred, -1, k);
+    acc += 0.25f * blurred(cv::Rect(16, 0, size, size));
   }
   double mn, mx;
   cv::minMaxLoc(acc, &mn, &mx);

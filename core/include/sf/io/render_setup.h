@@ -1,0 +1,44 @@
+// Resolves what a still needs — camera, focus, style, colours, size — from a scene file, the
+// loaded model and command-line overrides, validating everything before any pixel is drawn.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sf/base/result.h"
+#include "sf/io/scene_file.h"
+#include "sf/scene/scene.h"
+
+namespace sf::io {
+
+struct Overrides {
+  std::optional<std::string> style;
+  std::vector<std::pair<std::string, std::string>> set;  // --set key=value, in order
+  std::optional<focus::Focus> focus;
+  std::optional<float> d0, d1, e0, e1;
+  std::optional<int> width, height;
+  std::optional<scene::Camera> camera;
+  std::optional<scene::FramingOptions> framing;
+};
+
+struct RenderSetup {
+  scene::Camera camera;
+  focus::Focus focus;
+  focus::FocusFrame focusFrame;
+  style::Style style;
+  std::vector<glm::vec3> componentColours;
+  int width = 1280, height = 720;
+};
+
+// The style with the scene file's "set" and "light", then the command line's overrides.
+Result<style::Style> resolveStyle(const SceneFile& sf, const Overrides& o);
+
+Result<RenderSetup> resolveSetup(const SceneFile& sf, const scene::Scene& s, const Overrides& o);
+
+// "1280x720" -> (1280, 720), with a clear error for 0x0, junk or > 16384.
+Result<std::pair<int, int>> parseSize(const std::string& text);
+// "EX,EY,EZ,TX,TY,TZ[,FOV]" -> an explicit camera (up = +Y).
+Result<scene::Camera> parseCamera(const std::string& text);
+
+}  // namespace sf::io

@@ -1,0 +1,20 @@
+#version 450 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+layout(location = 3) in uint aComponent;
+
+uniform mat4 uViewProj;
+
+out vec3 vWorld;
+out vec3 vNormal;
+out vec2 vUv;
+flat out uint vComponent;
+
+void main() {
+  vWorld = aPos;
+  vNormal = aNormal;
+  vUv = aUv;
+  vComponent = aComponent;
+  gl_Position = uViewProj * vec4(aPos, 1.0);
+}

@@ -1,0 +1,280 @@
+#include "sf/gl/colour_renderer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <epoxy/gl.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sf/gl/framebuffer.h"
+#include "sf/gl/gpu_scene.h"
+#include "sf/gl/shader.h"
+#include "sf/style/paper.h"
+
+namespace sf::gl {
+
+namespace {
+constexpr float kReferenceHeight = 720.f;   // pixel-sized parameters are defined at 720 lines
+constexpr float kMaxBlurPx = 8.f;           // the radius of the most blurred level
+constexpr int kLevels = 3;                  // blurred levels beside the sharp one
+
+glm::vec4 tf(const Transfer& t) { return {t.lo, t.hi, t.atLo, t.atHi}; }
+
+cv::Mat readTexture(GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type, int cvType) {
+  cv::Mat m(h, w, cvType);
+  glNamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(attachment));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, format, type, m.data);
+  cv::flip(m, m, 0);
+  return m;
+}
+}  // namespace
+
+struct ColourRenderer::Targets {
+  int w, h, msaa;
+  std::unique_ptr<Framebuffer> geometry;  // MSAA: colour RGBA8, emphasis RG16F
+  std::unique_ptr<Framebuffer> resolved;  // 1 sample, same formats
+  std::unique_ptr<Framebuffer> half[kLevels + 1];  // [0] = downsampled, [1..3] blurred levels
+  std::unique_ptr<Framebuffer> scratch;   // ping-pong for separable passes
+  std::unique_ptr<Framebuffer> output;    // RGBA8 final
+  std::unique_ptr<Framebuffer> aux;       // 1 sample: colour, E (RG32F), position, id
+};
+
+ColourRenderer::ColourRenderer() = default;
+
+ColourRenderer::~ColourRenderer() {
+  for (auto& [k, t] : paper_) glDeleteTextures(1, &t);
+  if (colourSsbo_) glDeleteBuffers(1, &colourSsbo_);
+  if (focusSsbo_) glDeleteBuffers(1, &focusSsbo_);
+  if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
+}
+
+Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
+  std::unique_ptr<ColourRenderer> r(new ColourRenderer());
+  SF_ASSIGN(Program s, Program::build("scene.vert", "scene_colour.frag"));
+  SF_ASSIGN(Program d, Program::build("fullscreen.vert", "downsample.frag"));
+  SF_ASSIGN(Program b, Program::build("fullscreen.vert", "blur.frag"));
+  SF_ASSIGN(Program c, Program::build("fullscreen.vert", "composite.frag"));
+  r->scene_ = std::make_unique<Program>(std::move(s));
+  r->down_ = std::make_unique<Program>(std::move(d));
+  r->blur_ = std::make_unique<Program>(std::move(b));
+  r->composite_ = std::make_unique<Program>(std::move(c));
+  glCreateBuffers(1, &r->colourSsbo_);
+  glCreateBuffers(1, &r->focusSsbo_);
+  glCreateVertexArrays(1, &r->emptyVao_);
+  return r;
+}
+
+void ColourRenderer::setScene(const scene::Scene& s) { gpu_ = std::make_unique<GpuScene>(s); }
+
+ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
+  if (targets_ && targets_->w == w && targets_->h == h && targets_->msaa == msaa) return *targets_;
+  targets_ = std::make_unique<Targets>();
+  Targets& t = *targets_;
+  t.w = w;
+  t.h = h;
+  t.msaa = msaa;
+  t.geometry = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, true, msaa);
+  t.resolved = msaa > 1 ? std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, false, 1) : nullptr;
+  int hw = std::max(1, (w + 1) / 2), hh = std::max(1, (h + 1) / 2);
+  for (auto& f : t.half) f = std::make_unique<Framebuffer>(hw, hh, std::vector<GLenum>{GL_RGBA16F, GL_RG16F}, false, 1);
+  t.scratch = std::make_unique<Framebuffer>(hw, hh, std::vector<GLenum>{GL_RGBA16F, GL_RG16F}, false, 1);
+  t.output = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8}, false, 1);
+  return t;
+}
+
+unsigned ColourRenderer::paperTexture(const std::string& kind) {
+  if (auto it = paper_.find(kind); it != paper_.end()) return it->second;
+  cv::Mat p = style::makePaperTexture(kind, 512);
+  GLuint tex = 0;
+  if (!p.empty()) {
+    glCreateTextures(GL_TEXTURE_2D, 1, &tex);
+    glTextureStorage2D(tex, 1, GL_R8, p.cols, p.rows);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(tex, 0, 0, 0, p.cols, p.rows, GL_RED, GL_UNSIGNED_BYTE, p.data);
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  }
+  paper_[kind] = tex;
+  return tex;
+}
+
+Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
+  if (!gpu_) return Error{"render: no scene uploaded"};
+  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
+    return Error{"render: image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                 " is outside 1..16384"};
+  if (spec.componentColours.size() != gpu_->componentCount())
+    return Error{"render: one colour per component is needed"};
+  GLint maxSamples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+  const int msaa = std::clamp(spec.msaa, 1, static_cast<int>(maxSamples));
+  auto t0 = std::chrono::steady_clock::now();
+  const int W = spec.width, H = spec.height;
+  const style::Style& st = spec.style;
+  Targets& T = targetsFor(W, H, msaa);
+
+  // --- per-frame uniforms and buffers ---
+  std::vector<glm::vec4> cols(spec.componentColours.size() + 1);
+  for (std::size_t i = 0; i < spec.componentColours.size(); ++i) cols[i] = glm::vec4(spec.componentColours[i], 1.f);
+  glNamedBufferData(colourSsbo_, static_cast<GLsizeiptr>(cols.size() * sizeof(glm::vec4)), cols.data(), GL_DYNAMIC_DRAW);
+  std::vector<float> foc = spec.focus.componentFocus;
+  foc.resize(std::max<std::size_t>(foc.size(), gpu_->componentCount()) + 1, 0.f);
+  glNamedBufferData(focusSsbo_, static_cast<GLsizeiptr>(foc.size() * sizeof(float)), foc.data(), GL_DYNAMIC_DRAW);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, colourSsbo_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, focusSsbo_);
+
+  const scene::Camera& cam = spec.camera;
+  const glm::mat4 vp = cam.projection(static_cast<float>(W) / static_cast<float>(H)) * cam.view();
+  const glm::vec3 f = cam.viewDir();
+  const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
+  const glm::vec3 u = glm::cross(r, f);
+  const float az = glm::radians(st.lightAzimuthDeg), el = glm::radians(st.lightElevationDeg);
+  const glm::vec3 light = glm::normalize(-f * std::cos(el) * std::cos(az) + r * std::cos(el) * std::sin(az) + u * std::sin(el));
+  const Program& sp = *scene_;
+  sp.set("uViewProj", vp);
+  sp.set("uEye", cam.eye);
+  sp.set("uLightDir", light);
+  sp.set("uAmbient", st.ambient);
+  sp.set("uKey", st.keyIntensity);
+  sp.set("uFlat", st.flatShading ? 1 : 0);
+  sp.set("uQuantize", st.quantize);
+  sp.set("uFocusModel", static_cast<int>(spec.focus.model));
+  sp.set("uFocusPoint", spec.focus.point);
+  sp.set("uFocusPointPx", spec.focus.pointPx);
+  sp.set("uViewDir", spec.focus.viewDir);
+  sp.set("uModelDiameter", spec.focus.modelDiameter);
+  sp.set("uImageDiameterPx", spec.focus.imageDiameterPx);
+  sp.set("uImageHeightPx", static_cast<float>(H));
+  sp.set("uEmphasis", glm::vec4(st.d0, st.d1, st.e0, st.e1));
+
+  auto drawScene = [&] {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    sp.use();
+    gpu_->draw([&](int tex) {
+      sp.set("uHasTexture", tex >= 0 ? 1 : 0);
+      if (tex >= 0) glBindTextureUnit(0, gpu_->texture(tex));
+    });
+  };
+  const float zero[4] = {0, 0, 0, 0};
+
+  // --- 1. geometry pass ---
+  T.geometry->bind();
+  T.geometry->drawBuffers({0, 1});
+  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
+  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  if (msaa > 1) glEnable(GL_MULTISAMPLE);
+  drawScene();
+  const Framebuffer* sharp = T.geometry.get();
+  if (msaa > 1) {
+    blitColour(*T.geometry, 0, *T.resolved, 0);
+    blitColour(*T.geometry, 1, *T.resolved, 1);
+    T.resolved->drawBuffers({0, 1});
+    sharp = T.resolved.get();
+  }
+
+  // --- 2. blur pyramid (half resolution) ---
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(emptyVao_);
+  const float scale = static_cast<float>(H) / kReferenceHeight;
+  const bool blurs = st.blur.atLo > 0.f || st.blur.atHi > 0.f;
+  auto pass = [&](const Program& p, const Framebuffer& dst, GLuint c, GLuint e) {
+    dst.bind();
+    p.use();
+    glBindTextureUnit(0, c);
+    glBindTextureUnit(1, e);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  };
+  if (blurs) {
+    pass(*down_, *T.half[0], sharp->colour(0).id(), sharp->colour(1).id());
+    const float hw = static_cast<float>(T.half[0]->width()), hh = static_cast<float>(T.half[0]->height());
+    float prevSigma = 0.5f;  // the 2×2 box of the downsample
+    for (int k = 1; k <= kLevels; ++k) {
+      // Level k has radius k * 8/3 px at 720 lines; sigma = radius / 2, halved for half res.
+      float sigma = (static_cast<float>(k) * kMaxBlurPx / kLevels) * scale * 0.5f * 0.5f;
+      float inc = std::sqrt(std::max(sigma * sigma - prevSigma * prevSigma, 0.09f));
+      prevSigma = std::max(sigma, prevSigma);
+      const Framebuffer& src = *T.half[k - 1];
+      blur_->set("uSigma", inc);
+      blur_->set("uDirection", glm::vec2(1.f / hw, 0.f));
+      pass(*blur_, *T.scratch, src.colour(0).id(), src.colour(1).id());
+      blur_->set("uDirection", glm::vec2(0.f, 1.f / hh));
+      pass(*blur_, *T.half[k], T.scratch->colour(0).id(), T.scratch->colour(1).id());
+    }
+  }
+
+  // --- 3. composite ---
+  const Program& cp = *composite_;
+  cp.set("uDesaturation", tf(st.desaturation));
+  cp.set("uFade", tf(st.fade));
+  glm::vec4 blurTf = tf(st.blur);
+  cp.set("uBlur", blurTf * glm::vec4(1, 1, scale, scale));
+  cp.set("uLevelRadiusPx", kMaxBlurPx / kLevels * scale);
+  cp.set("uBackground", st.background);
+  cp.set("uWeakestE", std::min(st.e0, st.e1));
+  GLuint paper = paperTexture(st.paperTexture);
+  cp.set("uHasPaper", paper ? 1 : 0);
+  cp.set("uPaperOpacity", st.paperOpacity);
+  float tile = 512.f * st.paperScale * scale;
+  cp.set("uPaperScale", glm::vec2(1.f / tile, 1.f / tile));
+  T.output->bind();
+  cp.use();
+  glBindTextureUnit(0, sharp->colour(0).id());
+  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.half[k]->colour(0).id() : sharp->colour(0).id());
+  glBindTextureUnit(4, sharp->colour(1).id());
+  glBindTextureUnit(5, blurs ? T.half[kLevels]->colour(1).id() : sharp->colour(1).id());
+  if (paper) glBindTextureUnit(6, paper);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  ColourFrame out;
+  cv::Mat rgba = readTexture(T.output->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
+  cv::cvtColor(rgba, out.image, cv::COLOR_RGBA2BGR);
+  out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  if (spec.readEmphasis) {
+    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
+    cv::Mat ch[2];
+    cv::split(e2, ch);
+    out.coverage = ch[1];
+    out.emphasis = cv::Mat(H, W, CV_32F);
+    const float weakest = std::min(st.e0, st.e1);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        float c = ch[1].at<float>(y, x);
+        out.emphasis.at<float>(y, x) = c > 1e-3f ? std::clamp(ch[0].at<float>(y, x) / c, 0.f, 1.f) : weakest;
+      }
+  }
+  if (spec.readAux) {
+    if (!T.aux || T.aux->width() != W || T.aux->height() != H)
+      T.aux = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_RGBA8, GL_RG32F, GL_RGBA32F, GL_R32UI}, true, 1);
+    T.aux->bind();
+    T.aux->drawBuffers({0, 1, 2, 3});
+    const float nan[4] = {NAN, 0, 0, 0};
+    const GLuint zeroU[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(T.aux->id(), GL_COLOR, 0, zero);
+    glClearNamedFramebufferfv(T.aux->id(), GL_COLOR, 1, nan);
+    glClearNamedFramebufferfv(T.aux->id(), GL_COLOR, 2, zero);
+    glClearNamedFramebufferuiv(T.aux->id(), GL_COLOR, 3, zeroU);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    drawScene();
+    cv::Mat e2 = readTexture(T.aux->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
+    cv::Mat ch[2];
+    cv::split(e2, ch);
+    out.exactEmphasis = ch[0];
+    cv::Mat pos4 = readTexture(T.aux->id(), 2, W, H, GL_RGBA, GL_FLOAT, CV_32FC4);
+    cv::cvtColor(pos4, out.positions, cv::COLOR_RGBA2RGB);
+    out.ids = readTexture(T.aux->id(), 3, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, CV_32SC1);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return out;
+}
+
+}  // namespace sf::gl

@@ -1,0 +1,82 @@
+#include "sf/gl/gpu_scene.h"
+
+#include <cstring>
+
+namespace sf::gl {
+
+namespace {
+struct Vertex {
+  float pos[3];
+  float normal[3];
+  float uv[2];
+  std::uint32_t component;
+};
+}  // namespace
+
+GpuScene::GpuScene(const scene::Scene& s) : components_(s.components.size()) {
+  const auto& m = s.mesh;
+  std::vector<Vertex> verts(m.positions.size());
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    Vertex& v = verts[i];
+    std::memcpy(v.pos, &m.positions[i], sizeof v.pos);
+    std::memcpy(v.normal, &m.normals[i], sizeof v.normal);
+    if (!m.uvs.empty()) {
+      v.uv[0] = m.uvs[i].x;
+      v.uv[1] = m.uvs[i].y;
+    } else {
+      v.uv[0] = v.uv[1] = 0.f;
+    }
+    v.component = m.componentOfVertex[i];
+  }
+  glCreateBuffers(1, &vbo_);
+  glNamedBufferStorage(vbo_, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(), 0);
+  glCreateBuffers(1, &ibo_);
+  glNamedBufferStorage(ibo_, static_cast<GLsizeiptr>(m.indices.size() * 4), m.indices.data(), 0);
+  glCreateVertexArrays(1, &vao_);
+  glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(Vertex));
+  glVertexArrayElementBuffer(vao_, ibo_);
+  glEnableVertexArrayAttrib(vao_, 0);
+  glVertexArrayAttribFormat(vao_, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, pos));
+  glEnableVertexArrayAttrib(vao_, 1);
+  glVertexArrayAttribFormat(vao_, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+  glEnableVertexArrayAttrib(vao_, 2);
+  glVertexArrayAttribFormat(vao_, 2, 2, GL_FLOAT, GL_FALSE, offsetof(Vertex, uv));
+  glEnableVertexArrayAttrib(vao_, 3);
+  glVertexArrayAttribIFormat(vao_, 3, 1, GL_UNSIGNED_INT, offsetof(Vertex, component));
+  for (GLuint a = 0; a < 4; ++a) glVertexArrayAttribBinding(vao_, a, 0);
+
+  for (const auto& t : s.textures) {
+    GLuint tex = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &tex);
+    int levels = 1;
+    for (int d = std::max(t.width, t.height); d > 1; d /= 2) ++levels;
+    glTextureStorage2D(tex, levels, GL_SRGB8_ALPHA8, t.width, t.height);
+    glTextureSubImage2D(tex, 0, 0, 0, t.width, t.height, GL_RGBA, GL_UNSIGNED_BYTE, t.rgba.data());
+    glGenerateTextureMipmap(tex);
+    glTextureParameteri(tex, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(tex, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    textures_.push_back(tex);
+  }
+  // Components are contiguous in the index buffer: merge neighbours sharing a texture.
+  for (const auto& c : s.components) {
+    if (c.indexCount == 0) continue;
+    int tex = c.textureIndex;
+    if (!ranges_.empty() && ranges_.back().texture == tex &&
+        ranges_.back().firstIndex + static_cast<GLuint>(ranges_.back().count) == c.firstIndex) {
+      ranges_.back().count += static_cast<GLsizei>(c.indexCount);
+    } else {
+      ranges_.push_back({c.firstIndex, static_cast<GLsizei>(c.indexCount), tex});
+    }
+  }
+}
+
+GpuScene::~GpuScene() {
+  glDeleteVertexArrays(1, &vao_);
+  glDeleteBuffers(1, &vbo_);
+  glDeleteBuffers(1, &ibo_);
+  if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+}
+
+}  // namespace sf::gl
