@@ -179,12 +179,14 @@ cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const Styl
   const cv::Rect ir = inner(rect, pr);
   switch (k) {
     case StyleKind::Original: return img(rect).clone();
-    case StyleKind::Desaturate: return desaturate(img(rect), s.desaturate);
+    case StyleKind::Desaturate:
+      if (s.desaturate.amount == 0.f) return img(rect).clone();
+      return desaturate(img(rect), s.desaturate);
     case StyleKind::Enhance: {
       const float sigma = scale * s.enhance.sigmaPx;
       if (sigma < 0.25f || s.enhance.amount == 0.f) return img(rect).clone();
       cv::Mat blur, out;
-      cv::GaussianBlur(img(pr), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+      cv::GaussianBlur(img(pr).clone(), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
       cv::addWeighted(img(rect), 1.0 + s.enhance.amount, blur(ir), -s.enhance.amount, 0.0, out);
       return out;
     }
@@ -192,7 +194,7 @@ cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const Styl
       const float sigma = scale * s.smooth.sigmaPx;
       if (sigma < 0.25f) return img(rect).clone();
       cv::Mat blur;
-      cv::GaussianBlur(img(pr), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+      cv::GaussianBlur(img(pr).clone(), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
       return blur(ir).clone();
     }
     case StyleKind::Bilateral: {

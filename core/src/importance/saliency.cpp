@@ -144,7 +144,7 @@ Result<cv::Mat> computeSaliency(const cv::Mat& image, const SaliencyOptions& o) 
 
   cv::Mat S = o.model == SaliencyModel::BooleanMap ? booleanMapSaliency(small, o)
                                                    : spectralResidual(small);
-  const double sigma = std::max(0.5, o.blurFraction * ww);
+  const double sigma = std::max(0.5, static_cast<double>(o.blurFraction) * ww);
   cv::GaussianBlur(S, S, cv::Size(), sigma, sigma, cv::BORDER_REPLICATE);
   cv::normalize(S, S, 0, 1, cv::NORM_MINMAX);
   if (o.centrePrior > 0) {

@@ -1,0 +1,178 @@
+// Chen et al., §IV.A: eq. 2 (cross-bilateral filtering of the importance map with the image's
+// colours as the range guide) and eq. 3 (averaging importance inside mean-shift segments,
+// Comaniciu & Meer 2002, via cv::pyrMeanShiftFiltering followed by connected labelling).
+#include "sf/importance/refine.h"
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "sf/base/strings.h"
+
+namespace sf::importance {
+
+namespace {
+Status checkInputs(const cv::Mat& I, const cv::Mat& image) {
+  if (image.empty() || I.empty()) return Error{"refine: empty image or map"};
+  if (I.type() != CV_32F) return Error{"refine: the importance map must be 1-channel float"};
+  if (image.type() != CV_8UC3) return Error{"refine: the image must be 8-bit BGR"};
+  if (I.size() != image.size()) return Error{"refine: the map and the image differ in size"};
+  return okStatus();
+}
+double scaleFor(const cv::Mat& image, int workingWidth) {
+  if (workingWidth <= 0 || image.cols <= workingWidth) return 1.0;
+  return static_cast<double>(workingWidth) / image.cols;
+}
+}  // namespace
+
+Result<RefineKind> parseRefine(const std::string& name) {
+  std::string s = toLower(name);
+  if (s.empty() || s == "none") return RefineKind::None;
+  if (s == "cbf" || s == "bilateral" || s == "cross-bilateral") return RefineKind::CrossBilateral;
+  if (s == "segments" || s == "meanshift" || s == "mean-shift") return RefineKind::Segments;
+  return Error{"unknown refinement \"" + name + "\" (cbf or segments)"};
+}
+
+Result<cv::Mat> refineCrossBilateral(const cv::Mat& I, const cv::Mat& image, const RefineOptions& o) {
+  SF_TRY(checkInputs(I, image));
+  const double s = scaleFor(image, o.workingWidthPx);
+  cv::Mat img = image, map = I;
+  if (s < 1.0) {
+    cv::resize(image, img, cv::Size(), s, s, cv::INTER_AREA);
+    cv::resize(I, map, img.size(), 0, 0, cv::INTER_AREA);
+  }
+  const double sigmaS = std::max(0.5, o.sigmaSpatialPx * s);
+  const int d = 2 * static_cast<int>(std::ceil(2.0 * sigmaS)) + 1;
+  cv::Mat joint;
+  img.convertTo(joint, CV_32FC3);  // same depth as the map, values still in 0..255
+  cv::Mat out;
+  cv::ximgproc::jointBilateralFilter(joint, map, out, d, o.sigmaRange, sigmaS, cv::BORDER_REFLECT_101);
+  if (s < 1.0) cv::resize(out, out, image.size(), 0, 0, cv::INTER_LINEAR);
+  cv::min(cv::max(out, 0.0), 1.0, out);
+  return out;
+}
+
+Result<cv::Mat> meanShiftLabels(const cv::Mat& image, const RefineOptions& o, int* count) {
+  if (image.empty() || image.type() != CV_8UC3) return Error{"segments: the image must be 8-bit BGR"};
+  cv::Mat filtered;
+  cv::pyrMeanShiftFiltering(image, filtered, o.meanShiftSpatialPx, o.meanShiftColour, 0);
+  // Connected regions of (nearly) equal filtered colour are the segments.
+  cv::Mat labels(image.size(), CV_32S, cv::Scalar(-1));
+  int next = 0;
+  std::vector<cv::Point> stack;
+  const int tol = 2;
+  auto close = [&](const cv::Vec3b& a, const cv::Vec3b& b) {
+    return std::abs(a[0] - b[0]) <= tol && std::abs(a[1] - b[1]) <= tol && std::abs(a[2] - b[2]) <= tol;
+  };
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      if (labels.at<int>(y, x) >= 0) continue;
+      const int id = next++;
+      labels.at<int>(y, x) = id;
+      stack.assign(1, cv::Point(x, y));
+      while (!stack.empty()) {
+        cv::Point p = stack.back();
+        stack.pop_back();
+        const cv::Vec3b c = filtered.at<cv::Vec3b>(p);
+        const cv::Point nb[4] = {{p.x - 1, p.y}, {p.x + 1, p.y}, {p.x, p.y - 1}, {p.x, p.y + 1}};
+        for (const auto& q : nb) {
+          if (q.x < 0 || q.y < 0 || q.x >= image.cols || q.y >= image.rows) continue;
+          if (labels.at<int>(q) >= 0 || !close(filtered.at<cv::Vec3b>(q), c)) continue;
+          labels.at<int>(q) = id;
+          stack.push_back(q);
+        }
+      }
+    }
+  }
+  // Tiny segments (mean-shift leaves a few at borders and corners) join the neighbouring
+  // segment they share most border with, as EDISON's minimum region size does.
+  const int minSize = std::max(o.minSegmentPx, 1);
+  for (int pass = 0; pass < 3; ++pass) {
+    std::vector<int> size(static_cast<std::size_t>(next), 0);
+    for (int y = 0; y < labels.rows; ++y)
+      for (int x = 0; x < labels.cols; ++x) size[static_cast<std::size_t>(labels.at<int>(y, x))]++;
+    std::vector<std::map<int, int>> border(static_cast<std::size_t>(next));
+    bool any = false;
+    for (int y = 0; y < labels.rows; ++y)
+      for (int x = 0; x < labels.cols; ++x) {
+        const int a = labels.at<int>(y, x);
+        if (size[static_cast<std::size_t>(a)] >= minSize) continue;
+        any = true;
+        const cv::Point nb[4] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+        for (const auto& q : nb) {
+          if (q.x < 0 || q.y < 0 || q.x >= labels.cols || q.y >= labels.rows) continue;
+          const int b = labels.at<int>(q);
+          if (b != a) border[static_cast<std::size_t>(a)][b]++;
+        }
+      }
+    if (!any) break;
+    std::vector<int> target(static_cast<std::size_t>(next));
+    for (int l = 0; l < next; ++l) {
+      target[static_cast<std::size_t>(l)] = l;
+      int best = 0;
+      for (const auto& [b, c] : border[static_cast<std::size_t>(l)])
+        if (c > best && size[static_cast<std::size_t>(b)] >= minSize) {
+          best = c;
+          target[static_cast<std::size_t>(l)] = b;
+        }
+    }
+    for (int y = 0; y < labels.rows; ++y)
+      for (int x = 0; x < labels.cols; ++x)
+        labels.at<int>(y, x) = target[static_cast<std::size_t>(labels.at<int>(y, x))];
+  }
+  // Renumber densely.
+  std::vector<int> dense(static_cast<std::size_t>(next), -1);
+  int used = 0;
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      int& l = labels.at<int>(y, x);
+      if (dense[static_cast<std::size_t>(l)] < 0) dense[static_cast<std::size_t>(l)] = used++;
+      l = dense[static_cast<std::size_t>(l)];
+    }
+  if (count) *count = used;
+  return labels;
+}
+
+Result<cv::Mat> refineSegments(const cv::Mat& I, const cv::Mat& image, const RefineOptions& o) {
+  SF_TRY(checkInputs(I, image));
+  const double s = scaleFor(image, o.workingWidthPx);
+  cv::Mat img = image, map = I;
+  if (s < 1.0) {
+    cv::resize(image, img, cv::Size(), s, s, cv::INTER_AREA);
+    cv::resize(I, map, img.size(), 0, 0, cv::INTER_AREA);
+  }
+  RefineOptions so = o;
+  so.meanShiftSpatialPx = static_cast<float>(std::max(1.0, o.meanShiftSpatialPx * s));
+  int n = 0;
+  SF_ASSIGN(cv::Mat labels, meanShiftLabels(img, so, &n));
+  std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> cnt(static_cast<std::size_t>(n), 0);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const auto l = static_cast<std::size_t>(labels.at<int>(y, x));
+      sum[l] += map.at<float>(y, x);
+      cnt[l]++;
+    }
+  cv::Mat out(img.size(), CV_32F);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const auto l = static_cast<std::size_t>(labels.at<int>(y, x));
+      out.at<float>(y, x) = static_cast<float>(sum[l] / cnt[l]);  // eq. 3
+    }
+  if (s < 1.0) cv::resize(out, out, image.size(), 0, 0, cv::INTER_LINEAR);
+  return out;
+}
+
+Result<cv::Mat> refine(RefineKind kind, const cv::Mat& I, const cv::Mat& image, const RefineOptions& o) {
+  switch (kind) {
+    case RefineKind::None: return I.clone();
+    case RefineKind::CrossBilateral: return refineCrossBilateral(I, image, o);
+    case RefineKind::Segments: return refineSegments(I, image, o);
+  }
+  return I.clone();
+}
+
+}  // namespace sf::importance
