@@ -295,6 +295,13 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
   if (!ai || !ai->mRootNode) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "unknown import error";
+    if (why.find("contains no faces") != std::string::npos || why.find("no meshes") != std::string::npos)
+      return Error::at(path.string(), "the file contains no geometry (no faces)");
+    if (why.find("No suitable reader") != std::string::npos) {
+      if (importer.IsExtensionSupported(ext))
+        return Error::at(path.string(), "cannot import: the file is damaged or cut short (not readable as " + ext + ")");
+      return Error::at(path.string(), "cannot import: \"" + ext + "\" is not a model format Assimp reads");
+    }
     return Error::at(path.string(), "cannot import: " + trim(why));
   }
   if (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
