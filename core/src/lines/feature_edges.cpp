@@ -231,8 +231,8 @@ FeatureLines extractFeatureLines(const scene::Scene& s, const FeatureLineOptions
       // An authored line on a smooth mesh edge: that edge's silhouettes belong to this path.
       const std::uint64_t key = (std::uint64_t{std::min(va, vb)} << 32) | std::max(va, vb);
       const auto& se = out.silhouette.edges;  // in ascending key order
-      auto it = std::lower_bound(se.begin(), se.end(), key, [](const SilhouetteEdge& e, std::uint64_t k) {
-        return ((std::uint64_t{e.v0} << 32) | e.v1) < k;
+      auto it = std::lower_bound(se.begin(), se.end(), key, [](const SilhouetteEdge& e, std::uint64_t want) {
+        return ((std::uint64_t{e.v0} << 32) | e.v1) < want;
       });
       const bool found = it != se.end() && ((std::uint64_t{it->v0} << 32) | it->v1) == key;
       silhouetteOfFeature.push_back(found ? static_cast<std::uint32_t>(it - se.begin()) : ~0u);

@@ -88,7 +88,7 @@ struct Walker {
         at(u0, static_cast<std::uint8_t>(kSampleBreakBefore | (startsAtVertex ? kSampleCorner : 0)));
       if (lenPx > 0.f) {
         const float a0 = arcPx + u0 * lenPx, a1 = arcPx + u1 * lenPx;
-        for (float k = std::floor(a0 / spacing) + 1.f; k * spacing < a1; k += 1.f) at((k * spacing - arcPx) / lenPx, 0);
+        for (float k = std::floor(a0 / spacing + 1e-3f) + 1.f; k * spacing < a1 - 1e-3f * spacing; k += 1.f) at((k * spacing - arcPx) / lenPx, 0);
       }
       const bool endsAtVertex = u1 == 1.f && tB == 1.f;
       if (u1 > u0 && lenPx > 0.f) at(u1, endsAtVertex ? kSampleCorner : 0);

@@ -35,7 +35,9 @@ struct RasterOptions {
   // pixel is written where its depth <= depth + depthOffset × depth, and then writes its depth.
   // The offset keeps lines lying on their own faces (DESIGN.md step 2).
   float depthOffset = 2e-3f;
-  float minWidthPx = 1.f;  // narrower lines are drawn (and expected) this wide
+  // Narrower lines are drawn this wide. √2: every pixel a line passes through has its centre
+  // inside, so a 1-px item-buffer line always covers its own samples' pixels, on diagonals too.
+  float minWidthPx = 1.415f;
 };
 
 // Draws each path of `drawOrder` (path indices, lowest priority first: later paths overwrite) as

@@ -26,14 +26,20 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& samples, const IdI
 
 struct DensityOptions {
   int windowPx = 5;          // w: the w×w window centred on the sample (odd)
-  float minWidthPx = 1.f;    // as RasterOptions::minWidthPx
+  float minWidthPx = 1.f;    // narrowest priority-buffer line (drawn and expected this wide)
+  // Pixel centres within this of the expected swath's edge are not expected: there the width
+  // varying along the window, or float noise, decides whether the rasterizer covered them.
+  float edgeTolerancePx = 0.05f;
 };
 
 // Degree of visibility v ∈ [0, 1] per sample (0 where !visible): the count of the path's own id
 // in the w×w window of the priority buffer, divided by the count a fully visible line of the
-// sample's width would give there. That expected count is width × (the length of the visible
-// run that lies inside the window, along the local direction), capped at w²: the paper's 3×5 = 15
-// for a 3-px horizontal line, and no false thinning at run ends or on diagonals.
+// sample's width would give there. That expected count is counted, not estimated: the window
+// pixels that a straight line through the sample along its local direction, spanning its visible
+// run and drawn as the rasterizer draws it (a capsule of that width, less edgeTolerancePx of
+// radius), would cover — the paper's
+// 3×5 = 15 for a 3-px horizontal line, and no false thinning at run ends, on diagonals, for lines
+// wider than the window or at the image border.
 std::vector<float> degreeOfVisibility(const ScreenSamples& samples,
                                       std::span<const std::uint8_t> visible,
                                       std::span<const float> widthPx, const IdImageView& priority,

@@ -1,0 +1,189 @@
+// A binary cache of FeatureLines: magic, format version, key, then each array as a count and
+// its raw bytes (little-endian, as this machine writes them). Written atomically.
+#include "sf/lines/line_cache.h"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <type_traits>
+
+#include "sf/base/atomic_file.h"
+
+namespace sf::lines {
+
+namespace {
+constexpr char kMagic[8] = {'S', 'F', 'L', 'I', 'N', 'E', 'S', '\0'};
+constexpr std::uint32_t kVersion = 1;
+
+struct Hasher {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  void word(std::uint64_t w) {
+    h ^= w + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+  }
+  void bytes(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, c + i, 8);
+      word(w);
+    }
+    std::uint64_t tail = 0;
+    std::memcpy(&tail, c + i, n - i);
+    word(tail ^ (std::uint64_t{n} << 56));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    word(v.size());
+    if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) { bytes(s.data(), s.size()); }
+};
+
+struct Writer {
+  std::string buf;
+  void raw(const void* p, std::size_t n) { buf.append(static_cast<const char*>(p), n); }
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    raw(&v, sizeof v);
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod(static_cast<std::uint64_t>(v.size()));
+    if (!v.empty()) raw(v.data(), v.size() * sizeof(T));
+  }
+};
+
+struct Reader {
+  const std::string& buf;
+  std::size_t at = 0;
+  bool ok = true;
+  template <class T>
+  void pod(T& v) {
+    if (!ok || buf.size() - at < sizeof v) {
+      ok = false;
+      return;
+    }
+    std::memcpy(&v, buf.data() + at, sizeof v);
+    at += sizeof v;
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    std::uint64_t n = 0;
+    pod(n);
+    if (!ok || n > (buf.size() - at) / sizeof(T)) {
+      ok = false;
+      return;
+    }
+    v.resize(n);
+    if (n) std::memcpy(v.data(), buf.data() + at, n * sizeof(T));
+    at += n * sizeof(T);
+  }
+};
+}  // namespace
+
+std::uint64_t lineCacheKey(const scene::Scene& s, const FeatureLineOptions& o) {
+  Hasher h;
+  h.word(kVersion);
+  h.vec(s.mesh.positions);
+  h.vec(s.mesh.indices);
+  h.vec(s.lines.points);
+  h.vec(s.lines.segments);
+  h.vec(s.lines.componentOfSegment);
+  h.word(s.components.size());
+  for (const auto& c : s.components) {
+    h.str(c.materialName);
+    h.word((std::uint64_t{c.firstIndex} << 32) | c.indexCount);
+  }
+  const float f[] = {o.creaseAngleDeg, o.weldTolerance, o.chain.maxTurnDeg};
+  h.bytes(f, sizeof f);
+  h.word((o.boundaries ? 1u : 0u) | (o.componentBorders ? 2u : 0u) | (o.materialBorders ? 4u : 0u) |
+         (o.authoredLines ? 8u : 0u) | (o.chain.chainThroughJunctions ? 16u : 0u));
+  return h.h;
+}
+
+std::filesystem::path lineCachePath(const std::filesystem::path& dir, std::uint64_t key) {
+  char name[40];
+  std::snprintf(name, sizeof name, "lines-%016llx.sflc", static_cast<unsigned long long>(key));
+  return dir / name;
+}
+
+Status saveLineCache(const std::filesystem::path& file, const FeatureLines& l, std::uint64_t key) {
+  Writer w;
+  w.raw(kMagic, sizeof kMagic);
+  w.pod(kVersion);
+  w.pod(key);
+  w.vec(l.paths.points);
+  w.vec(l.paths.pointStart);
+  w.vec(l.paths.kinds);
+  w.vec(l.paths.component);
+  w.vec(l.paths.length3d);
+  w.vec(l.paths.closed);
+  w.vec(l.silhouette.vertices);
+  w.vec(l.silhouette.facePlanes);
+  w.vec(l.silhouette.edges);
+  w.pod(l.stats);
+  return writeFileAtomic(file, std::span<const std::uint8_t>(
+                                   reinterpret_cast<const std::uint8_t*>(w.buf.data()), w.buf.size()));
+}
+
+Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint64_t key) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return Error::at(file.string(), "no line cache here");
+  const Result<std::string> text = readFileText(file);
+  if (!text.ok()) return text.error();
+  const std::string& buf = text.value();
+  Reader r{buf};
+  char magic[sizeof kMagic] = {};
+  std::uint32_t version = 0;
+  std::uint64_t k = 0;
+  for (char& c : magic) r.pod(c);
+  r.pod(version);
+  r.pod(k);
+  if (!r.ok || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return Error::at(file.string(), "not a line cache");
+  if (version != kVersion) return Error::at(file.string(), "line cache of format " + std::to_string(version) + ", expected " + std::to_string(kVersion));
+  if (k != key) return Error::at(file.string(), "line cache of another model or other options");
+  FeatureLines l;
+  r.vec(l.paths.points);
+  r.vec(l.paths.pointStart);
+  r.vec(l.paths.kinds);
+  r.vec(l.paths.component);
+  r.vec(l.paths.length3d);
+  r.vec(l.paths.closed);
+  r.vec(l.silhouette.vertices);
+  r.vec(l.silhouette.facePlanes);
+  r.vec(l.silhouette.edges);
+  r.pod(l.stats);
+  const std::size_t n = l.paths.kinds.size();
+  const bool consistent = r.ok && r.at == buf.size() && l.paths.pointStart.size() == n + 1 &&
+                          l.paths.component.size() == n && l.paths.length3d.size() == n &&
+                          l.paths.closed.size() == n && l.paths.pointStart.back() == l.paths.points.size();
+  if (!consistent) return Error::at(file.string(), "truncated or inconsistent line cache");
+  for (const auto& e : l.silhouette.edges)
+    if (e.v0 >= l.silhouette.vertices.size() || e.v1 >= l.silhouette.vertices.size() ||
+        e.f0 >= l.silhouette.facePlanes.size() || e.f1 >= l.silhouette.facePlanes.size() ||
+        (e.staticPath != kNoPath && e.staticPath >= n))
+      return Error::at(file.string(), "inconsistent line cache (edge out of range)");
+  return l;
+}
+
+FeatureLines extractFeatureLinesCached(const scene::Scene& scene, const FeatureLineOptions& opt,
+                                       const std::filesystem::path& cacheDir, bool* fromCache) {
+  if (fromCache) *fromCache = false;
+  if (cacheDir.empty()) return extractFeatureLines(scene, opt);
+  const std::uint64_t key = lineCacheKey(scene, opt);
+  const auto file = lineCachePath(cacheDir, key);
+  auto cached = loadLineCache(file, key);
+  if (cached.ok()) {
+    if (fromCache) *fromCache = true;
+    return std::move(cached).value();
+  }
+  FeatureLines l = extractFeatureLines(scene, opt);
+  (void)saveLineCache(file, l, key);
+  return l;
+}
+
+}  // namespace sf::lines

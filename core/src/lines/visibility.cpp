@@ -1,0 +1,159 @@
+// Cole et al. 2006, §3.3: item-buffer visibility ("a sample is visible when its own ID is under
+// it") and the priority buffer's degree of visibility v — own-ID count in a w×w window divided
+// by what a fully visible line of that width would give.
+#include "sf/lines/visibility.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+#include "sf/base/check.h"
+
+namespace sf::lines {
+
+std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageView& item,
+                                         const ItemBufferOptions& opt) {
+  std::vector<std::uint8_t> vis(s.size(), 0);
+  const int r = std::max(0, opt.neighbourhoodRadius);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.size(), 8192), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
+      if (!item.inside(px, py)) continue;  // outside the image: not visible
+      const std::uint32_t id = s.pathId[i];
+      bool hit = false;
+      for (int dy = -r; dy <= r && !hit; ++dy)
+        for (int dx = -r; dx <= r && !hit; ++dx)
+          hit = item.inside(px + dx, py + dy) && item.at(px + dx, py + dy) == id;
+      vis[i] = hit ? 1 : 0;
+    }
+  });
+  return vis;
+}
+
+namespace {
+// Calls fn(first, last) for each maximal run of consecutive flagged samples of one path.
+template <class Fn>
+void forEachRun(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
+  for (std::size_t p = 0; p < s.pathCount(); ++p) {
+    const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+    std::uint32_t i = b;
+    while (i < e) {
+      if (!flagged[i]) {
+        ++i;
+        continue;
+      }
+      std::uint32_t j = i;
+      while (j + 1 < e && flagged[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
+      fn(i, j);
+      i = j + 1;
+    }
+  }
+}
+}  // namespace
+
+std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const std::uint8_t> visible,
+                                      std::span<const float> widthPx, const IdImageView& pri,
+                                      const DensityOptions& opt) {
+  SF_CHECK_EQ(visible.size(), s.size());
+  SF_CHECK_EQ(widthPx.size(), s.size());
+  SF_CHECK(opt.windowPx >= 1 && opt.windowPx % 2 == 1);
+  // Each visible sample's run, as the arc interval the priority pass drew.
+  std::vector<std::uint32_t> runFirst(s.size(), 0), runLast(s.size(), 0);
+  forEachRun(s, visible, [&](std::uint32_t a, std::uint32_t b) {
+    for (std::uint32_t i = a; i <= b; ++i) {
+      runFirst[i] = a;
+      runLast[i] = b;
+    }
+  });
+  std::vector<float> v(s.size(), 0.f);
+  const int half = opt.windowPx / 2;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.size(), 4096), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      if (!visible[i]) continue;
+      const std::uint32_t a = runFirst[i], b = runLast[i];
+      if (a == b) continue;  // a lone sample draws nothing
+      const float W = std::max(widthPx[i], opt.minWidthPx);
+      // Local direction from the neighbours within the run.
+      const std::size_t i0 = i > a ? i - 1 : i, i1 = i < b ? i + 1 : i;
+      glm::vec2 d = s.pixel[i1] - s.pixel[i0];
+      const float dl = glm::length(d);
+      d = dl > 0.f ? d / dl : glm::vec2(1.f, 0.f);
+      // Expected: the window pixels a fully visible straight line through the sample along d
+      // would cover — the capsule the rasterizer draws, from the run's start to its end (arc
+      // lengths), clipped to the image. Its radius is shrunk by edgeTolerancePx, so a row of
+      // pixel centres lying exactly on the swath's edge (where the width varying along the
+      // window or float noise decides) is not expected.
+      const glm::vec2 c0 = s.pixel[i] - d * (s.arcPx[i] - s.arcPx[a]);
+      const glm::vec2 seg = d * (s.arcPx[b] - s.arcPx[a]);
+      const float segLen2 = glm::dot(seg, seg);
+      const float r = std::max(0.5f * W - opt.edgeTolerancePx, 0.f);
+      const float r2 = r * r;
+      const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
+      const std::uint32_t id = s.pathId[i];
+      int count = 0, expected = 0;
+      for (int y = std::max(0, py - half); y <= std::min(pri.height - 1, py + half); ++y)
+        for (int x = std::max(0, px - half); x <= std::min(pri.width - 1, px + half); ++x) {
+          const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+          const float t = segLen2 > 0.f ? std::clamp(glm::dot(c - c0, seg) / segLen2, 0.f, 1.f) : 0.f;
+          const glm::vec2 q = c0 + seg * t - c;
+          expected += glm::dot(q, q) <= r2 ? 1 : 0;
+          count += pri.at(x, y) == id ? 1 : 0;
+        }
+      if (expected == 0) expected = 1;  // a thin line between pixel centres: one pixel
+      v[i] = std::min(1.f, static_cast<float>(count) / static_cast<float>(expected));
+    }
+  });
+  return v;
+}
+
+std::vector<float> filterAlongRuns(const ScreenSamples& s, std::span<const float> v,
+                                   std::span<const std::uint8_t> visible, int radiusSamples) {
+  SF_CHECK_EQ(v.size(), s.size());
+  std::vector<float> out(v.begin(), v.end());
+  if (radiusSamples <= 0) return out;
+  const auto r = static_cast<std::int64_t>(radiusSamples);
+  forEachRun(s, visible, [&](std::uint32_t a, std::uint32_t b) {
+    // Prefix sums over the run: a box of ±r, shrunk at the run's ends.
+    std::vector<double> pre(b - a + 2, 0.0);
+    for (std::uint32_t i = a; i <= b; ++i) pre[i - a + 1] = pre[i - a] + v[i];
+    const auto n = static_cast<std::int64_t>(b - a + 1);
+    for (std::int64_t k = 0; k < n; ++k) {
+      const std::int64_t lo = std::max<std::int64_t>(0, k - r), hi = std::min<std::int64_t>(n - 1, k + r);
+      out[a + static_cast<std::size_t>(k)] =
+          static_cast<float>((pre[static_cast<std::size_t>(hi + 1)] - pre[static_cast<std::size_t>(lo)]) /
+                             static_cast<double>(hi - lo + 1));
+    }
+  });
+  return out;
+}
+
+void PathHysteresis::apply(const ScreenSamples& s, std::span<float> v) {
+  SF_CHECK_EQ(v.size(), s.size());
+  const std::size_t n = s.pathCount();
+  if (state.size() < n) state.resize(n, -1.f);  // -1: no state yet (take this frame's value)
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+    if (b == e) continue;
+    double sum = 0.0;
+    for (std::uint32_t i = b; i < e; ++i) sum += v[i];
+    const float mean = static_cast<float>(sum / static_cast<double>(e - b));
+    float& st = state[p];
+    st = st < 0.f ? mean : st + std::clamp(mean - st, -maxStep, maxStep);
+    if (mean <= 0.f) continue;
+    const float scale = st / mean;
+    for (std::uint32_t i = b; i < e; ++i) v[i] = std::clamp(v[i] * scale, 0.f, 1.f);
+  }
+}
+
+std::vector<SampleRun> visibleRuns(const ScreenSamples& s, std::span<const std::uint8_t> drawable,
+                                   int minSamples) {
+  SF_CHECK_EQ(drawable.size(), s.size());
+  std::vector<SampleRun> runs;
+  forEachRun(s, drawable, [&](std::uint32_t a, std::uint32_t b) {
+    if (static_cast<int>(b - a + 1) >= minSamples) runs.push_back({a, b, s.pathId[a]});
+  });
+  return runs;
+}
+
+}  // namespace sf::lines

@@ -1,0 +1,39 @@
+#include <gtest/gtest.h>
+
+#include "sf/lines/priority.h"
+
+namespace sf::lines {
+namespace {
+
+LinePaths threePaths() {
+  LinePaths p;
+  const glm::vec3 a[2] = {{0, 0, 0}, {1, 0, 0}}, b[2] = {{0, 1, 0}, {3, 1, 0}}, c[2] = {{0, 2, 0}, {2, 2, 0}};
+  p.addPath(a, kBoundary, 0, false);
+  p.addPath(b, kCrease, 0, false);
+  p.addPath(c, kCrease, 0, false);
+  return p;
+}
+
+TEST(Priority, DefaultIsThreeDLengthSoLongerPathsDrawLast) {
+  const LinePaths p = threePaths();
+  const auto pr = computePriority(p);
+  EXPECT_EQ(drawOrderLowToHigh(pr), (std::vector<std::uint32_t>{0, 2, 1}));
+}
+
+TEST(Priority, SilhouettesAndBoundariesFirstRankOutlinesAboveLongerCreases) {
+  const LinePaths p = threePaths();
+  PriorityOptions opt;
+  opt.rule = PriorityRule::SilhouettesBoundariesFirst;
+  EXPECT_EQ(drawOrderLowToHigh(computePriority(p, opt)), (std::vector<std::uint32_t>{2, 1, 0}));
+  // A static crease that is a silhouette in this view joins them (and still ranks by length).
+  const std::vector<std::uint8_t> frame{0, 0, kSilhouette};
+  EXPECT_EQ(drawOrderLowToHigh(computePriority(p, opt, frame)), (std::vector<std::uint32_t>{1, 0, 2}));
+}
+
+TEST(Priority, TiesKeepPathOrder) {
+  const std::vector<float> pr{1.f, 1.f, 0.5f, 1.f};
+  EXPECT_EQ(drawOrderLowToHigh(pr), (std::vector<std::uint32_t>{2, 0, 1, 3}));
+}
+
+}  // namespace
+}  // namespace sf::lines
