@@ -133,9 +133,18 @@ Status saveLineCache(const std::filesystem::path& file, const FeatureLines& l, s
 Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint64_t key) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return Error::at(file.string(), "no line cache here");
-  const Result<std::string> text = readFileText(file);
-  if (!text.ok()) return text.error();
-  const std::string& buf = text.value();
+  std::string buf;
+  {
+    std::FILE* fp = std::fopen(file.c_str(), "rb");
+    if (!fp) return Error::at(file.string(), "cannot open line cache");
+    std::fseek(fp, 0, SEEK_END);
+    const long size = std::ftell(fp);
+    std::fseek(fp, 0, SEEK_SET);
+    buf.resize(size > 0 ? static_cast<std::size_t>(size) : 0);
+    const std::size_t got = buf.empty() ? 0 : std::fread(buf.data(), 1, buf.size(), fp);
+    std::fclose(fp);
+    if (got != buf.size()) return Error::at(file.string(), "cannot read line cache");
+  }
   Reader r{buf};
   char magic[sizeof kMagic] = {};
   std::uint32_t version = 0;

@@ -120,30 +120,34 @@ ScreenSamples sampleScreenPaths(const LinePaths& paths, const scene::Camera& cam
       w.walkPath(paths.pathPoints(p), firstPathId + static_cast<std::uint32_t>(p));
     }
   });
+  // Concatenate the chunks in parallel: offsets first, then each chunk copies into its place.
   ScreenSamples out;
   out.firstPathId = firstPathId;
-  out.pathSampleStart.clear();
-  std::size_t total = 0;
-  for (const auto& p : parts) total += p.size();
-  out.pixel.reserve(total);
-  out.depth.reserve(total);
-  out.world.reserve(total);
-  out.arcPx.reserve(total);
-  out.arc3d.reserve(total);
-  out.pathId.reserve(total);
-  out.flags.reserve(total);
-  for (const auto& p : parts) {
-    const auto base = static_cast<std::uint32_t>(out.size());
-    for (std::uint32_t st : p.pathSampleStart) out.pathSampleStart.push_back(base + st);
-    out.pixel.insert(out.pixel.end(), p.pixel.begin(), p.pixel.end());
-    out.depth.insert(out.depth.end(), p.depth.begin(), p.depth.end());
-    out.world.insert(out.world.end(), p.world.begin(), p.world.end());
-    out.arcPx.insert(out.arcPx.end(), p.arcPx.begin(), p.arcPx.end());
-    out.arc3d.insert(out.arc3d.end(), p.arc3d.begin(), p.arc3d.end());
-    out.pathId.insert(out.pathId.end(), p.pathId.begin(), p.pathId.end());
-    out.flags.insert(out.flags.end(), p.flags.begin(), p.flags.end());
-  }
-  out.pathSampleStart.push_back(static_cast<std::uint32_t>(out.size()));
+  std::vector<std::size_t> offset(chunks + 1, 0);
+  for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] = offset[c] + parts[c].size();
+  const std::size_t total = offset[chunks];
+  out.pixel.resize(total);
+  out.depth.resize(total);
+  out.world.resize(total);
+  out.arcPx.resize(total);
+  out.arc3d.resize(total);
+  out.pathId.resize(total);
+  out.flags.resize(total);
+  out.pathSampleStart.resize(n + 1);
+  out.pathSampleStart[n] = static_cast<std::uint32_t>(total);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    const ScreenSamples& p = parts[c];
+    const auto at = static_cast<std::ptrdiff_t>(offset[c]);
+    for (std::size_t k = 0; k < p.pathSampleStart.size(); ++k)
+      out.pathSampleStart[c * grain + k] = static_cast<std::uint32_t>(offset[c]) + p.pathSampleStart[k];
+    std::copy(p.pixel.begin(), p.pixel.end(), out.pixel.begin() + at);
+    std::copy(p.depth.begin(), p.depth.end(), out.depth.begin() + at);
+    std::copy(p.world.begin(), p.world.end(), out.world.begin() + at);
+    std::copy(p.arcPx.begin(), p.arcPx.end(), out.arcPx.begin() + at);
+    std::copy(p.arc3d.begin(), p.arc3d.end(), out.arc3d.begin() + at);
+    std::copy(p.pathId.begin(), p.pathId.end(), out.pathId.begin() + at);
+    std::copy(p.flags.begin(), p.flags.end(), out.flags.begin() + at);
+  });
   return out;
 }
 
