@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <sstream>
 
@@ -55,63 +57,81 @@ inline void levelOf(float w, int K, int& k0, float& f) {
   }
 }
 
-// Adds w(x) * S(x) over `rect` to acc, S blended from the kernel levels the weights need.
-// Returns the number of kernel levels evaluated.
-int accumulateStyle(StyleKind kind, const StyleInput& in, const detail::Guides& g,
-                    const StyleSettings& s, const cv::Rect& rect, const cv::Mat& w, int K,
-                    cv::Mat& acc) {
-  if (!detail::hasKernel(kind)) {
-    cv::Mat S = detail::evalStyle(kind, in, g, s, rect, 1.f);
-    for (int y = 0; y < rect.height; ++y) {
-      const float* wp = w.ptr<float>(y);
-      const auto* sp = S.ptr<cv::Vec3b>(y);
-      auto* ap = acc.ptr<cv::Vec3f>(y);
-      for (int x = 0; x < rect.width; ++x) {
-        if (wp[x] <= 0.f) continue;
-        for (int c = 0; c < 3; ++c) ap[x][c] += wp[x] * static_cast<float>(sp[x][c]);
-      }
-    }
-    return 1;
+// One style on one tile: the kernel sizes its weights need (level k = kernel scale k / K), or a
+// single image for per-pixel styles.
+struct StyleLevels {
+  bool kernel = false;
+  std::vector<cv::Mat> L;  // K + 1 entries, empty where not needed
+  int evals = 0;
+};
+
+// `weightOf(y, x)` gives the style's weight at a tile pixel.
+template <class WeightFn>
+StyleLevels prepareLevels(StyleKind kind, const StyleInput& in, const detail::Guides& g,
+                          const StyleSettings& s, const cv::Rect& rect, int K, WeightFn weightOf) {
+  StyleLevels sl;
+  sl.kernel = detail::hasKernel(kind);
+  if (!sl.kernel) {
+    sl.L.push_back(kind == StyleKind::Original ? in.image(rect)
+                                               : detail::evalStyle(kind, in, g, s, rect, 1.f));
+    sl.evals = 1;
+    return sl;
   }
   std::vector<char> need(static_cast<std::size_t>(K + 1), 0);
-  for (int y = 0; y < rect.height; ++y) {
-    const float* wp = w.ptr<float>(y);
+  for (int y = 0; y < rect.height; ++y)
     for (int x = 0; x < rect.width; ++x) {
-      if (wp[x] <= 0.f) continue;
+      const float w = weightOf(y, x);
+      if (w <= 0.f) continue;
       int k0;
       float f;
-      levelOf(wp[x], K, k0, f);
+      levelOf(w, K, k0, f);
       need[static_cast<std::size_t>(k0)] = 1;
       if (f > 0.f) need[static_cast<std::size_t>(k0 + 1)] = 1;
     }
-  }
-  std::vector<cv::Mat> L(static_cast<std::size_t>(K + 1));
-  int evals = 0;
+  sl.L.resize(static_cast<std::size_t>(K + 1));
   for (int k = 0; k <= K; ++k) {
     if (!need[static_cast<std::size_t>(k)]) continue;
-    L[static_cast<std::size_t>(k)] =
+    sl.L[static_cast<std::size_t>(k)] =
         detail::evalStyle(kind, in, g, s, rect, static_cast<float>(k) / static_cast<float>(K));
-    ++evals;
+    ++sl.evals;
   }
-  for (int y = 0; y < rect.height; ++y) {
-    const float* wp = w.ptr<float>(y);
-    auto* ap = acc.ptr<cv::Vec3f>(y);
-    for (int x = 0; x < rect.width; ++x) {
-      if (wp[x] <= 0.f) continue;
-      int k0;
-      float f;
-      levelOf(wp[x], K, k0, f);
-      const auto& a = L[static_cast<std::size_t>(k0)].at<cv::Vec3b>(y, x);
-      if (f > 0.f) {
-        const auto& b = L[static_cast<std::size_t>(k0 + 1)].at<cv::Vec3b>(y, x);
-        for (int c = 0; c < 3; ++c)
-          ap[x][c] += wp[x] * ((1.f - f) * static_cast<float>(a[c]) + f * static_cast<float>(b[c]));
-      } else {
-        for (int c = 0; c < 3; ++c) ap[x][c] += wp[x] * static_cast<float>(a[c]);
-      }
-    }
+  return sl;
+}
+
+// Row pointers of a style's levels, for the blend loop.
+struct LevelRows {
+  bool kernel = false;
+  const cv::Vec3b* r[17] = {};
+};
+inline void rowsAt(const StyleLevels& sl, int y, LevelRows& lr) {
+  lr.kernel = sl.kernel;
+  for (std::size_t k = 0; k < sl.L.size() && k < 17; ++k)
+    lr.r[k] = sl.L[k].empty() ? nullptr : sl.L[k].ptr<cv::Vec3b>(y);
+}
+// acc += w * S(x), S blended between the two kernel levels that bracket w (§V.B).
+inline void addSample(const LevelRows& lr, int x, float w, int K, float* acc) {
+  if (!lr.kernel) {
+    const cv::Vec3b& a = lr.r[0][x];
+    acc[0] += w * a[0];
+    acc[1] += w * a[1];
+    acc[2] += w * a[2];
+    return;
   }
-  return evals;
+  int k0;
+  float f;
+  levelOf(w, K, k0, f);
+  const cv::Vec3b& a = lr.r[k0][x];
+  if (f > 0.f) {
+    const cv::Vec3b& b = lr.r[k0 + 1][x];
+    const float wa = w * (1.f - f), wb = w * f;
+    acc[0] += wa * a[0] + wb * b[0];
+    acc[1] += wa * a[1] + wb * b[1];
+    acc[2] += wa * a[2] + wb * b[2];
+  } else {
+    acc[0] += w * a[0];
+    acc[1] += w * a[1];
+    acc[2] += w * a[2];
+  }
 }
 
 std::vector<cv::Rect> tilesOf(const cv::Size& size, int tile) {
@@ -143,7 +163,8 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
   std::vector<float> E = options.levels.empty() ? evenLevels(static_cast<int>(n)) : options.levels;
   SF_TRY(checkLevels(E, n));
   if (options.tileSizePx < 8) return Error{"tile size must be at least 8 px"};
-  if (options.kernelSteps < 1) return Error{"kernel steps must be at least 1"};
+  if (options.kernelSteps < 1 || options.kernelSteps > 16)
+    return Error{"kernel steps must lie in [1, 16]"};
 
   StyleInput in = input;
   in.image = image;
@@ -155,40 +176,83 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
   std::vector<std::atomic<int>> perStyle(n), evals(n);
   cv::Mat out(image.size(), CV_8UC3);
   const int K = options.kernelSteps;
+  if (n > 31) return Error{"at most 31 styles"};
+  std::vector<float> invGap(n, 0.f);
+  for (std::size_t i = 0; i + 1 < n; ++i) invGap[i] = 1.f / (E[i] - E[i + 1]);
 
   tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t ti) {
     const cv::Rect& r = tiles[ti];
-    // Weights of every style on this tile (eq. 8), and which styles are non-zero here.
-    std::vector<cv::Mat> W(n);
+    // Eq. 8 per pixel (weightPair() inlined): style `first` has weight 1 - t, style first + 1
+    // has weight t.
+    cv::Mat first(r.size(), CV_8U), tmix(r.size(), CV_32F);
     std::vector<char> active(n, 0);
-    for (std::size_t i = 0; i < n; ++i) W[i] = cv::Mat::zeros(r.size(), CV_32F);
+    std::uint32_t onlyFull = 0, mixed = 0;  // bit i: style i at full weight / partial weight
     for (int y = 0; y < r.height; ++y) {
       const float* ip = importance.ptr<float>(r.y + y) + r.x;
+      uchar* fp = first.ptr<uchar>(y);
+      float* tp = tmix.ptr<float>(y);
       for (int x = 0; x < r.width; ++x) {
-        WeightPair p = weightPair(ip[x], E);
-        if (p.first == p.second) {
-          W[static_cast<std::size_t>(p.first)].at<float>(y, x) = 1.f;
-          active[static_cast<std::size_t>(p.first)] = 1;
-          continue;
+        const float I = ip[x];
+        int f = 0;
+        float t = 0.f;
+        if (!(I < E[0])) {
+          f = 0;
+        } else if (!(I > E[n - 1])) {
+          f = static_cast<int>(n) - 1;
+        } else {
+          while (!(E[static_cast<std::size_t>(f) + 1] < I)) ++f;
+          t = I == E[static_cast<std::size_t>(f)] ? 0.f : (E[static_cast<std::size_t>(f)] - I) * invGap[static_cast<std::size_t>(f)];
         }
-        if (p.t < 1.f) {
-          W[static_cast<std::size_t>(p.first)].at<float>(y, x) = 1.f - p.t;
-          active[static_cast<std::size_t>(p.first)] = 1;
-        }
-        if (p.t > 0.f) {
-          W[static_cast<std::size_t>(p.second)].at<float>(y, x) = p.t;
-          active[static_cast<std::size_t>(p.second)] = 1;
-        }
+        fp[x] = static_cast<uchar>(f);
+        tp[x] = t;
+        if (t == 0.f) onlyFull |= 1u << f;
+        else mixed |= (1u << f) | (1u << (f + 1));
       }
     }
-    cv::Mat acc = cv::Mat::zeros(r.size(), CV_32FC3);
+    for (std::size_t i = 0; i < n; ++i) active[i] = ((onlyFull | mixed) >> i) & 1u;
+    // A tile that is one style at full weight is that style's full-kernel image.
+    if (mixed == 0 && (onlyFull & (onlyFull - 1)) == 0) {
+      const auto i = static_cast<std::size_t>(std::countr_zero(onlyFull));
+      detail::evalStyle(options.styles[i], in, guides, options.settings, r, 1.f).copyTo(out(r));
+      perStyle[i]++;
+      evals[i]++;
+      return;
+    }
+    std::vector<StyleLevels> levels(n);
     for (std::size_t i = 0; i < n; ++i) {
       if (!active[i]) continue;
+      const int si = static_cast<int>(i);
+      levels[i] = prepareLevels(options.styles[i], in, guides, options.settings, r, K,
+                                [&](int y, int x) {
+                                  const int f = first.ptr<uchar>(y)[x];
+                                  const float t = tmix.ptr<float>(y)[x];
+                                  return f == si ? 1.f - t : (f + 1 == si ? t : 0.f);
+                                });
       perStyle[i]++;
-      evals[i] += accumulateStyle(options.styles[i], in, guides, options.settings, r, W[i], K, acc);
+      evals[i] += levels[i].evals;
     }
-    // Eq. 1: the hat weights already sum to 1 (K = 1), so C = sum_i W_i S_i.
-    acc.convertTo(out(r), CV_8UC3);
+    // Eq. 1: the hat weights already sum to 1 (K = 1), so C = sum_i W_i S_i, two terms at most.
+    std::vector<LevelRows> rows(n);
+    for (int y = 0; y < r.height; ++y) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (active[i]) rowsAt(levels[i], y, rows[i]);
+      const uchar* fp = first.ptr<uchar>(y);
+      const float* tp = tmix.ptr<float>(y);
+      cv::Vec3b* op = out.ptr<cv::Vec3b>(r.y + y) + r.x;
+      for (int x = 0; x < r.width; ++x) {
+        const float t = tp[x];
+        if (t == 0.f) {  // one style at full weight: its full kernel, no arithmetic
+          const LevelRows& lr = rows[fp[x]];
+          op[x] = lr.kernel ? lr.r[K][x] : lr.r[0][x];
+          continue;
+        }
+        float acc[3] = {0.f, 0.f, 0.f};
+        if (t < 1.f) addSample(rows[fp[x]], x, 1.f - t, K, acc);
+        if (t > 0.f) addSample(rows[fp[x] + 1u], x, t, K, acc);
+        op[x] = cv::Vec3b(cv::saturate_cast<uchar>(acc[0]), cv::saturate_cast<uchar>(acc[1]),
+                          cv::saturate_cast<uchar>(acc[2]));
+      }
+    }
   });
 
   if (report) {
@@ -214,28 +278,32 @@ Result<cv::Mat> renderStyle(StyleKind kind, const StyleInput& input, const cv::M
                             const StyleSettings& settings, int kernelSteps) {
   SF_ASSIGN(cv::Mat image, toBgr8(input.image, "the image"));
   SF_TRY(checkMap(weight, image.size(), "the weight map"));
-  if (kernelSteps < 1) return Error{"kernel steps must be at least 1"};
+  if (kernelSteps < 1 || kernelSteps > 16) return Error{"kernel steps must lie in [1, 16]"};
   StyleInput in = input;
   in.image = image;
   SF_ASSIGN(detail::Guides guides, detail::makeGuides(in, settings, kind == StyleKind::Lines));
   const cv::Rect all(0, 0, image.cols, image.rows);
-  cv::Mat acc = cv::Mat::zeros(image.size(), CV_32FC3);
-  // Where the weight is zero the style is its zero-kernel self, shown at full strength.
-  cv::Mat w = weight.clone();
-  cv::Mat zero = weight <= 0.f;
-  accumulateStyle(kind, in, guides, settings, all, w, kernelSteps, acc);
-  cv::Mat base = detail::evalStyle(kind, in, guides, settings, all, 0.f);
-  cv::Mat out;
-  acc.convertTo(out, CV_8UC3);
-  base.copyTo(out, zero);
-  // Elsewhere acc = w * S; undo the weight so the layer itself is shown.
+  // Where the weight is zero the layer shows its zero-kernel self (level 0).
+  auto w = [&](int y, int x) { return weight.at<float>(y, x); };
+  StyleLevels sl = prepareLevels(kind, in, guides, settings, all, kernelSteps, w);
+  if (sl.kernel && sl.L[0].empty())
+    sl.L[0] = detail::evalStyle(kind, in, guides, settings, all, 0.f);
+  cv::Mat out(image.size(), CV_8UC3);
+  LevelRows lr;
   for (int y = 0; y < out.rows; ++y) {
-    const float* wp = w.ptr<float>(y);
-    const auto* ap = acc.ptr<cv::Vec3f>(y);
+    rowsAt(sl, y, lr);
     auto* op = out.ptr<cv::Vec3b>(y);
-    for (int x = 0; x < out.cols; ++x)
-      if (wp[x] > 0.f)
-        for (int c = 0; c < 3; ++c) op[x][c] = cv::saturate_cast<uchar>(ap[x][c] / wp[x]);
+    for (int x = 0; x < out.cols; ++x) {
+      const float wx = w(y, x);
+      if (wx <= 0.f) {
+        op[x] = lr.r[0][x];
+        continue;
+      }
+      float acc[3] = {0.f, 0.f, 0.f};
+      addSample(lr, x, wx, kernelSteps, acc);  // w * S
+      op[x] = cv::Vec3b(cv::saturate_cast<uchar>(acc[0] / wx), cv::saturate_cast<uchar>(acc[1] / wx),
+                        cv::saturate_cast<uchar>(acc[2] / wx));
+    }
   }
   return out;
 }

@@ -22,7 +22,41 @@ cv::Rect inner(const cv::Rect& r, const cv::Rect& pad) {
   return cv::Rect(r.x - pad.x, r.y - pad.y, r.width, r.height);
 }
 
+// Full desaturation (a* = b* = 0) keeps L*, which depends on the luminance Y alone: the grey
+// of equal Y, from sRGB decode / encode tables (D65, the same primaries as cv::cvtColor's Lab).
+cv::Mat greyOfEqualLuminance(const cv::Mat& bgr) {
+  static const auto tables = [] {
+    struct T {
+      float lin[256];
+      uchar enc[4097];
+    } t{};
+    for (int i = 0; i < 256; ++i) {
+      const double c = i / 255.0;
+      t.lin[i] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+    }
+    for (int i = 0; i <= 4096; ++i) {
+      const double y = i / 4096.0;
+      const double c = y <= 0.0031308 ? 12.92 * y : 1.055 * std::pow(y, 1 / 2.4) - 0.055;
+      t.enc[i] = cv::saturate_cast<uchar>(255.0 * c);
+    }
+    return t;
+  }();
+  cv::Mat out(bgr.size(), CV_8UC3);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const auto* p = bgr.ptr<cv::Vec3b>(y);
+    auto* q = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      const float Y = 0.072169f * tables.lin[p[x][0]] + 0.715160f * tables.lin[p[x][1]] +
+                      0.212671f * tables.lin[p[x][2]];
+      const uchar g = tables.enc[static_cast<int>(Y * 4096.f + 0.5f)];
+      q[x] = cv::Vec3b(g, g, g);
+    }
+  }
+  return out;
+}
+
 cv::Mat desaturate(const cv::Mat& bgr, const DesaturateOptions& o) {
+  if (o.amount >= 1.f) return greyOfEqualLuminance(bgr);
   cv::Mat lab;
   cv::cvtColor(bgr, lab, cv::COLOR_BGR2Lab);  // 8-bit: L*255/100, a* + 128, b* + 128
   const float keep = 1.f - o.amount;
@@ -40,19 +74,24 @@ cv::Mat desaturate(const cv::Mat& bgr, const DesaturateOptions& o) {
 
 // Lines: D = G_s * g - tau G_ks * g (DoG); T = 1 where D >= epsilon, else 0 (hard) or
 // 1 + tanh(phi (D - epsilon)) (XDoG). Returns T (CV_32F) over the padded rect.
-cv::Mat dogTone(const cv::Mat& guide, float sigma, const LinesOptions& o) {
+// Returns T (CV_32F) over `inner` (a rect within the padded guide).
+cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const LinesOptions& o) {
+  auto ksize = [](float sg) {
+    const int r = std::max(1, static_cast<int>(std::ceil(3.f * sg)));
+    return cv::Size(2 * r + 1, 2 * r + 1);
+  };
   cv::Mat g1, g2;
-  cv::GaussianBlur(guide, g1, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
-  cv::GaussianBlur(guide, g2, cv::Size(), sigma * o.k, sigma * o.k, cv::BORDER_REFLECT_101);
-  cv::Mat T(guide.size(), CV_32F);
+  cv::GaussianBlur(guide, g1, ksize(sigma), sigma, sigma, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(guide, g2, ksize(sigma * o.k), sigma * o.k, sigma * o.k, cv::BORDER_REFLECT_101);
+  cv::Mat T(inner.size(), CV_32F);
   const int ch = guide.channels();
-  for (int y = 0; y < guide.rows; ++y) {
-    const float* a = g1.ptr<float>(y);
-    const float* b = g2.ptr<float>(y);
+  for (int y = 0; y < inner.height; ++y) {
+    const float* a = g1.ptr<float>(inner.y + y) + inner.x * ch;
+    const float* b = g2.ptr<float>(inner.y + y) + inner.x * ch;
     float* t = T.ptr<float>(y);
-    for (int x = 0; x < guide.cols; ++x) {
-      float D = 1e9f;  // the most line-like channel wins (geometry guides have several)
-      for (int c = 0; c < ch; ++c) D = std::min(D, a[x * ch + c] - o.tau * b[x * ch + c]);
+    for (int x = 0; x < inner.width; ++x) {
+      float D = a[x * ch] - o.tau * b[x * ch];  // the most line-like channel wins
+      for (int c = 1; c < ch; ++c) D = std::min(D, a[x * ch + c] - o.tau * b[x * ch + c]);
       float v = 1.f;
       if (D < o.epsilon) v = o.xdog ? 1.f + std::tanh(o.phi * (D - o.epsilon)) : 0.f;
       t[x] = v;
@@ -69,26 +108,44 @@ cv::Mat lines(const StyleInput& in, const Guides& g, const LinesOptions& o, cons
     const cv::Rect ir = inner(rect, pr);
     const bool useGeometry = o.source != "image" && !g.geometry.empty();
     const bool useImage = o.source != "geometry" || g.geometry.empty();
-    if (useImage) T = dogTone(g.grey(pr), sigma, o)(ir).clone();
+    if (useImage) T = dogTone(g.grey(pr).clone(), ir, sigma, o);
     if (useGeometry) {
-      cv::Mat Tg = dogTone(g.geometry(pr), sigma, o)(ir);
-      if (T.empty()) T = Tg.clone();
+      cv::Mat Tg = dogTone(g.geometry(pr).clone(), ir, sigma, o);
+      if (T.empty()) T = Tg;
       else cv::min(T, Tg, T);
     }
   }
   const cv::Vec3f ink(o.ink.b * 255.f, o.ink.g * 255.f, o.ink.r * 255.f);
   const cv::Vec3f paper(o.paper.b * 255.f, o.paper.g * 255.f, o.paper.r * 255.f);
   cv::Mat out(rect.size(), CV_8UC3);
+  if (o.paperMix <= 0.f) {  // ink over plain paper: a table over the tone
+    cv::Vec3b lut[257];
+    for (int i = 0; i <= 256; ++i) {
+      const float tone = static_cast<float>(i) / 256.f;
+      for (int c = 0; c < 3; ++c) lut[i][c] = cv::saturate_cast<uchar>(ink[c] + tone * (paper[c] - ink[c]));
+    }
+    for (int y = 0; y < rect.height; ++y) {
+      const float* t = T.empty() ? nullptr : T.ptr<float>(y);
+      auto* d = out.ptr<cv::Vec3b>(y);
+      if (!t) {
+        for (int x = 0; x < rect.width; ++x) d[x] = lut[256];
+        continue;
+      }
+      for (int x = 0; x < rect.width; ++x) d[x] = lut[static_cast<int>(t[x] * 256.f + 0.5f)];
+    }
+    return out;
+  }
   for (int y = 0; y < rect.height; ++y) {
     const auto* src = in.image.ptr<cv::Vec3b>(rect.y + y) + rect.x;
     const float* t = T.empty() ? nullptr : T.ptr<float>(y);
     auto* d = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < rect.width; ++x) {
       const float tone = t ? t[x] : 1.f;
-      for (int c = 0; c < 3; ++c) {
-        const float bg = paper[c] + o.paperMix * (static_cast<float>(src[x][c]) - paper[c]);
-        d[x][c] = cv::saturate_cast<uchar>(ink[c] + tone * (bg - ink[c]));
-      }
+      cv::Vec3f bg = paper;
+      for (int c = 0; c < 3; ++c) bg[c] += o.paperMix * (static_cast<float>(src[x][c]) - paper[c]);
+      d[x] = cv::Vec3b(cv::saturate_cast<uchar>(ink[0] + tone * (bg[0] - ink[0])),
+                       cv::saturate_cast<uchar>(ink[1] + tone * (bg[1] - ink[1])),
+                       cv::saturate_cast<uchar>(ink[2] + tone * (bg[2] - ink[2])));
     }
   }
   return out;
@@ -166,7 +223,7 @@ int paddingPx(StyleKind k, const StyleSettings& s) {
     case StyleKind::Smooth: return static_cast<int>(std::ceil(4.f * s.smooth.sigmaPx)) + 1;
     case StyleKind::Bilateral: return s.bilateral.passes * (s.bilateral.diameterPx / 2 + 1);
     case StyleKind::Lines:
-      return static_cast<int>(std::ceil(4.f * s.lines.k * s.lines.sigmaPx)) + 1;
+      return static_cast<int>(std::ceil(3.f * s.lines.k * s.lines.sigmaPx)) + 1;
     case StyleKind::Quantize: return static_cast<int>(std::ceil(4.f * s.quantize.sigmaPx)) + 1;
   }
   return 0;
