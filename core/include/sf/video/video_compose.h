@@ -1,0 +1,73 @@
+// Chen et al., §VI (video): the composition applied frame by frame, with what the paper leaves
+// open — temporal coherence. The importance map of each frame is smoothed over time (an
+// exponential moving average), and the flicker of the map is measured with and without it.
+// The output keeps the input's audio stream (remuxed with FFmpeg's libavformat, not re-encoded).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "sf/base/result.h"
+#include "sf/compose/compose.h"
+
+namespace sf::video {
+
+// By extension: .mp4 .m4v .mov .avi .mkv .webm .mpg .mpeg .wmv .flv .ogv .ts
+bool looksLikeVideo(const std::filesystem::path& path);
+
+// Flicker of a map sequence: the mean absolute change per pixel between consecutive frames.
+double meanAbsChange(const cv::Mat& a, const cv::Mat& b);
+
+// I_s(t) = alpha I(t) + (1 - alpha) I_s(t - 1): alpha = 1 is no smoothing.
+class TemporalSmoother {
+ public:
+  explicit TemporalSmoother(float alpha) : alpha_(alpha) {}
+  const cv::Mat& push(const cv::Mat& importance);
+  void reset() { state_.release(); }
+
+ private:
+  float alpha_;
+  cv::Mat state_;
+};
+
+struct VideoComposeOptions {
+  compose::ComposeOptions compose;
+  float temporalAlpha = 0.3f;  // weight of the current frame's map (1 = no smoothing)
+  std::string fourcc = "mp4v"; // the video codec OpenCV's writer uses
+  // The importance map of one frame (CV_32F in [0, 1], the frame's size). Required.
+  std::function<Result<cv::Mat>(const cv::Mat& frame, int index)> importance;
+  std::function<void(long done, long total)> progress;  // optional
+};
+
+struct VideoReport {
+  int frames = 0;
+  double fps = 0;
+  bool audioKept = false;
+  double flickerRaw = 0;       // mean |I(t) - I(t-1)| of the per-frame maps
+  double flickerSmoothed = 0;  // the same for the smoothed maps the composition used
+};
+
+// Reads `input`, writes `output` (format from its extension) atomically: on any error no file
+// is left. A video without frames is an error.
+Result<VideoReport> composeVideo(const std::filesystem::path& input,
+                                 const std::filesystem::path& output,
+                                 const VideoComposeOptions& options);
+
+// What a media file holds (libavformat).
+struct StreamInfo {
+  int videoStreams = 0;
+  int audioStreams = 0;
+  double durationSec = 0;
+};
+Result<StreamInfo> probeStreams(const std::filesystem::path& path);
+
+// Writes `output` with the video stream of `videoOnly` and every audio stream of
+// `audioSource`, copying packets (no re-encoding).
+Status remuxWithAudio(const std::filesystem::path& videoOnly,
+                      const std::filesystem::path& audioSource,
+                      const std::filesystem::path& output, bool* audioKept = nullptr);
+
+}  // namespace sf::video

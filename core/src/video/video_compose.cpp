@@ -1,0 +1,108 @@
+// Chen et al., §VI: video composed frame by frame, with temporal smoothing of the importance
+// map (the paper leaves temporal coherence open, §VII) and a flicker measure.
+#include "sf/video/video_compose.h"
+
+#include <algorithm>
+
+#include <opencv2/videoio.hpp>
+
+#include "sf/base/atomic_file.h"
+#include "sf/base/strings.h"
+
+namespace sf::video {
+
+namespace fs = std::filesystem;
+
+bool looksLikeVideo(const fs::path& path) {
+  static const char* kExt[] = {".mp4", ".m4v", ".mov", ".avi", ".mkv", ".webm",
+                               ".mpg", ".mpeg", ".wmv", ".flv", ".ogv", ".ts"};
+  const std::string e = toLower(path.extension().string());
+  return std::any_of(std::begin(kExt), std::end(kExt), [&](const char* k) { return e == k; });
+}
+
+double meanAbsChange(const cv::Mat& a, const cv::Mat& b) {
+  if (a.empty() || b.empty() || a.size() != b.size()) return 0;
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  return cv::mean(d)[0];
+}
+
+const cv::Mat& TemporalSmoother::push(const cv::Mat& I) {
+  if (state_.empty() || state_.size() != I.size() || alpha_ >= 1.f) {
+    state_ = I.clone();
+  } else {
+    cv::addWeighted(I, alpha_, state_, 1.0 - alpha_, 0.0, state_);
+  }
+  return state_;
+}
+
+Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
+                                 const VideoComposeOptions& o) {
+  if (!o.importance) return Error{"video: no importance source given"};
+  if (!(o.temporalAlpha > 0.f && o.temporalAlpha <= 1.f))
+    return Error{"video: temporal smoothing alpha must lie in (0, 1]"};
+  std::error_code ec;
+  if (!fs::exists(input, ec)) return Error::at(input.string(), "no such file");
+  cv::VideoCapture cap(input.string());
+  if (!cap.isOpened()) return Error::at(input.string(), "cannot open as a video");
+  const double fps = cap.get(cv::CAP_PROP_FPS) > 0 ? cap.get(cv::CAP_PROP_FPS) : 25.0;
+  const long total = static_cast<long>(cap.get(cv::CAP_PROP_FRAME_COUNT));
+
+  VideoReport rep;
+  rep.fps = fps;
+  // The composed frames go to a video-only temp file; the audio is added by remuxing into the
+  // final (atomic) output.
+  fs::path silent = output;
+  silent.replace_filename("." + output.stem().string() + ".video-only.mp4");
+  struct Cleanup {
+    fs::path p;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove(p, e);
+    }
+  } cleanup{silent};
+
+  cv::VideoWriter writer;
+  TemporalSmoother smoother(o.temporalAlpha);
+  cv::Mat prevRaw, prevSmooth;
+  double sumRaw = 0, sumSmooth = 0;
+  cv::Mat frame;
+  while (cap.read(frame)) {
+    if (frame.empty()) break;
+    const int index = rep.frames;
+    auto raw = o.importance(frame, index);
+    if (!raw) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + raw.error().message);
+    const cv::Mat& I = smoother.push(*raw);
+    if (index > 0) {
+      sumRaw += meanAbsChange(*raw, prevRaw);
+      sumSmooth += meanAbsChange(I, prevSmooth);
+    }
+    prevRaw = raw->clone();
+    prevSmooth = I.clone();
+    auto c = compose::compose(frame, I, o.compose);
+    if (!c) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + c.error().message);
+    if (!writer.isOpened()) {
+      const std::string& f = o.fourcc;
+      if (f.size() != 4) return Error{"video: the codec must be a four-character code"};
+      if (!writer.open(silent.string(), cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, c->size()))
+        return Error::at(output.string(), "cannot open a video writer (" + f + ")");
+    }
+    writer.write(*c);
+    ++rep.frames;
+    if (o.progress) o.progress(rep.frames, std::max(total, static_cast<long>(rep.frames)));
+  }
+  if (rep.frames == 0) return Error::at(input.string(), "the video has no frames");
+  writer.release();
+  if (rep.frames > 1) {
+    rep.flickerRaw = sumRaw / (rep.frames - 1);
+    rep.flickerSmoothed = sumSmooth / (rep.frames - 1);
+  }
+  bool audio = false;
+  SF_TRY(produceFileAtomic(output, [&](const fs::path& tmp) {
+    return remuxWithAudio(silent, input, tmp, &audio);
+  }));
+  rep.audioKept = audio;
+  return rep;
+}
+
+}  // namespace sf::video
