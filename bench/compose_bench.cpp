@@ -56,8 +56,8 @@ cv::Mat naiveThree(const cv::Mat& img, const cv::Mat& I, const std::vector<float
   grey.convertTo(grey, CV_32F, 1.0 / 255);
   cv::GaussianBlur(grey, g1, cv::Size(), 1.2);
   cv::GaussianBlur(grey, g2, cv::Size(), 1.92);
-  cv::Mat D = g1 - 0.985 * g2;
-  cv::Mat ink = D < 0;
+  cv::Mat D = g1 - 0.98 * g2;
+  cv::Mat ink = D < -0.008;
   lines = cv::Mat(img.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   lines.setTo(cv::Scalar(20, 20, 20), ink);
   // Hat weights with matrix expressions (evenly spaced levels 1, 0.5, 0).

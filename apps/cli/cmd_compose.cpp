@@ -1,9 +1,254 @@
-#include "commands.h"
+// `stylefocus compose`: importance-driven composition of styles (Chen et al.) for a photo, a
+// video (audio kept) or a render's colour / normal / depth layers.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "cli_util.h"
+#include "commands.h"
+#include "sf/base/atomic_file.h"
+#include "sf/base/strings.h"
+#include "sf/compose/compose.h"
+#include "sf/importance/gradients.h"
+#include "sf/importance/map_io.h"
+#include "sf/importance/refine.h"
+#include "sf/importance/saliency.h"
+#include "sf/video/video_compose.h"
 
 namespace sf::cli {
-void addComposeCommand(CLI::App& app, int& exitCode) {
-  auto* cmd = app.add_subcommand("compose", "(under construction)");
-  cmd->callback([&exitCode] { exitCode = fail("'compose' is under construction"); });
+
+namespace {
+
+struct ComposeArgs {
+  std::string input, output;
+  std::string styles = "original,desaturate,lines";
+  std::string levels;
+  std::vector<std::string> importance{"saliency"};
+  std::string combine = "multiply";
+  std::string refine = "none";
+  std::string importanceOut, levelsOut;
+  std::vector<std::string> sets;
+  std::string normals, depth;
+  float centrePrior = 0.3f;
+  float temporalAlpha = 0.3f;
+};
+
+Result<cv::Mat> readImage(const std::string& path, int flags, const char* what) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return Error::at(path, std::string(what) + ": no such file");
+  cv::Mat m = cv::imread(path, flags);
+  if (m.empty()) return Error::at(path, std::string(what) + ": cannot read as an image");
+  if (m.rows == 0 || m.cols == 0) return Error::at(path, std::string(what) + ": zero-sized image");
+  return m;
 }
+
+cv::Mat to8Bit(const cv::Mat& m) {
+  if (m.depth() == CV_8U) return m;
+  cv::Mat o;
+  if (m.depth() == CV_16U) m.convertTo(o, CV_8U, 1.0 / 257);
+  else m.convertTo(o, CV_8U, 255.0);
+  return o;
+}
+
+// One --importance spec for a frame.
+struct ImportanceSpec {
+  std::string text;
+  std::string kind;  // saliency, radial/linear/symmetric, strokes, map
+  std::string arg;
+};
+
+Result<cv::Mat> importanceOf(const ImportanceSpec& s, const cv::Mat& image, const ComposeArgs& a,
+                             const std::vector<std::string>& styleNames,
+                             const std::vector<float>& levels) {
+  const std::string where = "--importance " + s.text;
+  if (s.kind == "saliency") {
+    importance::SaliencyOptions o;
+    auto model = importance::parseSaliencyModel(s.arg);
+    if (!model) return Error::at(where, model.error().message);
+    o.model = *model;
+    o.centrePrior = a.centrePrior;
+    auto r = importance::computeSaliency(image, o);
+    if (!r) return Error::at(where, r.error().message);
+    return r;
+  }
+  if (s.kind == "radial" || s.kind == "linear" || s.kind == "symmetric" || s.kind == "symmetrical") {
+    auto g = importance::parseGradient(s.text, image.size());
+    if (!g) return Error::at(where, g.error().message);
+    return importance::makeGradient(*g, image.size());
+  }
+  if (s.kind == "strokes") {
+    SF_ASSIGN(auto strokes, importance::loadStrokes(s.arg, styleNames, image.size()));
+    return importance::makeStrokeMap(strokes, levels, image.size());
+  }
+  if (s.kind == "map") return importance::loadImportanceMap(s.arg, image.size());
+  return Error::at(where, "unknown importance \"" + s.kind +
+                              "\" (saliency, radial:, linear:, symmetric:, strokes:FILE, map:FILE)");
+}
+
+Result<cv::Mat> frameImportance(const std::vector<ImportanceSpec>& specs, const cv::Mat& image,
+                                const ComposeArgs& a, const std::vector<std::string>& names,
+                                const std::vector<float>& levels, importance::CombineOp op,
+                                importance::RefineKind refine) {
+  cv::Mat I;
+  for (const auto& s : specs) {
+    SF_ASSIGN(cv::Mat m, importanceOf(s, image, a, names, levels));
+    if (I.empty()) I = m;
+    else {
+      SF_ASSIGN(I, importance::combineMaps(I, m, op));
+    }
+  }
+  if (refine != importance::RefineKind::None) {
+    auto r = importance::refine(refine, I, image);
+    if (!r) return Error::at("--refine", r.error().message);
+    I = *r;
+  }
+  return I;
+}
+
+int run(const ComposeArgs& a) {
+  // Styles, levels, parameters.
+  auto kinds = compose::parseStyleList(a.styles);
+  if (!kinds) return fail(kinds.error());
+  compose::ComposeOptions opt;
+  opt.styles = *kinds;
+  if (!a.levels.empty()) {
+    auto lv = compose::parseLevels(a.levels, opt.styles.size());
+    if (!lv) return fail(lv.error());
+    opt.levels = *lv;
+  }
+  const std::vector<float> levels = opt.levels.empty() ? compose::evenLevels(static_cast<int>(opt.styles.size())) : opt.levels;
+  for (const auto& s : a.sets) {
+    auto st = compose::setStyleParam(opt.settings, s);
+    if (!st) return fail("--set " + s + ": " + st.error().message);
+  }
+  std::vector<std::string> names;
+  for (auto k : opt.styles) names.emplace_back(compose::styleName(k));
+  auto op = importance::parseCombineOp(a.combine);
+  if (!op) return fail(Error::at("--combine", op.error().message));
+  auto refine = importance::parseRefine(a.refine);
+  if (!refine) return fail(Error::at("--refine", refine.error().message));
+  std::vector<ImportanceSpec> specs;
+  for (const auto& t : a.importance) {
+    ImportanceSpec s{t, toLower(t.substr(0, t.find(':'))), ""};
+    if (t.find(':') != std::string::npos) s.arg = t.substr(t.find(':') + 1);
+    specs.push_back(s);
+  }
+
+  // Video.
+  if (video::looksLikeVideo(a.input)) {
+    if (!a.normals.empty() || !a.depth.empty()) return fail("--normals/--depth apply to images, not video");
+    video::VideoComposeOptions vo;
+    vo.compose = opt;
+    vo.temporalAlpha = a.temporalAlpha;
+    vo.importance = [&](const cv::Mat& frame, int) {
+      return frameImportance(specs, frame, a, names, levels, *op, *refine);
+    };
+    std::unique_ptr<Progress> progress;
+    vo.progress = [&](long done, long total) {
+      if (!progress) progress = std::make_unique<Progress>("compose", total);
+      progress->update(done);
+    };
+    auto rep = video::composeVideo(a.input, a.output, vo);
+    if (progress) progress->finish();
+    if (!rep) return fail(rep.error());
+    std::fprintf(stderr, "%d frames at %.2f fps, audio %s; importance flicker %.4f raw, %.4f smoothed (alpha %.2f)\n",
+                 rep->frames, rep->fps, rep->audioKept ? "kept" : "none in the input", rep->flickerRaw,
+                 rep->flickerSmoothed, a.temporalAlpha);
+    std::printf("%s\n", a.output.c_str());
+    return 0;
+  }
+
+  // Image (or a render's layers).
+  auto img = readImage(a.input, cv::IMREAD_UNCHANGED, "input");
+  if (!img) return fail(img.error());
+  compose::StyleInput in;
+  in.image = to8Bit(*img);
+  if (in.image.channels() == 4) cv::cvtColor(in.image, in.image, cv::COLOR_BGRA2BGR);
+  if (in.image.channels() == 1) cv::cvtColor(in.image, in.image, cv::COLOR_GRAY2BGR);
+  if (!a.normals.empty()) {
+    auto n = readImage(a.normals, cv::IMREAD_UNCHANGED, "--normals");
+    if (!n) return fail(n.error());
+    in.normals = n->channels() == 4 ? cv::Mat() : *n;
+    if (n->channels() == 4) cv::cvtColor(*n, in.normals, cv::COLOR_BGRA2BGR);
+    if (in.normals.depth() == CV_16U) in.normals.convertTo(in.normals, CV_8U, 1.0 / 257);
+  }
+  if (!a.depth.empty()) {
+    auto d = importance::loadImportanceMap(a.depth, in.image.size());  // any range -> [0, 1]
+    if (!d) return fail(Error::at("--depth", d.error().message));
+    in.depth = *d;
+  }
+  if ((!in.normals.empty() || !in.depth.empty()) && opt.settings.lines.source == "image")
+    opt.settings.lines.source = "both";
+  auto I = frameImportance(specs, in.image, a, names, levels, *op, *refine);
+  if (!I) return fail(I.error());
+  auto out = compose::compose(in, *I, opt);
+  if (!out) return fail(out.error());
+  // Write everything only once everything has succeeded.
+  std::vector<uchar> bytes;
+  try {
+    const std::string ext = std::filesystem::path(a.output).extension().string();
+    if (ext.empty() || !cv::imencode(ext, *out, bytes)) return fail(Error::at(a.output, "unknown image format (use .png or .jpg)"));
+  } catch (const cv::Exception&) {
+    return fail(Error::at(a.output, "unknown image format (use .png or .jpg)"));
+  }
+  if (!a.importanceOut.empty()) {
+    auto st = importance::saveImportanceMap(a.importanceOut, *I);
+    if (!st) return fail(st.error());
+  }
+  if (!a.levelsOut.empty()) {
+    std::vector<uchar> vb;
+    cv::imencode(".png", compose::visualizeLevels(*I, levels), vb);
+    auto st = writeFileAtomic(a.levelsOut, std::span<const std::uint8_t>(vb.data(), vb.size()));
+    if (!st) return fail(st.error());
+  }
+  auto st = writeFileAtomic(a.output, std::span<const std::uint8_t>(bytes.data(), bytes.size()));
+  if (!st) return fail(st.error());
+  std::printf("%s\n", a.output.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addComposeCommand(CLI::App& app, int& exitCode) {
+  auto args = std::make_shared<ComposeArgs>();
+  auto* cmd = app.add_subcommand(
+      "compose",
+      "Importance-driven composition of styles (Chen et al.) for a photo, a video or a render");
+  cmd->footer(
+      "Importance (one or more, combined with --combine):\n"
+      "  saliency[:bms|spectral]        Boolean Map Saliency (default) or spectral residual, with a\n"
+      "                                 centre prior (--centre-prior)\n"
+      "  radial:X0,Y0,X1,Y1             eq. 4 (also linear: eq. 5, symmetric: eq. 6); pixels, or\n"
+      "                                 fractions of width/height when all four lie in [0, 1]\n"
+      "  strokes:FILE.json              circles tagged with styles, eq. 7:\n"
+      "                                 {\"strokes\": [{\"style\": \"lines\", \"circles\": [[x, y, r], ...]}]}\n"
+      "  map:FILE                       8/16-bit PNG, EXR or PFM (e.g. the E(p) of a 3D render)\n"
+      "Styles: original, desaturate, enhance, smooth, bilateral, lines, quantize\n"
+      "        (their parameters: `stylefocus params`, set with --set key=value)\n\n"
+      "Examples:\n"
+      "  stylefocus compose photo.jpg -o out.png\n"
+      "  stylefocus compose photo.jpg -o out.png --styles original,desaturate,lines \\\n"
+      "      --importance radial:0.5,0.4,0.9,0.9 --levels 1,0.6,0\n"
+      "  stylefocus compose photo.jpg -o out.png --importance saliency --importance radial:0.5,0.5,1,1 \\\n"
+      "      --refine cbf --importance-out map.png --set lines.xdog=true\n"
+      "  stylefocus compose clip.mp4 -o styled.mp4 --styles enhance,original,desaturate,bilateral,lines\n"
+      "  stylefocus compose render.png --normals normals.png --depth depth.exr -o out.png \\\n"
+      "      --importance map:emphasis.pfm");
+  cmd->add_option("input", args->input, "image or video to compose")->required();
+  cmd->add_option("-o,--output", args->output, "output image (.png, .jpg) or video (.mp4, .mkv, ...)")->required();
+  cmd->add_option("--styles", args->styles, "comma-separated styles, most important first")->capture_default_str();
+  cmd->add_option("--levels", args->levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
+  cmd->add_option("--importance", args->importance, "importance source (repeatable; see below)")->capture_default_str();
+  cmd->add_option("--combine", args->combine, "how several importance maps combine: multiply, min, max, mean")->capture_default_str();
+  cmd->add_option("--refine", args->refine, "refine the map against the image: none, cbf (eq. 2), segments (eq. 3)")->capture_default_str();
+  cmd->add_option("--importance-out", args->importanceOut, "also save the importance map (.png 16-bit, .exr, .pfm)");
+  cmd->add_option("--levels-out", args->levelsOut, "also save the map coloured per style (as the paper's Fig. 3)");
+  cmd->add_option("--set", args->sets, "style parameter key=value (repeatable), e.g. lines.sigma_px=1.5");
+  cmd->add_option("--normals", args->normals, "a render's normal layer (lines from geometry)");
+  cmd->add_option("--depth", args->depth, "a render's depth layer (lines from geometry)");
+  cmd->add_option("--centre-prior", args->centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
+  cmd->add_option("--temporal-alpha", args->temporalAlpha,
+                  "video: weight of the current frame's map in its moving average (1 = no smoothing)")->capture_default_str();
+  cmd->callback([args, &exitCode] { exitCode = run(*args); });
+}
+
 }  // namespace sf::cli

@@ -152,6 +152,7 @@ Result<cv::Mat> computeSaliency(const cv::Mat& image, const SaliencyOptions& o) 
     S = S.mul((1.f - o.centrePrior) + o.centrePrior * G);
   }
   if (o.equalize) cv::normalize(S, S, 0, 1, cv::NORM_MINMAX);
+  if (o.gamma > 0.f && o.gamma != 1.f) cv::pow(S, o.gamma, S);
   cv::Mat out;
   if (S.size() == image.size()) out = S;
   else cv::resize(S, out, image.size(), 0, 0, cv::INTER_LINEAR);

@@ -43,6 +43,7 @@ TEST_P(SaliencyModels, SalientObjectGetsMoreMassThanUniformBackground) {
   SaliencyOptions o;
   o.model = GetParam();
   o.centrePrior = 0.f;
+  o.gamma = 1.f;  // the model's own prediction, before shaping it into an importance map
   auto S = computeSaliency(img, o);
   ASSERT_TRUE(S.ok()) << S.error().message;
   ASSERT_EQ(S->size(), img.size());
@@ -94,7 +95,9 @@ TEST(Saliency, PhotoMassConcentratesOnFewPixels) {
   SF_REQUIRE_SHARED_ASSET(path, "images/skimage_coffee.png");
   cv::Mat img = cv::imread(path.string());
   ASSERT_FALSE(img.empty());
-  auto S = computeSaliency(img);
+  SaliencyOptions o;
+  o.gamma = 1.f;
+  auto S = computeSaliency(img, o);
   ASSERT_TRUE(S.ok());
   // The brightest quarter of the map holds well over a quarter of its mass.
   cv::Mat v = S->reshape(1, 1).clone();

@@ -51,8 +51,8 @@ Result<std::vector<StyleKind>> parseStyleList(const std::string& text,
   X(float, sigmaPx, "lines.sigma_px", 1.2f, 0, 5, "px",                                         \
     "DoG centre sigma at full weight; scales with the weight, so lines thin out")               \
   X(float, k, "lines.k", 1.6f, 1.1f, 5, "", "surround sigma = k * centre sigma")              \
-  X(float, tau, "lines.tau", 0.985f, 0.8f, 1, "", "DoG sensitivity: D = G_s - tau * G_ks")   \
-  X(float, epsilon, "lines.epsilon", 0.f, -0.2f, 0.2f, "", "threshold on D (line where D < epsilon)") \
+  X(float, tau, "lines.tau", 0.98f, 0.8f, 1, "", "DoG sensitivity: D = G_s - tau * G_ks")   \
+  X(float, epsilon, "lines.epsilon", -0.008f, -0.2f, 0.2f, "", "threshold on D (line where D < epsilon)") \
   X(bool, xdog, "lines.xdog", false, 0, 1, "",                                                  \
     "XDoG soft threshold 1 + tanh(phi (D - epsilon)) instead of a hard one")                    \
   X(float, phi, "lines.phi", 40.f, 1, 500, "", "XDoG sharpness of the soft threshold")          \

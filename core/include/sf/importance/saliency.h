@@ -30,6 +30,7 @@ struct SaliencyOptions {
   float centrePrior = 0.3f;   // 0 = none, 1 = saliency fully multiplied by the centre Gaussian
   float centreSigma = 0.35f;  // of the centre Gaussian, as a fraction of width and height
   bool equalize = true;       // stretch the result to span [0, 1]
+  float gamma = 0.6f;         // then I^gamma: below 1 lifts the weaker salient regions
 };
 
 // I(x) in [0, 1], CV_32F, the image's size. The image is 8-bit BGR (1 or 4 channels converted).
