@@ -8,6 +8,18 @@ set(SF_GL_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/blur.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/composite.frag
 )
+set(SF_GL_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/context.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/shader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gpu_scene.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
+)
+# The line renderer (item buffer, priority buffer, strips) appends its own sources and shaders.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)
+endif()
+
 string(REPLACE ";" "|" SF_GL_SHADER_ARG "${SF_GL_SHADERS}")
 set(SF_GL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
 add_custom_command(
@@ -17,14 +29,7 @@ add_custom_command(
   DEPENDS ${SF_GL_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
   COMMENT "Embedding GLSL shaders" VERBATIM)
 
-add_library(sf_gl STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/context.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/shader.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/gpu_scene.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
-  ${SF_GL_EMBEDDED}
-)
+add_library(sf_gl STATIC ${SF_GL_SOURCES} ${SF_GL_EMBEDDED})
 add_library(sf::gl ALIAS sf_gl)
 target_compile_features(sf_gl PUBLIC cxx_std_20)
 target_include_directories(sf_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

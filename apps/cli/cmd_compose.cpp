@@ -196,7 +196,9 @@ int run(const ComposeArgs& a) {
   }
   if (!a.levelsOut.empty()) {
     std::vector<uchar> vb;
-    cv::imencode(".png", compose::visualizeLevels(*I, levels), vb);
+    const std::string ext = std::filesystem::path(a.levelsOut).extension().string();
+    if (ext.empty() || !cv::imencode(ext, compose::visualizeLevels(*I, levels), vb))
+      return fail(Error::at(a.levelsOut, "unknown image format (use .png or .jpg)"));
     auto st = writeFileAtomic(a.levelsOut, std::span<const std::uint8_t>(vb.data(), vb.size()));
     if (!st) return fail(st.error());
   }

@@ -232,7 +232,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--set", a->set, "Override a style parameter, key=value (repeatable; see `stylefocus params`)");
   cmd->add_option("--camera", a->camera, "Explicit camera EX,EY,EZ,TX,TY,TZ[,FOV_DEG] (default: automatic 3/4 view)");
   cmd->add_option("--up", a->up, "Override the model's up axis")->check(CLI::IsMember({"x", "y", "z"}));
-  cmd->add_option("--msaa", a->msaa, "Anti-aliasing samples (1 = off)");
+  cmd->add_option("--msaa", a->msaa, "MSAA samples for anti-aliasing; 1 = FXAA instead (default 4 for stills)");
   cmd->add_option("--emphasis-out", a->emphasisOut, "Also write E(p) as a float image (.pfm or .exr) and as an 8-bit .png beside it");
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");

@@ -22,18 +22,63 @@ uniform float uWeakestE;
 uniform float uPaperOpacity;
 uniform vec2 uPaperScale;    // uv -> paper tiles
 uniform int uHasPaper;
+uniform int uFxaa;           // 1: anti-alias the sharp level (used when the geometry had no MSAA)
+uniform vec2 uTexel;         // 1 / full-res size
 
 layout(location = 0) out vec4 oColour;
 
-vec4 level(int i) {
-  if (i <= 0) return texture(uLevel0, vUv);
-  if (i == 1) return texture(uLevel1, vUv);
-  if (i == 2) return texture(uLevel2, vUv);
-  return texture(uLevel3, vUv);
+// Cubic B-spline upsampling from 4 bilinear fetches (Sigg & Hadwiger, GPU Gems 2, ch. 20):
+// bilinear upsampling of the low-resolution levels leaves kinks at texel centres that read as
+// blocks and make sharpness non-monotonic between levels.
+vec4 textureBSpline(sampler2D tex, vec2 uv) {
+  vec2 size = vec2(textureSize(tex, 0));
+  vec2 p = uv * size - 0.5;
+  vec2 f = fract(p);
+  vec2 f2 = f * f, f3 = f2 * f;
+  vec2 w0 = (1.0 - 3.0 * f + 3.0 * f2 - f3) / 6.0;
+  vec2 w1 = (4.0 - 6.0 * f2 + 3.0 * f3) / 6.0;
+  vec2 w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0;
+  vec2 w3 = f3 / 6.0;
+  vec2 g0 = w0 + w1, g1 = w2 + w3;
+  vec2 h0 = (w1 / g0) - 0.5 + (floor(p) + 0.5), h1 = (w3 / g1) + 1.5 + (floor(p) + 0.5);
+  h0 /= size;
+  h1 /= size;
+  return g0.y * (g0.x * texture(tex, vec2(h0.x, h0.y)) + g1.x * texture(tex, vec2(h1.x, h0.y))) +
+         g1.y * (g0.x * texture(tex, vec2(h0.x, h1.y)) + g1.x * texture(tex, vec2(h1.x, h1.y)));
+}
+
+vec4 level(int i, vec4 sharp) {
+  if (i <= 0) return sharp;
+  if (i == 1) return textureBSpline(uLevel1, vUv);
+  if (i == 2) return textureBSpline(uLevel2, vUv);
+  return textureBSpline(uLevel3, vUv);
+}
+
+// FXAA (after Lottes 2009, the 'console' variant): blend along the local edge direction found
+// from the luma of the four diagonal neighbours. Runs on the premultiplied sharp image, so
+// silhouettes against the paper are smoothed too.
+vec4 fxaa(vec2 uv) {
+  vec4 cM = texture(uLevel0, uv);
+  float lNW = luminance(texture(uLevel0, uv + vec2(-1.0, 1.0) * uTexel).rgb);
+  float lNE = luminance(texture(uLevel0, uv + vec2(1.0, 1.0) * uTexel).rgb);
+  float lSW = luminance(texture(uLevel0, uv + vec2(-1.0, -1.0) * uTexel).rgb);
+  float lSE = luminance(texture(uLevel0, uv + vec2(1.0, -1.0) * uTexel).rgb);
+  float lM = luminance(cM.rgb);
+  float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
+  float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
+  if (lMax - lMin < max(0.03, lMax * 0.1)) return cM;
+  vec2 dir = vec2(-((lNW + lNE) - (lSW + lSE)), (lNW + lSW) - (lNE + lSE));
+  float reduce = max((lNW + lNE + lSW + lSE) * 0.03125, 1.0 / 128.0);
+  float rcpMin = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * rcpMin, vec2(-8.0), vec2(8.0)) * uTexel;
+  vec4 a = 0.5 * (texture(uLevel0, uv + dir * (1.0 / 3.0 - 0.5)) + texture(uLevel0, uv + dir * (2.0 / 3.0 - 0.5)));
+  vec4 b = a * 0.5 + 0.25 * (texture(uLevel0, uv - dir * 0.5) + texture(uLevel0, uv + dir * 0.5));
+  float lB = luminance(b.rgb);
+  return (lB < lMin || lB > lMax) ? a : b;
 }
 
 void main() {
-  vec4 c0 = texture(uLevel0, vUv);
+  vec4 c0 = uFxaa != 0 ? fxaa(vUv) : texture(uLevel0, vUv);
   float e0 = texture(uEmph0, vUv).r;
   vec4 e3 = texture(uEmph3, vUv);
   float Ebg = e3.g > 0.01 ? e3.r / e3.g : uWeakestE;  // near a blurred edge: its emphasis
@@ -42,7 +87,7 @@ void main() {
   float radius = transferFn(uBlur, E);
   float t = clamp(radius / uLevelRadiusPx, 0.0, 3.0);
   int i = int(floor(t));
-  vec4 c = i >= 3 ? level(3) : mix(level(i), level(i + 1), t - float(i));
+  vec4 c = i >= 3 ? level(3, c0) : mix(level(i, c0), level(i + 1, c0), t - float(i));
 
   vec3 rgb = c.a > 1e-4 ? c.rgb / c.a : uBackground;
   rgb = mix(rgb, vec3(luminance(rgb)), transferFn(uDesaturation, E));

@@ -38,7 +38,9 @@ struct ColourRenderer::Targets {
   std::unique_ptr<Framebuffer> geometry;  // MSAA: colour RGBA8, emphasis RG16F
   std::unique_ptr<Framebuffer> resolved;  // 1 sample, same formats
   std::unique_ptr<Framebuffer> half[kLevels + 1];  // [0] = downsampled, [1..3] blurred levels
-  std::unique_ptr<Framebuffer> scratch;   // ping-pong for separable passes
+  std::unique_ptr<Framebuffer> quarter;   // level 1 downsampled again, source of levels 2, 3
+  std::unique_ptr<Framebuffer> scratch;   // ping-pong for separable passes (half res)
+  std::unique_ptr<Framebuffer> scratchQ;  // the same at quarter res
   std::unique_ptr<Framebuffer> output;    // RGBA8 final
   std::unique_ptr<Framebuffer> aux;       // 1 sample: colour, E (RG32F), position, id
 };
@@ -79,9 +81,19 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   t.msaa = msaa;
   t.geometry = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, true, msaa);
   t.resolved = msaa > 1 ? std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, false, 1) : nullptr;
+  // Level 1 (radius 8/3 px) at half resolution, levels 2 and 3 at quarter resolution: a blurred
+  // image holds no detail above its cut-off, and llvmpipe pays per texel. 8-bit storage: the
+  // levels are blended and quantised to 8 bits at the end anyway.
+  const std::vector<GLenum> fmt{GL_RGBA8, GL_RG8};
   int hw = std::max(1, (w + 1) / 2), hh = std::max(1, (h + 1) / 2);
-  for (auto& f : t.half) f = std::make_unique<Framebuffer>(hw, hh, std::vector<GLenum>{GL_RGBA16F, GL_RG16F}, false, 1);
-  t.scratch = std::make_unique<Framebuffer>(hw, hh, std::vector<GLenum>{GL_RGBA16F, GL_RG16F}, false, 1);
+  int qw = std::max(1, (hw + 1) / 2), qh = std::max(1, (hh + 1) / 2);
+  t.half[0] = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
+  t.half[1] = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
+  t.quarter = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
+  t.half[2] = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
+  t.half[3] = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
+  t.scratch = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
+  t.scratchQ = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
   t.output = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8}, false, 1);
   return t;
 }
@@ -165,6 +177,15 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   };
   const float zero[4] = {0, 0, 0, 0};
 
+  auto lap = [&, last = t0](double& into) mutable {
+    if (!spec.timeStages) return;
+    glFinish();
+    auto now = std::chrono::steady_clock::now();
+    into = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+  };
+  ColourFrame out;
+
   // --- 1. geometry pass ---
   T.geometry->bind();
   T.geometry->drawBuffers({0, 1});
@@ -180,6 +201,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     T.resolved->drawBuffers({0, 1});
     sharp = T.resolved.get();
   }
+  lap(out.geometryMs);
 
   // --- 2. blur pyramid (half resolution) ---
   glDisable(GL_DEPTH_TEST);
@@ -195,21 +217,28 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   };
   if (blurs) {
     pass(*down_, *T.half[0], sharp->colour(0).id(), sharp->colour(1).id());
-    const float hw = static_cast<float>(T.half[0]->width()), hh = static_cast<float>(T.half[0]->height());
-    float prevSigma = 0.5f;  // the 2×2 box of the downsample
-    for (int k = 1; k <= kLevels; ++k) {
-      // Level k has radius k * 8/3 px at 720 lines; sigma = radius / 2, halved for half res.
-      float sigma = (static_cast<float>(k) * kMaxBlurPx / kLevels) * scale * 0.5f * 0.5f;
-      float inc = std::sqrt(std::max(sigma * sigma - prevSigma * prevSigma, 0.09f));
-      prevSigma = std::max(sigma, prevSigma);
-      const Framebuffer& src = *T.half[k - 1];
-      blur_->set("uSigma", inc);
-      blur_->set("uDirection", glm::vec2(1.f / hw, 0.f));
-      pass(*blur_, *T.scratch, src.colour(0).id(), src.colour(1).id());
-      blur_->set("uDirection", glm::vec2(0.f, 1.f / hh));
-      pass(*blur_, *T.half[k], T.scratch->colour(0).id(), T.scratch->colour(1).id());
-    }
+    // Sigma of level k in full-res px: radius k * 8/3 at 720 lines, sigma = radius / 2. Each level
+    // blurs the previous one by the missing variance (sigma^2 adds under convolution); the
+    // downsamples themselves contribute about half a texel of their resolution.
+    auto sigmaFull = [&](int k) { return static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f; };
+    auto separable = [&](const Framebuffer& src, const Framebuffer& tmp, const Framebuffer& dst, float sigmaTexels) {
+      blur_->set("uSigma", std::max(sigmaTexels, 0.3f));
+      blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src.width()), 0.f));
+      pass(*blur_, tmp, src.colour(0).id(), src.colour(1).id());
+      blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src.height())));
+      pass(*blur_, dst, tmp.colour(0).id(), tmp.colour(1).id());
+    };
+    auto missing = [](float want, float have) { return std::sqrt(std::max(want * want - have * have, 0.f)); };
+    float have = 1.0f;  // full-res px of blur from the 2x2 downsample
+    separable(*T.half[0], *T.scratch, *T.half[1], missing(sigmaFull(1), have) / 2.f);
+    have = std::max(have, sigmaFull(1));
+    pass(*down_, *T.quarter, T.half[1]->colour(0).id(), T.half[1]->colour(1).id());
+    have = std::sqrt(have * have + 4.f);  // a 2x2 box at half res
+    separable(*T.quarter, *T.scratchQ, *T.half[2], missing(sigmaFull(2), have) / 4.f);
+    have = std::max(have, sigmaFull(2));
+    separable(*T.half[2], *T.scratchQ, *T.half[3], missing(sigmaFull(3), have) / 4.f);
   }
+  lap(out.blurMs);
 
   // --- 3. composite ---
   const Program& cp = *composite_;
@@ -219,6 +248,8 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   cp.set("uBlur", blurTf * glm::vec4(1, 1, scale, scale));
   cp.set("uLevelRadiusPx", kMaxBlurPx / kLevels * scale);
   cp.set("uBackground", st.background);
+  cp.set("uFxaa", spec.fxaa && msaa == 1 ? 1 : 0);
+  cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
   cp.set("uWeakestE", std::min(st.e0, st.e1));
   GLuint paper = paperTexture(st.paperTexture);
   cp.set("uHasPaper", paper ? 1 : 0);
@@ -233,10 +264,11 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   glBindTextureUnit(5, blurs ? T.half[kLevels]->colour(1).id() : sharp->colour(1).id());
   if (paper) glBindTextureUnit(6, paper);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  lap(out.compositeMs);
 
-  ColourFrame out;
   cv::Mat rgba = readTexture(T.output->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
   cv::cvtColor(rgba, out.image, cv::COLOR_RGBA2BGR);
+  lap(out.readbackMs);
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   if (spec.readEmphasis) {

@@ -52,7 +52,38 @@ namespace sf::style {
   X(std::string, paperTexture, "paper.texture", "cold-press", "none|cold-press|rough|smooth", 0, "", \
     "procedural paper texture")                                                                   \
   X(float, paperOpacity, "paper.opacity", 0.35f, 0, 1, "", "how strongly the paper grain shows")  \
-  X(float, paperScale, "paper.scale", 1.f, 0.25f, 4, "", "paper grain size (1 = natural at 720 lines)")
+  X(float, paperScale, "paper.scale", 1.f, 0.25f, 4, "", "paper grain size (1 = natural at 720 lines)") \
+  /* Lines (§3.2–3.3): which feature lines, and the five line effects as transfer functions. */  \
+  X(bool, linesEnabled, "lines.enabled", true, 0, 0, "", "draw feature lines over the colour image") \
+  X(glm::vec3, lineColour, "lines.colour", glm::vec3(0.12f, 0.11f, 0.10f), 0, 0, "rgb", "line colour") \
+  X(float, creaseAngleDeg, "lines.crease_angle_deg", 35.f, 1, 179, "deg",                          \
+    "dihedral angle above which an edge is a crease")                                             \
+  X(bool, drawCreases, "lines.creases", true, 0, 0, "", "draw crease edges")                       \
+  X(bool, drawBoundaries, "lines.boundaries", true, 0, 0, "", "draw boundary edges")               \
+  X(bool, drawBorders, "lines.borders", true, 0, 0, "", "draw borders between components and materials") \
+  X(bool, drawAuthored, "lines.authored", true, 0, 0, "", "draw line primitives authored in the file") \
+  X(bool, drawSilhouettes, "lines.silhouettes", true, 0, 0, "", "draw silhouette edges (per view)") \
+  X(std::string, linePriority, "lines.priority", "length", "length|silhouettes-first", 0, "",       \
+    "path priority in the priority buffer: 3D length (§3.3), or silhouettes and boundaries first") \
+  X(float, sampleSpacingPx, "lines.sample_spacing_px", 2.f, 0.5f, 8, "px",                        \
+    "screen spacing of the visibility samples along each path (at 720 lines)")                    \
+  X(int, densityWindowPx, "lines.density_window_px", 5, 3, 15, "px",                              \
+    "the w x w window that measures each sample's degree of visibility (§3.3)")                   \
+  X(bool, lineHysteresis, "lines.hysteresis", true, 0, 0, "",                                      \
+    "remember each path's visibility between frames to stop popping (beyond the paper)")          \
+  X(Transfer, lineDensity, "line_density", Transfer(0.f, 1.f, 9.f, 1.5f), 0.5, 24, "px",           \
+    "density: a line's width in the priority buffer; wide where emphasis is low thins neighbours") \
+  X(Transfer, lineWidth, "line_width", Transfer(0.f, 1.f, 0.8f, 2.0f), 0, 8, "px", "stroke width")  \
+  X(Transfer, lineOpacity, "line_opacity", Transfer(0.f, 1.f, 0.35f, 1.f), 0, 1, "",               \
+    "stroke opacity (multiplied by the degree of visibility v)")                                   \
+  X(Transfer, lineTexture, "line_texture", Transfer(0.f, 1.f, 1.f, 0.f), 0, 1, "",                 \
+    "blend between lines.texture_strong (0) and lines.texture_weak (1)")                           \
+  X(Transfer, lineOvershoot, "line_overshoot", Transfer(0.f, 1.f, 0.f, 0.f), 0, 40, "px",          \
+    "extend path ends by this length (the blueprint look)")                                        \
+  X(std::string, lineTextureStrong, "lines.texture_strong", "ink", "solid|ink|pencil|chalk|charcoal|dashed", 0, "", \
+    "stroke texture at strong emphasis")                                                           \
+  X(std::string, lineTextureWeak, "lines.texture_weak", "pencil", "solid|ink|pencil|chalk|charcoal|dashed", 0, "", \
+    "stroke texture at weak emphasis")
 
 struct Style {
 #define SF_STYLE_FIELD_(type, member, key, def, lo, hi, unit, help) type member = def;

@@ -33,10 +33,13 @@ struct ColourFrameSpec {
   std::vector<glm::vec3> componentColours;  // one per component (style::componentColours)
   int width = 1280;
   int height = 720;
-  int msaa = 4;            // samples for anti-aliasing (1 = off)
+  // Anti-aliasing: MSAA samples (1 = none), or FXAA in the composite (cheap; llvmpipe pays
+  // about 3.5x for 4x MSAA on a 250K-triangle frame). FXAA applies only when msaa == 1.
+  int msaa = 1;
+  bool fxaa = true;
   bool readEmphasis = false;  // fill ColourFrame::emphasis
   bool readAux = false;       // fill positions, ids and exactEmphasis (extra 1-sample pass)
-  bool readColourLayer = false;  // fill ColourFrame::colourPremultiplied (for line overlays)
+  bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
 };
 
 struct ColourFrame {
@@ -46,7 +49,9 @@ struct ColourFrame {
   cv::Mat exactEmphasis;  // CV_32F, aux pass: E at pixel centres, NaN on the background
   cv::Mat positions;      // CV_32FC3, aux pass: world position at pixel centres
   cv::Mat ids;            // CV_32S, aux pass: component + 1, 0 on the background
-  double milliseconds = 0;  // GPU work of the colour pass, glFinish'ed
+  double milliseconds = 0;  // the whole colour pass including read-back, glFinish'ed
+  // Stage times (filled when ColourFrameSpec::timeStages; each stage ends with glFinish).
+  double geometryMs = 0, blurMs = 0, compositeMs = 0, readbackMs = 0;
 };
 
 class ColourRenderer {

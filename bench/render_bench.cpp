@@ -1,0 +1,81 @@
+// Scene load and colour pass for the 247K-triangle city at 1280×720 (issue: foundation).
+#include <cstdlib>
+#include <filesystem>
+
+#include "bench_support.h"
+#include "sf/base/paths.h"
+#include "sf/focus/focus.h"
+#include "sf/gl/colour_renderer.h"
+#include "sf/gl/context.h"
+#include "sf/scene/camera.h"
+#include "sf/scene/load_model.h"
+#include "sf/style/palette.h"
+#include "sf/style/style.h"
+
+using namespace sf;
+
+SF_BENCH("city") {
+  auto path = bench::sharedAsset("models/architecture/0ad_napata_city_247k.obj");
+  if (path.empty()) {
+    r.skip("city.*", "../shared/assets absent");
+    return;
+  }
+  bench::resetPeakMemory();
+  // Cold import (no cache) once, then the cached load as the figure users see after the first run.
+  scene::LoadOptions cold;
+  cold.useCache = false;
+  double coldMs = bench::medianMs([&] { (void)scene::loadModel(path, cold); }, 1, 0);
+  std::filesystem::path cache = std::filesystem::temp_directory_path() / "stylefocus-bench-cache";
+  ::setenv("STYLEFOCUS_CACHE", cache.c_str(), 1);
+  (void)scene::loadModel(path);  // fills the cache
+  Result<scene::Scene> s = Error{""};
+  double warmMs = bench::medianMs([&] { s = scene::loadModel(path); }, 5, 0);
+  r.report("city.load", warmMs, "ms", "target <= 1000 (processed-scene cache; Blender 3.4: 220)");
+  r.report("city.load_uncached", coldMs, "ms", "Assimp import, first run only");
+  if (!s.ok()) return;
+
+  auto ctx = gl::createHeadlessContext();
+  if (!ctx) {
+    r.skip("city.colour_pass", ctx.error().message);
+    return;
+  }
+  auto ren = gl::ColourRenderer::create();
+  if (!ren) {
+    r.skip("city.colour_pass", ren.error().message);
+    return;
+  }
+  (*ren)->setScene(*s);
+  const int W = 1280, H = 720;
+  gl::ColourFrameSpec spec;
+  spec.camera = scene::frameBounds(s->bounds, static_cast<float>(W) / H);
+  auto st = style::resolveStyle("watercolor");
+  spec.style = st.ok() ? *st : style::Style{};
+  spec.width = W;
+  spec.height = H;
+  spec.componentColours = style::componentColours(*s, spec.style, {});
+  focus::Focus f;
+  f.model = focus::FocusModel::Point2D;
+  f.point2d = {0.3f, 0.5f};
+  spec.focus = *focus::makeFocusFrame(f, *s, spec.camera, W, H);
+  spec.msaa = 1;  // the interactive setting: FXAA
+  double ms = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
+  r.report("city.colour_pass", ms, "ms", "target <= 60 (FXAA, blur on, incl. read-back)");
+  spec.msaa = 1;
+  spec.timeStages = true;
+  auto staged = (*ren)->render(spec);
+  spec.timeStages = false;
+  if (staged.ok()) {
+    r.report("city.colour_pass.geometry", staged->geometryMs, "ms", "stage: draw + MSAA resolve");
+    r.report("city.colour_pass.blur", staged->blurMs, "ms", "stage: half-res pyramid");
+    r.report("city.colour_pass.composite", staged->compositeMs, "ms", "stage: effects + paper");
+    r.report("city.colour_pass.readback", staged->readbackMs, "ms", "stage: glReadPixels + RGBA->BGR");
+  }
+  spec.msaa = 4;
+  double ms4 = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);
+  r.report("city.colour_pass_msaa4", ms4, "ms", "the same with 4x MSAA (the CLI's still default)");
+  spec.msaa = 1;
+  spec.style.blur = Transfer(0, 1, 0, 0);
+  double msNoBlur = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
+  r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");
+  r.report("city.peak_memory", bench::peakMemoryMB(), "MB", "whole process, load + render");
+}
