@@ -41,43 +41,43 @@ cv::Mat radialImportance(const cv::Size& size) {
 }
 
 // The naive blend of the paper's three styles with global OpenCV calls: each style over the
-// whole image with a fixed kernel, then the eq. 8 weights.
-cv::Mat naiveThree(const cv::Mat& img, const cv::Mat& I, const std::vector<float>& E) {
-  cv::Mat lab, des;
-  cv::cvtColor(img, lab, cv::COLOR_BGR2Lab);
+// whole image with a fixed kernel, then the eq. 8 weights. Buffers persist between runs (OpenCV
+// reuses a destination of the right size), so the reference does not pay for fresh pages.
+struct Naive {
+  cv::Mat lab, des, grey, g1, g2, D, ink, lines, w[3], wc, a, b, acc, out;
   std::vector<cv::Mat> ch;
-  cv::split(lab, ch);
-  ch[1].setTo(128);
-  ch[2].setTo(128);
-  cv::merge(ch, lab);
-  cv::cvtColor(lab, des, cv::COLOR_Lab2BGR);
-  cv::Mat grey, g1, g2, lines;
-  cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
-  grey.convertTo(grey, CV_32F, 1.0 / 255);
-  cv::GaussianBlur(grey, g1, cv::Size(), 1.2);
-  cv::GaussianBlur(grey, g2, cv::Size(), 1.92);
-  cv::Mat D = g1 - 0.98 * g2;
-  cv::Mat ink = D < -0.008;
-  lines = cv::Mat(img.size(), CV_8UC3, cv::Scalar(255, 255, 255));
-  lines.setTo(cv::Scalar(20, 20, 20), ink);
-  // Hat weights with matrix expressions (evenly spaced levels 1, 0.5, 0).
+};
+const cv::Mat& naiveThree(Naive& n, const cv::Mat& img, const cv::Mat& I, const std::vector<float>& E) {
+  cv::cvtColor(img, n.lab, cv::COLOR_BGR2Lab);
+  cv::split(n.lab, n.ch);
+  n.ch[1].setTo(128);
+  n.ch[2].setTo(128);
+  cv::merge(n.ch, n.lab);
+  cv::cvtColor(n.lab, n.des, cv::COLOR_Lab2BGR);
+  cv::cvtColor(img, n.grey, cv::COLOR_BGR2GRAY);
+  n.grey.convertTo(n.g2, CV_32F, 1.0 / 255);
+  cv::GaussianBlur(n.g2, n.g1, cv::Size(), 1.2);
+  cv::GaussianBlur(n.g2, n.g2, cv::Size(), 1.92);
+  cv::scaleAdd(n.g2, -0.98, n.g1, n.D);
+  cv::compare(n.D, -0.008, n.ink, cv::CMP_LT);
+  n.lines.create(img.size(), CV_8UC3);
+  n.lines.setTo(cv::Scalar(255, 255, 255));
+  n.lines.setTo(cv::Scalar(20, 20, 20), n.ink);
+  // Hat weights (evenly spaced levels): W_i = max(0, 1 - |I - E_i| / gap).
   const double gap = E[0] - E[1];
-  auto hat = [&](double e) {
-    cv::Mat w = 1.0 - cv::abs(I - e) / gap;
-    return cv::Mat(cv::max(w, 0.0));
-  };
-  cv::Mat w0 = hat(E[0]), w1 = hat(E[1]), w2 = hat(E[2]);
-  cv::Mat a, b, c, out;
-  cv::Mat w0c, w1c, w2c;
-  cv::merge(std::vector<cv::Mat>{w0, w0, w0}, w0c);
-  cv::merge(std::vector<cv::Mat>{w1, w1, w1}, w1c);
-  cv::merge(std::vector<cv::Mat>{w2, w2, w2}, w2c);
-  img.convertTo(a, CV_32FC3);
-  des.convertTo(b, CV_32FC3);
-  lines.convertTo(c, CV_32FC3);
-  cv::Mat acc = a.mul(w0c) + b.mul(w1c) + c.mul(w2c);
-  acc.convertTo(out, CV_8UC3);
-  return out;
+  const cv::Mat* styles[3] = {&img, &n.des, &n.lines};
+  for (int i = 0; i < 3; ++i) {
+    cv::absdiff(I, cv::Scalar(E[static_cast<std::size_t>(i)]), n.w[i]);
+    n.w[i].convertTo(n.w[i], CV_32F, -1.0 / gap, 1.0);
+    cv::max(n.w[i], 0.0, n.w[i]);
+    cv::merge(std::vector<cv::Mat>{n.w[i], n.w[i], n.w[i]}, n.wc);
+    styles[i]->convertTo(n.a, CV_32FC3);
+    cv::multiply(n.a, n.wc, n.b);
+    if (i == 0) n.b.copyTo(n.acc);
+    else cv::add(n.acc, n.b, n.acc);
+  }
+  n.acc.convertTo(n.out, CV_8UC3);
+  return n.out;
 }
 
 }  // namespace
@@ -91,7 +91,8 @@ SF_BENCH("compose") {
   ComposeOptions three;
   three.styles = {StyleKind::Original, StyleKind::Desaturate, StyleKind::Lines};
   const double tThree = sf::bench::medianMs([&] { (void)compose(img, I, three); }, 9, 2);
-  const double tNaive = sf::bench::medianMs([&] { (void)naiveThree(img, I, evenLevels(3)); }, 9, 2);
+  Naive naive;
+  const double tNaive = sf::bench::medianMs([&] { (void)naiveThree(naive, img, I, evenLevels(3)); }, 9, 2);
   r.report("compose.3styles_1080p", tThree, "ms", "target <= 25; varying kernels" + on);
   r.report("opencv.naive3_1080p", tNaive, "ms", "reference: same 3 styles, global calls, same run");
 
