@@ -47,11 +47,15 @@ vec4 textureBSpline(sampler2D tex, vec2 uv) {
          g1.y * (g0.x * texture(tex, vec2(h0.x, h1.y)) + g1.x * texture(tex, vec2(h1.x, h1.y)));
 }
 
+uniform vec3 uLevelCubic;  // 1 where a level is stored below full resolution
+
+vec4 upsample(sampler2D tex, float cubic) { return cubic > 0.5 ? textureBSpline(tex, vUv) : texture(tex, vUv); }
+
 vec4 level(int i, vec4 sharp) {
   if (i <= 0) return sharp;
-  if (i == 1) return textureBSpline(uLevel1, vUv);
-  if (i == 2) return textureBSpline(uLevel2, vUv);
-  return textureBSpline(uLevel3, vUv);
+  if (i == 1) return upsample(uLevel1, uLevelCubic.x);
+  if (i == 2) return upsample(uLevel2, uLevelCubic.y);
+  return upsample(uLevel3, uLevelCubic.z);
 }
 
 // FXAA (after Lottes 2009, the 'console' variant): blend along the local edge direction found

@@ -37,10 +37,12 @@ struct ColourRenderer::Targets {
   int w, h, msaa;
   std::unique_ptr<Framebuffer> geometry;  // MSAA: colour RGBA8, emphasis RG16F
   std::unique_ptr<Framebuffer> resolved;  // 1 sample, same formats
-  std::unique_ptr<Framebuffer> half[kLevels + 1];  // [0] = downsampled, [1..3] blurred levels
-  std::unique_ptr<Framebuffer> quarter;   // level 1 downsampled again, source of levels 2, 3
-  std::unique_ptr<Framebuffer> scratch;   // ping-pong for separable passes (half res)
-  std::unique_ptr<Framebuffer> scratchQ;  // the same at quarter res
+  // Blur levels 1..3, each at 1/factor resolution; down[i] / scratch[i] are the downsampled
+  // copy and the separable-pass scratch at factor 2^i (index 0 unused: full res is `sharp`).
+  std::unique_ptr<Framebuffer> level[kLevels + 1];
+  int factor[kLevels + 1] = {1, 1, 1, 1};
+  std::unique_ptr<Framebuffer> down[3];
+  std::unique_ptr<Framebuffer> scratch[3];
   std::unique_ptr<Framebuffer> output;    // RGBA8 final
   std::unique_ptr<Framebuffer> aux;       // 1 sample: colour, E (RG32F), position, id
 };
@@ -81,19 +83,28 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   t.msaa = msaa;
   t.geometry = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, true, msaa);
   t.resolved = msaa > 1 ? std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, false, 1) : nullptr;
-  // Level 1 (radius 8/3 px) at half resolution, levels 2 and 3 at quarter resolution: a blurred
-  // image holds no detail above its cut-off, and llvmpipe pays per texel. 8-bit storage: the
-  // levels are blended and quantised to 8 bits at the end anyway.
+  // Each blur level lives at the coarsest resolution (full, 1/2, 1/4) whose upsampling blur
+  // (a cubic B-spline: sigma 0.577 texels) stays below the level's sigma: a blurred image holds no
+  // detail above its cut-off, and llvmpipe pays per texel. 8-bit storage: the levels are blended
+  // and quantised to 8 bits at the end anyway.
   const std::vector<GLenum> fmt{GL_RGBA8, GL_RG8};
-  int hw = std::max(1, (w + 1) / 2), hh = std::max(1, (h + 1) / 2);
-  int qw = std::max(1, (hw + 1) / 2), qh = std::max(1, (hh + 1) / 2);
-  t.half[0] = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
-  t.half[1] = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
-  t.quarter = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
-  t.half[2] = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
-  t.half[3] = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
-  t.scratch = std::make_unique<Framebuffer>(hw, hh, fmt, false, 1);
-  t.scratchQ = std::make_unique<Framebuffer>(qw, qh, fmt, false, 1);
+  const float scale = static_cast<float>(h) / kReferenceHeight;
+  auto sizeAt = [&](int f) { return std::pair<int, int>(std::max(1, (w + f - 1) / f), std::max(1, (h + f - 1) / f)); };
+  for (int i = 1; i <= 2; ++i) {
+    auto [sw, sh] = sizeAt(1 << i);
+    t.down[i] = std::make_unique<Framebuffer>(sw, sh, fmt, false, 1);
+    t.scratch[i] = std::make_unique<Framebuffer>(sw, sh, fmt, false, 1);
+  }
+  t.scratch[0] = std::make_unique<Framebuffer>(w, h, fmt, false, 1);
+  for (int k = 1; k <= kLevels; ++k) {
+    float sigma = static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f;
+    int f = 4;
+    while (f > 1 && 0.577f * static_cast<float>(f) > 0.9f * sigma) f /= 2;
+    if (k > 1) f = std::max(f, t.factor[k - 1]);
+    t.factor[k] = f;
+    auto [lw, lh] = sizeAt(f);
+    t.level[k] = std::make_unique<Framebuffer>(lw, lh, fmt, false, 1);
+  }
   t.output = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8}, false, 1);
   return t;
 }
@@ -216,27 +227,36 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
   };
   if (blurs) {
-    pass(*down_, *T.half[0], sharp->colour(0).id(), sharp->colour(1).id());
-    // Sigma of level k in full-res px: radius k * 8/3 at 720 lines, sigma = radius / 2. Each level
-    // blurs the previous one by the missing variance (sigma^2 adds under convolution); the
-    // downsamples themselves contribute about half a texel of their resolution.
+    // Sigma of level k in full-res px: radius k * 8/3 at 720 lines, sigma = radius / 2. Variance
+    // bookkeeping in full-res px: a 2x2 box downsample at factor f adds sigma f/4 (half a source
+    // texel); the composite's B-spline upsample of a level at factor f > 1 adds 0.577 f. Each level
+    // blurs its source by the missing variance so that, after its upsample, it totals the target.
     auto sigmaFull = [&](int k) { return static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f; };
-    auto separable = [&](const Framebuffer& src, const Framebuffer& tmp, const Framebuffer& dst, float sigmaTexels) {
-      blur_->set("uSigma", std::max(sigmaTexels, 0.3f));
-      blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src.width()), 0.f));
-      pass(*blur_, tmp, src.colour(0).id(), src.colour(1).id());
-      blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src.height())));
-      pass(*blur_, dst, tmp.colour(0).id(), tmp.colour(1).id());
-    };
     auto missing = [](float want, float have) { return std::sqrt(std::max(want * want - have * have, 0.f)); };
-    float have = 1.0f;  // full-res px of blur from the 2x2 downsample
-    separable(*T.half[0], *T.scratch, *T.half[1], missing(sigmaFull(1), have) / 2.f);
-    have = std::max(have, sigmaFull(1));
-    pass(*down_, *T.quarter, T.half[1]->colour(0).id(), T.half[1]->colour(1).id());
-    have = std::sqrt(have * have + 4.f);  // a 2x2 box at half res
-    separable(*T.quarter, *T.scratchQ, *T.half[2], missing(sigmaFull(2), have) / 4.f);
-    have = std::max(have, sigmaFull(2));
-    separable(*T.half[2], *T.scratchQ, *T.half[3], missing(sigmaFull(3), have) / 4.f);
+    auto log2i = [](int f) { return f == 4 ? 2 : f == 2 ? 1 : 0; };
+    const Framebuffer* src = sharp;
+    int srcFactor = 1;
+    float have = 0.f;
+    for (int k = 1; k <= kLevels; ++k) {
+      const int f = T.factor[k];
+      while (srcFactor < f) {
+        const Framebuffer& dst = *T.down[log2i(srcFactor * 2)];
+        pass(*down_, dst, src->colour(0).id(), src->colour(1).id());
+        have = std::sqrt(have * have + 0.25f * static_cast<float>(srcFactor * srcFactor));
+        src = &dst;
+        srcFactor *= 2;
+      }
+      const float bs = f > 1 ? 0.577f * static_cast<float>(f) : 0.f;
+      const float pre = std::sqrt(std::max(sigmaFull(k) * sigmaFull(k) - bs * bs, have * have));
+      const Framebuffer& tmp = *T.scratch[log2i(f)];
+      blur_->set("uSigma", std::max(missing(pre, have) / static_cast<float>(f), 0.3f));
+      blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src->width()), 0.f));
+      pass(*blur_, tmp, src->colour(0).id(), src->colour(1).id());
+      blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src->height())));
+      pass(*blur_, *T.level[k], tmp.colour(0).id(), tmp.colour(1).id());
+      have = std::max(pre, have);
+      src = T.level[k].get();
+    }
   }
   lap(out.blurMs);
 
@@ -259,9 +279,10 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   T.output->bind();
   cp.use();
   glBindTextureUnit(0, sharp->colour(0).id());
-  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.half[k]->colour(0).id() : sharp->colour(0).id());
+  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.level[k]->colour(0).id() : sharp->colour(0).id());
+  cp.set("uLevelCubic", glm::vec3(T.factor[1] > 1, T.factor[2] > 1, T.factor[3] > 1));
   glBindTextureUnit(4, sharp->colour(1).id());
-  glBindTextureUnit(5, blurs ? T.half[kLevels]->colour(1).id() : sharp->colour(1).id());
+  glBindTextureUnit(5, blurs ? T.level[kLevels]->colour(1).id() : sharp->colour(1).id());
   if (paper) glBindTextureUnit(6, paper);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   lap(out.compositeMs);
@@ -283,6 +304,12 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
         float c = ch[1].at<float>(y, x);
         out.emphasis.at<float>(y, x) = c > 1e-3f ? std::clamp(ch[0].at<float>(y, x) / c, 0.f, 1.f) : weakest;
       }
+  }
+  if (spec.readLayers) {
+    cv::Mat rgba8 = readTexture(sharp->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
+    rgba8.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);
+    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
+    cv::extractChannel(e2, out.emphasisTimesCoverage, 0);
   }
   if (spec.readAux) {
     if (!T.aux || T.aux->width() != W || T.aux->height() != H)

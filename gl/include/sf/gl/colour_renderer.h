@@ -39,6 +39,7 @@ struct ColourFrameSpec {
   bool fxaa = true;
   bool readEmphasis = false;  // fill ColourFrame::emphasis
   bool readAux = false;       // fill positions, ids and exactEmphasis (extra 1-sample pass)
+  bool readLayers = false;    // fill sharpPremultiplied + emphasisTimesCoverage (the composite's inputs)
   bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
 };
 
@@ -46,6 +47,8 @@ struct ColourFrame {
   cv::Mat image;          // CV_8UC3, BGR, top row first
   cv::Mat emphasis;       // CV_32F: E where the model covers the pixel, the weakest E elsewhere
   cv::Mat coverage;       // CV_32F in [0, 1], with emphasis
+  cv::Mat sharpPremultiplied;     // CV_32FC4 RGBA, readLayers: the composite's sharp input
+  cv::Mat emphasisTimesCoverage;  // CV_32F, readLayers
   cv::Mat exactEmphasis;  // CV_32F, aux pass: E at pixel centres, NaN on the background
   cv::Mat positions;      // CV_32FC3, aux pass: world position at pixel centres
   cv::Mat ids;            // CV_32S, aux pass: component + 1, 0 on the background

@@ -1,0 +1,3 @@
+list(APPEND SF_CORE_SOURCES
+  filters/colour_effects.cpp
+)
