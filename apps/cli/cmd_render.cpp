@@ -9,8 +9,9 @@
 #include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/focus/focus.h"
-#include "sf/gl/colour_renderer.h"
 #include "sf/gl/context.h"
+#include "sf/gl/frame_renderer.h"
+#include "sf/io/svg_lines.h"
 #include "sf/io/image_io.h"
 #include "sf/io/render_setup.h"
 #include "sf/io/scene_file.h"
@@ -34,7 +35,10 @@ struct RenderArgs {
   std::string emphasisOut;
   std::string saveScene;
   std::string up;
+  std::string layers;
+  std::string linesSvg;
   int msaa = 4;
+  bool noLines = false;
   bool quiet = false;
   std::optional<float> d0, d1, e0, e1;
 };
@@ -87,6 +91,13 @@ int runRender(const RenderArgs& a) {
   if (auto st = checkOutputPath(a.output, {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}, "-o"); !st.ok()) return fail(st.error());
   if (!a.emphasisOut.empty())
     if (auto st = checkOutputPath(a.emphasisOut, {".pfm", ".exr"}, "--emphasis-out"); !st.ok()) return fail(st.error());
+  if (!a.linesSvg.empty())
+    if (auto st = checkOutputPath(a.linesSvg, {".svg"}, "--lines-svg"); !st.ok()) return fail(st.error());
+  if (!a.layers.empty()) {
+    std::error_code ec;
+    if (fs::exists(a.layers, ec) && !fs::is_directory(a.layers, ec))
+      return fail("--layers " + a.layers + ": exists and is not a folder");
+  }
   if (a.msaa < 1 || a.msaa > 16) return fail("--msaa must lie in 1..16");
   auto sceneFile = sceneFileFor(a);
   if (!sceneFile) return fail(sceneFile.error());
@@ -108,12 +119,16 @@ int runRender(const RenderArgs& a) {
 
   auto ctx = gl::createHeadlessContext();
   if (!ctx) return fail(ctx.error());
-  auto renderer = gl::ColourRenderer::create();
+  auto renderer = gl::FrameRenderer::create();
   if (!renderer) return fail(renderer.error());
-  (*renderer)->setScene(*model);
+  const bool wantLines = !a.noLines && setup->style.linesEnabled;
+  auto t1 = std::chrono::steady_clock::now();
+  if (wantLines) (*renderer)->setScene(*model, setup->style.creaseAngleDeg, cacheDir());
+  else (*renderer)->colour().setScene(*model);
+  double linesSetupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
 
   auto specFor = [&](const io::RenderSetup& s) {
-    gl::ColourFrameSpec spec;
+    gl::FrameSpec spec;
     spec.camera = s.camera;
     spec.focus = s.focusFrame;
     spec.style = s.style;
@@ -121,6 +136,8 @@ int runRender(const RenderArgs& a) {
     spec.width = s.width;
     spec.height = s.height;
     spec.msaa = a.msaa;
+    spec.lines = wantLines;
+    spec.temporal = false;
     return spec;
   };
 
@@ -131,9 +148,16 @@ int runRender(const RenderArgs& a) {
     if (px < 0 || py < 0 || px >= setup->width || py >= setup->height)
       return fail("--focus-at-pixel " + a.focusAtPixel + ": outside the " + std::to_string(setup->width) + "x" +
                   std::to_string(setup->height) + " image");
-    auto spec = specFor(*setup);
+    gl::ColourFrameSpec spec;
+    spec.camera = setup->camera;
+    spec.focus = setup->focusFrame;
+    spec.style = setup->style;
+    spec.componentColours = setup->componentColours;
+    spec.width = setup->width;
+    spec.height = setup->height;
+    spec.msaa = a.msaa;
     spec.readAux = true;
-    auto probe = (*renderer)->render(spec);
+    auto probe = (*renderer)->colour().render(spec);
     if (!probe) return fail(probe.error());
     if (probe->ids.at<int>(py, px) == 0)
       return fail("--focus-at-pixel " + a.focusAtPixel + ": no model under that pixel (background)");
@@ -149,27 +173,45 @@ int runRender(const RenderArgs& a) {
 
   auto spec = specFor(*setup);
   spec.readEmphasis = !a.emphasisOut.empty();
+  spec.wantLayers = !a.layers.empty();
+  spec.wantStrokes = !a.linesSvg.empty();
   auto frame = (*renderer)->render(spec);
   if (!frame) return fail(frame.error());
 
-  // Encode everything before writing anything; each file is written atomically.
+  // Each file is written atomically; when a later one fails, the ones this run wrote are removed.
+  std::vector<std::string> written;
+  auto undo = [&](const Error& e) {
+    std::error_code ec;
+    for (const auto& w : written) fs::remove(w, ec);
+    return fail(e);
+  };
   if (auto st = io::writeImage(a.output, frame->image); !st.ok()) return fail(st.error());
-  std::vector<std::string> written{a.output};
+  written.push_back(a.output);
   if (!a.emphasisOut.empty()) {
     fs::path ep(a.emphasisOut);
     fs::path png = ep;
     png.replace_extension(".png");
     cv::Mat e8;
-    frame->emphasis.convertTo(e8, CV_8U, 255.0);
-    Status st = io::writeFloatImage(ep, frame->emphasis);
-    if (st.ok()) st = io::writeImage(png, e8);
-    if (!st.ok()) {
-      std::error_code ec;
-      fs::remove(a.output, ec);
-      return fail(st.error());
-    }
+    frame->colour.emphasis.convertTo(e8, CV_8U, 255.0);
+    if (Status st = io::writeFloatImage(ep, frame->colour.emphasis); !st.ok()) return undo(st.error());
     written.push_back(ep.string());
+    if (Status st = io::writeImage(png, e8); !st.ok()) return undo(st.error());
     written.push_back(png.string());
+  }
+  if (!a.layers.empty()) {
+    fs::path dir(a.layers);
+    if (Status st = io::writeImage(dir / "lines.png", frame->linesRgba); !st.ok()) return undo(st.error());
+    written.push_back((dir / "lines.png").string());
+    if (Status st = io::writeImage(dir / "colour.png", frame->colourOnly); !st.ok()) return undo(st.error());
+    written.push_back((dir / "colour.png").string());
+  }
+  if (!a.linesSvg.empty()) {
+    io::SvgLinesOptions so;
+    so.width = setup->width;
+    so.height = setup->height;
+    so.colour = setup->style.lineColour;
+    if (Status st = io::writeLinesSvg(a.linesSvg, frame->lines.strokes, so); !st.ok()) return undo(st.error());
+    written.push_back(a.linesSvg);
   }
   if (!a.saveScene.empty()) {
     io::SceneFile out = *sceneFile;
@@ -187,14 +229,19 @@ int runRender(const RenderArgs& a) {
     }
     std::error_code ec;
     out.model = fs::absolute(sceneFile->modelPath(), ec).string();
-    if (auto st = io::saveSceneFile(a.saveScene, out); !st.ok()) return fail(st.error());
+    if (auto st = io::saveSceneFile(a.saveScene, out); !st.ok()) return undo(st.error());
     written.push_back(a.saveScene);
   }
   if (!a.quiet) {
     std::fprintf(stderr, "%s: %zu triangles, %dx%d, style \"%s\", focus %s\n", sceneFile->modelPath().string().c_str(),
                  model->mesh.triangleCount(), setup->width, setup->height, setup->style.name.c_str(),
                  focus::focusToString(setup->focus).c_str());
-    std::fprintf(stderr, "load %.0f ms, colour pass %.1f ms\n", loadMs, frame->milliseconds);
+    std::fprintf(stderr, "load %.0f ms, colour pass %.1f ms", loadMs, frame->colourMs);
+    if (frame->drewLines)
+      std::fprintf(stderr, ", lines %.1f ms (feature lines %.0f ms; %zu + %zu paths, %zu samples, %zu strokes)",
+                   frame->linesMs, linesSetupMs, frame->lines.staticPaths, frame->lines.silhouettePaths,
+                   frame->lines.samples.size(), frame->lines.runs.size());
+    std::fprintf(stderr, "\n");
     for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
   }
   return 0;
@@ -217,7 +264,11 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
       "  stylefocus render model.obj -o a.png --focus 2d:0.3,0.5 --style muted\n"
       "  stylefocus render house.obj -o a.png --focus 'segment:IfcDoor*=1,*=0'\n"
       "  stylefocus render scene.json -o a.png --set blur.at_lo=6 --emphasis-out e.pfm\n"
-      "  stylefocus render city.obj -o a.png --focus-at-pixel 400,300 --size 1920x1080");
+      "  stylefocus render city.obj -o a.png --focus-at-pixel 400,300 --size 1920x1080\n"
+      "  stylefocus render model.dae -o a.png --style blueprint --layers out/layers\n"
+      "                    (also out/layers/lines.png, RGBA over transparent, and out/layers/colour.png)\n"
+      "  stylefocus render model.dae -o a.png --lines-svg lines.svg --set line_width.at_hi=3\n"
+      "  stylefocus render model.obj -o a.png --no-lines     (the colour pass only)");
   cmd->add_option("input", a->input, "Model (any Assimp format) or scene file (.json); default: the embedded scene");
   cmd->add_option("-o,--output", a->output, "Output image (.png, .jpg)")->required();
   cmd->add_option("--size", a->size, "Image size WIDTHxHEIGHT (default 1280x720 or the scene's)");
@@ -235,6 +286,9 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--msaa", a->msaa, "MSAA samples for anti-aliasing; 1 = FXAA instead (default 4 for stills)");
   cmd->add_option("--emphasis-out", a->emphasisOut, "Also write E(p) as a float image (.pfm or .exr) and as an 8-bit .png beside it");
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
+  cmd->add_option("--layers", a->layers, "Also write DIR/lines.png (the lines, RGBA over transparent) and DIR/colour.png (the colour pass alone)");
+  cmd->add_option("--lines-svg", a->linesSvg, "Also write the visible stylized line paths as SVG polylines (.svg)");
+  cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
   cmd->callback([a, &exitCode] { exitCode = runRender(*a); });
 }

@@ -2,4 +2,5 @@ list(APPEND SF_CORE_SOURCES
   io/image_io.cpp
   io/render_setup.cpp
   io/scene_file.cpp
+  io/svg_lines.cpp
 )

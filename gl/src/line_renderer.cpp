@@ -1,0 +1,503 @@
+// Cole et al. 2006, §3.2–3.3 on OpenGL 4.5: item buffer, priority buffer and strokes. See
+// gl/include/sf/gl/line_renderer.h and docs/lines.md ("GL passes").
+#include "sf/gl/line_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <epoxy/gl.h>
+#include <tbb/parallel_for.h>
+
+#include "sf/gl/framebuffer.h"
+#include "sf/gl/gpu_scene.h"
+#include "sf/gl/shader.h"
+#include "sf/lines/line_cache.h"
+#include "sf/lines/priority.h"
+#include "sf/lines/silhouettes.h"
+#include "sf/style/line_textures.h"
+
+namespace sf::gl {
+
+namespace {
+constexpr std::uint32_t kRestart = 0xffffffffu;
+constexpr float kItemDepthBias = 2e-3f;  // relative view-depth offset of item-buffer lines
+constexpr int kTextureLength = 256, kTextureAcross = 32;
+
+struct ItemVertex {
+  glm::vec3 pos;
+  std::uint32_t id;
+};
+struct PriorityInstance {
+  glm::vec4 seg;
+  glm::vec2 radius;
+  std::uint32_t id;
+};
+struct StrokeVertex {
+  glm::vec2 px;
+  glm::vec4 shape;  // across, half width, cap, arc
+  glm::vec2 look;   // alpha, texture mix
+};
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point& t) {
+  auto now = Clock::now();
+  double ms = std::chrono::duration<double, std::milli>(now - t).count();
+  t = now;
+  return ms;
+}
+
+// Line strips (with primitive restart) of every path in `paths`, ids firstId + index.
+void stripsOf(const lines::LinePaths& paths, std::uint32_t firstId, std::vector<ItemVertex>& verts,
+              std::vector<std::uint32_t>& idx) {
+  verts.resize(paths.points.size());
+  idx.clear();
+  idx.reserve(paths.points.size() + paths.pathCount());
+  for (std::size_t p = 0; p < paths.pathCount(); ++p) {
+    const auto id = static_cast<std::uint32_t>(firstId + p);
+    for (std::uint32_t i = paths.pointStart[p]; i < paths.pointStart[p + 1]; ++i) {
+      verts[i] = {paths.points[i], id};
+      idx.push_back(i);
+    }
+    idx.push_back(kRestart);
+  }
+}
+
+void upload(unsigned buf, const void* data, std::size_t bytes) {
+  glNamedBufferData(buf, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), bytes ? data : nullptr,
+                    GL_DYNAMIC_DRAW);
+}
+
+std::vector<std::uint32_t> readIds(const Framebuffer& fb) {
+  std::vector<std::uint32_t> out(static_cast<std::size_t>(fb.width()) * static_cast<std::size_t>(fb.height()));
+  glNamedFramebufferReadBuffer(fb.id(), GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, fb.width(), fb.height(), GL_RED_INTEGER, GL_UNSIGNED_INT, out.data());
+  return out;
+}
+
+cv::Mat topDown(const std::vector<std::uint32_t>& ids, int w, int h) {
+  cv::Mat m(h, w, CV_32SC1);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(ids.data() + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w), w,
+                reinterpret_cast<std::uint32_t*>(m.ptr<std::int32_t>(y)));
+  return m;
+}
+}  // namespace
+
+std::uint8_t enabledKinds(const style::Style& st) {
+  std::uint8_t m = 0;
+  if (st.drawCreases) m |= lines::kCrease | lines::kNonManifold;
+  if (st.drawBoundaries) m |= lines::kBoundary;
+  if (st.drawBorders) m |= lines::kComponentBorder | lines::kMaterialBorder;
+  if (st.drawAuthored) m |= lines::kAuthored;
+  return m;
+}
+
+LineRenderer::LineRenderer() = default;
+
+LineRenderer::~LineRenderer() {
+  unsigned bufs[] = {staticVbo_, staticIbo_, silVbo_, silIbo_, priVbo_, strokeVbo_, strokeIbo_};
+  glDeleteBuffers(7, bufs);
+  unsigned vaos[] = {itemVao_, priVao_, strokeVao_};
+  glDeleteVertexArrays(3, vaos);
+  if (texArray_) glDeleteTextures(1, &texArray_);
+}
+
+Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
+  std::unique_ptr<LineRenderer> r(new LineRenderer());
+  SF_ASSIGN(Program fill, Program::build("scene.vert", "item_fill.frag"));
+  SF_ASSIGN(Program line, Program::build("item_line.vert", "item_line.frag"));
+  SF_ASSIGN(Program pri, Program::build("priority_segment.vert", "priority_segment.frag"));
+  SF_ASSIGN(Program stroke, Program::build("line_stroke.vert", "line_stroke.frag"));
+  r->itemFill_ = std::make_unique<Program>(std::move(fill));
+  r->itemLine_ = std::make_unique<Program>(std::move(line));
+  r->priority_ = std::make_unique<Program>(std::move(pri));
+  r->stroke_ = std::make_unique<Program>(std::move(stroke));
+  unsigned* bufs[] = {&r->staticVbo_, &r->staticIbo_, &r->silVbo_, &r->silIbo_, &r->priVbo_, &r->strokeVbo_, &r->strokeIbo_};
+  for (unsigned* b : bufs) glCreateBuffers(1, b);
+
+  // Item lines: position + id.
+  glCreateVertexArrays(1, &r->itemVao_);
+  glEnableVertexArrayAttrib(r->itemVao_, 0);
+  glVertexArrayAttribFormat(r->itemVao_, 0, 3, GL_FLOAT, GL_FALSE, offsetof(ItemVertex, pos));
+  glEnableVertexArrayAttrib(r->itemVao_, 1);
+  glVertexArrayAttribIFormat(r->itemVao_, 1, 1, GL_UNSIGNED_INT, offsetof(ItemVertex, id));
+  glVertexArrayAttribBinding(r->itemVao_, 0, 0);
+  glVertexArrayAttribBinding(r->itemVao_, 1, 0);
+
+  // Priority segments: one instance each.
+  glCreateVertexArrays(1, &r->priVao_);
+  glVertexArrayVertexBuffer(r->priVao_, 0, r->priVbo_, 0, sizeof(PriorityInstance));
+  glVertexArrayBindingDivisor(r->priVao_, 0, 1);
+  glEnableVertexArrayAttrib(r->priVao_, 0);
+  glVertexArrayAttribFormat(r->priVao_, 0, 4, GL_FLOAT, GL_FALSE, offsetof(PriorityInstance, seg));
+  glEnableVertexArrayAttrib(r->priVao_, 1);
+  glVertexArrayAttribFormat(r->priVao_, 1, 2, GL_FLOAT, GL_FALSE, offsetof(PriorityInstance, radius));
+  glEnableVertexArrayAttrib(r->priVao_, 2);
+  glVertexArrayAttribIFormat(r->priVao_, 2, 1, GL_UNSIGNED_INT, offsetof(PriorityInstance, id));
+  for (GLuint a = 0; a < 3; ++a) glVertexArrayAttribBinding(r->priVao_, a, 0);
+
+  // Strokes.
+  glCreateVertexArrays(1, &r->strokeVao_);
+  glVertexArrayVertexBuffer(r->strokeVao_, 0, r->strokeVbo_, 0, sizeof(StrokeVertex));
+  glVertexArrayElementBuffer(r->strokeVao_, r->strokeIbo_);
+  glEnableVertexArrayAttrib(r->strokeVao_, 0);
+  glVertexArrayAttribFormat(r->strokeVao_, 0, 2, GL_FLOAT, GL_FALSE, offsetof(StrokeVertex, px));
+  glEnableVertexArrayAttrib(r->strokeVao_, 1);
+  glVertexArrayAttribFormat(r->strokeVao_, 1, 4, GL_FLOAT, GL_FALSE, offsetof(StrokeVertex, shape));
+  glEnableVertexArrayAttrib(r->strokeVao_, 2);
+  glVertexArrayAttribFormat(r->strokeVao_, 2, 2, GL_FLOAT, GL_FALSE, offsetof(StrokeVertex, look));
+  for (GLuint a = 0; a < 3; ++a) glVertexArrayAttribBinding(r->strokeVao_, a, 0);
+  return r;
+}
+
+unsigned LineRenderer::textureArray() {
+  if (texArray_) return texArray_;
+  const auto& names = style::lineTextureNames();
+  const int layers = static_cast<int>(names.size());
+  glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texArray_);
+  int levels = 1;
+  for (int d = kTextureLength; d > 1; d /= 2) ++levels;
+  glTextureStorage3D(texArray_, levels, GL_R8, kTextureLength, kTextureAcross, layers);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (int l = 0; l < layers; ++l) {
+    cv::Mat t = style::makeLineTexture(names[static_cast<std::size_t>(l)], kTextureLength, kTextureAcross);
+    glTextureSubImage3D(texArray_, 0, 0, 0, l, kTextureLength, kTextureAcross, 1, GL_RED, GL_UNSIGNED_BYTE, t.data);
+  }
+  glGenerateTextureMipmap(texArray_);
+  glTextureParameteri(texArray_, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTextureParameteri(texArray_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(texArray_, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTextureParameteri(texArray_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return texArray_;
+}
+
+void LineRenderer::setScene(const scene::Scene& s, float creaseAngleDeg, const std::filesystem::path& cacheDir) {
+  lines::FeatureLineOptions opt;
+  opt.creaseAngleDeg = creaseAngleDeg;
+  setScene(s, lines::extractFeatureLinesCached(s, opt, cacheDir));
+}
+
+void LineRenderer::setScene(const scene::Scene& s, lines::FeatureLines featureLines) {
+  gpu_ = std::make_unique<GpuScene>(s);
+  lines_ = std::move(featureLines);
+  activeMask_ = -1;
+  resetHistory();
+}
+
+void LineRenderer::resetHistory() { history_.state.clear(); }
+
+void LineRenderer::selectPaths(std::uint8_t mask) {
+  if (activeMask_ == mask) return;
+  activeMask_ = mask;
+  const lines::LinePaths& all = lines_.paths;
+  active_ = lines::LinePaths{};
+  activeOfAll_.assign(all.pathCount(), ~0u);
+  for (std::size_t p = 0; p < all.pathCount(); ++p) {
+    if (!(all.kinds[p] & mask)) continue;
+    activeOfAll_[p] = static_cast<std::uint32_t>(active_.pathCount());
+    active_.points.insert(active_.points.end(), all.points.begin() + all.pointStart[p],
+                          all.points.begin() + all.pointStart[p + 1]);
+    active_.pointStart.push_back(static_cast<std::uint32_t>(active_.points.size()));
+    active_.kinds.push_back(all.kinds[p]);
+    active_.component.push_back(all.component[p]);
+    active_.length3d.push_back(all.length3d[p]);
+    active_.closed.push_back(all.closed[p]);
+  }
+  std::vector<ItemVertex> verts;
+  std::vector<std::uint32_t> idx;
+  stripsOf(active_, 1, verts, idx);
+  glNamedBufferData(staticVbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(verts.size() * sizeof(ItemVertex), 16)),
+                    verts.empty() ? nullptr : verts.data(), GL_STATIC_DRAW);
+  glNamedBufferData(staticIbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(idx.size() * 4, 16)),
+                    idx.empty() ? nullptr : idx.data(), GL_STATIC_DRAW);
+  staticIndexCount_ = idx.size();
+  history_.state.clear();  // path ids changed
+}
+
+Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
+  if (!gpu_) return Error{"lines: no scene uploaded"};
+  const int W = spec.width, H = spec.height;
+  if (W < 1 || H < 1 || W > 16384 || H > 16384)
+    return Error{"lines: image size " + std::to_string(W) + "x" + std::to_string(H) + " is outside 1..16384"};
+  const style::Style& st = spec.style;
+  const float scale = lineScale(H);
+  auto t0 = Clock::now(), t = t0;
+  LineFrameResult out;
+
+  // --- 1. samples: static paths of the enabled kinds, then this view's silhouettes ---
+  selectPaths(enabledKinds(st));
+  lines::SilhouetteLines sil;
+  if (st.drawSilhouettes && !lines_.silhouette.edges.empty()) sil = lines::findSilhouettes(lines_, spec.camera.eye);
+  const auto Ns = static_cast<std::uint32_t>(active_.pathCount());
+  out.silhouetteMs = msSince(t);
+  lines::SampleOptions so;
+  so.spacingPx = std::max(0.5f, st.sampleSpacingPx) * scale;
+  so.marginPx = 8.f * scale;
+  out.samples = lines::sampleScreenPaths(active_, spec.camera, W, H, so, 1);
+  if (sil.paths.pathCount() > 0)
+    lines::appendSamples(out.samples, lines::sampleScreenPaths(sil.paths, spec.camera, W, H, so, Ns + 1));
+  out.staticPaths = Ns;
+  out.silhouettePaths = sil.paths.pathCount();
+  const lines::ScreenSamples& smp = out.samples;
+  const std::size_t N = smp.size();
+  out.sampleMs = msSince(t);
+
+  // --- 2. item buffer ---
+  if (!itemFbo_ || itemFbo_->width() != W || itemFbo_->height() != H) {
+    itemFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R32UI}, true, 1);
+    priorityFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R32UI}, false, 1);
+    strokeFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R8}, false, 1);
+  }
+  const glm::mat4 vp = spec.camera.projection(static_cast<float>(W) / static_cast<float>(H)) * spec.camera.view();
+  const GLuint zeroU[4] = {0, 0, 0, 0};
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_MULTISAMPLE);
+  itemFbo_->bind();
+  glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.f, 1.f);
+  itemFill_->set("uViewProj", vp);
+  itemFill_->use();
+  gpu_->draw([](int) {});
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDepthFunc(GL_LEQUAL);
+  itemLine_->set("uViewProj", vp);
+  itemLine_->set("uEye", spec.camera.eye);
+  itemLine_->set("uBias", kItemDepthBias);
+  itemLine_->use();
+  glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+  glBindVertexArray(itemVao_);
+  if (staticIndexCount_ > 0) {
+    glVertexArrayVertexBuffer(itemVao_, 0, staticVbo_, 0, sizeof(ItemVertex));
+    glVertexArrayElementBuffer(itemVao_, staticIbo_);
+    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(staticIndexCount_), GL_UNSIGNED_INT, nullptr);
+  }
+  if (sil.paths.pathCount() > 0) {
+    std::vector<ItemVertex> verts;
+    std::vector<std::uint32_t> idx;
+    stripsOf(sil.paths, Ns + 1, verts, idx);
+    upload(silVbo_, verts.data(), verts.size() * sizeof(ItemVertex));
+    upload(silIbo_, idx.data(), idx.size() * 4);
+    glVertexArrayVertexBuffer(itemVao_, 0, silVbo_, 0, sizeof(ItemVertex));
+    glVertexArrayElementBuffer(itemVao_, silIbo_);
+    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+  glDisable(GL_DEPTH_TEST);
+  std::vector<std::uint32_t> item = readIds(*itemFbo_);
+  out.itemMs = msSince(t);
+  lines::ItemBufferOptions io;
+  io.neighbourhoodRadius = 1;  // 1-px GL lines: the diamond-exit rule may pick the next row
+  out.visible = lines::testItemBuffer(smp, lines::viewOf(item, W, H, true), io);
+  if (spec.keepBuffers) out.itemIds = topDown(item, W, H);
+  out.itemTestMs = msSince(t);
+
+  // --- 3. emphasis, priority, priority buffer ---
+  const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+  out.emphasis.assign(N, 0.f);
+  out.priorityWidthPx.assign(N, 1.f);
+  auto componentOf = [&](std::uint32_t id) -> std::uint32_t {
+    const std::uint32_t p = id - 1;
+    return p < Ns ? active_.component[p] : sil.paths.component[p - Ns];
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, N, 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      if (!out.visible[i]) continue;
+      const float E = focus::emphasis(focus::focusValue(spec.focus, smp.world[i], smp.pixel[i], componentOf(smp.pathId[i])), ep);
+      out.emphasis[i] = E;
+      out.priorityWidthPx[i] = std::max(0.f, st.lineDensity(E)) * scale;
+    }
+  });
+  {
+    lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
+    meta.kinds = active_.kinds;
+    meta.length3d = active_.length3d;
+    meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
+    meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
+    std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);
+    for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < activeOfAll_.size(); ++p)
+      if (activeOfAll_[p] != ~0u) frameKinds[activeOfAll_[p]] = sil.staticOnSilhouette[p];
+    lines::PriorityOptions po;
+    po.rule = st.linePriority == "silhouettes-first" ? lines::PriorityRule::SilhouettesBoundariesFirst
+                                                     : lines::PriorityRule::Length3d;
+    out.priority = lines::computePriority(meta, po, frameKinds);
+    out.drawOrder = lines::drawOrderLowToHigh(out.priority);
+  }
+  std::vector<PriorityInstance> segs;
+  segs.reserve(N / 4);
+  for (std::uint32_t p : out.drawOrder) {
+    const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
+    for (std::uint32_t i = b; i + 1 < e; ++i) {
+      const std::uint32_t j = i + 1;
+      if ((smp.flags[j] & lines::kSampleBreakBefore) || !out.visible[i] || !out.visible[j]) continue;
+      segs.push_back({glm::vec4(smp.pixel[i], smp.pixel[j]),
+                      glm::vec2(0.5f * std::max(out.priorityWidthPx[i], 1.f), 0.5f * std::max(out.priorityWidthPx[j], 1.f)),
+                      smp.firstPathId + p});
+    }
+  }
+  out.prioritySegments = segs.size();
+  priorityFbo_->bind();
+  glClearNamedFramebufferuiv(priorityFbo_->id(), GL_COLOR, 0, zeroU);
+  if (!segs.empty()) {
+    upload(priVbo_, segs.data(), segs.size() * sizeof(PriorityInstance));
+    priority_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
+    priority_->use();
+    glBindVertexArray(priVao_);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(segs.size()));
+  }
+  std::vector<std::uint32_t> pri = readIds(*priorityFbo_);
+  if (spec.keepBuffers) out.priorityIds = topDown(pri, W, H);
+  out.priorityMs = msSince(t);
+
+  lines::DensityOptions dopt;
+  {
+    // The window scales with the image like every pixel-sized parameter; kept odd.
+    const int w = static_cast<int>(std::lround(static_cast<float>(st.densityWindowPx) * scale));
+    dopt.windowPx = std::max(3, w | 1);
+  }
+  dopt.minWidthPx = 1.f;
+  out.v = lines::degreeOfVisibility(smp, out.visible, out.priorityWidthPx, lines::viewOf(pri, W, H, true), dopt);
+  if (st.lineHysteresis && spec.temporal) {
+    // Only static paths keep their id from frame to frame: silhouettes start fresh every frame.
+    if (history_.state.size() > Ns) history_.state.resize(Ns);
+    history_.apply(smp, out.v);
+  }
+  std::vector<std::uint8_t> drawable(N, 0);
+  for (std::size_t i = 0; i < N; ++i) drawable[i] = out.visible[i] && out.v[i] > spec.minVisibility;
+  out.runs = lines::visibleRuns(smp, drawable, 2);
+  out.densityMs = msSince(t);
+
+  // --- 4. strokes ---
+  // Per run: [overshoot point] samples [overshoot point], each as a pair of vertices, plus a cap
+  // pair at each end; runs joined by primitive restart.
+  const std::size_t R = out.runs.size();
+  std::vector<std::size_t> firstVertex(R + 1, 0);
+  for (std::size_t k = 0; k < R; ++k) firstVertex[k + 1] = firstVertex[k] + 2 * (out.runs[k].last - out.runs[k].first + 1 + 4);
+  std::vector<StrokeVertex> verts(firstVertex[R]);
+  std::vector<std::uint32_t> vcount(R, 0);
+  if (spec.wantStrokes) out.strokes.assign(R, {});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
+    struct P {
+      glm::vec2 p;
+      float E, v, arc;
+    };
+    std::vector<P> pts;
+    for (std::size_t k = rr.begin(); k < rr.end(); ++k) {
+      const lines::SampleRun& run = out.runs[k];
+      pts.clear();
+      for (std::uint32_t i = run.first; i <= run.last; ++i) {
+        if (!pts.empty() && glm::distance(pts.back().p, smp.pixel[i]) < 1e-3f) continue;
+        pts.push_back({smp.pixel[i], out.emphasis[i], out.v[i], smp.arcPx[i]});
+      }
+      if (pts.size() < 2) continue;
+      // Overshoot: path ends (not ends made by occlusion) extend along their tangent.
+      const bool pathStart = run.first == smp.begin(run.pathId), pathEnd = run.last + 1 == smp.end(run.pathId);
+      if (pathStart) {
+        const float os = std::max(0.f, st.lineOvershoot(pts.front().E)) * scale;
+        if (os > 0.05f) {
+          glm::vec2 d = glm::normalize(pts[0].p - pts[1].p);
+          P q = pts.front();
+          q.p += d * os;
+          q.arc -= os;
+          pts.insert(pts.begin(), q);
+        }
+      }
+      if (pathEnd) {
+        const float os = std::max(0.f, st.lineOvershoot(pts.back().E)) * scale;
+        if (os > 0.05f) {
+          const std::size_t n = pts.size();
+          glm::vec2 d = glm::normalize(pts[n - 1].p - pts[n - 2].p);
+          P q = pts.back();
+          q.p += d * os;
+          q.arc += os;
+          pts.push_back(q);
+        }
+      }
+      const std::size_t n = pts.size();
+      StrokeVertex* vo = verts.data() + firstVertex[k];
+      std::uint32_t c = 0;
+      auto emit = [&](glm::vec2 centre, glm::vec2 nrm, float offs, float hw, float cap, float arc, float alpha, float mix) {
+        vo[c++] = {centre - nrm * offs, glm::vec4(-offs, hw, cap, arc), glm::vec2(alpha, mix)};
+        vo[c++] = {centre + nrm * offs, glm::vec4(offs, hw, cap, arc), glm::vec2(alpha, mix)};
+      };
+      io::SvgStroke* svg = spec.wantStrokes ? &out.strokes[k] : nullptr;
+      for (std::size_t i = 0; i < n; ++i) {
+        const P& q = pts[i];
+        const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
+        const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
+        const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);
+        const float ext = std::max(hw, 0.5f) + 1.f;  // geometry covers the anti-aliased fringe
+        const glm::vec2 dIn = i > 0 ? glm::normalize(q.p - pts[i - 1].p) : glm::normalize(pts[1].p - q.p);
+        const glm::vec2 dOut = i + 1 < n ? glm::normalize(pts[i + 1].p - q.p) : dIn;
+        glm::vec2 tng = dIn + dOut;
+        tng = glm::dot(tng, tng) > 1e-8f ? glm::normalize(tng) : dOut;
+        const glm::vec2 nrm(-tng.y, tng.x);
+        // Miter: the offset vertex keeps distance `ext` from both neighbouring segments.
+        const float cosHalf = std::max(0.5f, std::abs(glm::dot(nrm, glm::vec2(-dOut.y, dOut.x))));
+        if (i == 0) emit(q.p - dOut * ext, glm::vec2(-dOut.y, dOut.x), ext, hw, ext, q.arc - ext, alpha, mix);
+        const glm::vec2 miterN = nrm / cosHalf;
+        vo[c++] = {q.p - miterN * ext, glm::vec4(-ext, hw, 0.f, q.arc), glm::vec2(alpha, mix)};
+        vo[c++] = {q.p + miterN * ext, glm::vec4(ext, hw, 0.f, q.arc), glm::vec2(alpha, mix)};
+        if (i + 1 == n) emit(q.p + dIn * ext, glm::vec2(-dIn.y, dIn.x), ext, hw, ext, q.arc + ext, alpha, mix);
+        if (svg) {
+          svg->points.push_back(q.p);
+          svg->widthPx.push_back(2.f * hw);
+          svg->opacity.push_back(alpha);
+        }
+      }
+      vcount[k] = c;
+    }
+  });
+  std::vector<std::uint32_t> idx;
+  idx.reserve(verts.size() + R);
+  for (std::size_t k = 0; k < R; ++k) {
+    if (vcount[k] == 0) continue;
+    for (std::uint32_t i = 0; i < vcount[k]; ++i) idx.push_back(static_cast<std::uint32_t>(firstVertex[k] + i));
+    idx.push_back(kRestart);
+  }
+  out.strokeVertices = idx.size();
+  strokeFbo_->bind();
+  const float zero[4] = {0, 0, 0, 0};
+  glClearNamedFramebufferfv(strokeFbo_->id(), GL_COLOR, 0, zero);
+  if (!idx.empty()) {
+    upload(strokeVbo_, verts.data(), verts.size() * sizeof(StrokeVertex));
+    upload(strokeIbo_, idx.data(), idx.size() * 4);
+    int strong = style::lineTextureIndex(st.lineTextureStrong), weak = style::lineTextureIndex(st.lineTextureWeak);
+    stroke_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
+    stroke_->set("uLayerStrong", static_cast<float>(std::max(strong, 0)));
+    stroke_->set("uLayerWeak", static_cast<float>(std::max(weak, 0)));
+    stroke_->set("uPeriodPx", style::kLineTexturePeriodPx * scale);
+    stroke_->set("uTextures", 0);
+    glBindTextureUnit(0, textureArray());
+    stroke_->use();
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MAX);
+    glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+    glBindVertexArray(strokeVao_);
+    glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+  }
+  out.coverage = cv::Mat(H, W, CV_8UC1);
+  glNamedFramebufferReadBuffer(strokeFbo_->id(), GL_COLOR_ATTACHMENT0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, strokeFbo_->id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, W, H, GL_RED, GL_UNSIGNED_BYTE, out.coverage.data);
+  cv::flip(out.coverage, out.coverage, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glBindVertexArray(0);
+  out.strokeMs = msSince(t);
+  out.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace sf::gl

@@ -1,0 +1,492 @@
+// Issue 3 on the GL path (Cole et al. 2006, §3.2–3.3): the real item buffer hides lines behind
+// walls, the priority buffer makes density follow emphasis and keeps the longer paths, each of
+// the five line effects changes what it should and nothing else, and the GL priority buffer and v
+// agree with the CPU reference (evaluateLineFrame).
+#include <cmath>
+#include <numeric>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "../gl/gl_fixture.h"
+#include "sf/base/paths.h"
+#include "sf/gl/frame_renderer.h"
+#include "sf/gl/line_renderer.h"
+#include "sf/io/render_setup.h"
+#include "sf/io/svg_lines.h"
+#include "sf/lines/line_frame.h"
+#include "sf/scene/camera.h"
+#include "sf/scene/load_model.h"
+#include "sf/scene/primitives.h"
+#include "sf/style/palette.h"
+#include "sf/style/style.h"
+#include "test_support.h"
+
+using namespace sf;
+
+namespace {
+
+// 720 lines: the scale at which pixel-sized style parameters are defined.
+constexpr int W = 480, H = 720;
+
+class GlLines : public test::GlTest {
+ protected:
+  void SetUp() override {
+    test::GlTest::SetUp();
+    if (!lines_) {
+      auto r = gl::LineRenderer::create();
+      ASSERT_TRUE(r.ok()) << r.error().message;
+      lines_ = std::move(r.value());
+    }
+  }
+  gl::LineRenderer& lr() { return *lines_; }
+  static std::unique_ptr<gl::LineRenderer> lines_;
+};
+std::unique_ptr<gl::LineRenderer> GlLines::lines_;
+
+// A camera looking down -z at the plane z = 0, `unitsPerPx` world units per pixel at that plane,
+// the image centre at (cx, cy).
+scene::Camera planeCamera(float cx, float cy, float unitsPerPx) {
+  scene::Camera c;
+  c.fovYDeg = 30.f;
+  const float halfH = 0.5f * static_cast<float>(H) * unitsPerPx;
+  const float d = halfH / std::tan(glm::radians(c.fovYDeg * 0.5f));
+  c.eye = {cx, cy, d};
+  c.target = {cx, cy, 0.f};
+  c.up = {0, 1, 0};
+  c.nearPlane = d * 0.05f;
+  c.farPlane = d * 4.f;
+  return c;
+}
+// Pixel (top-left origin) -> point on the plane z for planeCamera(0, 0, 0.01).
+constexpr float kUpp = 0.01f;
+glm::vec3 at(float px, float py, float z = 0.f) {
+  return {(px - 0.5f * W) * kUpp, (0.5f * H - py) * kUpp, z};
+}
+
+// A slab whose front face is the plane z = 0 (occluder and background for lines on it).
+scene::Scene slab() {
+  scene::Scene s;
+  scene::addBox(s, {-10.f, -10.f, -0.5f}, {10.f, 10.f, 0.f}, "slab");
+  scene::finalizeScene(s);
+  return s;
+}
+
+lines::FeatureLines pathsOf(const std::vector<std::vector<glm::vec3>>& polylines) {
+  lines::FeatureLines fl;
+  for (const auto& p : polylines) fl.paths.addPath(p, lines::kAuthored, lines::kNoComponent, false);
+  return fl;
+}
+
+// The base style of the effect tests: every effect constant, solid texture, no hysteresis.
+style::Style plainStyle() {
+  style::Style st;
+  st.lineWidth = Transfer(0, 1, 2.f, 2.f);
+  st.lineOpacity = Transfer(0, 1, 1.f, 1.f);
+  st.lineTexture = Transfer(0, 1, 0.f, 0.f);
+  st.lineTextureStrong = "solid";
+  st.lineTextureWeak = "dashed";
+  st.lineDensity = Transfer(0, 1, 1.f, 1.f);
+  st.lineOvershoot = Transfer(0, 1, 0.f, 0.f);
+  st.lineHysteresis = false;
+  st.drawSilhouettes = false;
+  return st;
+}
+
+gl::LineFrameSpec specOf(const scene::Camera& cam, const style::Style& st, const std::string& focusText,
+                         const scene::Scene& s) {
+  gl::LineFrameSpec spec;
+  spec.camera = cam;
+  spec.style = st;
+  spec.width = W;
+  spec.height = H;
+  spec.temporal = false;
+  auto f = focus::parseFocus(focusText);
+  EXPECT_TRUE(f.ok());
+  auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
+  EXPECT_TRUE(ff.ok()) << ff.error().message;
+  spec.focus = *ff;
+  return spec;
+}
+
+double visibleFraction(const gl::LineFrameResult& r, std::uint32_t id) {
+  std::size_t n = 0, v = 0;
+  for (std::uint32_t i = r.samples.begin(id); i < r.samples.end(id); ++i, ++n) v += r.visible[i];
+  return n ? static_cast<double>(v) / static_cast<double>(n) : 0.0;
+}
+
+double inkIn(const cv::Mat& coverage, const cv::Rect& r) { return cv::sum(coverage(r))[0] / 255.0 / r.area(); }
+
+}  // namespace
+
+// --- 1. item buffer -------------------------------------------------------------------------
+
+TEST_F(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
+  // A wall covering the right half of the image at z = 0.5, in front of lines at z = 0.
+  scene::Scene s;
+  const glm::vec3 a = at(200, -50, 0.5f), b = at(500, 800, 0.6f);
+  scene::addBox(s, glm::min(a, b), glm::max(a, b), "wall");
+  scene::finalizeScene(s);
+  lr().setScene(s, pathsOf({{at(260, 60), at(380, 60)},     // 1: entirely behind the wall
+                            {at(100, 150), at(300, 150)},    // 2: half behind (x = 200 is the edge)
+                            {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
+                            {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
+  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(visibleFraction(*r, 1), 0.0);
+  EXPECT_NEAR(visibleFraction(*r, 2), 0.5, 0.03);
+  EXPECT_EQ(visibleFraction(*r, 3), 1.0);
+  EXPECT_GE(visibleFraction(*r, 4), 0.97) << "a line on its own face must survive the depth offset";
+  // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
+  for (std::uint32_t i = r->samples.begin(2); i < r->samples.end(2); ++i) {
+    const float x = r->samples.pixel[i].x;
+    if (x < 198.f) {
+      EXPECT_TRUE(r->visible[i]) << x;
+    } else if (x > 202.f) {
+      EXPECT_FALSE(r->visible[i]) << x;
+    }
+  }
+  // Nothing drawn where the hidden line lies; the visible one is drawn.
+  EXPECT_EQ(cv::countNonZero(r->coverage(cv::Rect(255, 50, 130, 20))), 0);
+  EXPECT_GT(cv::countNonZero(r->coverage(cv::Rect(30, 235, 140, 10))), 200);
+}
+
+TEST_F(GlLines, BoxCreasesBehindTheBoxAreHidden) {
+  scene::Scene s;
+  scene::addBox(s, {-1, -1, -1}, {1, 1, 1}, "box");
+  scene::finalizeScene(s);
+  lr().setScene(s, 35.f, {});
+  EXPECT_EQ(lr().featureLines().paths.pathCount(), 12u);
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  style::Style st = plainStyle();
+  auto r = lr().render(specOf(cam, st, "2d:0.5,0.5", s));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  // From a 3/4 view above: 9 edges visible, 3 hidden (those meeting at the far bottom corner).
+  int visiblePaths = 0, hiddenPaths = 0;
+  for (std::uint32_t id = 1; id <= 12; ++id) {
+    const double f = visibleFraction(*r, id);
+    if (f > 0.9) ++visiblePaths;
+    if (f < 0.1) ++hiddenPaths;
+  }
+  EXPECT_EQ(visiblePaths, 9);
+  EXPECT_EQ(hiddenPaths, 3);
+}
+
+TEST_F(GlLines, ModelWithoutLinesRendersNothing) {
+  scene::Scene s = slab();
+  lr().setScene(s, lines::FeatureLines{});
+  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->samples.size(), 0u);
+  EXPECT_EQ(cv::countNonZero(r->coverage), 0);
+}
+
+// --- 2. density follows emphasis ------------------------------------------------------------
+
+namespace {
+// Vertical lines 3 px apart across the image, lying on the slab's face.
+lines::FeatureLines parallelField(float spacing = 3.f, float top = 20.f, float bottom = 280.f) {
+  std::vector<std::vector<glm::vec3>> p;
+  for (float x = 10.5f; x < static_cast<float>(W) - 10.f; x += spacing) p.push_back({at(x, top), at(x, bottom)});
+  return pathsOf(p);
+}
+}  // namespace
+
+TEST_F(GlLines, DensityFollowsEmphasisOnAFieldOfParallelLinesAndFlipsWithTheFocus) {
+  scene::Scene s = slab();
+  lr().setScene(s, parallelField());
+  style::Style st = plainStyle();
+  st.lineWidth = Transfer(0, 1, 1.5f, 1.5f);
+  st.lineDensity = Transfer(0, 1, 9.f, 1.f);  // wide (thinning) where E is weak
+  const cv::Rect left(10, 20, W / 4, 260), right(W - 10 - W / 4, 20, W / 4, 260);
+  for (bool focusLeft : {true, false}) {
+    auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, focusLeft ? "2d:0.1,0.5" : "2d:0.9,0.5", s));
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const double l = inkIn(r->coverage, left), rr = inkIn(r->coverage, right);
+    const double nearInk = focusLeft ? l : rr, farInk = focusLeft ? rr : l;
+    EXPECT_GE(nearInk, 2.0 * farInk) << "near " << nearInk << " far " << farInk;
+    if (HasFailure()) test::dumpImages(focusLeft ? "field_left" : "field_right", r->coverage);
+  }
+  // The uniform control: E constant, no difference.
+  style::Style u = st;
+  u.e0 = u.e1 = 0.6f;
+  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), u, "2d:0.1,0.5", s));
+  ASSERT_TRUE(r.ok());
+  const double l = inkIn(r->coverage, left), rr = inkIn(r->coverage, right);
+  EXPECT_NEAR(l / rr, 1.0, 0.1) << l << " " << rr;
+}
+
+TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
+  SF_REQUIRE_SHARED_ASSET(path, "models/architecture/0ad_napata_city_247k.obj");
+  auto s = scene::loadModel(path);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  auto styleR = style::resolveStyle("ink-wash");
+  ASSERT_TRUE(styleR.ok()) << styleR.error().message;
+  style::Style st = *styleR;
+  st.lineHysteresis = false;
+  lr().setScene(*s, st.creaseAngleDeg, cacheDir());
+  const int w3 = W / 3;
+  const cv::Rect left(0, 0, w3, H), right(W - w3, 0, w3, H);
+  scene::Camera cam = scene::frameBounds(s->bounds, static_cast<float>(W) / H);
+  double ratio[2];
+  for (int k = 0; k < 2; ++k) {
+    auto r = lr().render(specOf(cam, st, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ratio[k] = inkIn(r->coverage, left) / inkIn(r->coverage, right);
+    if (k == 0) test::dumpImages("city_lines_focus_left", r->coverage);
+  }
+  EXPECT_GE(ratio[0], 2.0) << "left / right ink with the focus on the left";
+  EXPECT_LE(ratio[1], 0.5) << "left / right ink with the focus on the right";
+  style::Style u = st;
+  u.e0 = u.e1 = 0.6f;
+  double ur[2];
+  for (int k = 0; k < 2; ++k) {
+    auto r = lr().render(specOf(cam, u, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
+    ASSERT_TRUE(r.ok());
+    ur[k] = inkIn(r->coverage, left) / inkIn(r->coverage, right);
+  }
+  EXPECT_DOUBLE_EQ(ur[0], ur[1]) << "uniform: the focus changes nothing";
+  EXPECT_GT(ur[0], 0.5);
+  EXPECT_LT(ur[0], 2.0);
+}
+
+// --- 3. longer paths survive ----------------------------------------------------------------
+
+TEST_F(GlLines, LongerPathsSurviveWhereShorterOnesAreThinned) {
+  scene::Scene s = slab();
+  // Alternating long (260 px) and short (200 px) vertical lines 4 px apart, overlapping in y.
+  std::vector<std::vector<glm::vec3>> p;
+  for (int i = 0; i < 60; ++i) {
+    const float x = 60.5f + 4.f * static_cast<float>(i);
+    if (i % 2 == 0) p.push_back({at(x, 20), at(x, 280)});
+    else p.push_back({at(x, 50), at(x, 250)});
+  }
+  lr().setScene(s, pathsOf(p));
+  style::Style st = plainStyle();
+  st.lineDensity = Transfer(0, 1, 8.f, 8.f);
+  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  double vLong = 0, vShort = 0;
+  std::size_t nLong = 0, nShort = 0;
+  for (std::uint32_t id = 2; id < 60; ++id) {  // skip the outermost lines
+    for (std::uint32_t i = r->samples.begin(id); i < r->samples.end(id); ++i) {
+      if (r->samples.pixel[i].y < 60 || r->samples.pixel[i].y > 240) continue;
+      ((id - 1) % 2 == 0 ? vLong : vShort) += r->v[i];
+      ++((id - 1) % 2 == 0 ? nLong : nShort);
+    }
+  }
+  EXPECT_GE(vLong / static_cast<double>(nLong), 0.9);
+  EXPECT_LE(vShort / static_cast<double>(nShort), 0.1);
+}
+
+// --- 4. each effect changes its measure, and only its own -----------------------------------
+
+namespace {
+struct Measures {
+  double widthPx = 0;     // across an isolated horizontal line: pixels >= half the column's peak
+  double opacity = 0;     // its peak coverage
+  double gaps = 0;        // fraction of its centre row below 30 % of the peak (texture)
+  double density = 0;     // mean v over the field of parallel lines
+  double overshootPx = 0; // how far ink (>= half the peak) reaches past the line's right end
+};
+constexpr float kIsoY = 250.5f, kIsoX0 = 60.f, kIsoX1 = 300.f;
+
+Measures measure(const gl::LineFrameResult& r, std::uint32_t isolatedId) {
+  Measures m;
+  const cv::Mat& c = r.coverage;
+  const int y = static_cast<int>(kIsoY);
+  double peak = 0;
+  cv::minMaxLoc(c(cv::Rect(static_cast<int>(kIsoX0) + 10, y - 8, static_cast<int>(kIsoX1 - kIsoX0) - 20, 17)), nullptr, &peak);
+  m.opacity = peak / 255.0;
+  int best = 0, gaps = 0, n = 0;
+  for (int x = static_cast<int>(kIsoX0) + 10; x < static_cast<int>(kIsoX1) - 10; ++x) {
+    int colPeak = 0;
+    for (int yy = y - 8; yy <= y + 8; ++yy) colPeak = std::max<int>(colPeak, c.at<std::uint8_t>(yy, x));
+    int count = 0;
+    for (int yy = y - 8; yy <= y + 8; ++yy) count += colPeak > 0 && c.at<std::uint8_t>(yy, x) * 2 >= colPeak;
+    best = std::max(best, count);
+    gaps += c.at<std::uint8_t>(y, x) < 0.3 * peak;
+    ++n;
+  }
+  m.widthPx = best;
+  m.gaps = static_cast<double>(gaps) / n;
+  int reach = static_cast<int>(kIsoX1);
+  for (int x = static_cast<int>(kIsoX1); x < W; ++x)
+    for (int yy = y - 8; yy <= y + 8; ++yy)
+      if (c.at<std::uint8_t>(yy, x) * 2 >= peak) reach = x;
+  m.overshootPx = reach - kIsoX1;
+  double sv = 0;
+  std::size_t nv = 0;
+  for (std::uint32_t i = 0; i < r.samples.size(); ++i) {
+    if (r.samples.pathId[i] == isolatedId) continue;
+    sv += r.v[i];
+    nv += r.visible[i];
+  }
+  m.density = nv ? sv / static_cast<double>(nv) : 0;
+  return m;
+}
+}  // namespace
+
+TEST_F(GlLines, EachOfTheFiveEffectsChangesItsMeasureAndOnlyItsOwn) {
+  scene::Scene s = slab();
+  // A field of parallel lines in the upper part, an isolated horizontal line below.
+  lines::FeatureLines fl = parallelField(3.f, 20.f, 200.f);
+  fl.paths.addPath(std::vector<glm::vec3>{at(kIsoX0, kIsoY), at(kIsoX1, kIsoY)}, lines::kAuthored, lines::kNoComponent, false);
+  const auto isoId = static_cast<std::uint32_t>(fl.paths.pathCount());
+  lr().setScene(s, std::move(fl));
+  const style::Style base = plainStyle();
+  auto run = [&](const style::Style& st) {
+    auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
+    EXPECT_TRUE(r.ok());
+    return measure(*r, isoId);
+  };
+  const Measures m0 = run(base);
+  EXPECT_NEAR(m0.opacity, 1.0, 0.02);
+  EXPECT_LT(m0.gaps, 0.02);
+  EXPECT_NEAR(m0.density, 1.0, 0.05);
+  EXPECT_LE(m0.overshootPx, 2.0);
+
+  struct Case {
+    const char* name;
+    void (*edit)(style::Style&);
+  };
+  const Case cases[] = {
+      {"width", [](style::Style& st) { st.lineWidth = Transfer(0, 1, 5.f, 5.f); }},
+      {"opacity", [](style::Style& st) { st.lineOpacity = Transfer(0, 1, 0.5f, 0.5f); }},
+      {"texture", [](style::Style& st) { st.lineTexture = Transfer(0, 1, 1.f, 1.f); }},
+      {"density", [](style::Style& st) { st.lineDensity = Transfer(0, 1, 9.f, 9.f); }},
+      {"overshoot", [](style::Style& st) { st.lineOvershoot = Transfer(0, 1, 15.f, 15.f); }},
+  };
+  for (int k = 0; k < 5; ++k) {
+    style::Style st = base;
+    cases[k].edit(st);
+    const Measures m = run(st);
+    const bool changed[5] = {std::abs(m.widthPx - m0.widthPx) >= 2.0, std::abs(m.opacity - m0.opacity) >= 0.2,
+                             std::abs(m.gaps - m0.gaps) >= 0.15, std::abs(m.density - m0.density) >= 0.2,
+                             std::abs(m.overshootPx - m0.overshootPx) >= 8.0};
+    const bool same[5] = {std::abs(m.widthPx - m0.widthPx) <= 0.5, std::abs(m.opacity - m0.opacity) <= 0.02,
+                          std::abs(m.gaps - m0.gaps) <= 0.03, std::abs(m.density - m0.density) <= 0.02,
+                          std::abs(m.overshootPx - m0.overshootPx) <= 3.0};
+    const char* names[5] = {"width", "opacity", "gaps", "density", "overshoot"};
+    for (int j = 0; j < 5; ++j) {
+      if (j == k) EXPECT_TRUE(changed[j]) << cases[k].name << " must change " << names[j];
+      else EXPECT_TRUE(same[j]) << cases[k].name << " must not change " << names[j] << ": " << m.widthPx << " "
+                                << m.opacity << " " << m.gaps << " " << m.density << " " << m.overshootPx;
+    }
+  }
+}
+
+TEST_F(GlLines, TextureFollowsArcLengthSoAStillLineDoesNotChange) {
+  scene::Scene s = slab();
+  lr().setScene(s, pathsOf({{at(40, 150), at(360, 150)}}));
+  style::Style st = plainStyle();
+  st.lineTexture = Transfer(0, 1, 1.f, 1.f);
+  st.lineTextureWeak = "dashed";
+  auto a = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
+  // Moving the camera along the line by 10 px: the dash pattern moves with the line.
+  auto b = lr().render(specOf(planeCamera(10 * kUpp, 0, kUpp), st, "2d:0.5,0.5", s));
+  ASSERT_TRUE(a.ok() && b.ok());
+  cv::Mat ra = a->coverage(cv::Rect(100, 145, 200, 11)), rb = b->coverage(cv::Rect(90, 145, 200, 11));
+  cv::Mat diff;
+  cv::absdiff(ra, rb, diff);
+  EXPECT_LT(cv::mean(diff)[0], 3.0);
+  EXPECT_GT(cv::countNonZero(ra < 40), 300) << "the dashes have gaps";
+}
+
+// --- 5. the GL priority buffer agrees with the CPU reference --------------------------------
+
+TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
+  scene::Scene s = test::rowOfBoxes();
+  lr().setScene(s, 35.f, {});
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  style::Style st;  // default density transfer: 9 px far from the focus, 1.5 px at it
+  st.lineHysteresis = false;
+  for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
+    gl::LineFrameSpec spec = specOf(cam, st, f, s);
+    spec.keepBuffers = true;
+    auto r = lr().render(spec);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_GT(r->prioritySegments, 50u);
+    lines::LineFrameOptions opt;
+    opt.item.neighbourhoodRadius = 1;
+    opt.density.windowPx = st.densityWindowPx;
+    const focus::FocusFrame ff = spec.focus;
+    const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+    cv::Mat cpuPri;
+    lines::LineFrame ref = lines::evaluateLineFrame(
+        r->samples, r->priority, lines::viewOf(r->itemIds),
+        [&](const glm::vec2& px, const glm::vec3& w) { return focus::emphasis(focus::focusValue(ff, w, px, 0), ep); },
+        [&](float E) { return st.lineDensity(E) * gl::lineScale(H); }, opt, &cpuPri);
+    ASSERT_EQ(ref.v.size(), r->v.size());
+    EXPECT_EQ(ref.visible, r->visible);
+    const double differing = cv::countNonZero(cpuPri != r->priorityIds) / static_cast<double>(W * H);
+    EXPECT_LE(differing, 0.002) << f << ": priority buffer pixels differing";
+    std::printf("%s: %.4f %% of priority-buffer pixels differ\n", f, differing * 100);
+    double maxD = 0, sumD = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ref.v.size(); ++i) {
+      if (!ref.visible[i]) continue;
+      const double d = std::abs(ref.v[i] - r->v[i]);
+      maxD = std::max(maxD, d);
+      sumD += d;
+      ++n;
+    }
+    ASSERT_GT(n, 100u);
+    EXPECT_LE(maxD, 0.15) << f << ": max |v_gl - v_cpu|";
+    EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v_gl - v_cpu|";
+  }
+}
+
+// --- the whole frame ------------------------------------------------------------------------
+
+TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
+  auto fr = gl::FrameRenderer::create();
+  ASSERT_TRUE(fr.ok()) << fr.error().message;
+  scene::Scene s = test::rowOfBoxes();
+  (*fr)->setScene(s, 35.f, {});
+  gl::FrameSpec spec;
+  spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  spec.width = W;
+  spec.height = H;
+  spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
+  spec.style.paperTexture = "none";
+  spec.style.lineTextureStrong = spec.style.lineTextureWeak = "solid";
+  spec.style.lineOpacity = Transfer(0, 1, 1.f, 1.f);
+  spec.style.lineWidth = Transfer(0, 1, 3.f, 3.f);
+  spec.focus.modelDiameter = s.diameter();
+  spec.focus.imageDiameterPx = 500.f;
+  spec.wantLayers = true;
+  spec.wantStrokes = true;
+  auto f = (*fr)->render(spec);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_EQ(f->image.type(), CV_8UC3);
+  ASSERT_EQ(f->linesRgba.type(), CV_8UC4);
+  // Where the line layer is opaque, the frame has the line colour; where it is empty, the colour pass.
+  int opaque = 0, checked = 0;
+  const cv::Vec3b lc(static_cast<std::uint8_t>(std::lround(spec.style.lineColour.b * 255)),
+                     static_cast<std::uint8_t>(std::lround(spec.style.lineColour.g * 255)),
+                     static_cast<std::uint8_t>(std::lround(spec.style.lineColour.r * 255)));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const cv::Vec4b l = f->linesRgba.at<cv::Vec4b>(y, x);
+      if (l[3] == 255) {
+        ++opaque;
+        EXPECT_EQ(f->image.at<cv::Vec3b>(y, x), lc);
+      } else if (l[3] == 0 && ++checked % 97 == 0) {
+        EXPECT_EQ(f->image.at<cv::Vec3b>(y, x), f->colourOnly.at<cv::Vec3b>(y, x));
+      }
+    }
+  EXPECT_GT(opaque, 100);
+  ASSERT_FALSE(f->lines.strokes.empty());
+  io::SvgLinesOptions so;
+  so.width = W;
+  so.height = H;
+  std::string svg = io::linesToSvg(f->lines.strokes, so);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  EXPECT_NE(svg.find("stroke-width"), std::string::npos);
+  // Lines off: the frame is the colour pass.
+  spec.lines = false;
+  auto g = (*fr)->render(spec);
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(cv::norm(g->image, f->colourOnly, cv::NORM_INF), 0.0);
+}

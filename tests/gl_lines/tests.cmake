@@ -1,0 +1,3 @@
+sf_add_test(NAME test_gl_lines LABELS gl LIBS sf::gl SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/../gl/gl_fixture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gl_lines_test.cpp)
