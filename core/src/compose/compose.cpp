@@ -77,6 +77,21 @@ StyleLevels prepareLevels(StyleKind kind, const StyleInput& in, const detail::Gu
     sl.evals = 1;
     return sl;
   }
+  if (kind == StyleKind::Bilateral && s.bilateral.passes == 1) {
+    // One pass: each pixel filters at its own two levels only (bilateral.cpp); the result is
+    // the style's layer S itself, blended like a per-pixel style.
+    thread_local cv::Mat w;
+    w.create(rect.size(), CV_32F);
+    for (int y = 0; y < rect.height; ++y) {
+      float* wp = w.ptr<float>(y);
+      for (int x = 0; x < rect.width; ++x) wp[x] = weightOf(y, x);
+    }
+    sl.kernel = false;
+    sl.L.emplace_back();
+    detail::bilateralVarying(in.image, rect, s.bilateral, K, w, 0, sl.L.back());
+    sl.evals = 1;
+    return sl;
+  }
   std::vector<char> need(static_cast<std::size_t>(K + 1), 0);
   for (int y = 0; y < rect.height; ++y)
     for (int x = 0; x < rect.width; ++x) {
@@ -134,6 +149,74 @@ inline void addSample(const LevelRows& lr, int x, float w, int K, float* acc) {
   }
 }
 
+// out = a + f (b - a) per channel, with a = rows[sel[x]][x] and b = rows[sel[x] + 1][x] (a where
+// that row is absent, so f must then be 0). Pixels in runs of equal sel share their rows, and
+// the loop over a run's bytes vectorises. f = 0 gives a exactly.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void lerpRow(const cv::Vec3b* const* rows, std::size_t nrows, const uchar* sel, const float* frac,
+             int w, cv::Vec3b* out) {
+  thread_local std::vector<float> f3;
+  f3.resize(static_cast<std::size_t>(3 * w));
+  for (int x = 0; x < w; ++x)
+    f3[static_cast<std::size_t>(3 * x)] = f3[static_cast<std::size_t>(3 * x + 1)] =
+        f3[static_cast<std::size_t>(3 * x + 2)] = frac[x];
+  uchar* o = reinterpret_cast<uchar*>(out);
+  const float* fr = f3.data();
+  for (int x0 = 0; x0 < w;) {
+    const std::size_t s = sel[x0];
+    int x1 = x0 + 1;
+    while (x1 < w && sel[x1] == s) ++x1;
+    const uchar* a = reinterpret_cast<const uchar*>(rows[s]);
+    const uchar* b = s + 1 < nrows && rows[s + 1] ? reinterpret_cast<const uchar*>(rows[s + 1]) : a;
+    for (int c = 3 * x0; c < 3 * x1; ++c) {
+      const float va = a[c];
+      o[c] = static_cast<uchar>(std::min(va + fr[c] * (static_cast<float>(b[c]) - va) + 0.5f, 255.f));
+    }
+    x0 = x1;
+  }
+}
+
+// A kernel style's levels blended per pixel into its layer S (§V.B): the two levels that
+// bracket the pixel's weight. Pixels of zero weight get any prepared level (they are unused).
+template <class WeightFn>
+void flattenLevels(StyleLevels& sl, const cv::Size& size, int K, WeightFn weightOf) {
+  if (!sl.kernel) return;
+  std::size_t any = 0;
+  while (any < sl.L.size() && sl.L[any].empty()) ++any;
+  if (any == sl.L.size()) return;
+  cv::Mat S(size, CV_8UC3);
+  thread_local std::vector<uchar> sel;
+  thread_local std::vector<float> frac;
+  sel.resize(static_cast<std::size_t>(size.width));
+  frac.resize(static_cast<std::size_t>(size.width));
+  std::vector<const cv::Vec3b*> rows(sl.L.size());
+  for (int y = 0; y < size.height; ++y) {
+    for (std::size_t k = 0; k < sl.L.size(); ++k)
+      rows[k] = sl.L[k].empty() ? nullptr : sl.L[k].ptr<cv::Vec3b>(y);
+    for (int x = 0; x < size.width; ++x) {
+      const float w = weightOf(y, x);
+      int k0 = static_cast<int>(any);
+      float f = 0.f;
+      if (w > 0.f) levelOf(w, K, k0, f);
+      sel[static_cast<std::size_t>(x)] = static_cast<uchar>(k0);
+      frac[static_cast<std::size_t>(x)] = f;
+    }
+    lerpRow(rows.data(), rows.size(), sel.data(), frac.data(), size.width, S.ptr<cv::Vec3b>(y));
+  }
+  sl.L.assign(1, S);
+  sl.kernel = false;
+}
+
+// The composite's buffer: the previous call's on this thread when its result has been
+// released (only this cache still refers to it), else a fresh one. A 1080p frame's fresh pages
+// cost several ms on a VM; a result the caller keeps is never overwritten.
+cv::Mat reusableOutput(const cv::Size& size) {
+  thread_local cv::Mat cache;
+  if (cache.empty() || cache.size() != size || !cache.u || cache.u->refcount != 1)
+    cache = cv::Mat(size, CV_8UC3);
+  return cache;
+}
+
 std::vector<cv::Rect> tilesOf(const cv::Size& size, int tile) {
   std::vector<cv::Rect> r;
   for (int y = 0; y < size.height; y += tile)
@@ -174,7 +257,7 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
 
   const std::vector<cv::Rect> tiles = tilesOf(image.size(), options.tileSizePx);
   std::vector<std::atomic<int>> perStyle(n), evals(n);
-  cv::Mat out(image.size(), CV_8UC3);
+  cv::Mat out = reusableOutput(image.size());
   const int K = options.kernelSteps;
   if (n > 31) return Error{"at most 31 styles"};
   std::vector<float> invGap(n, 0.f);
@@ -184,7 +267,9 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
     const cv::Rect& r = tiles[ti];
     // Eq. 8 per pixel (weightPair() inlined): style `first` has weight 1 - t, style first + 1
     // has weight t.
-    cv::Mat first(r.size(), CV_8U), tmix(r.size(), CV_32F);
+    thread_local cv::Mat first, tmix;
+    first.create(r.size(), CV_8U);
+    tmix.create(r.size(), CV_32F);
     std::vector<char> active(n, 0);
     std::uint32_t onlyFull = 0, mixed = 0;  // bit i: style i at full weight / partial weight
     for (int y = 0; y < r.height; ++y) {
@@ -221,37 +306,35 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
     std::vector<StyleLevels> levels(n);
     for (std::size_t i = 0; i < n; ++i) {
       if (!active[i]) continue;
-      const int si = static_cast<int>(i);
-      levels[i] = prepareLevels(options.styles[i], in, guides, options.settings, r, K,
-                                [&](int y, int x) {
-                                  const int f = first.ptr<uchar>(y)[x];
-                                  const float t = tmix.ptr<float>(y)[x];
-                                  return f == si ? 1.f - t : (f + 1 == si ? t : 0.f);
-                                });
+      // The style's weight over the tile, for the kernel styles (per-pixel ones need none).
+      thread_local cv::Mat wt;
+      if (detail::hasKernel(options.styles[i])) {
+        const int si = static_cast<int>(i);
+        wt.create(r.size(), CV_32F);
+        for (int y = 0; y < r.height; ++y) {
+          const uchar* fp = first.ptr<uchar>(y);
+          const float* tp = tmix.ptr<float>(y);
+          float* wp = wt.ptr<float>(y);
+          for (int x = 0; x < r.width; ++x) {
+            const int f = fp[x];
+            wp[x] = f == si ? 1.f - tp[x] : (f + 1 == si ? tp[x] : 0.f);
+          }
+        }
+      }
+      auto weightOf = [&](int y, int x) { return wt.ptr<float>(y)[x]; };
+      levels[i] = prepareLevels(options.styles[i], in, guides, options.settings, r, K, weightOf);
+      flattenLevels(levels[i], r.size(), K, weightOf);
       perStyle[i]++;
       evals[i] += levels[i].evals;
     }
-    // Eq. 1: the hat weights already sum to 1 (K = 1), so C = sum_i W_i S_i, two terms at most.
-    std::vector<LevelRows> rows(n);
+    // Eq. 1: the hat weights already sum to 1 (K = 1), so C = sum_i W_i S_i, two terms at most:
+    // C = S_f + t (S_f+1 - S_f), with each kernel style's levels first blended into its S.
+    std::vector<const cv::Vec3b*> rows(n, nullptr);
     for (int y = 0; y < r.height; ++y) {
       for (std::size_t i = 0; i < n; ++i)
-        if (active[i]) rowsAt(levels[i], y, rows[i]);
-      const uchar* fp = first.ptr<uchar>(y);
-      const float* tp = tmix.ptr<float>(y);
-      cv::Vec3b* op = out.ptr<cv::Vec3b>(r.y + y) + r.x;
-      for (int x = 0; x < r.width; ++x) {
-        const float t = tp[x];
-        if (t == 0.f) {  // one style at full weight: its full kernel, no arithmetic
-          const LevelRows& lr = rows[fp[x]];
-          op[x] = lr.kernel ? lr.r[K][x] : lr.r[0][x];
-          continue;
-        }
-        float acc[3] = {0.f, 0.f, 0.f};
-        if (t < 1.f) addSample(rows[fp[x]], x, 1.f - t, K, acc);
-        if (t > 0.f) addSample(rows[fp[x] + 1u], x, t, K, acc);
-        op[x] = cv::Vec3b(cv::saturate_cast<uchar>(acc[0]), cv::saturate_cast<uchar>(acc[1]),
-                          cv::saturate_cast<uchar>(acc[2]));
-      }
+        rows[i] = active[i] ? levels[i].L[0].ptr<cv::Vec3b>(y) : nullptr;
+      lerpRow(rows.data(), n, first.ptr<uchar>(y), tmix.ptr<float>(y), r.width,
+              out.ptr<cv::Vec3b>(r.y + y) + r.x);
     }
   });
 

@@ -1,4 +1,5 @@
 list(APPEND SF_CORE_SOURCES
+  compose/bilateral.cpp
   compose/compose.cpp
   compose/levels.cpp
   compose/style_eval.cpp

@@ -182,9 +182,13 @@ cv::Mat quantize(const cv::Mat& bgrPadded, const cv::Rect& ir, const QuantizeOpt
 Result<Guides> makeGuides(const StyleInput& in, const StyleSettings& s, bool needLines) {
   Guides g;
   if (!needLines) return g;
-  cv::Mat grey;
-  cv::cvtColor(in.image, grey, cv::COLOR_BGR2GRAY);
-  grey.convertTo(g.grey, CV_32F, 1.0 / 255.0);
+  // Reused between calls on this thread (fresh pages of a 1080p frame cost more than the
+  // conversion); a buffer still shared with an earlier result's guides is not reused.
+  thread_local cv::Mat grey8, greyF;
+  if (greyF.u && greyF.u->refcount > 1) greyF = cv::Mat();
+  cv::cvtColor(in.image, grey8, cv::COLOR_BGR2GRAY);
+  grey8.convertTo(greyF, CV_32F, 1.0 / 255.0);
+  g.grey = greyF;
   if (s.lines.source == "image" || (in.normals.empty() && in.depth.empty())) return g;
   const cv::Size size = in.image.size();
   std::vector<cv::Mat> ch;
@@ -257,6 +261,11 @@ cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const Styl
     case StyleKind::Bilateral: {
       const int d = static_cast<int>(std::lround(scale * static_cast<float>(s.bilateral.diameterPx)));
       if (d < 3) return img(rect).clone();
+      if (s.bilateral.passes == 1) {
+        cv::Mat out;
+        bilateralVarying(img, rect, s.bilateral, 1, cv::Mat(), d, out);
+        return out;
+      }
       cv::Mat cur = img(pr).clone(), next;
       for (int p = 0; p < s.bilateral.passes; ++p) {
         cv::bilateralFilter(cur, next, d, s.bilateral.sigmaColor, d / 2.0, cv::BORDER_REFLECT_101);

@@ -26,4 +26,11 @@ int paddingPx(StyleKind k, const StyleSettings& s);
 cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const StyleSettings& s,
                   const cv::Rect& rect, float scale);
 
+// The bilateral style on `rect` in one pass (bilateral.cpp). With `weight` (CV_32F, rect's
+// size) each pixel blends the two of the K + 1 kernel levels that bracket its weight, and a
+// pixel of zero weight is left as it is; with `weight` empty every pixel gets the one filter of
+// diameter `uniformDiameter`. Writes an 8-bit BGR image of rect's size to `out`.
+void bilateralVarying(const cv::Mat& img, const cv::Rect& rect, const BilateralOptions& o, int K,
+                      const cv::Mat& weight, int uniformDiameter, cv::Mat& out);
+
 }  // namespace sf::compose::detail
