@@ -207,6 +207,52 @@ void flattenLevels(StyleLevels& sl, const cv::Size& size, int K, WeightFn weight
   sl.kernel = false;
 }
 
+// Eq. 8 per pixel of a row (weightPair() inlined): style f = first[x] has weight 1 - t, style
+// f + 1 weight t; t = 0 exactly at I = E_f, for I >= E_0 (f = 0) and for I <= E_n-1 (f = n - 1).
+// Sets bit i of `full` / `mixed` where style i appears at full / partial weight.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+void classifyRow(const float* I, int w, const float* E, const float* invGap, int n, uchar* first,
+                 float* tmix, std::uint32_t& full, std::uint32_t& mixed) {
+  constexpr int kB = 64;  // pixels per block: the loops over a block's pixels vectorise
+  const float e0 = E[0], ig0 = invGap[0], last = E[n - 1];
+  std::uint32_t fb = 0, mb = 0;
+  for (int x0 = 0; x0 < w; x0 += kB) {
+    const int m = std::min(kB, w - x0);
+    const float* v = I + x0;
+    std::int32_t f[kB];
+    float ef[kB], igf[kB];
+    for (int x = 0; x < m; ++x) {
+      f[x] = 0;
+      ef[x] = e0;
+      igf[x] = ig0;
+    }
+    for (int j = 1; j + 1 < n; ++j) {  // the levels E_1 ... E_n-2 at or above I
+      const float ej = E[j], igj = invGap[j];
+      for (int x = 0; x < m; ++x) {
+        const bool above = ej >= v[x];
+        f[x] += above ? 1 : 0;
+        ef[x] = above ? ej : ef[x];
+        igf[x] = above ? igj : igf[x];
+      }
+    }
+    for (int x = 0; x < m; ++x) {
+      float t = std::max(0.f, (ef[x] - v[x]) * igf[x]);  // 0 for I >= E_0 and at I = E_f
+      std::int32_t fx = f[x];
+      if (n > 1 && v[x] < e0 && !(v[x] > last)) {
+        fx = n - 1;
+        t = 0.f;
+      }
+      first[x0 + x] = static_cast<uchar>(fx);
+      tmix[x0 + x] = t;
+      const std::uint32_t bit = 1u << fx;
+      fb |= t == 0.f ? bit : 0u;
+      mb |= t == 0.f ? 0u : bit | (bit << 1);
+    }
+  }
+  full |= fb;
+  mixed |= mb;
+}
+
 // The composite's buffer: the previous call's on this thread when its result has been
 // released (only this cache still refers to it), else a fresh one. A 1080p frame's fresh pages
 // cost several ms on a VM; a result the caller keeps is never overwritten.
@@ -272,28 +318,9 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
     tmix.create(r.size(), CV_32F);
     std::vector<char> active(n, 0);
     std::uint32_t onlyFull = 0, mixed = 0;  // bit i: style i at full weight / partial weight
-    for (int y = 0; y < r.height; ++y) {
-      const float* ip = importance.ptr<float>(r.y + y) + r.x;
-      uchar* fp = first.ptr<uchar>(y);
-      float* tp = tmix.ptr<float>(y);
-      for (int x = 0; x < r.width; ++x) {
-        const float I = ip[x];
-        int f = 0;
-        float t = 0.f;
-        if (!(I < E[0])) {
-          f = 0;
-        } else if (!(I > E[n - 1])) {
-          f = static_cast<int>(n) - 1;
-        } else {
-          while (!(E[static_cast<std::size_t>(f) + 1] < I)) ++f;
-          t = I == E[static_cast<std::size_t>(f)] ? 0.f : (E[static_cast<std::size_t>(f)] - I) * invGap[static_cast<std::size_t>(f)];
-        }
-        fp[x] = static_cast<uchar>(f);
-        tp[x] = t;
-        if (t == 0.f) onlyFull |= 1u << f;
-        else mixed |= (1u << f) | (1u << (f + 1));
-      }
-    }
+    for (int y = 0; y < r.height; ++y)
+      classifyRow(importance.ptr<float>(r.y + y) + r.x, r.width, E.data(), invGap.data(),
+                  static_cast<int>(n), first.ptr<uchar>(y), tmix.ptr<float>(y), onlyFull, mixed);
     for (std::size_t i = 0; i < n; ++i) active[i] = ((onlyFull | mixed) >> i) & 1u;
     // A tile that is one style at full weight is that style's full-kernel image.
     if (mixed == 0 && (onlyFull & (onlyFull - 1)) == 0) {
