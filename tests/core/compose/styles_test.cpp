@@ -167,3 +167,39 @@ TEST(ComposeStyles, UnknownStyleIsAClearError) {
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(ok->size(), 3u);
 }
+
+// The one-pass bilateral (bilateral.cpp) is cv::bilateralFilter's filter: at full weight the
+// full diameter, and between levels the blend of the two bracketing diameters (§V.B), up to
+// rounding (OpenCV rounds each level to 8 bits before the blend).
+TEST(ComposeStyles, OnePassBilateralMatchesOpenCvAtEachLevelAndBetween) {
+  const cv::Mat img = sf::test::colourfulImage(97, 61, 12);
+  StyleSettings s;  // diameter 9, sigma_color 35, kernel steps 3: levels d = 0, 3, 6, 9
+  auto cvBilateral = [&](int d) {
+    cv::Mat out;
+    cv::bilateralFilter(img, out, d, s.bilateral.sigmaColor, d / 2.0, cv::BORDER_REFLECT_101);
+    return out;
+  };
+  EXPECT_LE(maxAbsDiff(render(StyleKind::Bilateral, img, ones(img, 1.f), s), cvBilateral(9)), 1);
+  EXPECT_LE(maxAbsDiff(render(StyleKind::Bilateral, img, ones(img, 2.f / 3.f + 1e-6f), s), cvBilateral(6)), 1);
+  cv::Mat half;  // w = 0.5: halfway between d = 3 and d = 6
+  cv::addWeighted(cvBilateral(3), 0.5, cvBilateral(6), 0.5, 0.0, half);
+  EXPECT_LE(maxAbsDiff(render(StyleKind::Bilateral, img, ones(img, 0.5f), s), half), 1);
+  cv::Mat sixth;  // w = 1/6: halfway between the identity and d = 3
+  cv::addWeighted(img, 0.5, cvBilateral(3), 0.5, 0.0, sixth);
+  EXPECT_LE(maxAbsDiff(render(StyleKind::Bilateral, img, ones(img, 1.f / 6.f), s), sixth), 1);
+}
+
+// Each pixel filters at its own weight: a weight ramp gives, pixel by pixel, what a uniform map
+// of that pixel's weight gives.
+TEST(ComposeStyles, OnePassBilateralIsPerPixel) {
+  const cv::Mat img = sf::test::colourfulImage(64, 40, 12);
+  cv::Mat w(img.size(), CV_32F);
+  for (int y = 0; y < w.rows; ++y)
+    for (int x = 0; x < w.cols; ++x) w.at<float>(y, x) = static_cast<float>(x % 8) / 7.f;
+  const cv::Mat ramp = render(StyleKind::Bilateral, img, w);
+  for (int k = 0; k < 8; ++k) {
+    const cv::Mat u = render(StyleKind::Bilateral, img, ones(img, static_cast<float>(k) / 7.f));
+    for (int x = k; x < img.cols; x += 8)
+      EXPECT_EQ(maxAbsDiff(ramp.col(x), u.col(x)), 0) << "column " << x;
+  }
+}
