@@ -3,6 +3,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "sf/compose/styles.h"
 #include "sf/style/style.h"
 
 namespace sf::cli {
@@ -32,12 +33,21 @@ void addParamsCommand(CLI::App& app, int& exitCode) {
                  "output height.\n\n",
                  stdout);
       std::fputs(style::paramsMarkdown().c_str(), stdout);
+      std::fputs("\n## Composition styles (`stylefocus compose --set STYLE.KEY=VALUE`)\n\n"
+                 "| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n", stdout);
+      for (const auto& p : compose::allStyleParams())
+        std::printf("| `%s` | %s | `%s` | %g … %g | %s | %s |\n", p.key.c_str(), paramTypeName(p.type),
+                    p.defaultValue.dump().c_str(), p.lo, p.hi, p.unit.c_str(), p.help.c_str());
       std::fputs("\nBuilt-in styles: ", stdout);
       auto names = style::builtinStyleNames();
       for (std::size_t i = 0; i < names.size(); ++i) std::printf("%s`%s`", i ? ", " : "", names[i].c_str());
       std::fputs("\n", stdout);
     } else {
       std::fputs(style::paramsText().c_str(), stdout);
+      std::fputs("\ncomposition styles (stylefocus compose --set STYLE.KEY=VALUE):\n", stdout);
+      for (const auto& p : compose::allStyleParams())
+        std::printf("%s  (%s, default %s, %g..%g%s%s)\n    %s\n", p.key.c_str(), paramTypeName(p.type),
+                    p.defaultValue.dump().c_str(), p.lo, p.hi, p.unit.empty() ? "" : " ", p.unit.c_str(), p.help.c_str());
     }
     exitCode = 0;
   });

@@ -154,11 +154,11 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
 
   const scene::Camera& cam = spec.camera;
   const glm::mat4 vp = cam.projection(static_cast<float>(W) / static_cast<float>(H)) * cam.view();
-  const glm::vec3 f = cam.viewDir();
-  const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
-  const glm::vec3 u = glm::cross(r, f);
+  const glm::vec3 fwd = cam.viewDir();
+  const glm::vec3 r = glm::normalize(glm::cross(fwd, cam.up));
+  const glm::vec3 u = glm::cross(r, fwd);
   const float az = glm::radians(st.lightAzimuthDeg), el = glm::radians(st.lightElevationDeg);
-  const glm::vec3 light = glm::normalize(-f * std::cos(el) * std::cos(az) + r * std::cos(el) * std::sin(az) + u * std::sin(el));
+  const glm::vec3 light = glm::normalize(-fwd * std::cos(el) * std::cos(az) + r * std::cos(el) * std::sin(az) + u * std::sin(el));
   const Program& sp = *scene_;
   sp.set("uViewProj", vp);
   sp.set("uEye", cam.eye);
@@ -233,7 +233,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     // blurs its source by the missing variance so that, after its upsample, it totals the target.
     auto sigmaFull = [&](int k) { return static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f; };
     auto missing = [](float want, float have) { return std::sqrt(std::max(want * want - have * have, 0.f)); };
-    auto log2i = [](int f) { return f == 4 ? 2 : f == 2 ? 1 : 0; };
+    auto log2i = [](int factor) { return factor == 4 ? 2 : factor == 2 ? 1 : 0; };
     const Framebuffer* src = sharp;
     int srcFactor = 1;
     float have = 0.f;

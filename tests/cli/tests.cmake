@@ -9,3 +9,7 @@ set_tests_properties(cli.DefaultSceneRenders PROPERTIES LABELS "gl;cli")
 add_test(NAME cli.ParamsListsEveryKey COMMAND $<TARGET_FILE:stylefocus> params --markdown)
 set_tests_properties(cli.ParamsListsEveryKey PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "desaturation.at_lo.*paper.scale")
+# docs/params.md is generated: fail when it drifts from the one declaration table.
+add_test(NAME cli.ParamsDocIsCurrent
+  COMMAND bash -c "diff <($<TARGET_FILE:stylefocus> params --markdown) ${PROJECT_SOURCE_DIR}/docs/params.md && echo 'docs/params.md is current' || { echo 'docs/params.md is stale: run build/bin/stylefocus params --markdown > docs/params.md'; exit 1; }")
+set_tests_properties(cli.ParamsDocIsCurrent PROPERTIES LABELS "cpu;cli")

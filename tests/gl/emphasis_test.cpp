@@ -72,8 +72,8 @@ TEST_P(EmphasisAgreement, GlslMatchesCpuReferencePerPixel) {
 INSTANTIATE_TEST_SUITE_P(FocusModels, EmphasisAgreement,
                          ::testing::Values("3d:1,0.5,0", "plane:4,0,0", "2d:0.3,0.4",
                                            "segment:box_b=1,box_d=0.5,*=0"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param) {
+                           std::string n = param.param;
                            return n.substr(0, n.find(':')) == "3d" ? std::string("Point3D")
                                   : n.rfind("plane", 0) == 0       ? std::string("FocalPlane")
                                   : n.rfind("2d", 0) == 0          ? std::string("Point2D")

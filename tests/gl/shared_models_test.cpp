@@ -48,8 +48,8 @@ INSTANTIATE_TEST_SUITE_P(Assets, SharedModels,
                                            "models/architecture/0ad_seleucids_wonder.obj",
                                            "models/architecture/AC14-FZK-Haus_named.obj",
                                            "models/mechanical/fg_CG-57_cruiser_named.obj"),
-                         [](const auto& info) {
-                           std::string n = std::filesystem::path(info.param).stem().string();
+                         [](const auto& param) {
+                           std::string n = std::filesystem::path(param.param).stem().string();
                            for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
