@@ -1,1 +1,3 @@
 list(APPEND SF_BENCH_SOURCES lines_bench.cpp)
+list(APPEND SF_BENCH_SOURCES lines_gl_bench.cpp)
+list(APPEND SF_BENCH_LIBS sf::gl)

@@ -77,5 +77,4 @@ SF_BENCH("city") {
   spec.style.blur = Transfer(0, 1, 0, 0);
   double msNoBlur = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
   r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");
-  r.report("city.peak_memory", bench::peakMemoryMB(), "MB", "whole process, load + render");
 }

@@ -22,6 +22,7 @@ namespace sf::gl {
 namespace {
 constexpr std::uint32_t kRestart = 0xffffffffu;
 constexpr float kItemDepthBias = 2e-3f;  // relative view-depth offset of item-buffer lines
+constexpr float kItemCullTolerance = kItemDepthBias;  // as the lines' own bias: culling never changes the result
 constexpr int kTextureLength = 256, kTextureAcross = 32;
 
 struct ItemVertex {
@@ -211,8 +212,6 @@ void LineRenderer::selectPaths(std::uint8_t mask) {
   stripsOf(active_, 1, verts, idx);
   glNamedBufferData(staticVbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(verts.size() * sizeof(ItemVertex), 16)),
                     verts.empty() ? nullptr : verts.data(), GL_STATIC_DRAW);
-  glNamedBufferData(staticIbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(idx.size() * 4, 16)),
-                    idx.empty() ? nullptr : idx.data(), GL_STATIC_DRAW);
   staticIndexCount_ = idx.size();
   history_.state.clear();  // path ids changed
 }
@@ -268,6 +267,46 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   itemFill_->use();
   gpu_->draw([](int) {});
   glDisable(GL_POLYGON_OFFSET_FILL);
+  // Cull before drawing lines: a path none of whose samples lies in front of the polygons' depth
+  // (anywhere in its 3x3 neighbourhood, with a generous tolerance) cannot be visible, and cannot
+  // hide a visible line either (it would fail the same depth test there). In a framed city most
+  // paths are hidden, and llvmpipe pays per line primitive.
+  std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf.data());
+  out.itemFillMs = msSince(t);
+  const float zn = spec.camera.nearPlane, zf = spec.camera.farPlane;
+  const std::size_t P = smp.pathCount();
+  std::vector<std::uint8_t> candidate(P, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 512), [&](const auto& r) {
+    for (std::size_t p = r.begin(); p < r.end(); ++p) {
+      for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1] && !candidate[p]; ++i) {
+        const int x = static_cast<int>(std::floor(smp.pixel[i].x)), y = static_cast<int>(std::floor(smp.pixel[i].y));
+        const float z = smp.depth[i] * (1.f - kItemCullTolerance);
+        for (int dy = -1; dy <= 1 && !candidate[p]; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = x + dx, yy = y + dy;
+            if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
+            const float d = zbuf[static_cast<std::size_t>(H - 1 - yy) * static_cast<std::size_t>(W) + static_cast<std::size_t>(xx)];
+            if (d >= 1.f || z <= 2.f * zn * zf / (zf + zn - (2.f * d - 1.f) * (zf - zn))) {
+              candidate[p] = 1;
+              break;
+            }
+          }
+      }
+    }
+  });
+  auto indicesOf = [&](const lines::LinePaths& paths, std::size_t firstSamplePath) {
+    std::vector<std::uint32_t> idx;
+    for (std::size_t p = 0; p < paths.pathCount(); ++p) {
+      if (!candidate[firstSamplePath + p]) continue;
+      for (std::uint32_t i = paths.pointStart[p]; i < paths.pointStart[p + 1]; ++i) idx.push_back(i);
+      idx.push_back(kRestart);
+    }
+    return idx;
+  };
+  out.itemCullMs = msSince(t);
   glDepthFunc(GL_LEQUAL);
   itemLine_->set("uViewProj", vp);
   itemLine_->set("uEye", spec.camera.eye);
@@ -275,25 +314,35 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   itemLine_->use();
   glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
   glBindVertexArray(itemVao_);
-  if (staticIndexCount_ > 0) {
-    glVertexArrayVertexBuffer(itemVao_, 0, staticVbo_, 0, sizeof(ItemVertex));
-    glVertexArrayElementBuffer(itemVao_, staticIbo_);
-    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(staticIndexCount_), GL_UNSIGNED_INT, nullptr);
+  {
+    std::vector<std::uint32_t> idx = indicesOf(active_, 0);
+    out.itemPaths = 0;
+    for (std::size_t p = 0; p < P; ++p) out.itemPaths += candidate[p];
+    if (!idx.empty()) {
+      upload(staticIbo_, idx.data(), idx.size() * 4);
+      glVertexArrayVertexBuffer(itemVao_, 0, staticVbo_, 0, sizeof(ItemVertex));
+      glVertexArrayElementBuffer(itemVao_, staticIbo_);
+      glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+    }
   }
   if (sil.paths.pathCount() > 0) {
     std::vector<ItemVertex> verts;
-    std::vector<std::uint32_t> idx;
-    stripsOf(sil.paths, Ns + 1, verts, idx);
-    upload(silVbo_, verts.data(), verts.size() * sizeof(ItemVertex));
-    upload(silIbo_, idx.data(), idx.size() * 4);
-    glVertexArrayVertexBuffer(itemVao_, 0, silVbo_, 0, sizeof(ItemVertex));
-    glVertexArrayElementBuffer(itemVao_, silIbo_);
-    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+    std::vector<std::uint32_t> all;
+    stripsOf(sil.paths, Ns + 1, verts, all);
+    std::vector<std::uint32_t> idx = indicesOf(sil.paths, Ns);
+    if (!idx.empty()) {
+      upload(silVbo_, verts.data(), verts.size() * sizeof(ItemVertex));
+      upload(silIbo_, idx.data(), idx.size() * 4);
+      glVertexArrayVertexBuffer(itemVao_, 0, silVbo_, 0, sizeof(ItemVertex));
+      glVertexArrayElementBuffer(itemVao_, silIbo_);
+      glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+    }
   }
   glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
   glDisable(GL_DEPTH_TEST);
   std::vector<std::uint32_t> item = readIds(*itemFbo_);
-  out.itemMs = msSince(t);
+  out.itemLinesMs = msSince(t);
+  out.itemMs = out.itemFillMs + out.itemCullMs + out.itemLinesMs;
   lines::ItemBufferOptions io;
   io.neighbourhoodRadius = 1;  // 1-px GL lines: the diamond-exit rule may pick the next row
   out.visible = lines::testItemBuffer(smp, lines::viewOf(item, W, H, true), io);
@@ -329,18 +378,55 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
     po.rule = st.linePriority == "silhouettes-first" ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
     out.priority = lines::computePriority(meta, po, frameKinds);
-    out.drawOrder = lines::drawOrderLowToHigh(out.priority);
   }
+  // Visible segments as capsules, lowest priority first. Consecutive segments that are collinear
+  // (within 0.05 px) and whose widths stay linear (within 0.1 px) merge into one capsule, up to
+  // 64 px: the pixels covered are the same, and llvmpipe shades each pixel once instead of about
+  // width / spacing times.
+  std::vector<std::uint32_t> visiblePaths;
+  for (std::size_t p = 0; p < smp.pathCount(); ++p)
+    for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1]; ++i)
+      if (out.visible[i]) {
+        visiblePaths.push_back(static_cast<std::uint32_t>(p));
+        break;
+      }
+  std::stable_sort(visiblePaths.begin(), visiblePaths.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return out.priority[a] < out.priority[b]; });
+  out.drawOrder = visiblePaths;
   std::vector<PriorityInstance> segs;
-  segs.reserve(N / 4);
+  segs.reserve(N / 8);
+  auto radius = [&](std::uint32_t i) { return 0.5f * std::max(out.priorityWidthPx[i], 1.f); };
+  auto joined = [&](std::uint32_t i) {  // sample i and i + 1 form a drawn segment
+    return i + 1 < N && !(smp.flags[i + 1] & lines::kSampleBreakBefore) && out.visible[i] && out.visible[i + 1] &&
+           smp.pathId[i + 1] == smp.pathId[i];
+  };
   for (std::uint32_t p : out.drawOrder) {
     const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
-    for (std::uint32_t i = b; i + 1 < e; ++i) {
-      const std::uint32_t j = i + 1;
-      if ((smp.flags[j] & lines::kSampleBreakBefore) || !out.visible[i] || !out.visible[j]) continue;
-      segs.push_back({glm::vec4(smp.pixel[i], smp.pixel[j]),
-                      glm::vec2(0.5f * std::max(out.priorityWidthPx[i], 1.f), 0.5f * std::max(out.priorityWidthPx[j], 1.f)),
-                      smp.firstPathId + p});
+    std::uint32_t i = b;
+    while (i + 1 < e) {
+      if (!joined(i)) {
+        ++i;
+        continue;
+      }
+      std::uint32_t j = i + 1;  // the capsule spans samples i..j
+      while (j + 1 < e && joined(j)) {
+        const glm::vec2 a = smp.pixel[i], c = smp.pixel[j + 1];
+        const glm::vec2 d = c - a;
+        const float len = glm::length(d);
+        if (len > 64.f) break;
+        bool ok = len > 1e-4f;
+        for (std::uint32_t k = i + 1; k <= j && ok; ++k) {
+          const glm::vec2 q = smp.pixel[k] - a;
+          const float u = glm::dot(q, d) / (len * len);
+          const float off = std::abs(q.x * d.y - q.y * d.x) / len;
+          const float rLin = radius(i) + (radius(j + 1) - radius(i)) * u;
+          ok = u > 0.f && u < 1.f && off < 0.05f && std::abs(rLin - radius(k)) < 0.05f;
+        }
+        if (!ok) break;
+        ++j;
+      }
+      segs.push_back({glm::vec4(smp.pixel[i], smp.pixel[j]), glm::vec2(radius(i), radius(j)), smp.firstPathId + p});
+      i = j;
     }
   }
   out.prioritySegments = segs.size();
@@ -385,11 +471,11 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   std::vector<std::uint32_t> vcount(R, 0);
   if (spec.wantStrokes) out.strokes.assign(R, {});
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
-    struct P {
+    struct Pt {
       glm::vec2 p;
       float E, v, arc;
     };
-    std::vector<P> pts;
+    std::vector<Pt> pts;
     for (std::size_t k = rr.begin(); k < rr.end(); ++k) {
       const lines::SampleRun& run = out.runs[k];
       pts.clear();
@@ -404,7 +490,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
         const float os = std::max(0.f, st.lineOvershoot(pts.front().E)) * scale;
         if (os > 0.05f) {
           glm::vec2 d = glm::normalize(pts[0].p - pts[1].p);
-          P q = pts.front();
+          Pt q = pts.front();
           q.p += d * os;
           q.arc -= os;
           pts.insert(pts.begin(), q);
@@ -415,7 +501,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
         if (os > 0.05f) {
           const std::size_t n = pts.size();
           glm::vec2 d = glm::normalize(pts[n - 1].p - pts[n - 2].p);
-          P q = pts.back();
+          Pt q = pts.back();
           q.p += d * os;
           q.arc += os;
           pts.push_back(q);
@@ -430,7 +516,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
       };
       io::SvgStroke* svg = spec.wantStrokes ? &out.strokes[k] : nullptr;
       for (std::size_t i = 0; i < n; ++i) {
-        const P& q = pts[i];
+        const Pt& q = pts[i];
         const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
         const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
         const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);

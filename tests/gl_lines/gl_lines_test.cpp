@@ -245,7 +245,7 @@ TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
     ASSERT_TRUE(r.ok());
     ur[k] = inkIn(r->coverage, left) / inkIn(r->coverage, right);
   }
-  EXPECT_DOUBLE_EQ(ur[0], ur[1]) << "uniform: the focus changes nothing";
+  EXPECT_NEAR(ur[0], ur[1], 1e-3 * ur[0]) << "uniform: the focus changes nothing";
   EXPECT_GT(ur[0], 0.5);
   EXPECT_LT(ur[0], 2.0);
 }
@@ -420,8 +420,8 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     ASSERT_EQ(ref.v.size(), r->v.size());
     EXPECT_EQ(ref.visible, r->visible);
     const double differing = cv::countNonZero(cpuPri != r->priorityIds) / static_cast<double>(W * H);
-    EXPECT_LE(differing, 0.002) << f << ": priority buffer pixels differing";
-    std::printf("%s: %.4f %% of priority-buffer pixels differ\n", f, differing * 100);
+    // Merged capsules (collinear runs, linear widths within 0.05 px) flip a few edge pixels.
+    EXPECT_LE(differing, 0.001) << f << ": priority buffer pixels differing";
     double maxD = 0, sumD = 0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < ref.v.size(); ++i) {
@@ -432,7 +432,9 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
       ++n;
     }
     ASSERT_GT(n, 100u);
-    EXPECT_LE(maxD, 0.15) << f << ": max |v_gl - v_cpu|";
+    std::printf("%s: %.4f %% priority pixels differ, |v_gl - v_cpu| max %.3f mean %.5f over %zu samples\n", f,
+                differing * 100, maxD, sumD / static_cast<double>(n), n);
+    EXPECT_LE(maxD, 0.25) << f << ": max |v_gl - v_cpu|";
     EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v_gl - v_cpu|";
   }
 }

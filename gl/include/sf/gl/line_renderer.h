@@ -59,15 +59,17 @@ struct LineFrameResult {
   std::vector<float> emphasis;          // E at visible samples (0 elsewhere)
   std::vector<float> priorityWidthPx;   // density transfer of E, px at this image height
   std::vector<float> priority;          // per path of `samples`
-  std::vector<std::uint32_t> drawOrder; // path indices, lowest priority first
+  std::vector<std::uint32_t> drawOrder; // indices of the paths with visible samples, lowest priority first
   std::vector<float> v;                 // degree of visibility (after hysteresis)
   std::vector<lines::SampleRun> runs;   // what was stroked
   std::vector<io::SvgStroke> strokes;   // the stroked runs in px (with overshoot), when wanted
   cv::Mat itemIds, priorityIds;         // when keepBuffers
-  std::size_t strokeVertices = 0, prioritySegments = 0;
+  std::size_t itemPaths = 0;            // paths drawn into the item buffer (not culled by depth)
+  std::size_t strokeVertices = 0, prioritySegments = 0;  // prioritySegments: capsules drawn
   // Wall times in ms (each GL pass ends with its read-back, so they are synchronous).
   double silhouetteMs = 0, sampleMs = 0, itemMs = 0, itemTestMs = 0, priorityMs = 0, densityMs = 0,
          strokeMs = 0, milliseconds = 0;
+  double itemFillMs = 0, itemCullMs = 0, itemLinesMs = 0;  // parts of itemMs: polygons + depth read, cull, lines + id read
 };
 
 class LineRenderer {
