@@ -57,9 +57,23 @@ glm::vec3 paletteColour(const std::string& name, const std::string& palette, flo
 
 std::vector<glm::vec3> componentColours(const scene::Scene& s, const Style& st,
                                         const std::vector<ColourRule>& rules) {
+  // Surface area per component: the few components that dominate the model (terrain, a ground
+  // plate, a hull) get a quieter palette colour so they do not overwhelm the picture.
+  std::vector<double> area(s.components.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t ci = 0; ci < s.components.size(); ++ci) {
+    const auto& c = s.components[ci];
+    for (std::uint32_t t = c.firstIndex; t + 2 < c.firstIndex + c.indexCount; t += 3) {
+      const auto& m = s.mesh;
+      glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], d = m.positions[m.indices[t + 2]];
+      area[ci] += 0.5 * glm::length(glm::cross(b - a, d - a));
+    }
+    total += area[ci];
+  }
   std::vector<glm::vec3> out;
   out.reserve(s.components.size());
-  for (const auto& c : s.components) {
+  for (std::size_t ci = 0; ci < s.components.size(); ++ci) {
+    const auto& c = s.components[ci];
     const ColourRule* rule = nullptr;
     for (const auto& r : rules) {
       if (globMatch(r.pattern, c.name) || globMatch(r.pattern, c.meshName) ||
@@ -73,7 +87,14 @@ std::vector<glm::vec3> componentColours(const scene::Scene& s, const Style& st,
     else if (rule) col = rule->colour;
     else if (st.colourSource == "material" || (st.colourSource == "auto" && c.hasMaterialColour))
       col = c.hasMaterialColour ? c.materialColour : glm::vec3(0.8f);
-    else col = paletteColour(c.name, st.palette, st.paletteVariation);
+    else {
+      col = paletteColour(c.name, st.palette, st.paletteVariation);
+      double share = total > 0 ? area[ci] / total : 0.0;
+      if (share > 0.15 && s.components.size() > 3) {
+        float grey = 0.2126f * col.r + 0.7152f * col.g + 0.0722f * col.b;
+        col = glm::mix(glm::vec3(grey), col, 0.3f);  // keep a hint of its hue
+      }
+    }
     out.push_back(col);
   }
   return out;

@@ -20,7 +20,8 @@ struct ColourRule {
   bool operator==(const ColourRule&) const = default;
 };
 
-// One linear-RGB-ish display colour (0..1) per component, following style.colour.source.
+// One display colour (0..1) per component, following style.colour.source. Palette colours of
+// components holding over 15% of the model's surface (terrain, ground plates) are desaturated.
 std::vector<glm::vec3> componentColours(const scene::Scene& s, const Style& st,
                                         const std::vector<ColourRule>& rules);
 
