@@ -484,10 +484,12 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
         pts.push_back({smp.pixel[i], out.emphasis[i], out.v[i], smp.arcPx[i]});
       }
       if (pts.size() < 2) continue;
-      // Overshoot: path ends (not ends made by occlusion) extend along their tangent.
+      // Overshoot: path ends (not ends made by occlusion) extend along their tangent, by at most a
+      // third of the run's screen length (tiny details would otherwise grow whiskers).
+      const float maxOvershoot = (smp.arcPx[run.last] - smp.arcPx[run.first]) / 3.f;
       const bool pathStart = run.first == smp.begin(run.pathId), pathEnd = run.last + 1 == smp.end(run.pathId);
       if (pathStart) {
-        const float os = std::max(0.f, st.lineOvershoot(pts.front().E)) * scale;
+        const float os = std::min(std::max(0.f, st.lineOvershoot(pts.front().E)) * scale, maxOvershoot);
         if (os > 0.05f) {
           glm::vec2 d = glm::normalize(pts[0].p - pts[1].p);
           Pt q = pts.front();
@@ -497,7 +499,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
         }
       }
       if (pathEnd) {
-        const float os = std::max(0.f, st.lineOvershoot(pts.back().E)) * scale;
+        const float os = std::min(std::max(0.f, st.lineOvershoot(pts.back().E)) * scale, maxOvershoot);
         if (os > 0.05f) {
           const std::size_t n = pts.size();
           glm::vec2 d = glm::normalize(pts[n - 1].p - pts[n - 2].p);
