@@ -21,9 +21,12 @@ uniform vec3 uBackground;
 uniform float uWeakestE;
 uniform float uPaperOpacity;
 uniform vec2 uPaperScale;    // uv -> paper tiles
-uniform int uHasPaper;
-uniform int uFxaa;           // 1: anti-alias the sharp level (used when the geometry had no MSAA)
 uniform vec2 uTexel;         // 1 / full-res size
+// Compiled in permutations (software rasterisers pay for untaken branches):
+//   SF_FXAA   anti-alias the sharp level (when the geometry had no MSAA)
+//   SF_BLUR   the style blurs: blend the pyramid levels
+//   SF_PAPER  multiply in the paper texture
+//   SF_CUBIC1..3  level k is stored below full resolution: upsample with a B-spline
 
 layout(location = 0) out vec4 oColour;
 
@@ -47,16 +50,21 @@ vec4 textureBSpline(sampler2D tex, vec2 uv) {
          g1.y * (g0.x * texture(tex, vec2(h0.x, h1.y)) + g1.x * texture(tex, vec2(h1.x, h1.y)));
 }
 
-uniform vec3 uLevelCubic;  // 1 where a level is stored below full resolution
-
-vec4 upsample(sampler2D tex, float cubic) { return cubic > 0.5 ? textureBSpline(tex, vUv) : texture(tex, vUv); }
-
-vec4 level(int i, vec4 sharp) {
-  if (i <= 0) return sharp;
-  if (i == 1) return upsample(uLevel1, uLevelCubic.x);
-  if (i == 2) return upsample(uLevel2, uLevelCubic.y);
-  return upsample(uLevel3, uLevelCubic.z);
-}
+#ifdef SF_CUBIC1
+#define SF_LEVEL1 textureBSpline(uLevel1, vUv)
+#else
+#define SF_LEVEL1 texture(uLevel1, vUv)
+#endif
+#ifdef SF_CUBIC2
+#define SF_LEVEL2 textureBSpline(uLevel2, vUv)
+#else
+#define SF_LEVEL2 texture(uLevel2, vUv)
+#endif
+#ifdef SF_CUBIC3
+#define SF_LEVEL3 textureBSpline(uLevel3, vUv)
+#else
+#define SF_LEVEL3 texture(uLevel3, vUv)
+#endif
 
 // FXAA (after Lottes 2009, the 'console' variant): blend along the local edge direction found
 // from the luma of the four diagonal neighbours. Runs on the premultiplied sharp image, so
@@ -82,7 +90,11 @@ vec4 fxaa(vec2 uv) {
 }
 
 void main() {
-  vec4 c0 = uFxaa != 0 ? fxaa(vUv) : texture(uLevel0, vUv);
+#ifdef SF_FXAA
+  vec4 c0 = fxaa(vUv);
+#else
+  vec4 c0 = texture(uLevel0, vUv);
+#endif
   float e0 = texture(uEmph0, vUv).r;
   vec4 e3 = texture(uEmph3, vUv);
   float Ebg = e3.g > 0.01 ? e3.r / e3.g : uWeakestE;  // near a blurred edge: its emphasis
@@ -90,16 +102,22 @@ void main() {
 
   float radius = transferFn(uBlur, E);
   float t = clamp(radius / uLevelRadiusPx, 0.0, 3.0);
-  int i = int(floor(t));
-  vec4 c = i >= 3 ? level(3, c0) : mix(level(i, c0), level(i + 1, c0), t - float(i));
+  // Blend the two nearest levels with hat weights. Each level is fetched once, unconditionally:
+  // software rasterisers run both sides of a divergent branch, so indexing levels dynamically
+  // costs more than reading all three.
+  vec4 w = clamp(1.0 - abs(vec4(t) - vec4(0.0, 1.0, 2.0, 3.0)), 0.0, 1.0);
+  vec4 c = w.x * c0;
+#ifdef SF_BLUR
+  c += w.y * SF_LEVEL1 + w.z * SF_LEVEL2 + w.w * SF_LEVEL3;
+#endif
 
   vec3 rgb = c.a > 1e-4 ? c.rgb / c.a : uBackground;
   rgb = mix(rgb, vec3(luminance(rgb)), transferFn(uDesaturation, E));
   rgb = mix(rgb, uBackground, transferFn(uFade, E));
   vec3 outRgb = mix(uBackground, rgb, clamp(c.a, 0.0, 1.0));
-  if (uHasPaper != 0) {
-    float g = texture(uPaper, gl_FragCoord.xy * uPaperScale).r;  // mean ~0.5
-    outRgb *= mix(1.0, 0.82 + 0.36 * g, uPaperOpacity);
-  }
+#ifdef SF_PAPER
+  float g = texture(uPaper, gl_FragCoord.xy * uPaperScale).r;  // mean ~0.5
+  outRgb *= mix(1.0, 0.82 + 0.36 * g, uPaperOpacity);
+#endif
   oColour = vec4(clamp(outRgb, 0.0, 1.0), 1.0);
 }

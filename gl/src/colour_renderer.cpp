@@ -41,6 +41,7 @@ struct ColourRenderer::Targets {
   // copy and the separable-pass scratch at factor 2^i (index 0 unused: full res is `sharp`).
   std::unique_ptr<Framebuffer> level[kLevels + 1];
   int factor[kLevels + 1] = {1, 1, 1, 1};
+  const Framebuffer* levelSource[kLevels + 1] = {};  // what level k reads this frame
   std::unique_ptr<Framebuffer> down[3];
   std::unique_ptr<Framebuffer> scratch[3];
   std::unique_ptr<Framebuffer> output;    // RGBA8 final
@@ -61,11 +62,9 @@ Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   SF_ASSIGN(Program s, Program::build("scene.vert", "scene_colour.frag"));
   SF_ASSIGN(Program d, Program::build("fullscreen.vert", "downsample.frag"));
   SF_ASSIGN(Program b, Program::build("fullscreen.vert", "blur.frag"));
-  SF_ASSIGN(Program c, Program::build("fullscreen.vert", "composite.frag"));
   r->scene_ = std::make_unique<Program>(std::move(s));
   r->down_ = std::make_unique<Program>(std::move(d));
   r->blur_ = std::make_unique<Program>(std::move(b));
-  r->composite_ = std::make_unique<Program>(std::move(c));
   glCreateBuffers(1, &r->colourSsbo_);
   glCreateBuffers(1, &r->focusSsbo_);
   glCreateVertexArrays(1, &r->emptyVao_);
@@ -107,6 +106,21 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   }
   t.output = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8}, false, 1);
   return t;
+}
+
+Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool paper, const int factor[4]) {
+  std::string defines;
+  if (fxaa) defines += "#define SF_FXAA\n";
+  if (blur) defines += "#define SF_BLUR\n";
+  if (paper) defines += "#define SF_PAPER\n";
+  for (int k = 1; k <= 3; ++k)
+    if (blur && factor[k] > 1) defines += "#define SF_CUBIC" + std::to_string(k) + "\n";
+  auto it = composites_.find(defines);
+  if (it != composites_.end()) return it->second.get();
+  SF_ASSIGN(Program p, Program::build("fullscreen.vert", "composite.frag", defines));
+  auto& slot = composites_[defines];
+  slot = std::make_unique<Program>(std::move(p));
+  return slot.get();
 }
 
 unsigned ColourRenderer::paperTexture(const std::string& kind) {
@@ -248,41 +262,50 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
       }
       const float bs = f > 1 ? 0.577f * static_cast<float>(f) : 0.f;
       const float pre = std::sqrt(std::max(sigmaFull(k) * sigmaFull(k) - bs * bs, have * have));
+      if (pre <= have + 1e-3f && src != sharp) {  // nothing left to add
+        T.levelSource[k] = src;
+        continue;
+      }
+      const float sigmaTexels = missing(pre, have) / static_cast<float>(f);
+      if (sigmaTexels < 0.35f && src != sharp) {
+        // The downsample already holds (nearly) this level's blur: use it as the level.
+        T.levelSource[k] = src;
+        continue;
+      }
       const Framebuffer& tmp = *T.scratch[log2i(f)];
-      blur_->set("uSigma", std::max(missing(pre, have) / static_cast<float>(f), 0.3f));
+      blur_->set("uSigma", std::max(sigmaTexels, 0.3f));
       blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src->width()), 0.f));
       pass(*blur_, tmp, src->colour(0).id(), src->colour(1).id());
       blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src->height())));
       pass(*blur_, *T.level[k], tmp.colour(0).id(), tmp.colour(1).id());
       have = std::max(pre, have);
       src = T.level[k].get();
+      T.levelSource[k] = src;
     }
   }
   lap(out.blurMs);
 
   // --- 3. composite ---
-  const Program& cp = *composite_;
+  GLuint paper = paperTexture(st.paperTexture);
+  SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.factor));
+  const Program& cp = *composite;
   cp.set("uDesaturation", tf(st.desaturation));
   cp.set("uFade", tf(st.fade));
   glm::vec4 blurTf = tf(st.blur);
   cp.set("uBlur", blurTf * glm::vec4(1, 1, scale, scale));
   cp.set("uLevelRadiusPx", kMaxBlurPx / kLevels * scale);
   cp.set("uBackground", st.background);
-  cp.set("uFxaa", spec.fxaa && msaa == 1 ? 1 : 0);
   cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
   cp.set("uWeakestE", std::min(st.e0, st.e1));
-  GLuint paper = paperTexture(st.paperTexture);
-  cp.set("uHasPaper", paper ? 1 : 0);
   cp.set("uPaperOpacity", st.paperOpacity);
   float tile = 512.f * st.paperScale * scale;
   cp.set("uPaperScale", glm::vec2(1.f / tile, 1.f / tile));
   T.output->bind();
   cp.use();
   glBindTextureUnit(0, sharp->colour(0).id());
-  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.level[k]->colour(0).id() : sharp->colour(0).id());
-  cp.set("uLevelCubic", glm::vec3(T.factor[1] > 1, T.factor[2] > 1, T.factor[3] > 1));
+  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.levelSource[k]->colour(0).id() : sharp->colour(0).id());
   glBindTextureUnit(4, sharp->colour(1).id());
-  glBindTextureUnit(5, blurs ? T.level[kLevels]->colour(1).id() : sharp->colour(1).id());
+  glBindTextureUnit(5, blurs ? T.levelSource[kLevels]->colour(1).id() : sharp->colour(1).id());
   if (paper) glBindTextureUnit(6, paper);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   lap(out.compositeMs);

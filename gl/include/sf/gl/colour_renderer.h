@@ -72,9 +72,12 @@ class ColourRenderer {
   struct Targets;
   Targets& targetsFor(int w, int h, int msaa);
   unsigned paperTexture(const std::string& kind);
+  // The composite program for one combination of compile-time features (built on first use).
+  Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int factor[4]);
 
   std::unique_ptr<GpuScene> gpu_;
-  std::unique_ptr<Program> scene_, down_, blur_, composite_;
+  std::unique_ptr<Program> scene_, down_, blur_;
+  std::map<std::string, std::unique_ptr<Program>> composites_;
   std::unique_ptr<Targets> targets_;
   std::map<std::string, unsigned> paper_;
   unsigned colourSsbo_ = 0, focusSsbo_ = 0, emptyVao_ = 0;
