@@ -6,6 +6,10 @@ layout(location = 3) in uint aComponent;
 
 uniform mat4 uViewProj;
 
+// The colour pass's depth is reused by the line renderer's item buffer: every program that
+// draws the scene must produce bit-identical depth.
+invariant gl_Position;
+
 out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;

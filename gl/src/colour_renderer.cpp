@@ -41,6 +41,9 @@ struct ColourRenderer::Targets {
   // copy and the separable-pass scratch at factor 2^i (index 0 unused: full res is `sharp`).
   std::unique_ptr<Framebuffer> level[kLevels + 1];
   int factor[kLevels + 1] = {1, 1, 1, 1};
+  // Upsample level k with a cubic B-spline (true) or bilinearly. Only the least blurred level
+  // needs the B-spline: the others hold no detail at their texel scale, so bilinear kinks vanish.
+  int cubic[kLevels + 1] = {0, 0, 0, 0};
   const Framebuffer* levelSource[kLevels + 1] = {};  // what level k reads this frame
   std::unique_ptr<Framebuffer> down[3];
   std::unique_ptr<Framebuffer> scratch[3];
@@ -69,6 +72,10 @@ Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   glCreateBuffers(1, &r->focusSsbo_);
   glCreateVertexArrays(1, &r->emptyVao_);
   return r;
+}
+
+unsigned ColourRenderer::sceneDepthFramebuffer() const {
+  return targets_ && targets_->msaa == 1 ? targets_->geometry->id() : 0;
 }
 
 void ColourRenderer::setScene(const scene::Scene& s) { gpu_ = std::make_unique<GpuScene>(s); }
@@ -101,6 +108,7 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
     while (f > 1 && 0.577f * static_cast<float>(f) > 0.9f * sigma) f /= 2;
     if (k > 1) f = std::max(f, t.factor[k - 1]);
     t.factor[k] = f;
+    t.cubic[k] = f > 1 && k == 1;
     auto [lw, lh] = sizeAt(f);
     t.level[k] = std::make_unique<Framebuffer>(lw, lh, fmt, false, 1);
   }
@@ -108,13 +116,13 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   return t;
 }
 
-Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool paper, const int factor[4]) {
+Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool paper, const int cubic[4]) {
   std::string defines;
   if (fxaa) defines += "#define SF_FXAA\n";
   if (blur) defines += "#define SF_BLUR\n";
   if (paper) defines += "#define SF_PAPER\n";
   for (int k = 1; k <= 3; ++k)
-    if (blur && factor[k] > 1) defines += "#define SF_CUBIC" + std::to_string(k) + "\n";
+    if (blur && cubic[k]) defines += "#define SF_CUBIC" + std::to_string(k) + "\n";
   auto it = composites_.find(defines);
   if (it != composites_.end()) return it->second.get();
   SF_ASSIGN(Program p, Program::build("fullscreen.vert", "composite.frag", defines));
@@ -194,11 +202,15 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
+    // The same offset as the item buffer's polygons, so that depth can be shared with it.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.f, 1.f);
     sp.use();
     gpu_->draw([&](int tex) {
       sp.set("uHasTexture", tex >= 0 ? 1 : 0);
       if (tex >= 0) glBindTextureUnit(0, gpu_->texture(tex));
     });
+    glDisable(GL_POLYGON_OFFSET_FILL);
   };
   const float zero[4] = {0, 0, 0, 0};
 
@@ -260,7 +272,8 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
         src = &dst;
         srcFactor *= 2;
       }
-      const float bs = f > 1 ? 0.577f * static_cast<float>(f) : 0.f;
+      // Upsampling blur: B-spline sigma 0.577 texels, bilinear (tent) 0.408 texels.
+      const float bs = f == 1 ? 0.f : (T.cubic[k] ? 0.577f : 0.408f) * static_cast<float>(f);
       const float pre = std::sqrt(std::max(sigmaFull(k) * sigmaFull(k) - bs * bs, have * have));
       if (pre <= have + 1e-3f && src != sharp) {  // nothing left to add
         T.levelSource[k] = src;
@@ -287,7 +300,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
 
   // --- 3. composite ---
   GLuint paper = paperTexture(st.paperTexture);
-  SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.factor));
+  SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.cubic));
   const Program& cp = *composite;
   cp.set("uDesaturation", tf(st.desaturation));
   cp.set("uFade", tf(st.fade));

@@ -1,5 +1,6 @@
 #include "sf/gl/frame_renderer.h"
 
+
 #include <chrono>
 
 #include <tbb/parallel_for.h>
@@ -89,6 +90,7 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
     ls.height = spec.height;
     ls.temporal = spec.temporal;
     ls.wantStrokes = spec.wantStrokes;
+    ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();  // reuse the colour pass depth
     SF_ASSIGN(f.lines, lines_->render(ls));
   } else {
     f.lines.coverage = cv::Mat(spec.height, spec.width, CV_8UC1, cv::Scalar(0));

@@ -258,15 +258,21 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   itemFbo_->bind();
   glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
   glDepthMask(GL_TRUE);
-  glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.f, 1.f);
-  itemFill_->set("uViewProj", vp);
-  itemFill_->use();
-  gpu_->draw([](int) {});
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (spec.sceneDepthFramebuffer) {
+    // The colour pass drew the same polygons with the same offset: copy its depth.
+    glBlitNamedFramebuffer(spec.sceneDepthFramebuffer, itemFbo_->id(), 0, 0, W, H, 0, 0, W, H,
+                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  } else {
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.f, 1.f);
+    itemFill_->set("uViewProj", vp);
+    itemFill_->use();
+    gpu_->draw([](int) {});
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
   // Cull before drawing lines: a path none of whose samples lies in front of the polygons' depth
   // (anywhere in its 3x3 neighbourhood, with a generous tolerance) cannot be visible, and cannot
   // hide a visible line either (it would fail the same depth test there). In a framed city most

@@ -492,3 +492,43 @@ TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
   ASSERT_TRUE(g.ok());
   EXPECT_EQ(cv::norm(g->image, f->colourOnly, cv::NORM_INF), 0.0);
 }
+
+TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
+  // The frame renderer copies the colour pass's depth into the item buffer instead of drawing
+  // the polygons a second time; the visibility must not change.
+  auto fr = gl::FrameRenderer::create();
+  ASSERT_TRUE(fr.ok()) << fr.error().message;
+  scene::Scene s = test::rowOfBoxes();
+  (*fr)->setScene(s, 35.f, {});
+  gl::FrameSpec spec;
+  spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  spec.width = W;
+  spec.height = H;
+  spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
+  spec.focus.modelDiameter = s.diameter();
+  spec.focus.imageDiameterPx = 500.f;
+  spec.temporal = false;
+  auto shared = (*fr)->render(spec);
+  ASSERT_TRUE(shared.ok()) << shared.error().message;
+
+  auto lr = gl::LineRenderer::create();
+  ASSERT_TRUE(lr.ok()) << lr.error().message;
+  (*lr)->setScene(s, 35.f, {});
+  gl::LineFrameSpec ls;
+  ls.camera = spec.camera;
+  ls.focus = spec.focus;
+  ls.style = spec.style;
+  ls.width = W;
+  ls.height = H;
+  ls.temporal = false;
+  auto own = (*lr)->render(ls);
+  ASSERT_TRUE(own.ok()) << own.error().message;
+  ASSERT_EQ(own->visible.size(), shared->lines.visible.size());
+  std::size_t differ = 0, visible = 0;
+  for (std::size_t i = 0; i < own->visible.size(); ++i) {
+    differ += own->visible[i] != shared->lines.visible[i];
+    visible += own->visible[i];
+  }
+  EXPECT_GT(visible, 100u);
+  EXPECT_EQ(differ, 0u) << "of " << own->visible.size() << " samples";
+}

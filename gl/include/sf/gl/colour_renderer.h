@@ -67,13 +67,18 @@ class ColourRenderer {
   bool hasScene() const { return gpu_ != nullptr; }
   Result<ColourFrame> render(const ColourFrameSpec& spec);
 
+  // The single-sample framebuffer whose depth attachment holds the last render()'s scene depth
+  // (drawn with glPolygonOffset(1, 1), as the line renderer's item fill), or 0 when the last
+  // frame was multisampled. The line renderer copies it instead of drawing the polygons again.
+  unsigned sceneDepthFramebuffer() const;
+
  private:
   ColourRenderer();
   struct Targets;
   Targets& targetsFor(int w, int h, int msaa);
   unsigned paperTexture(const std::string& kind);
   // The composite program for one combination of compile-time features (built on first use).
-  Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int factor[4]);
+  Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int cubic[4]);
 
   std::unique_ptr<GpuScene> gpu_;
   std::unique_ptr<Program> scene_, down_, blur_;

@@ -49,6 +49,9 @@ struct LineFrameSpec {
   bool temporal = true;
   bool keepBuffers = false;  // fill LineFrameResult::itemIds / priorityIds (CV_32S, top row first)
   bool wantStrokes = false;  // fill LineFrameResult::strokes (for SVG export)
+  // A single-sample framebuffer of this size whose depth already holds the scene (drawn with
+  // glPolygonOffset(1, 1) by the same scene.vert): copied instead of drawing the polygons again.
+  unsigned sceneDepthFramebuffer = 0;
 };
 
 struct LineFrameResult {
