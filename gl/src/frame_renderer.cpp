@@ -1,6 +1,5 @@
 #include "sf/gl/frame_renderer.h"
 
-
 #include <chrono>
 
 #include <tbb/parallel_for.h>
