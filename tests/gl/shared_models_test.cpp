@@ -22,7 +22,7 @@ TEST_P(SharedModels, LoadsUprightAndRendersFramed) {
   glm::vec3 sz = s->bounds.size();
   EXPECT_LT(sz.y, std::max(sz.x, sz.z)) << "model lies on its side: size " << sz.x << " x " << sz.y << " x " << sz.z;
   const int W = 320, H = 180;
-  scene::Camera cam = scene::frameBounds(s->bounds, static_cast<float>(W) / H);
+  scene::Camera cam = scene::frameScene(*s, static_cast<float>(W) / H);
   EXPECT_GT(cam.eye.y, s->bounds.centre().y) << "the automatic view looks from above";
   renderer().setScene(*s);
   auto spec = specFor(*s, cam, W, H);
@@ -33,9 +33,9 @@ TEST_P(SharedModels, LoadsUprightAndRendersFramed) {
   auto f = renderer().render(spec);
   ASSERT_TRUE(f.ok()) << f.error().message;
   cv::Rect box = cv::boundingRect(f->ids > 0);
-  // Framed: the model fills most of the frame in one direction (the fit is to the bounding box's
-  // corners, which lie outside the model), and touches no border.
-  EXPECT_GT(std::max(box.width / static_cast<double>(W), box.height / static_cast<double>(H)), 0.6);
+  // Framed: the model fills the frame in one direction (the fit is to its own vertices, with a 6%
+  // margin), and touches no border.
+  EXPECT_GT(std::max(box.width / static_cast<double>(W), box.height / static_cast<double>(H)), 0.8);
   EXPECT_GT(box.x, 0);
   EXPECT_GT(box.y, 0);
   EXPECT_LT(box.x + box.width, W);

@@ -49,7 +49,7 @@ Result<RenderSetup> resolveSetup(const SceneFile& sfile, const scene::Scene& s, 
     r.camera = *o.camera;
     scene::fitClipPlanes(r.camera, s.bounds);
   } else if (o.framing || sfile.camera.automatic) {
-    r.camera = scene::frameBounds(s.bounds, aspect, o.framing.value_or(sfile.camera.framing));
+    r.camera = scene::frameScene(s, aspect, o.framing.value_or(sfile.camera.framing));
   } else {
     r.camera = sfile.camera.camera;
     scene::fitClipPlanes(r.camera, s.bounds);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -13,37 +14,37 @@ glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(fovYDeg), aspect, nearPlane, farPlane);
 }
 
-Camera frameBounds(const Bounds& b, float aspect, const FramingOptions& opt) {
+namespace {
+
+// Places the camera on the given viewing direction so that every point lies inside the frame:
+// for a point c (relative to the target), d >= c.back + |c.r| / tanH and d >= c.back + |c.u| / tanV.
+// A second pass re-centres the target on the projected extent, so the framing is tight on
+// both sides.
+Camera fitPoints(const std::vector<glm::vec3>& pts, const glm::vec3& startCentre, float aspect,
+                 const FramingOptions& opt) {
   Camera cam;
   cam.fovYDeg = opt.fovYDeg;
   cam.up = glm::vec3(0.f, 1.f, 0.f);
-  if (b.empty()) return cam;
   const float az = glm::radians(opt.azimuthDeg), el = glm::radians(opt.elevationDeg);
-  // Direction from the target towards the eye.
-  glm::vec3 back(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
-  glm::vec3 f = -back;
-  glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
-  glm::vec3 u = glm::cross(r, f);
+  const glm::vec3 back(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+  const glm::vec3 f = -back;
+  const glm::vec3 r = glm::normalize(glm::cross(f, cam.up));
+  const glm::vec3 u = glm::cross(r, f);
   const float tanV = std::tan(glm::radians(opt.fovYDeg) * 0.5f) * (1.f - opt.margin);
   const float tanH = tanV * aspect;
-  // Fit in two steps: first centre the projected extent, then find the distance at which every
-  // corner lies inside both half-angles: d >= c.f + |c.r|/tanH and d >= c.f + |c.u|/tanV.
-  glm::vec3 centre = b.centre();
-  for (int iter = 0; iter < 2; ++iter) {
+  glm::vec3 centre = startCentre;
+  for (int iter = 0; iter < 3; ++iter) {
     float d = 0.f;
-    for (int i = 0; i < 8; ++i) {
-      glm::vec3 corner((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-      glm::vec3 c = corner - centre;
-      d = std::max(d, glm::dot(c, -f) + std::abs(glm::dot(c, r)) / tanH);
-      d = std::max(d, glm::dot(c, -f) + std::abs(glm::dot(c, u)) / tanV);
+    for (const auto& p : pts) {
+      glm::vec3 c = p - centre;
+      d = std::max(d, glm::dot(c, back) + std::abs(glm::dot(c, r)) / tanH);
+      d = std::max(d, glm::dot(c, back) + std::abs(glm::dot(c, u)) / tanV);
     }
     cam.target = centre;
     cam.eye = centre + back * d;
-    // Re-centre: shift so the projected extents are symmetric.
     float xmin = 1e9f, xmax = -1e9f, ymin = 1e9f, ymax = -1e9f;
-    for (int i = 0; i < 8; ++i) {
-      glm::vec3 corner((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
-      glm::vec3 v = corner - cam.eye;
+    for (const auto& p : pts) {
+      glm::vec3 v = p - cam.eye;
       float z = glm::dot(v, f);
       if (z <= 1e-6f) continue;
       xmin = std::min(xmin, glm::dot(v, r) / z);
@@ -51,12 +52,42 @@ Camera frameBounds(const Bounds& b, float aspect, const FramingOptions& opt) {
       ymin = std::min(ymin, glm::dot(v, u) / z);
       ymax = std::max(ymax, glm::dot(v, u) / z);
     }
-    if (iter == 0 && xmin < xmax) {
+    if (iter < 2 && xmin < xmax) {
       float dist = glm::length(cam.target - cam.eye);
       centre += r * (0.5f * (xmin + xmax) * dist) + u * (0.5f * (ymin + ymax) * dist);
     }
   }
+  return cam;
+}
+
+std::vector<glm::vec3> cornersOf(const Bounds& b) {
+  std::vector<glm::vec3> c;
+  for (int i = 0; i < 8; ++i)
+    c.emplace_back((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+  return c;
+}
+
+}  // namespace
+
+Camera frameBounds(const Bounds& b, float aspect, const FramingOptions& opt) {
+  if (b.empty()) return Camera{};
+  Camera cam = fitPoints(cornersOf(b), b.centre(), aspect, opt);
   fitClipPlanes(cam, b);
+  return cam;
+}
+
+Camera frameScene(const Scene& s, float aspect, const FramingOptions& opt) {
+  if (s.bounds.empty()) return Camera{};
+  // The model's own points, not its bounding box: an irregular model (a house on a hillside)
+  // fills much less of the frame than its box would. At most ~50K points are used.
+  std::vector<glm::vec3> pts;
+  const std::size_t n = s.mesh.positions.size() + s.lines.points.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / 50000);
+  for (std::size_t i = 0; i < s.mesh.positions.size(); i += stride) pts.push_back(s.mesh.positions[i]);
+  for (std::size_t i = 0; i < s.lines.points.size(); i += stride) pts.push_back(s.lines.points[i]);
+  if (pts.empty()) pts = cornersOf(s.bounds);
+  Camera cam = fitPoints(pts, s.bounds.centre(), aspect, opt);
+  fitClipPlanes(cam, s.bounds);
   return cam;
 }
 

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kLoaderVersion = 3;  // bump when the processed result changes
+constexpr std::uint64_t kLoaderVersion = 4;  // bump when the processed result changes
 
 glm::mat4 toGlm(const aiMatrix4x4& m) {
   // Assimp is row-major with translation in the last column (a4, b4, c4).
@@ -134,7 +134,16 @@ struct Importer {
     Component c;
     c.meshName = m->mName.C_Str();
     std::string nodeName = node->mName.C_Str();
-    c.name = !nodeName.empty() && nodeName != "defaultobject" ? nodeName : c.meshName;
+    // Assimp invents names for unnamed COLLADA nodes and meshes ("$ColladaAutoName$_12"): a
+    // user cannot know them, so fall back to the next real name (mesh, then material).
+    auto invented = [](const std::string& n) { return n.empty() || n[0] == '$' || n == "defaultobject"; };
+    if (invented(c.meshName)) c.meshName.clear();
+    c.name = !invented(nodeName) ? nodeName : c.meshName;
+    if (c.name.empty() && mat) {
+      aiString mn;
+      if (mat->Get(AI_MATKEY_NAME, mn) == AI_SUCCESS && !invented(mn.C_Str()))
+        c.name = std::string(mn.C_Str()) + "_" + std::to_string(out.components.size());
+    }
     if (c.name.empty()) c.name = "component_" + std::to_string(out.components.size());
     if (mat) {
       aiString mn;

@@ -29,6 +29,9 @@ struct FramingOptions {
 
 // Places the camera so that every corner of the bounds fits the frame at this aspect ratio.
 Camera frameBounds(const Bounds& b, float aspect, const FramingOptions& opt = {});
+// The same, fitting the model's own vertices (the automatic camera of `render`): tight for
+// irregular models whose bounding-box corners lie far outside them.
+Camera frameScene(const Scene& s, float aspect, const FramingOptions& opt = {});
 
 // Sets near/far from the bounds so depth precision is spent on the model.
 void fitClipPlanes(Camera& cam, const Bounds& b);
