@@ -2,6 +2,7 @@
 // walls, the priority buffer makes density follow emphasis and keeps the longer paths, each of
 // the five line effects changes what it should and nothing else, and the GL priority buffer and v
 // agree with the CPU reference (evaluateLineFrame).
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -424,17 +425,25 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     EXPECT_LE(differing, 0.001) << f << ": priority buffer pixels differing";
     double maxD = 0, sumD = 0;
     std::size_t n = 0;
+    std::vector<double> ds;
     for (std::size_t i = 0; i < ref.v.size(); ++i) {
       if (!ref.visible[i]) continue;
       const double d = std::abs(ref.v[i] - r->v[i]);
       maxD = std::max(maxD, d);
       sumD += d;
+      ds.push_back(d);
       ++n;
     }
+    std::sort(ds.begin(), ds.end());
+    const double p99 = ds.empty() ? 0.0 : ds[ds.size() * 99 / 100];
     ASSERT_GT(n, 100u);
-    std::printf("%s: %.4f %% priority pixels differ, |v_gl - v_cpu| max %.3f mean %.5f over %zu samples\n", f,
-                differing * 100, maxD, sumD / static_cast<double>(n), n);
-    EXPECT_LE(maxD, 0.25) << f << ": max |v_gl - v_cpu|";
+    std::printf("%s: %.4f %% priority pixels differ, |v_gl - v_cpu| max %.3f p99 %.3f mean %.5f over %zu samples\n", f,
+                differing * 100, maxD, p99, sumD / static_cast<double>(n), n);
+    // v counts a sample's own id in a 5x5 window over what a full line gives (>= 6 px for the
+    // narrowest lines), so each window pixel that a merged capsule flips moves v by up to ~1/6:
+    // allow two such pixels at the worst sample, and require nearly all samples to agree.
+    EXPECT_LE(maxD, 0.34) << f << ": max |v_gl - v_cpu|";
+    EXPECT_LE(p99, 0.07) << f << ": 99th percentile of |v_gl - v_cpu|";
     EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v_gl - v_cpu|";
   }
 }
