@@ -14,11 +14,20 @@ out vec3 vWorld;
 out vec3 vNormal;
 out vec2 vUv;
 flat out uint vComponent;
+#ifdef SF_VERTEX_COLOUR
+// Per-component lookups once per vertex rather than once per fragment (llvmpipe pays for every
+// buffer access in the fragment stage).
+layout(std430, binding = 0) readonly buffer ComponentColour { vec4 componentColour[]; };
+flat out vec3 vBase;
+#endif
 
 void main() {
   vWorld = aPos;
   vNormal = aNormal;
   vUv = aUv;
   vComponent = aComponent;
+#ifdef SF_VERTEX_COLOUR
+  vBase = componentColour[aComponent].rgb;
+#endif
   gl_Position = uViewProj * vec4(aPos, 1.0);
 }

@@ -17,7 +17,7 @@ uniform int uFlat;
 uniform int uHasTexture;
 uniform int uQuantize;
 layout(binding = 0) uniform sampler2D uTexture;
-layout(std430, binding = 0) readonly buffer ComponentColour { vec4 componentColour[]; };
+flat in vec3 vBase;  // the component's colour, looked up once per vertex (scene.vert, SF_VERTEX_COLOUR)
 
 layout(location = 0) out vec4 oColour;     // lit colour, alpha 1 (background clears to 0)
 layout(location = 1) out vec4 oEmphasis;   // E in r (premultiplied by coverage after resolve)
@@ -33,7 +33,7 @@ void main() {
   float sky = 0.5 + 0.5 * n.y;
   float light = uAmbient * mix(0.75, 1.0, sky) + uKey * diffuse;
   if (uQuantize > 0) light = (floor(light * float(uQuantize)) + 0.5) / float(uQuantize);
-  vec3 base = componentColour[vComponent].rgb;
+  vec3 base = vBase;
   if (uHasTexture != 0) base *= texture(uTexture, vUv).rgb;
   oColour = vec4(clamp(base * light, 0.0, 1.0), 1.0);
   float E = emphasisOf(focusValue(vWorld, gl_FragCoord.xy, vComponent));

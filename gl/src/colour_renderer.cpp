@@ -62,7 +62,7 @@ ColourRenderer::~ColourRenderer() {
 
 Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   std::unique_ptr<ColourRenderer> r(new ColourRenderer());
-  SF_ASSIGN(Program s, Program::build("scene.vert", "scene_colour.frag"));
+  SF_ASSIGN(Program s, Program::build("scene.vert", "scene_colour.frag", "#define SF_VERTEX_COLOUR\n"));
   SF_ASSIGN(Program d, Program::build("fullscreen.vert", "downsample.frag"));
   SF_ASSIGN(Program b, Program::build("fullscreen.vert", "blur.frag"));
   r->scene_ = std::make_unique<Program>(std::move(s));
