@@ -450,22 +450,30 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
 
 // --- the whole frame ------------------------------------------------------------------------
 
-TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
-  auto fr = gl::FrameRenderer::create();
-  ASSERT_TRUE(fr.ok()) << fr.error().message;
-  scene::Scene s = test::rowOfBoxes();
-  (*fr)->setScene(s, 35.f, {});
+namespace {
+// A frame of the row of boxes, white components, with the default (emphasised) style.
+gl::FrameSpec boxFrameSpec(const scene::Scene& s) {
   gl::FrameSpec spec;
   spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   spec.width = W;
   spec.height = H;
   spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
+  spec.focus.modelDiameter = s.diameter();
+  spec.focus.imageDiameterPx = 500.f;
+  return spec;
+}
+}  // namespace
+
+TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
+  auto fr = gl::FrameRenderer::create();
+  ASSERT_TRUE(fr.ok()) << fr.error().message;
+  scene::Scene s = test::rowOfBoxes();
+  (*fr)->setScene(s, 35.f, {});
+  gl::FrameSpec spec = boxFrameSpec(s);
   spec.style.paperTexture = "none";
   spec.style.lineTextureStrong = spec.style.lineTextureWeak = "solid";
   spec.style.lineOpacity = Transfer(0, 1, 1.f, 1.f);
   spec.style.lineWidth = Transfer(0, 1, 3.f, 3.f);
-  spec.focus.modelDiameter = s.diameter();
-  spec.focus.imageDiameterPx = 500.f;
   spec.wantLayers = true;
   spec.wantStrokes = true;
   auto f = (*fr)->render(spec);
@@ -509,13 +517,7 @@ TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
   ASSERT_TRUE(fr.ok()) << fr.error().message;
   scene::Scene s = test::rowOfBoxes();
   (*fr)->setScene(s, 35.f, {});
-  gl::FrameSpec spec;
-  spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-  spec.width = W;
-  spec.height = H;
-  spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
-  spec.focus.modelDiameter = s.diameter();
-  spec.focus.imageDiameterPx = 500.f;
+  gl::FrameSpec spec = boxFrameSpec(s);
   spec.temporal = false;
   auto shared = (*fr)->render(spec);
   ASSERT_TRUE(shared.ok()) << shared.error().message;
