@@ -19,6 +19,7 @@ Progress::Progress(std::string label, long total, bool force)
 }
 
 void Progress::update(long done) {
+  done_ = done;
   if (!tty_ || total_ <= 0) return;
   auto now = std::chrono::steady_clock::now();
   if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
@@ -38,7 +39,8 @@ void Progress::finish() {
   double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (tty_) std::fprintf(stderr, "\r\033[K");
-  std::fprintf(stderr, "%s: %ld done in %.1f s\n", label_.c_str(), total_, secs);
+  // The count actually done: containers often misreport their frame count.
+  std::fprintf(stderr, "%s: %ld done in %.1f s\n", label_.c_str(), done_, secs);
 }
 
 }  // namespace sf::cli

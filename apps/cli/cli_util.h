@@ -23,6 +23,7 @@ class Progress {
  private:
   std::string label_;
   long total_;
+  long done_ = 0;
   bool tty_;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
