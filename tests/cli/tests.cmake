@@ -13,3 +13,7 @@ set_tests_properties(cli.ParamsListsEveryKey PROPERTIES LABELS "cpu;cli"
 add_test(NAME cli.ParamsDocIsCurrent
   COMMAND bash -c "diff <($<TARGET_FILE:stylefocus> params --markdown) ${PROJECT_SOURCE_DIR}/docs/params.md && echo 'docs/params.md is current' || { echo 'docs/params.md is stale: run build/bin/stylefocus params --markdown > docs/params.md'; exit 1; }")
 set_tests_properties(cli.ParamsDocIsCurrent PROPERTIES LABELS "cpu;cli")
+add_test(NAME cli.LayersSvgAndEmphasisOutputs
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layers_svg.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_BINARY_DIR}/test-output/cli_layers)
+set_tests_properties(cli.LayersSvgAndEmphasisOutputs PROPERTIES LABELS "gl;cli")

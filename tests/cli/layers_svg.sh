@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# --layers DIR writes lines.png (RGBA over transparent) and colour.png; --lines-svg writes SVG
+# polylines; --emphasis-out writes the float map and its PNG. Checked on the default scene.
+set -u
+SF=$1; WORK=$2
+rm -rf "$WORK"; mkdir -p "$WORK"
+"$SF" render -q --size 320x180 -o "$WORK/frame.png" --layers "$WORK/layers" --lines-svg "$WORK/lines.svg" \
+  --emphasis-out "$WORK/e.pfm" || { echo "FAIL: render exited $?"; exit 1; }
+fail=0
+for f in frame.png layers/lines.png layers/colour.png lines.svg e.pfm e.png; do
+  [ -s "$WORK/$f" ] || { echo "FAIL: $f missing or empty"; fail=1; }
+done
+# PNG colour type at byte 25: 6 = RGBA (the lines layer must carry alpha).
+ct=$(od -An -tu1 -j25 -N1 "$WORK/layers/lines.png" | tr -d ' ')
+[ "$ct" = "6" ] || { echo "FAIL: layers/lines.png is not RGBA (colour type $ct)"; fail=1; }
+n=$(grep -o "<polyline" "$WORK/lines.svg" | wc -l)
+[ "$n" -gt 10 ] || { echo "FAIL: lines.svg has only $n polylines"; fail=1; }
+grep -q "stroke-width" "$WORK/lines.svg" || { echo "FAIL: no per-segment stroke widths in the SVG"; fail=1; }
+head -c 2 "$WORK/e.pfm" | grep -q "Pf" || { echo "FAIL: e.pfm is not a grey PFM"; fail=1; }
+[ $fail -eq 0 ] && echo "layers, SVG ($n polylines) and emphasis outputs are complete"
+exit $fail
