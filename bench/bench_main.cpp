@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_support.h"
+#include "sf/base/allocator.h"
 
 int main(int argc, char** argv) {
+  sf::tuneAllocatorForFrames();  // as the CLI does
   std::string jsonPath, filter;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json") && i + 1 < argc) jsonPath = argv[++i];

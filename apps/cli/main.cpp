@@ -2,8 +2,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "sf/base/allocator.h"
 
 int main(int argc, char** argv) {
+  sf::tuneAllocatorForFrames();
   CLI::App app{
       "stylefocus: direct a viewer's gaze with stylization.\n"
       "  render   stylized-focus renders of 3D models (Cole et al. 2006)\n"
