@@ -65,8 +65,8 @@ SF_BENCH("city") {
   auto staged = (*ren)->render(spec);
   spec.timeStages = false;
   if (staged.ok()) {
-    r.report("city.colour_pass.geometry", staged->geometryMs, "ms", "stage: draw + MSAA resolve");
-    r.report("city.colour_pass.blur", staged->blurMs, "ms", "stage: half-res pyramid");
+    r.report("city.colour_pass.geometry", staged->geometryMs, "ms", "stage: draw (+ MSAA resolve)");
+    r.report("city.colour_pass.blur", staged->blurMs, "ms", "stage: blur pyramid");
     r.report("city.colour_pass.composite", staged->compositeMs, "ms", "stage: effects + paper");
     r.report("city.colour_pass.readback", staged->readbackMs, "ms", "stage: glReadPixels + RGBA->BGR");
   }

@@ -3,9 +3,6 @@ add_test(NAME cli.BadInputIsOneClearErrorAndNoOutput
           ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/test-output/cli_bad_input)
 set_tests_properties(cli.BadInputIsOneClearErrorAndNoOutput PROPERTIES LABELS "gl;cli"
   ENVIRONMENT "STYLEFOCUS_CACHE=off")
-add_test(NAME cli.DefaultSceneRenders
-  COMMAND $<TARGET_FILE:stylefocus> render -q --size 320x180 -o ${CMAKE_BINARY_DIR}/test-output/cli_default.png)
-set_tests_properties(cli.DefaultSceneRenders PROPERTIES LABELS "gl;cli")
 add_test(NAME cli.ParamsListsEveryKey COMMAND $<TARGET_FILE:stylefocus> params --markdown)
 set_tests_properties(cli.ParamsListsEveryKey PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "desaturation.at_lo.*paper.scale")

@@ -240,11 +240,6 @@ std::string trimXmlText(const std::string& in) {
   return out;
 }
 
-bool colladaDeclaresUpAxis(const fs::path& path) {
-  auto text = readFileText(path);
-  return !text.ok() || text->find("<up_axis") != std::string::npos;
-}
-
 std::optional<UpAxis> declaredUpAxis(const aiScene* s, const std::string& ext) {
   // COLLADA, IFC and glTF are already converted to Y-up by Assimp; FBX states its axis in
   // metadata and is not converted.
@@ -287,13 +282,18 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
     return Error::at(path.string(), std::string("cannot import: ") + e.what());
   }
   std::string ext = toLower(path.extension().string());
-  if ((!ai || !ai->mRootNode) && ext == ".dae") {
+  // COLLADA text is read once: for the up-axis check below and, when needed, the retry.
+  std::string daeText;
+  if (ext == ".dae") {
+    auto text = readFileText(path);
+    if (text.ok()) daeText = std::move(text.value());
+  }
+  if ((!ai || !ai->mRootNode) && !daeText.empty()) {
     // Assimp 5.2's COLLADA number parser fails on whitespace leading an element's text (SketchUp
     // writes "<color>\r\n    0 0 0 1\r\n</color>"): retry from memory with text trimmed.
     // Textures are resolved by us, not Assimp, so no relative paths break.
-    auto text = readFileText(path);
-    if (text.ok()) {
-      std::string fixed = trimXmlText(text.value());
+    {
+      std::string fixed = trimXmlText(daeText);
       try {
         ai = importer.ReadFileFromMemory(fixed.data(), fixed.size(), flags, "dae");
       } catch (const std::exception& e) {
@@ -327,7 +327,7 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
     if (ai->mMetaData && ai->mMetaData->Get("UpAxis", axis) && axis == 2) imp.out.sourceUp = UpAxis::Z;
   }
   bool convertHere = opt.upAxis || ext == ".fbx";
-  if (!opt.upAxis && ext == ".dae" && !colladaDeclaresUpAxis(path)) {
+  if (!opt.upAxis && ext == ".dae" && !daeText.empty() && daeText.find("<up_axis") == std::string::npos) {
     // COLLADA 1.4.1 requires an <asset> block; files without one come from exporters (SketchUp
     // derived, the stylized-focus authors' tools) whose convention is Z-up, as the spec's Y-up
     // default would lay them on their side. --up / the scene file's "up" overrides this.

@@ -11,7 +11,7 @@
 //   "focus": {"model": "3d", "point": [x,y,z]} | {"model": "2d", "point": [u,v]}
 //          | {"model": "plane", "point": [x,y,z]}
 //          | {"model": "segment", "values": [{"pattern": "IfcDoor*", "value": 1}], "default": 0},
-//   "style": "watercolor",                         // built-in name or a .json path
+//   "style": "ink-wash",                           // built-in name or a .json path (default)
 //   "set": {"blur.at_lo": 6},                      // style overrides
 //   "colour_rules": [{"pattern": "IfcWindow*", "colour": [0.55, 0.7, 0.85]}],
 //   "output": {"width": 1280, "height": 720}
@@ -46,7 +46,7 @@ struct SceneFile {
   CameraSpec camera;
   std::optional<float> lightAzimuthDeg, lightElevationDeg;
   std::optional<focus::Focus> focus;
-  std::string style = "watercolor";
+  std::string style = "ink-wash";  // the default style (pen and ink over watercolour)
   nlohmann::json styleOverrides = nlohmann::json::object();
   std::vector<style::ColourRule> colourRules;
   int width = 1280, height = 720;

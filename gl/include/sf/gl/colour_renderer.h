@@ -1,7 +1,7 @@
 // The stylized-focus colour pipeline (Cole et al. 2006, §3.2) on OpenGL 4.5:
 //   1. geometry pass (MSAA): lit model colour + per-pixel emphasis E;
-//   2. resolve; a half-resolution pyramid of three Gaussian-blurred copies (skipped when the
-//      style never blurs);
+//   2. resolve; three Gaussian-blurred copies, each at the coarsest resolution (full, 1/2, 1/4)
+//      whose upsampling stays below its sigma (skipped when the style never blurs);
 //   3. composite: blur B(E) from the two nearest levels, desaturation D(E), fade F(E), paper.
 // An optional 1-sample auxiliary pass returns exact per-pixel E, world positions and component
 // ids (for tests, picking a focus at a pixel, and the CPU reference comparison).
