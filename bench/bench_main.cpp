@@ -1,4 +1,5 @@
-// sf_bench [--json FILE] [--filter SUBSTRING]: runs every registered case, prints a table.
+// sf_bench [--json FILE] [--filter SUBSTRING] [--exact]: runs every registered case (or those whose
+// name contains SUBSTRING, or equals it with --exact), prints a table.
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -13,17 +14,19 @@
 int main(int argc, char** argv) {
   sf::tuneAllocatorForFrames();  // as the CLI does
   std::string jsonPath, filter;
+  bool exact = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--json") && i + 1 < argc) jsonPath = argv[++i];
     else if (!std::strcmp(argv[i], "--filter") && i + 1 < argc) filter = argv[++i];
+    else if (!std::strcmp(argv[i], "--exact")) exact = true;
     else {
-      std::fprintf(stderr, "usage: sf_bench [--json FILE] [--filter SUBSTRING]\n");
+      std::fprintf(stderr, "usage: sf_bench [--json FILE] [--filter SUBSTRING] [--exact]\n");
       return 2;
     }
   }
   sf::bench::Reporter r;
   for (const auto& c : sf::bench::registry()) {
-    if (!filter.empty() && c.name.find(filter) == std::string::npos) continue;
+    if (!filter.empty() && (exact ? c.name != filter : c.name.find(filter) == std::string::npos)) continue;
     std::fprintf(stderr, "running %s ...\n", c.name.c_str());
     c.run(r);
   }

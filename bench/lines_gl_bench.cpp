@@ -20,7 +20,8 @@ namespace {
 struct Medians {
   double frame = 0, lines = 0, colour = 0, silhouettes = 0, sample = 0, item = 0, itemTest = 0, priority = 0,
          density = 0, strokes = 0, composite = 0, fill = 0, cull = 0, itemLines = 0;
-  std::size_t samples = 0, visible = 0, segments = 0, runs = 0, itemPaths = 0;
+  std::size_t samples = 0, visible = 0, segments = 0, runs = 0, itemPaths = 0, itemSegments = 0, itemCandidates = 0;
+  bool cpuRaster = false;
 };
 
 double median(std::vector<double> v) {
@@ -44,6 +45,9 @@ Medians measureFrames(gl::FrameRenderer& fr, const gl::FrameSpec& spec, int runs
     m.segments = l.prioritySegments;
     m.runs = l.runs.size();
     m.itemPaths = l.itemPaths;
+    m.itemSegments = l.itemSegments;
+    m.itemCandidates = l.itemCandidates;
+    m.cpuRaster = l.cpuRaster;
   }
   double* out[14] = {&m.frame, &m.lines, &m.colour, &m.silhouettes, &m.sample, &m.item, &m.itemTest, &m.priority,
                      &m.density, &m.strokes, &m.composite, &m.fill, &m.cull, &m.itemLines};
@@ -94,20 +98,28 @@ SF_BENCH("city_lines_gl") {
   f.point2d = {0.3f, 0.5f};
   gl::FrameSpec spec = frameSpec(*s, style, f, W, H);
   const Medians m = measureFrames(**fr, spec, 7);
-  r.report("city.line_passes", m.lines, "ms", "target <= 120 (silhouettes, sampling, item, priority, strokes)");
+  const std::string raster = m.cpuRaster ? "item + priority buffers on the CPU (software GL)" : "item + priority buffers on GL";
+  r.report("city.line_passes", m.lines, "ms", "target <= 120 (silhouettes, sampling, item, priority, strokes); " + raster);
   r.report("city.frame", m.frame, "ms", "target <= 200 (colour FXAA + lines + composite; Blender Freestyle ~45 s)");
   r.report("city.lines.silhouettes", m.silhouettes, "ms", "per-view silhouette edges");
   r.report("city.lines.sample", m.sample, "ms", std::to_string(m.samples) + " samples");
-  r.report("city.lines.item_pass", m.item, "ms", "polygons + 1-px id strips + read-back");
-  r.report("city.lines.item_pass.fill", m.fill, "ms", "polygons (id 0, offset) + depth read-back");
-  r.report("city.lines.item_pass.cull", m.cull, "ms", "paths with a sample in front of the depth");
-  r.report("city.lines.item_pass.lines", m.itemLines, "ms", std::to_string(m.itemPaths) + " paths as id strips + id read-back");
+  r.report("city.lines.item_pass", m.item, "ms", "polygon depth + cull + id lines + read-back");
+  r.report("city.lines.item_pass.fill", m.fill, "ms", "polygon depth (copied from the colour pass) + read-back");
+  r.report("city.lines.item_pass.cull", m.cull, "ms", std::to_string(m.itemCandidates) + " samples in front of the depth");
+  r.report("city.lines.item_pass.lines", m.itemLines, "ms",
+           std::to_string(m.itemSegments) + " segments of " + std::to_string(m.itemPaths) + " paths, with ids");
   r.report("city.lines.item_test", m.itemTest, "ms", std::to_string(m.visible) + " visible samples");
-  r.report("city.lines.priority_pass", m.priority, "ms", "E, priority, " + std::to_string(m.segments) + " capsules + read-back");
+  r.report("city.lines.priority_pass", m.priority, "ms", "E, priority, " + std::to_string(m.segments) + " capsules");
   r.report("city.lines.density", m.density, "ms", "v per sample, hysteresis, runs");
   r.report("city.lines.strokes", m.strokes, "ms", std::to_string(m.runs) + " strips + read-back");
   r.report("city.frame.colour", m.colour, "ms", "colour pass inside the frame");
   r.report("city.frame.composite", m.composite, "ms", "lines over colour (CPU)");
+  if (m.cpuRaster) {  // the same frame with the GL item and priority passes, for comparison
+    spec.idRaster = gl::IdRaster::Gl;
+    const Medians g = measureFrames(**fr, spec, 5);
+    r.report("city.line_passes_gl_raster", g.lines, "ms", "the same, item + priority buffers drawn by llvmpipe");
+    r.report("city.frame_gl_raster", g.frame, "ms", "the same frame, item + priority buffers drawn by llvmpipe");
+  }
   r.report("city.peak_memory", bench::peakMemoryMB(), "MB", "whole process: load, lines, frame; target <= 1536");
 }
 

@@ -1,4 +1,5 @@
 // Scene load and colour pass for the 247K-triangle city at 1280×720 (issue: foundation).
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -62,13 +63,28 @@ SF_BENCH("city") {
   r.report("city.colour_pass", ms, "ms", "target <= 60 (FXAA, blur on, incl. read-back)");
   spec.msaa = 1;
   spec.timeStages = true;
-  auto staged = (*ren)->render(spec);
+  // Stages: glFinish after each, medians of 7 frames.
+  std::vector<double> stage[4];
+  bool stagedOk = true;
+  for (int i = 0; i < 7; ++i) {
+    auto frame = (*ren)->render(spec);
+    if (!frame.ok()) {
+      stagedOk = false;
+      break;
+    }
+    const double v[4] = {frame->geometryMs, frame->blurMs, frame->compositeMs, frame->readbackMs};
+    for (int k = 0; k < 4; ++k) stage[k].push_back(v[k]);
+  }
+  auto med = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
   spec.timeStages = false;
-  if (staged.ok()) {
-    r.report("city.colour_pass.geometry", staged->geometryMs, "ms", "stage: draw (+ MSAA resolve)");
-    r.report("city.colour_pass.blur", staged->blurMs, "ms", "stage: blur pyramid");
-    r.report("city.colour_pass.composite", staged->compositeMs, "ms", "stage: effects + paper");
-    r.report("city.colour_pass.readback", staged->readbackMs, "ms", "stage: glReadPixels + RGBA->BGR");
+  if (stagedOk) {
+    r.report("city.colour_pass.geometry", med(stage[0]), "ms", "stage: draw (+ MSAA resolve)");
+    r.report("city.colour_pass.blur", med(stage[1]), "ms", "stage: blur pyramid");
+    r.report("city.colour_pass.composite", med(stage[2]), "ms", "stage: effects + paper");
+    r.report("city.colour_pass.readback", med(stage[3]), "ms", "stage: glReadPixels + RGBA->BGR");
   }
   spec.msaa = 4;
   double ms4 = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);

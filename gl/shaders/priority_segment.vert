@@ -19,7 +19,9 @@ void main() {
   float len = length(d);
   vec2 t = len > 1e-6 ? d / len : vec2(1.0, 0.0);
   vec2 n = vec2(-t.y, t.x);
-  float r = max(aRadius.x, aRadius.y) + 1.0;  // a pixel of margin: centres on the edge are tested
+  // A small margin: pixel centres on the capsule's edge lie strictly inside the quad, so the
+  // fragment test (not the rasterizer's edge rule) decides them. Every fragment costs on llvmpipe.
+  float r = max(aRadius.x, aRadius.y) + 0.02;
   int c = gl_VertexID;                        // triangle strip corners 0..3
   vec2 p = ((c & 1) == 0 ? a - t * r : b + t * r) + n * ((c & 2) == 0 ? -r : r);
   gl_Position = vec4(p.x / uSize.x * 2.0 - 1.0, 1.0 - p.y / uSize.y * 2.0, 0.0, 1.0);

@@ -88,6 +88,7 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
     ls.width = spec.width;
     ls.height = spec.height;
     ls.temporal = spec.temporal;
+    ls.idRaster = spec.idRaster;
     ls.wantStrokes = spec.wantStrokes;
     ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();  // reuse the colour pass depth
     SF_ASSIGN(f.lines, lines_->render(ls));

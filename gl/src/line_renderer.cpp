@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <epoxy/gl.h>
+#include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "sf/gl/framebuffer.h"
@@ -29,11 +31,8 @@ struct ItemVertex {
   glm::vec3 pos;
   std::uint32_t id;
 };
-struct PriorityInstance {
-  glm::vec4 seg;
-  glm::vec2 radius;
-  std::uint32_t id;
-};
+// Priority-buffer capsules are drawn from lines::IdCapsule as instance data (a.xy b.xy, ra rb, id).
+static_assert(sizeof(lines::IdCapsule) == 28 && offsetof(lines::IdCapsule, ra) == 16 && offsetof(lines::IdCapsule, id) == 24);
 struct StrokeVertex {
   glm::vec2 px;
   glm::vec4 shape;  // across, half width, cap, arc
@@ -48,25 +47,33 @@ double msSince(Clock::time_point& t) {
   return ms;
 }
 
-// Line strips (with primitive restart) of every path in `paths`, ids firstId + index.
-void stripsOf(const lines::LinePaths& paths, std::uint32_t firstId, std::vector<ItemVertex>& verts,
-              std::vector<std::uint32_t>& idx) {
-  verts.resize(paths.points.size());
-  idx.clear();
-  idx.reserve(paths.points.size() + paths.pathCount());
-  for (std::size_t p = 0; p < paths.pathCount(); ++p) {
-    const auto id = static_cast<std::uint32_t>(firstId + p);
-    for (std::uint32_t i = paths.pointStart[p]; i < paths.pointStart[p + 1]; ++i) {
-      verts[i] = {paths.points[i], id};
-      idx.push_back(i);
-    }
-    idx.push_back(kRestart);
-  }
-}
-
 void upload(unsigned buf, const void* data, std::size_t bytes) {
   glNamedBufferData(buf, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), bytes ? data : nullptr,
                     GL_DYNAMIC_DRAW);
+}
+
+// 1 for the samples inside the image that may be in front of the polygons: some pixel of the
+// sample's 3x3 neighbourhood has window depth `zbuf` (bottom row first) at or beyond the sample's
+// view depth pulled toward the eye by `tolerance` of itself, or no polygon at all.
+std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const std::vector<float>& zbuf, int W,
+                                          int H, float zn, float zf, float tolerance) {
+  // The 3x3 maximum of the depth, once: then each sample is one look-up, compared in window depth
+  // (monotonic in view depth) rather than linearising nine buffer values per sample.
+  cv::Mat z(H, W, CV_32F, const_cast<float*>(zbuf.data())), zmax;
+  cv::dilate(z, zmax, cv::Mat::ones(3, 3, CV_8U), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0.0));
+  const float a = (zf + zn) / (zf - zn), b = 2.f * zf * zn / (zf - zn);
+  std::vector<std::uint8_t> cand(smp.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, smp.size(), 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const int x = static_cast<int>(std::floor(smp.pixel[i].x)), y = static_cast<int>(std::floor(smp.pixel[i].y));
+      if (x < 0 || y < 0 || x >= W || y >= H) continue;  // outside the image: never visible
+      const float zv = smp.depth[i] * (1.f - tolerance);
+      const float d = zv > 0.f ? 0.5f * (a - b / zv) + 0.5f : 0.f;  // window depth of the biased sample
+      const float dm = zmax.at<float>(H - 1 - y, x);
+      cand[i] = dm >= 1.f || d <= dm ? 1 : 0;
+    }
+  });
+  return cand;
 }
 
 std::vector<std::uint32_t> readIds(const Framebuffer& fb) {
@@ -87,6 +94,12 @@ cv::Mat topDown(const std::vector<std::uint32_t>& ids, int w, int h) {
 }
 }  // namespace
 
+bool isSoftwareRenderer(std::string_view glRenderer) {
+  for (const char* name : {"llvmpipe", "softpipe", "SWR", "Software Rasterizer"})
+    if (glRenderer.find(name) != std::string_view::npos) return true;
+  return false;
+}
+
 std::uint8_t enabledKinds(const style::Style& st) {
   std::uint8_t m = 0;
   if (st.drawCreases) m |= lines::kCrease | lines::kNonManifold;
@@ -99,8 +112,8 @@ std::uint8_t enabledKinds(const style::Style& st) {
 LineRenderer::LineRenderer() = default;
 
 LineRenderer::~LineRenderer() {
-  unsigned bufs[] = {staticVbo_, staticIbo_, silVbo_, silIbo_, priVbo_, strokeVbo_, strokeIbo_};
-  glDeleteBuffers(7, bufs);
+  unsigned bufs[] = {itemVbo_, itemIbo_, priVbo_, strokeVbo_, strokeIbo_};
+  glDeleteBuffers(5, bufs);
   unsigned vaos[] = {itemVao_, priVao_, strokeVao_};
   glDeleteVertexArrays(3, vaos);
   if (texArray_) glDeleteTextures(1, &texArray_);
@@ -116,7 +129,9 @@ Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
   r->itemLine_ = std::make_unique<Program>(std::move(line));
   r->priority_ = std::make_unique<Program>(std::move(pri));
   r->stroke_ = std::make_unique<Program>(std::move(stroke));
-  unsigned* bufs[] = {&r->staticVbo_, &r->staticIbo_, &r->silVbo_, &r->silIbo_, &r->priVbo_, &r->strokeVbo_, &r->strokeIbo_};
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  r->softwareGl_ = isSoftwareRenderer(renderer ? renderer : "");
+  unsigned* bufs[] = {&r->itemVbo_, &r->itemIbo_, &r->priVbo_, &r->strokeVbo_, &r->strokeIbo_};
   for (unsigned* b : bufs) glCreateBuffers(1, b);
 
   // Item lines: position + id.
@@ -127,17 +142,19 @@ Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
   glVertexArrayAttribIFormat(r->itemVao_, 1, 1, GL_UNSIGNED_INT, offsetof(ItemVertex, id));
   glVertexArrayAttribBinding(r->itemVao_, 0, 0);
   glVertexArrayAttribBinding(r->itemVao_, 1, 0);
+  glVertexArrayVertexBuffer(r->itemVao_, 0, r->itemVbo_, 0, sizeof(ItemVertex));
+  glVertexArrayElementBuffer(r->itemVao_, r->itemIbo_);
 
   // Priority segments: one instance each.
   glCreateVertexArrays(1, &r->priVao_);
-  glVertexArrayVertexBuffer(r->priVao_, 0, r->priVbo_, 0, sizeof(PriorityInstance));
+  glVertexArrayVertexBuffer(r->priVao_, 0, r->priVbo_, 0, sizeof(lines::IdCapsule));
   glVertexArrayBindingDivisor(r->priVao_, 0, 1);
   glEnableVertexArrayAttrib(r->priVao_, 0);
-  glVertexArrayAttribFormat(r->priVao_, 0, 4, GL_FLOAT, GL_FALSE, offsetof(PriorityInstance, seg));
+  glVertexArrayAttribFormat(r->priVao_, 0, 4, GL_FLOAT, GL_FALSE, offsetof(lines::IdCapsule, a));
   glEnableVertexArrayAttrib(r->priVao_, 1);
-  glVertexArrayAttribFormat(r->priVao_, 1, 2, GL_FLOAT, GL_FALSE, offsetof(PriorityInstance, radius));
+  glVertexArrayAttribFormat(r->priVao_, 1, 2, GL_FLOAT, GL_FALSE, offsetof(lines::IdCapsule, ra));
   glEnableVertexArrayAttrib(r->priVao_, 2);
-  glVertexArrayAttribIFormat(r->priVao_, 2, 1, GL_UNSIGNED_INT, offsetof(PriorityInstance, id));
+  glVertexArrayAttribIFormat(r->priVao_, 2, 1, GL_UNSIGNED_INT, offsetof(lines::IdCapsule, id));
   for (GLuint a = 0; a < 3; ++a) glVertexArrayAttribBinding(r->priVao_, a, 0);
 
   // Strokes.
@@ -207,12 +224,6 @@ void LineRenderer::selectPaths(std::uint8_t mask) {
     active_.length3d.push_back(all.length3d[p]);
     active_.closed.push_back(all.closed[p]);
   }
-  std::vector<ItemVertex> verts;
-  std::vector<std::uint32_t> idx;
-  stripsOf(active_, 1, verts, idx);
-  glNamedBufferData(staticVbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(verts.size() * sizeof(ItemVertex), 16)),
-                    verts.empty() ? nullptr : verts.data(), GL_STATIC_DRAW);
-  staticIndexCount_ = idx.size();
   history_.state.clear();  // path ids changed
 }
 
@@ -223,8 +234,10 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
     return Error{"lines: image size " + std::to_string(W) + "x" + std::to_string(H) + " is outside 1..16384"};
   const style::Style& st = spec.style;
   const float scale = lineScale(H);
+  const bool cpuRaster = spec.idRaster == IdRaster::Cpu || (spec.idRaster == IdRaster::Auto && softwareGl_);
   auto t0 = Clock::now(), t = t0;
   LineFrameResult out;
+  out.cpuRaster = cpuRaster;
 
   // --- 1. samples: static paths of the enabled kinds, then this view's silhouettes ---
   selectPaths(enabledKinds(st));
@@ -273,86 +286,119 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
     gpu_->draw([](int) {});
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  // Cull before drawing lines: a path none of whose samples lies in front of the polygons' depth
-  // (anywhere in its 3x3 neighbourhood, with a generous tolerance) cannot be visible, and cannot
-  // hide a visible line either (it would fail the same depth test there). In a framed city most
-  // paths are hidden, and llvmpipe pays per line primitive.
+  // Cull before drawing lines. A sample none of whose 3x3 neighbourhood lies behind it in the
+  // polygons' depth (with the lines' own bias as tolerance) is hidden; a segment between two
+  // hidden samples can neither be seen nor hide a line that is seen (that line would pass the
+  // same depth test there). So only segments touching a candidate sample are drawn: in a framed
+  // city most of every path is hidden, and llvmpipe pays per line pixel.
   std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
   glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf.data());
   out.itemFillMs = msSince(t);
-  const float zn = spec.camera.nearPlane, zf = spec.camera.farPlane;
-  const std::size_t P = smp.pathCount();
-  std::vector<std::uint8_t> candidate(P, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, P, 512), [&](const auto& r) {
-    for (std::size_t p = r.begin(); p < r.end(); ++p) {
-      for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1] && !candidate[p]; ++i) {
-        const int x = static_cast<int>(std::floor(smp.pixel[i].x)), y = static_cast<int>(std::floor(smp.pixel[i].y));
-        const float z = smp.depth[i] * (1.f - kItemCullTolerance);
-        for (int dy = -1; dy <= 1 && !candidate[p]; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if (xx < 0 || yy < 0 || xx >= W || yy >= H) continue;
-            const float d = zbuf[static_cast<std::size_t>(H - 1 - yy) * static_cast<std::size_t>(W) + static_cast<std::size_t>(xx)];
-            if (d >= 1.f || z <= 2.f * zn * zf / (zf + zn - (2.f * d - 1.f) * (zf - zn))) {
-              candidate[p] = 1;
-              break;
-            }
-          }
-      }
-    }
-  });
-  auto indicesOf = [&](const lines::LinePaths& paths, std::size_t firstSamplePath) {
-    std::vector<std::uint32_t> idx;
-    for (std::size_t p = 0; p < paths.pathCount(); ++p) {
-      if (!candidate[firstSamplePath + p]) continue;
-      for (std::uint32_t i = paths.pointStart[p]; i < paths.pointStart[p + 1]; ++i) idx.push_back(i);
-      idx.push_back(kRestart);
-    }
-    return idx;
-  };
-  out.itemCullMs = msSince(t);
-  glDepthFunc(GL_LEQUAL);
-  itemLine_->set("uViewProj", vp);
-  itemLine_->set("uEye", spec.camera.eye);
-  itemLine_->set("uBias", kItemDepthBias);
-  itemLine_->use();
-  glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-  glBindVertexArray(itemVao_);
-  {
-    std::vector<std::uint32_t> idx = indicesOf(active_, 0);
-    out.itemPaths = 0;
-    for (std::size_t p = 0; p < P; ++p) out.itemPaths += candidate[p];
-    if (!idx.empty()) {
-      upload(staticIbo_, idx.data(), idx.size() * 4);
-      glVertexArrayVertexBuffer(itemVao_, 0, staticVbo_, 0, sizeof(ItemVertex));
-      glVertexArrayElementBuffer(itemVao_, staticIbo_);
-      glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
-    }
-  }
-  if (sil.paths.pathCount() > 0) {
-    std::vector<ItemVertex> verts;
-    std::vector<std::uint32_t> all;
-    stripsOf(sil.paths, Ns + 1, verts, all);
-    std::vector<std::uint32_t> idx = indicesOf(sil.paths, Ns);
-    if (!idx.empty()) {
-      upload(silVbo_, verts.data(), verts.size() * sizeof(ItemVertex));
-      upload(silIbo_, idx.data(), idx.size() * 4);
-      glVertexArrayVertexBuffer(itemVao_, 0, silVbo_, 0, sizeof(ItemVertex));
-      glVertexArrayElementBuffer(itemVao_, silIbo_);
-      glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
-    }
-  }
-  glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-  glDisable(GL_DEPTH_TEST);
-  std::vector<std::uint32_t> item = readIds(*itemFbo_);
-  out.itemLinesMs = msSince(t);
-  out.itemMs = out.itemFillMs + out.itemCullMs + out.itemLinesMs;
+  const std::vector<std::uint8_t> candidate = depthCandidates(smp, zbuf, W, H, spec.camera.nearPlane,
+                                                              spec.camera.farPlane, kItemCullTolerance);
+  out.itemCandidates = 0;
+  for (std::uint8_t c : candidate) out.itemCandidates += c;
+  out.itemPaths = 0;
+  out.itemSegments = 0;
+  std::vector<std::uint8_t> pathDrawn(smp.pathCount(), 0);
   lines::ItemBufferOptions io;
-  io.neighbourhoodRadius = 1;  // 1-px GL lines: the diamond-exit rule may pick the next row
-  out.visible = lines::testItemBuffer(smp, lines::viewOf(item, W, H, true), io);
-  if (spec.keepBuffers) out.itemIds = topDown(item, W, H);
+  // 1-px lines (GL's, or the CPU's drawn the same way): the diamond-exit rule may pick the next row.
+  io.neighbourhoodRadius = 1;
+  if (cpuRaster) {
+    // The lines between consecutive samples, 1 px as GL draws them, depth-tested against the
+    // polygons' view depth as the GL lines are: pulled toward the eye by the bias, nearest wins
+    // (and later wins ties, as GL_LEQUAL in draw order).
+    cv::Mat zview(H, W, CV_32FC1);
+    const float zn = spec.camera.nearPlane, zf = spec.camera.farPlane;
+    tbb::parallel_for(0, H, [&](int y) {
+      const float* src = zbuf.data() + static_cast<std::size_t>(H - 1 - y) * static_cast<std::size_t>(W);
+      float* dst = zview.ptr<float>(y);
+      for (int x = 0; x < W; ++x)
+        dst[x] = src[x] >= 1.f ? std::numeric_limits<float>::infinity()
+                               : 2.f * zn * zf / (zf + zn - (2.f * src[x] - 1.f) * (zf - zn));
+    });
+    std::vector<lines::DepthLine> caps;
+    caps.reserve(N / 2);
+    const float bias = 1.f - kItemDepthBias;
+    for (std::size_t p = 0; p < smp.pathCount(); ++p) {
+      const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
+      bool any = false;
+      for (std::uint32_t i = b; i + 1 < e; ++i) {
+        if ((smp.flags[i + 1] & lines::kSampleBreakBefore) || !(candidate[i] | candidate[i + 1])) continue;
+        caps.push_back({smp.pixel[i], smp.pixel[i + 1], smp.depth[i] * bias, smp.depth[i + 1] * bias, smp.pathId[i]});
+        any = true;
+      }
+      out.itemPaths += any;
+      pathDrawn[p] = any;
+    }
+    out.itemSegments = caps.size();
+    out.itemCullMs = msSince(t);
+    cv::Mat item = cv::Mat::zeros(H, W, CV_32SC1);
+    lines::drawDepthTestedLines(item, zview, caps);
+    out.itemLinesMs = msSince(t);
+    io.pathsDrawn = pathDrawn;
+    out.visible = lines::testItemBuffer(smp, lines::viewOf(item), io);
+    if (spec.keepBuffers) out.itemIds = item;
+  } else {
+    std::vector<ItemVertex> itemVerts;
+    std::vector<std::uint32_t> itemIdx;
+    itemVerts.reserve(N / 4);
+    itemIdx.reserve(N / 4);
+    for (std::size_t p = 0; p < smp.pathCount(); ++p) {
+      const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
+      // Segment (i, i + 1) is drawn when it touches a candidate. Samples between two path
+      // vertices lie on one straight 3D edge, so a strip only needs its ends and the vertices
+      // (corner samples) between: llvmpipe pays per line primitive too.
+      auto drawn = [&](std::uint32_t i) {
+        return i + 1 < e && !(smp.flags[i + 1] & lines::kSampleBreakBefore) && (candidate[i] | candidate[i + 1]);
+      };
+      bool any = false, open = false;  // open: a strip is being emitted
+      for (std::uint32_t i = b; i < e; ++i) {
+        if (drawn(i)) {
+          if (!open) {
+            itemIdx.push_back(static_cast<std::uint32_t>(itemVerts.size()));
+            itemVerts.push_back({smp.world[i], smp.pathId[i]});
+            open = any = true;
+          }
+          if ((smp.flags[i + 1] & lines::kSampleCorner) || !drawn(i + 1)) {
+            itemIdx.push_back(static_cast<std::uint32_t>(itemVerts.size()));
+            itemVerts.push_back({smp.world[i + 1], smp.pathId[i + 1]});
+            ++out.itemSegments;
+          }
+        } else if (open) {
+          itemIdx.push_back(kRestart);
+          open = false;
+        }
+      }
+      if (open) itemIdx.push_back(kRestart);
+      out.itemPaths += any;
+      pathDrawn[p] = any;
+    }
+    out.itemCullMs = msSince(t);
+    glDepthFunc(GL_LEQUAL);
+    itemLine_->set("uViewProj", vp);
+    itemLine_->set("uEye", spec.camera.eye);
+    itemLine_->set("uBias", kItemDepthBias);
+    itemLine_->use();
+    glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+    glBindVertexArray(itemVao_);
+    if (!itemIdx.empty()) {
+      upload(itemVbo_, itemVerts.data(), itemVerts.size() * sizeof(ItemVertex));
+      upload(itemIbo_, itemIdx.data(), itemIdx.size() * 4);
+      glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(itemIdx.size()), GL_UNSIGNED_INT, nullptr);
+    }
+    glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+    glDisable(GL_DEPTH_TEST);
+    std::vector<std::uint32_t> item = readIds(*itemFbo_);
+    out.itemLinesMs = msSince(t);
+    io.pathsDrawn = pathDrawn;
+    out.visible = lines::testItemBuffer(smp, lines::viewOf(item, W, H, true), io);
+    if (spec.keepBuffers) out.itemIds = topDown(item, W, H);
+  }
+  glDisable(GL_DEPTH_TEST);
+  out.itemMs = out.itemFillMs + out.itemCullMs + out.itemLinesMs;
   out.itemTestMs = msSince(t);
 
   // --- 3. emphasis, priority, priority buffer ---
@@ -399,7 +445,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   std::stable_sort(visiblePaths.begin(), visiblePaths.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return out.priority[a] < out.priority[b]; });
   out.drawOrder = visiblePaths;
-  std::vector<PriorityInstance> segs;
+  std::vector<lines::IdCapsule> segs;
   segs.reserve(N / 8);
   auto radius = [&](std::uint32_t i) { return 0.5f * std::max(out.priorityWidthPx[i], 1.f); };
   auto joined = [&](std::uint32_t i) {  // sample i and i + 1 form a drawn segment
@@ -431,22 +477,31 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
         if (!ok) break;
         ++j;
       }
-      segs.push_back({glm::vec4(smp.pixel[i], smp.pixel[j]), glm::vec2(radius(i), radius(j)), smp.firstPathId + p});
+      segs.push_back({smp.pixel[i], smp.pixel[j], radius(i), radius(j), smp.firstPathId + p});
       i = j;
     }
   }
   out.prioritySegments = segs.size();
-  priorityFbo_->bind();
-  glClearNamedFramebufferuiv(priorityFbo_->id(), GL_COLOR, 0, zeroU);
-  if (!segs.empty()) {
-    upload(priVbo_, segs.data(), segs.size() * sizeof(PriorityInstance));
-    priority_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
-    priority_->use();
-    glBindVertexArray(priVao_);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(segs.size()));
+  std::vector<std::uint32_t> priGl;
+  cv::Mat priCpu;
+  if (cpuRaster) {
+    priCpu = cv::Mat::zeros(H, W, CV_32SC1);
+    lines::drawCapsules(priCpu, segs);
+    if (spec.keepBuffers) out.priorityIds = priCpu;
+  } else {
+    priorityFbo_->bind();
+    glClearNamedFramebufferuiv(priorityFbo_->id(), GL_COLOR, 0, zeroU);
+    if (!segs.empty()) {
+      upload(priVbo_, segs.data(), segs.size() * sizeof(lines::IdCapsule));
+      priority_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
+      priority_->use();
+      glBindVertexArray(priVao_);
+      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(segs.size()));
+    }
+    priGl = readIds(*priorityFbo_);
+    if (spec.keepBuffers) out.priorityIds = topDown(priGl, W, H);
   }
-  std::vector<std::uint32_t> pri = readIds(*priorityFbo_);
-  if (spec.keepBuffers) out.priorityIds = topDown(pri, W, H);
+  const lines::IdImageView priView = cpuRaster ? lines::viewOf(priCpu) : lines::viewOf(priGl, W, H, true);
   out.priorityMs = msSince(t);
 
   lines::DensityOptions dopt;
@@ -456,7 +511,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
     dopt.windowPx = std::max(3, w | 1);
   }
   dopt.minWidthPx = 1.f;
-  out.v = lines::degreeOfVisibility(smp, out.visible, out.priorityWidthPx, lines::viewOf(pri, W, H, true), dopt);
+  out.v = lines::degreeOfVisibility(smp, out.visible, out.priorityWidthPx, priView, dopt);
   if (st.lineHysteresis && spec.temporal) {
     // Only static paths keep their id from frame to frame: silhouettes start fresh every frame.
     if (history_.state.size() > Ns) history_.state.resize(Ns);

@@ -132,24 +132,30 @@ TEST_F(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
                             {at(100, 150), at(300, 150)},    // 2: half behind (x = 200 is the edge)
                             {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
                             {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
-  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(visibleFraction(*r, 1), 0.0);
-  EXPECT_NEAR(visibleFraction(*r, 2), 0.5, 0.03);
-  EXPECT_EQ(visibleFraction(*r, 3), 1.0);
-  EXPECT_GE(visibleFraction(*r, 4), 0.97) << "a line on its own face must survive the depth offset";
-  // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
-  for (std::uint32_t i = r->samples.begin(2); i < r->samples.end(2); ++i) {
-    const float x = r->samples.pixel[i].x;
-    if (x < 198.f) {
-      EXPECT_TRUE(r->visible[i]) << x;
-    } else if (x > 202.f) {
-      EXPECT_FALSE(r->visible[i]) << x;
+  // Both ID rasterisers (GL passes, and the CPU's used on software GL) must give these results.
+  for (gl::IdRaster backend : {gl::IdRaster::Gl, gl::IdRaster::Cpu}) {
+    SCOPED_TRACE(backend == gl::IdRaster::Gl ? "GL rasteriser" : "CPU rasteriser");
+    gl::LineFrameSpec spec = specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s);
+    spec.idRaster = backend;
+    auto r = lr().render(spec);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(visibleFraction(*r, 1), 0.0);
+    EXPECT_NEAR(visibleFraction(*r, 2), 0.5, 0.03);
+    EXPECT_EQ(visibleFraction(*r, 3), 1.0);
+    EXPECT_GE(visibleFraction(*r, 4), 0.97) << "a line on its own face must survive the depth offset";
+    // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
+    for (std::uint32_t i = r->samples.begin(2); i < r->samples.end(2); ++i) {
+      const float x = r->samples.pixel[i].x;
+      if (x < 198.f) {
+        EXPECT_TRUE(r->visible[i]) << x;
+      } else if (x > 202.f) {
+        EXPECT_FALSE(r->visible[i]) << x;
+      }
     }
+    // Nothing drawn where the hidden line lies; the visible one is drawn.
+    EXPECT_EQ(cv::countNonZero(r->coverage(cv::Rect(255, 50, 130, 20))), 0);
+    EXPECT_GT(cv::countNonZero(r->coverage(cv::Rect(30, 235, 140, 10))), 200);
   }
-  // Nothing drawn where the hidden line lies; the visible one is drawn.
-  EXPECT_EQ(cv::countNonZero(r->coverage(cv::Rect(255, 50, 130, 20))), 0);
-  EXPECT_GT(cv::countNonZero(r->coverage(cv::Rect(30, 235, 140, 10))), 200);
 }
 
 TEST_F(GlLines, BoxCreasesBehindTheBoxAreHidden) {
@@ -402,9 +408,12 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st;  // default density transfer: 9 px far from the focus, 1.5 px at it
   st.lineHysteresis = false;
+  for (gl::IdRaster backend : {gl::IdRaster::Gl, gl::IdRaster::Cpu})
   for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
+    SCOPED_TRACE(backend == gl::IdRaster::Gl ? "GL rasteriser" : "CPU rasteriser");
     gl::LineFrameSpec spec = specOf(cam, st, f, s);
     spec.keepBuffers = true;
+    spec.idRaster = backend;
     auto r = lr().render(spec);
     ASSERT_TRUE(r.ok()) << r.error().message;
     ASSERT_GT(r->prioritySegments, 50u);
@@ -445,6 +454,46 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     EXPECT_LE(maxD, 0.34) << f << ": max |v_gl - v_cpu|";
     EXPECT_LE(p99, 0.07) << f << ": 99th percentile of |v_gl - v_cpu|";
     EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v_gl - v_cpu|";
+  }
+}
+
+TEST_F(GlLines, GlAndCpuIdRasterisersAgree) {
+  // The CPU rasteriser replaces the item and priority passes on software GL; it must not change
+  // what is drawn. Both draw 1-px item lines one pixel per major-axis step; where two paths meet
+  // (a shared pixel holds one id) the depth tie is interpolated differently (GL: window depth of
+  // the biased point, CPU: view depth), so a sample may flip there — none does here.
+  scene::Scene s = test::rowOfBoxes();
+  lr().setScene(s, 35.f, {});
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  style::Style st;
+  st.lineHysteresis = false;
+  for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
+    gl::LineFrameSpec spec = specOf(cam, st, f, s);
+    spec.idRaster = gl::IdRaster::Gl;
+    auto g = lr().render(spec);
+    spec.idRaster = gl::IdRaster::Cpu;
+    auto c = lr().render(spec);
+    ASSERT_TRUE(g.ok() && c.ok());
+    EXPECT_FALSE(g->cpuRaster);
+    EXPECT_TRUE(c->cpuRaster);
+    ASSERT_EQ(g->visible.size(), c->visible.size());
+    std::size_t visible = 0, flipped = 0;
+    double dv = 0;
+    for (std::size_t i = 0; i < g->visible.size(); ++i) {
+      visible += g->visible[i];
+      flipped += g->visible[i] != c->visible[i];
+      dv += std::abs(g->v[i] - c->v[i]);
+    }
+    ASSERT_GT(visible, 500u) << f;
+    EXPECT_LE(static_cast<double>(flipped) / static_cast<double>(visible), 0.005) << f << ": visibility flipped";
+    EXPECT_LE(dv / static_cast<double>(visible), 0.01) << f << ": mean |v_gl - v_cpu|";
+    cv::Mat diff;
+    cv::absdiff(g->coverage, c->coverage, diff);
+    const double inked = cv::countNonZero(g->coverage > 32);
+    ASSERT_GT(inked, 1000.0);
+    EXPECT_LE(cv::countNonZero(diff > 64) / inked, 0.01) << f << ": stroke pixels differing";
+    std::printf("%s: %zu of %zu visible samples flip, %.2f %% of inked pixels differ\n", f, flipped, visible,
+                100.0 * cv::countNonZero(diff > 64) / inked);
   }
 }
 

@@ -16,8 +16,10 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageVi
                                          const ItemBufferOptions& opt) {
   std::vector<std::uint8_t> vis(s.size(), 0);
   const int r = std::max(0, opt.neighbourhoodRadius);
+  SF_CHECK(opt.pathsDrawn.empty() || opt.pathsDrawn.size() == s.pathCount());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.size(), 8192), [&](const auto& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) {
+      if (!opt.pathsDrawn.empty() && !opt.pathsDrawn[s.pathId[i] - s.firstPathId]) continue;
       const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
       if (!item.inside(px, py)) continue;  // outside the image: not visible
       const std::uint32_t id = s.pathId[i];

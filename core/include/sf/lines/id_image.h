@@ -50,4 +50,32 @@ void drawPathsIntoIdImage(cv::Mat& ids, const ScreenSamples& samples,
                           std::span<const std::uint8_t> sampleMask = {},
                           cv::Mat* depth = nullptr, const RasterOptions& opt = {});
 
+// One capsule of an ID image: the pixels whose centre (x + 0.5, y + 0.5) lies within the radius,
+// varying linearly from ra at a to rb at b, of the segment ab (px, top-left origin).
+struct IdCapsule {
+  glm::vec2 a, b;
+  float ra, rb;
+  std::uint32_t id;
+};
+
+// Draws `capsules` in order (later ones overwrite) into `ids` (CV_32SC1, top row first). The rows
+// are split among threads, each drawing every capsule that reaches its rows in order, so the
+// result is the same as drawing them one after another: the priority buffer of
+// gl::LineRenderer's CPU rasterizer, pixel for pixel the GL pass's capsule test.
+void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules);
+
+// A 1-px line with a view depth at each end (linear along it).
+struct DepthLine {
+  glm::vec2 a, b;  // px, top-left origin
+  float za, zb;
+  std::uint32_t id;
+};
+// Draws `lines` in order as OpenGL draws 1-px lines (one pixel per step along the major axis: the
+// pixels whose major-axis centre lies in [a, b), in the row or column the line crosses there — the
+// diamond-exit rule up to ties), depth-tested: a pixel is written where the line's depth there is
+// <= `depth` (CV_32FC1 view depths, top row first, +inf = empty), which then takes it. The item
+// buffer's lines over the polygons' depth (gl::LineRenderer's CPU rasteriser); callers apply any
+// depth bias. Rows are split among threads as in drawCapsules.
+void drawDepthTestedLines(cv::Mat& ids, cv::Mat& depth, std::span<const DepthLine> lines);
+
 }  // namespace sf::lines

@@ -17,6 +17,10 @@ struct ItemBufferOptions {
   // to rasterization rules that put a 1-px line on the neighbouring row, at the price of letting
   // a line peek ~1 px past an occluder's edge.
   int neighbourhoodRadius = 0;
+  // When not empty, one flag per path (index = id - firstPathId): whether anything of the path
+  // was drawn into the buffer. The samples of the others are invisible without a look-up — exact,
+  // as their id is nowhere in the buffer.
+  std::span<const std::uint8_t> pathsDrawn;
 };
 
 // 1 where the item buffer carries the sample's own path id under it; samples outside the image

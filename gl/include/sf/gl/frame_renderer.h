@@ -28,6 +28,7 @@ struct FrameSpec {
   bool wantStrokes = false;   // fill Frame::lines.strokes (SVG export)
   bool readEmphasis = false;  // ColourFrameSpec::readEmphasis
   bool temporal = true;       // hysteresis across render() calls (style lines.hysteresis)
+  IdRaster idRaster = IdRaster::Auto;  // where the item and priority buffers are rasterised
 };
 
 struct Frame {

@@ -1,9 +1,11 @@
 // Feature lines on OpenGL 4.5 (Cole et al. 2006, §3.2–3.3; DESIGN.md 3D pipeline steps 2, 3, 5, 6):
 //   1. samples: static paths (once-per-model feature lines) and this view's silhouettes, walked at
 //      a fixed screen spacing on the CPU (sf::lines::sampleScreenPaths);
-//   2. item buffer (R32UI): polygons as ID 0 with polygon offset, then every path as a 1-px line
-//      strip with its ID, depth-tested with a relative view-depth bias; read back, and a sample is
-//      visible where its ID lies in its 3x3 neighbourhood (lines::testItemBuffer, radius 1);
+//   2. item buffer (R32UI): polygons as ID 0 with polygon offset, then the paths as 1-px line
+//      strips through their samples with their IDs, depth-tested with a relative view-depth bias;
+//      read back, and a sample is visible where its ID lies in its 3x3 neighbourhood
+//      (lines::testItemBuffer, radius 1). Only the pieces of path next to a sample that lies in
+//      front of the polygons' depth are drawn: the others can neither be seen nor hide a line;
 //   3. priority buffer (R32UI, no depth test): the visible segments as capsules of the width the
 //      density transfer gives E, lowest priority first; read back; degree of visibility v per
 //      sample in a w x w window (lines::degreeOfVisibility), with per-path hysteresis;
@@ -17,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -37,6 +40,12 @@ class GpuScene;
 class Program;
 class Framebuffer;
 
+// Where the priority buffer is rasterised. Both give the same buffer (the same capsule test per
+// pixel centre; tests/gl_lines checks they agree). On a software GL (Mesa llvmpipe) the CPU
+// rasteriser is faster — llvmpipe shades each capsule's whole quad through its general pipeline,
+// the CPU draws only the rows each thread owns; on a GPU the GL pass is.
+enum class IdRaster { Auto, Gl, Cpu };  // Auto: Cpu on a software GL, Gl otherwise
+
 struct LineFrameSpec {
   scene::Camera camera;
   focus::FocusFrame focus;
@@ -52,6 +61,7 @@ struct LineFrameSpec {
   // A single-sample framebuffer of this size whose depth already holds the scene (drawn with
   // glPolygonOffset(1, 1) by the same scene.vert): copied instead of drawing the polygons again.
   unsigned sceneDepthFramebuffer = 0;
+  IdRaster idRaster = IdRaster::Auto;
 };
 
 struct LineFrameResult {
@@ -67,7 +77,10 @@ struct LineFrameResult {
   std::vector<lines::SampleRun> runs;   // what was stroked
   std::vector<io::SvgStroke> strokes;   // the stroked runs in px (with overshoot), when wanted
   cv::Mat itemIds, priorityIds;         // when keepBuffers
+  bool cpuRaster = false;               // the priority buffer was rasterised on the CPU (IdRaster)
   std::size_t itemPaths = 0;            // paths drawn into the item buffer (not culled by depth)
+  std::size_t itemSegments = 0;         // sample-to-sample segments drawn into the item buffer
+  std::size_t itemCandidates = 0;       // samples in front of the polygons' depth (the rest are hidden)
   std::size_t strokeVertices = 0, prioritySegments = 0;  // prioritySegments: capsules drawn
   // Wall times in ms (each GL pass ends with its read-back, so they are synchronous).
   double silhouetteMs = 0, sampleMs = 0, itemMs = 0, itemTestMs = 0, priorityMs = 0, densityMs = 0,
@@ -93,6 +106,8 @@ class LineRenderer {
   void resetHistory();
 
   Result<LineFrameResult> render(const LineFrameSpec& spec);
+  // The context's GL_RENDERER is a software rasteriser (IdRaster::Auto picks the CPU there).
+  bool softwareGl() const { return softwareGl_; }
 
  private:
   LineRenderer();
@@ -107,11 +122,13 @@ class LineRenderer {
   lines::PathHysteresis history_;
   std::unique_ptr<Program> itemFill_, itemLine_, priority_, stroke_;
   std::unique_ptr<Framebuffer> itemFbo_, priorityFbo_, strokeFbo_;
-  unsigned staticVbo_ = 0, staticIbo_ = 0, silVbo_ = 0, silIbo_ = 0, itemVao_ = 0;
+  bool softwareGl_ = false;
+  unsigned itemVbo_ = 0, itemIbo_ = 0, itemVao_ = 0;
   unsigned priVbo_ = 0, priVao_ = 0, strokeVbo_ = 0, strokeIbo_ = 0, strokeVao_ = 0, texArray_ = 0;
-  std::size_t staticIndexCount_ = 0;
 };
 
+// GL_RENDERER names a software rasteriser (llvmpipe, softpipe, SWR).
+bool isSoftwareRenderer(std::string_view glRenderer);
 // The style's static kinds (lines.creases, boundaries, borders, authored) as an EdgeKind mask.
 std::uint8_t enabledKinds(const style::Style& st);
 // Pixel-sized line parameters are defined at 720 lines: this image's factor.
