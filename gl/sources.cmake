@@ -1,6 +1,7 @@
 set(SF_GL_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/emphasis.glsl
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene.vert
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene_colour.frag
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert

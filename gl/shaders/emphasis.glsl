@@ -17,14 +17,34 @@ uniform vec4 uEmphasis;       // d0, d1, e0, e1
 
 layout(std430, binding = 1) readonly buffer ComponentFocus { float componentFocus[]; };
 
+// f at world point p / window fragment fragCoord / component. With SF_FOCUS_MODEL defined only
+// that model is compiled in (a software rasteriser pays for every untaken branch).
+
+float focusSegment(uint component) { return 1.0 - componentFocus[component]; }
+float focusPlane(vec3 p) { return abs(dot(p - uFocusPoint, uViewDir)) / uModelDiameter; }
+float focus2D(vec2 fragCoord) {
+  vec2 px = vec2(fragCoord.x, uImageHeightPx - fragCoord.y);
+  return length(px - uFocusPointPx) / uImageDiameterPx;
+}
+float focus3D(vec3 p) { return length(p - uFocusPoint) / uModelDiameter; }
+
 float focusValue(vec3 p, vec2 fragCoord, uint component) {
-  if (uFocusModel == SF_FOCUS_SEGMENT) return 1.0 - componentFocus[component];
-  if (uFocusModel == SF_FOCUS_PLANE) return abs(dot(p - uFocusPoint, uViewDir)) / uModelDiameter;
-  if (uFocusModel == SF_FOCUS_2D) {
-    vec2 px = vec2(fragCoord.x, uImageHeightPx - fragCoord.y);
-    return length(px - uFocusPointPx) / uImageDiameterPx;
-  }
-  return length(p - uFocusPoint) / uModelDiameter;
+#ifdef SF_FOCUS_MODEL
+#if SF_FOCUS_MODEL == SF_FOCUS_SEGMENT
+  return focusSegment(component);
+#elif SF_FOCUS_MODEL == SF_FOCUS_PLANE
+  return focusPlane(p);
+#elif SF_FOCUS_MODEL == SF_FOCUS_2D
+  return focus2D(fragCoord);
+#else
+  return focus3D(p);
+#endif
+#else
+  if (uFocusModel == SF_FOCUS_SEGMENT) return focusSegment(component);
+  if (uFocusModel == SF_FOCUS_PLANE) return focusPlane(p);
+  if (uFocusModel == SF_FOCUS_2D) return focus2D(fragCoord);
+  return focus3D(p);
+#endif
 }
 
 float emphasisOf(float f) {

@@ -62,10 +62,11 @@ ColourRenderer::~ColourRenderer() {
 
 Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   std::unique_ptr<ColourRenderer> r(new ColourRenderer());
-  SF_ASSIGN(Program s, Program::build("scene.vert", "scene_colour.frag", "#define SF_VERTEX_COLOUR\n"));
   SF_ASSIGN(Program d, Program::build("fullscreen.vert", "downsample.frag"));
   SF_ASSIGN(Program b, Program::build("fullscreen.vert", "blur.frag"));
-  r->scene_ = std::make_unique<Program>(std::move(s));
+  // The default feature set compiles now, so that a broken shader fails create(), not a frame.
+  SF_ASSIGN(const Program* unused, r->sceneProgram("#define SF_VERTEX_COLOUR\n#define SF_VERTEX_LIGHT\n#define SF_FOCUS_MODEL 3\n"));
+  (void)unused;
   r->down_ = std::make_unique<Program>(std::move(d));
   r->blur_ = std::make_unique<Program>(std::move(b));
   glCreateBuffers(1, &r->colourSsbo_);
@@ -78,7 +79,16 @@ unsigned ColourRenderer::sceneDepthFramebuffer() const {
   return targets_ && targets_->msaa == 1 ? targets_->geometry->id() : 0;
 }
 
-void ColourRenderer::setScene(const scene::Scene& s) { gpu_ = std::make_unique<GpuScene>(s); }
+void ColourRenderer::setScene(const scene::Scene& s) { gpu_ = std::make_unique<GpuScene>(s, /*withFlat=*/true); }
+
+Result<const Program*> ColourRenderer::sceneProgram(const std::string& defines) {
+  auto it = scenePrograms_.find(defines);
+  if (it != scenePrograms_.end()) return it->second.get();
+  SF_ASSIGN(Program p, Program::build("scene.vert", "scene_colour.frag", defines));
+  auto& slot = scenePrograms_[defines];
+  slot = std::make_unique<Program>(std::move(p));
+  return slot.get();
+}
 
 ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   if (targets_ && targets_->w == w && targets_->h == h && targets_->msaa == msaa) return *targets_;
@@ -181,35 +191,54 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   const glm::vec3 u = glm::cross(r, fwd);
   const float az = glm::radians(st.lightAzimuthDeg), el = glm::radians(st.lightElevationDeg);
   const glm::vec3 light = glm::normalize(-fwd * std::cos(el) * std::cos(az) + r * std::cos(el) * std::sin(az) + u * std::sin(el));
-  const Program& sp = *scene_;
-  sp.set("uViewProj", vp);
-  sp.set("uEye", cam.eye);
-  sp.set("uLightDir", light);
-  sp.set("uAmbient", st.ambient);
-  sp.set("uKey", st.keyIntensity);
-  sp.set("uFlat", st.flatShading ? 1 : 0);
-  sp.set("uQuantize", st.quantize);
-  sp.set("uFocusModel", static_cast<int>(spec.focus.model));
-  sp.set("uFocusPoint", spec.focus.point);
-  sp.set("uFocusPointPx", spec.focus.pointPx);
-  sp.set("uViewDir", spec.focus.viewDir);
-  sp.set("uModelDiameter", spec.focus.modelDiameter);
-  sp.set("uImageDiameterPx", spec.focus.imageDiameterPx);
-  sp.set("uImageHeightPx", static_cast<float>(H));
-  sp.set("uEmphasis", glm::vec4(st.d0, st.d1, st.e0, st.e1));
+  // Scene programs for this frame: flat faces lit per vertex (unindexed triangles) or smooth,
+  // the focus model compiled in, with and without a texture; the auxiliary pass evaluates
+  // everything per fragment.
+  const bool flat = st.flatShading && gpu_->hasFlat();
+  const std::string common = std::string("#define SF_VERTEX_COLOUR\n") + (flat ? "#define SF_VERTEX_LIGHT\n" : "#define SF_SMOOTH\n") +
+                             "#define SF_FOCUS_MODEL " + std::to_string(static_cast<int>(spec.focus.model)) + "\n";
+  SF_ASSIGN(const Program* plainProgram, sceneProgram(common));
+  SF_ASSIGN(const Program* texturedProgram, sceneProgram(common + "#define SF_TEXTURE\n"));
+  const Program* auxProgram = nullptr;
+  if (spec.readAux) {
+    SF_ASSIGN(auxProgram, sceneProgram("#define SF_VERTEX_COLOUR\n#define SF_AUX\n"));
+  }
+  for (const Program* sp : {plainProgram, texturedProgram, auxProgram}) {
+    if (!sp) continue;
+    sp->set("uViewProj", vp);
+    sp->set("uEye", cam.eye);
+    sp->set("uLightDir", light);
+    sp->set("uAmbient", st.ambient);
+    sp->set("uKey", st.keyIntensity);
+    sp->set("uFlat", st.flatShading ? 1 : 0);
+    sp->set("uQuantize", st.quantize);
+    sp->set("uFocusModel", static_cast<int>(spec.focus.model));
+    sp->set("uFocusPoint", spec.focus.point);
+    sp->set("uFocusPointPx", spec.focus.pointPx);
+    sp->set("uViewDir", spec.focus.viewDir);
+    sp->set("uModelDiameter", spec.focus.modelDiameter);
+    sp->set("uImageDiameterPx", spec.focus.imageDiameterPx);
+    sp->set("uImageHeightPx", static_cast<float>(H));
+    sp->set("uEmphasis", glm::vec4(st.d0, st.d1, st.e0, st.e1));
+  }
 
-  auto drawScene = [&] {
+  auto drawScene = [&](bool aux) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     // The same offset as the item buffer's polygons, so that depth can be shared with it.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.f, 1.f);
-    sp.use();
-    gpu_->draw([&](int tex) {
-      sp.set("uHasTexture", tex >= 0 ? 1 : 0);
+    auto perRange = [&](int tex) {
+      if (aux) {
+        auxProgram->use();
+        return;
+      }
+      (tex >= 0 ? texturedProgram : plainProgram)->use();
       if (tex >= 0) glBindTextureUnit(0, gpu_->texture(tex));
-    });
+    };
+    if (flat && !aux) gpu_->drawFlat(perRange);
+    else gpu_->draw(perRange);
     glDisable(GL_POLYGON_OFFSET_FILL);
   };
   const float zero[4] = {0, 0, 0, 0};
@@ -230,7 +259,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
   glClear(GL_DEPTH_BUFFER_BIT);
   if (msaa > 1) glEnable(GL_MULTISAMPLE);
-  drawScene();
+  drawScene(false);
   const Framebuffer* sharp = T.geometry.get();
   if (msaa > 1) {
     blitColour(*T.geometry, 0, *T.resolved, 0);
@@ -359,7 +388,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     glClearNamedFramebufferfv(T.aux->id(), GL_COLOR, 2, zero);
     glClearNamedFramebufferuiv(T.aux->id(), GL_COLOR, 3, zeroU);
     glClear(GL_DEPTH_BUFFER_BIT);
-    drawScene();
+    drawScene(true);
     cv::Mat e2 = readTexture(T.aux->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
     cv::Mat ch[2];
     cv::split(e2, ch);

@@ -1,6 +1,9 @@
 #include "sf/gl/gpu_scene.h"
 
+#include <algorithm>
 #include <cstring>
+
+#include <glm/glm.hpp>
 
 namespace sf::gl {
 
@@ -11,9 +14,22 @@ struct Vertex {
   float uv[2];
   std::uint32_t component;
 };
+
+void describe(GLuint vao, GLuint vbo) {
+  glVertexArrayVertexBuffer(vao, 0, vbo, 0, sizeof(Vertex));
+  glEnableVertexArrayAttrib(vao, 0);
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, pos));
+  glEnableVertexArrayAttrib(vao, 1);
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
+  glEnableVertexArrayAttrib(vao, 2);
+  glVertexArrayAttribFormat(vao, 2, 2, GL_FLOAT, GL_FALSE, offsetof(Vertex, uv));
+  glEnableVertexArrayAttrib(vao, 3);
+  glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, offsetof(Vertex, component));
+  for (GLuint a = 0; a < 4; ++a) glVertexArrayAttribBinding(vao, a, 0);
+}
 }  // namespace
 
-GpuScene::GpuScene(const scene::Scene& s) : components_(s.components.size()) {
+GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : components_(s.components.size()) {
   const auto& m = s.mesh;
   std::vector<Vertex> verts(m.positions.size());
   for (std::size_t i = 0; i < verts.size(); ++i) {
@@ -33,17 +49,27 @@ GpuScene::GpuScene(const scene::Scene& s) : components_(s.components.size()) {
   glCreateBuffers(1, &ibo_);
   glNamedBufferStorage(ibo_, static_cast<GLsizeiptr>(m.indices.size() * 4), m.indices.data(), 0);
   glCreateVertexArrays(1, &vao_);
-  glVertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(Vertex));
+  describe(vao_, vbo_);
   glVertexArrayElementBuffer(vao_, ibo_);
-  glEnableVertexArrayAttrib(vao_, 0);
-  glVertexArrayAttribFormat(vao_, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, pos));
-  glEnableVertexArrayAttrib(vao_, 1);
-  glVertexArrayAttribFormat(vao_, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-  glEnableVertexArrayAttrib(vao_, 2);
-  glVertexArrayAttribFormat(vao_, 2, 2, GL_FLOAT, GL_FALSE, offsetof(Vertex, uv));
-  glEnableVertexArrayAttrib(vao_, 3);
-  glVertexArrayAttribIFormat(vao_, 3, 1, GL_UNSIGNED_INT, offsetof(Vertex, component));
-  for (GLuint a = 0; a < 4; ++a) glVertexArrayAttribBinding(vao_, a, 0);
+  if (withFlat) {
+    // Vertex k of the unindexed array is index k's vertex, with its triangle's face normal.
+    std::vector<Vertex> flat(m.indices.size());
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      glm::vec3 n = glm::cross(b - a, c - a);
+      const float len = glm::length(n);
+      n = len > 0.f ? n / len : m.normals[m.indices[t]];
+      for (std::size_t k = 0; k < 3; ++k) {
+        flat[t + k] = verts[m.indices[t + k]];
+        std::memcpy(flat[t + k].normal, &n, sizeof n);
+      }
+    }
+    glCreateBuffers(1, &flatVbo_);
+    glNamedBufferStorage(flatVbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(flat.size(), 1) * sizeof(Vertex)),
+                         flat.empty() ? nullptr : flat.data(), 0);
+    glCreateVertexArrays(1, &flatVao_);
+    describe(flatVao_, flatVbo_);
+  }
 
   for (const auto& t : s.textures) {
     GLuint tex = 0;
@@ -75,6 +101,8 @@ GpuScene::GpuScene(const scene::Scene& s) : components_(s.components.size()) {
 GpuScene::~GpuScene() {
   glDeleteVertexArrays(1, &vao_);
   glDeleteBuffers(1, &vbo_);
+  if (flatVao_) glDeleteVertexArrays(1, &flatVao_);
+  if (flatVbo_) glDeleteBuffers(1, &flatVbo_);
   glDeleteBuffers(1, &ibo_);
   if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
 }

@@ -79,10 +79,12 @@ class ColourRenderer {
   unsigned paperTexture(const std::string& kind);
   // The composite program for one combination of compile-time features (built on first use).
   Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int cubic[4]);
+  // scene.vert + scene_colour.frag with these #defines (compiled once, then cached).
+  Result<const Program*> sceneProgram(const std::string& defines);
 
   std::unique_ptr<GpuScene> gpu_;
-  std::unique_ptr<Program> scene_, down_, blur_;
-  std::map<std::string, std::unique_ptr<Program>> composites_;
+  std::unique_ptr<Program> down_, blur_;
+  std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
   std::unique_ptr<Targets> targets_;
   std::map<std::string, unsigned> paper_;
   unsigned colourSsbo_ = 0, focusSsbo_ = 0, emptyVao_ = 0;

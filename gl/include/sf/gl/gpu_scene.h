@@ -1,5 +1,9 @@
 // A Scene uploaded to the GPU: one vertex array (position, normal, uv, component) and one index
-// buffer, plus the textures; draw ranges group consecutive components that share a texture.
+// buffer, plus the textures; draw ranges group consecutive components that share a texture. For
+// flat shading a second, unindexed vertex array holds each triangle's own three vertices with its
+// face normal (when asked for at construction): the face's lighting is then computed once per vertex rather
+// than per fragment. Its positions are the same floats in the same order, so both draw the same
+// depth.
 #pragma once
 
 #include <vector>
@@ -12,7 +16,8 @@ namespace sf::gl {
 
 class GpuScene {
  public:
-  explicit GpuScene(const scene::Scene& s);
+  // withFlat: also upload the per-triangle vertices (drawFlat).
+  explicit GpuScene(const scene::Scene& s, bool withFlat = false);
   ~GpuScene();
   GpuScene(const GpuScene&) = delete;
   GpuScene& operator=(const GpuScene&) = delete;
@@ -32,11 +37,21 @@ class GpuScene {
                      reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.firstIndex) * 4));
     }
   }
+  // The same with the per-triangle vertices (face normals); needs withFlat.
+  bool hasFlat() const { return flatVao_ != 0; }
+  template <class F>
+  void drawFlat(F&& perRange) const {
+    glBindVertexArray(flatVao_);
+    for (const auto& r : ranges_) {
+      perRange(r.texture);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
+    }
+  }
   GLuint texture(int i) const { return textures_[static_cast<std::size_t>(i)]; }
   std::size_t componentCount() const { return components_; }
 
  private:
-  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0;
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, flatVao_ = 0, flatVbo_ = 0;
   std::vector<GLuint> textures_;
   std::vector<DrawRange> ranges_;
   std::size_t components_ = 0;
