@@ -15,8 +15,7 @@ layout(binding = 6) uniform sampler2D uPaper;
 
 uniform vec4 uDesaturation;  // transfer functions: lo, hi, atLo, atHi
 uniform vec4 uFade;
-uniform vec4 uBlur;          // outputs in px at 720 lines
-uniform float uLevelRadiusPx;  // radius step between levels, px at 720 lines
+uniform vec4 uBlurLevel;     // blur radius / the radius step between levels (0 sharp .. 3)
 uniform vec3 uBackground;
 uniform float uWeakestE;
 uniform float uPaperOpacity;
@@ -70,11 +69,14 @@ vec4 textureBSpline(sampler2D tex, vec2 uv) {
 // from the luma of the four diagonal neighbours. Runs on the premultiplied sharp image, so
 // silhouettes against the paper are smoothed too.
 vec4 fxaa(vec2 uv) {
-  vec4 cM = texture(uLevel0, uv);
-  float lNW = luminance(texture(uLevel0, uv + vec2(-1.0, 1.0) * uTexel).rgb);
-  float lNE = luminance(texture(uLevel0, uv + vec2(1.0, 1.0) * uTexel).rgb);
-  float lSW = luminance(texture(uLevel0, uv + vec2(-1.0, -1.0) * uTexel).rgb);
-  float lSE = luminance(texture(uLevel0, uv + vec2(1.0, -1.0) * uTexel).rgb);
+  // The centre and its diagonal neighbours lie on texel centres: unfiltered fetches (clamped at
+  // the border, as the sampler's clamp-to-edge would).
+  ivec2 p = ivec2(gl_FragCoord.xy), hi = textureSize(uLevel0, 0) - 1;
+  vec4 cM = texelFetch(uLevel0, p, 0);
+  float lNW = luminance(texelFetch(uLevel0, clamp(p + ivec2(-1, 1), ivec2(0), hi), 0).rgb);
+  float lNE = luminance(texelFetch(uLevel0, clamp(p + ivec2(1, 1), ivec2(0), hi), 0).rgb);
+  float lSW = luminance(texelFetch(uLevel0, clamp(p + ivec2(-1, -1), ivec2(0), hi), 0).rgb);
+  float lSE = luminance(texelFetch(uLevel0, clamp(p + ivec2(1, -1), ivec2(0), hi), 0).rgb);
   float lM = luminance(cM.rgb);
   float lMin = min(lM, min(min(lNW, lNE), min(lSW, lSE)));
   float lMax = max(lM, max(max(lNW, lNE), max(lSW, lSE)));
@@ -93,15 +95,14 @@ void main() {
 #ifdef SF_FXAA
   vec4 c0 = fxaa(vUv);
 #else
-  vec4 c0 = texture(uLevel0, vUv);
+  vec4 c0 = texelFetch(uLevel0, ivec2(gl_FragCoord.xy), 0);
 #endif
-  float e0 = texture(uEmph0, vUv).r;
+  float e0 = texelFetch(uEmph0, ivec2(gl_FragCoord.xy), 0).r;
   vec4 e3 = texture(uEmph3, vUv);
   float Ebg = e3.g > 0.01 ? e3.r / e3.g : uWeakestE;  // near a blurred edge: its emphasis
   float E = c0.a > 0.002 ? mix(Ebg, e0 / c0.a, c0.a) : Ebg;
 
-  float radius = transferFn(uBlur, E);
-  float t = clamp(radius / uLevelRadiusPx, 0.0, 3.0);
+  float t = clamp(transferFn(uBlurLevel, E), 0.0, 3.0);
   // Blend the two nearest levels with hat weights. Each level is fetched once, unconditionally:
   // software rasterisers run both sides of a divergent branch, so indexing levels dynamically
   // costs more than reading all three.

@@ -20,7 +20,14 @@ constexpr float kReferenceHeight = 720.f;   // pixel-sized parameters are define
 constexpr float kMaxBlurPx = 8.f;           // the radius of the most blurred level
 constexpr int kLevels = 3;                  // blurred levels beside the sharp one
 
-glm::vec4 tf(const Transfer& t) { return {t.lo, t.hi, t.atLo, t.atHi}; }
+// A transfer function as common.glsl's transferFn takes it: (scale, offset, atLo, atHi) with
+// outputs multiplied by outScale. lo >= hi is a step at hi (Transfer's rule); the steep ramp
+// below hi is 1e-5 wide, far under one 8-bit step of E.
+glm::vec4 tf(const Transfer& t, float outScale = 1.f) {
+  const float scale = t.hi > t.lo ? 1.f / (t.hi - t.lo) : 1e5f;
+  const float offset = t.hi > t.lo ? -t.lo * scale : 1.f - t.hi * scale;
+  return {scale, offset, t.atLo * outScale, t.atHi * outScale};
+}
 
 cv::Mat readTexture(GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type, int cvType) {
   cv::Mat m(h, w, cvType);
@@ -333,9 +340,8 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   const Program& cp = *composite;
   cp.set("uDesaturation", tf(st.desaturation));
   cp.set("uFade", tf(st.fade));
-  glm::vec4 blurTf = tf(st.blur);
-  cp.set("uBlur", blurTf * glm::vec4(1, 1, scale, scale));
-  cp.set("uLevelRadiusPx", kMaxBlurPx / kLevels * scale);
+  // Blur as a position in the pyramid: radius (px at 720 lines) / the radius step between levels.
+  cp.set("uBlurLevel", tf(st.blur, static_cast<float>(kLevels) / kMaxBlurPx));
   cp.set("uBackground", st.background);
   cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
   cp.set("uWeakestE", std::min(st.e0, st.e1));
