@@ -5,6 +5,7 @@
 // joins do not darken twice, and the colour is applied when compositing.
 in vec4 vShape;
 in vec2 vLook;
+flat in float vLod;
 uniform sampler2DArray uTextures;
 uniform float uLayerStrong;
 uniform float uLayerWeak;
@@ -17,8 +18,8 @@ void main() {
   float cov = clamp(hwc + 0.5 - dist, 0.0, 1.0) * min(2.0 * hw, 1.0);
   if (cov <= 0.0) discard;
   vec2 st = vec2(arc / uPeriodPx, clamp(across / hwc * 0.5 + 0.5, 0.0, 1.0));
-  float ts = texture(uTextures, vec3(st, uLayerStrong)).r;
-  float tw = texture(uTextures, vec3(st, uLayerWeak)).r;
+  float ts = textureLod(uTextures, vec3(st, uLayerStrong), vLod).r;
+  float tw = textureLod(uTextures, vec3(st, uLayerWeak), vLod).r;
   float a = cov * vLook.x * mix(ts, tw, clamp(vLook.y, 0.0, 1.0));
   oCoverage = vec4(a, 0.0, 0.0, a);
 }

@@ -624,6 +624,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
     stroke_->set("uLayerStrong", static_cast<float>(std::max(strong, 0)));
     stroke_->set("uLayerWeak", static_cast<float>(std::max(weak, 0)));
     stroke_->set("uPeriodPx", style::kLineTexturePeriodPx * scale);
+    stroke_->set("uTexels", glm::vec2(static_cast<float>(kTextureLength), static_cast<float>(kTextureAcross)));
     stroke_->set("uTextures", 0);
     glBindTextureUnit(0, textureArray());
     stroke_->use();
