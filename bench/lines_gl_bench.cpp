@@ -97,10 +97,15 @@ SF_BENCH("city_lines_gl") {
   f.model = focus::FocusModel::Point2D;
   f.point2d = {0.3f, 0.5f};
   gl::FrameSpec spec = frameSpec(*s, style, f, W, H);
+  // Frames as rendered (line sampling overlapped with the colour pass), and again one part after
+  // the other for the parts' own times.
+  const Medians whole = measureFrames(**fr, spec, 7);
+  spec.overlapLineSampling = false;
   const Medians m = measureFrames(**fr, spec, 7);
   const std::string raster = m.cpuRaster ? "item + priority buffers on the CPU (software GL)" : "item + priority buffers on GL";
   r.report("city.line_passes", m.lines, "ms", "target <= 120 (silhouettes, sampling, item, priority, strokes); " + raster);
-  r.report("city.frame", m.frame, "ms", "target <= 200 (colour FXAA + lines + composite; Blender Freestyle ~45 s)");
+  r.report("city.frame", whole.frame, "ms", "target <= 200 (colour FXAA + lines + composite; Blender Freestyle ~45 s)");
+  r.report("city.frame_sequential", m.frame, "ms", "the same, line sampling after the colour pass instead of beside it");
   r.report("city.lines.silhouettes", m.silhouettes, "ms", "per-view silhouette edges");
   r.report("city.lines.sample", m.sample, "ms", std::to_string(m.samples) + " samples");
   r.report("city.lines.item_pass", m.item, "ms", "polygon depth + cull + id lines + read-back");
@@ -112,13 +117,13 @@ SF_BENCH("city_lines_gl") {
   r.report("city.lines.priority_pass", m.priority, "ms", "E, priority, " + std::to_string(m.segments) + " capsules");
   r.report("city.lines.density", m.density, "ms", "v per sample, hysteresis, runs");
   r.report("city.lines.strokes", m.strokes, "ms", std::to_string(m.runs) + " strips + read-back");
-  r.report("city.frame.colour", m.colour, "ms", "colour pass inside the frame");
+  r.report("city.frame.colour", m.colour, "ms", "colour pass inside the sequential frame");
   r.report("city.frame.composite", m.composite, "ms", "lines over colour (CPU)");
   if (m.cpuRaster) {  // the same frame with the GL item and priority passes, for comparison
     spec.idRaster = gl::IdRaster::Gl;
     const Medians g = measureFrames(**fr, spec, 5);
     r.report("city.line_passes_gl_raster", g.lines, "ms", "the same, item + priority buffers drawn by llvmpipe");
-    r.report("city.frame_gl_raster", g.frame, "ms", "the same frame, item + priority buffers drawn by llvmpipe");
+    r.report("city.frame_gl_raster", g.frame, "ms", "the sequential frame, item + priority buffers drawn by llvmpipe");
   }
   r.report("city.peak_memory", bench::peakMemoryMB(), "MB", "whole process: load, lines, frame; target <= 1536");
 }
@@ -146,8 +151,10 @@ SF_BENCH("fallingwater_gl") {
   f.model = focus::FocusModel::Point3D;
   f.point = s->bounds.centre();
   gl::FrameSpec spec = frameSpec(*s, style, f, W, H);
+  const Medians whole = measureFrames(**fr, spec, 7);
+  spec.overlapLineSampling = false;
   const Medians m = measureFrames(**fr, spec, 7);
-  r.report("fallingwater.frame", m.frame, "ms", "target <= 125 (the authors' release: 250-280)");
+  r.report("fallingwater.frame", whole.frame, "ms", "target <= 125 (the authors' release: 250-280)");
   r.report("fallingwater.line_passes", m.lines, "ms", std::to_string(m.samples) + " samples, " + std::to_string(m.runs) + " strips");
   r.report("fallingwater.frame.colour", m.colour, "ms", "colour pass inside the frame");
 }

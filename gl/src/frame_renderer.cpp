@@ -1,6 +1,7 @@
 #include "sf/gl/frame_renderer.h"
 
 #include <chrono>
+#include <future>
 
 #include <tbb/parallel_for.h>
 
@@ -76,22 +77,31 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
   cs.msaa = spec.msaa;
   cs.fxaa = spec.fxaa;
   cs.readEmphasis = spec.readEmphasis;
-  SF_ASSIGN(f.colour, colour_->render(cs));
+  f.drewLines = spec.lines && spec.style.linesEnabled;
+  LineFrameSpec ls;
+  ls.camera = spec.camera;
+  ls.focus = spec.focus;
+  ls.style = spec.style;
+  ls.width = spec.width;
+  ls.height = spec.height;
+  ls.temporal = spec.temporal;
+  ls.idRaster = spec.idRaster;
+  ls.wantStrokes = spec.wantStrokes;
+  // The lines' CPU sampling runs on another thread while this one issues the colour pass and
+  // waits for its read-back: on a GPU, or wherever the rasteriser leaves a core idle, it is free.
+  const bool overlap = f.drewLines && spec.overlapLineSampling;
+  std::future<LineSamples> samples;
+  if (overlap) samples = std::async(std::launch::async, [&] { return lines_->sample(ls); });
+  auto colour = colour_->render(cs);
+  LineSamples taken = overlap ? samples.get() : LineSamples{};
+  if (!colour.ok()) return colour.error();
+  f.colour = std::move(*colour);
   auto t1 = std::chrono::steady_clock::now();
   f.colourMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  f.drewLines = spec.lines && spec.style.linesEnabled;
   if (f.drewLines) {
-    LineFrameSpec ls;
-    ls.camera = spec.camera;
-    ls.focus = spec.focus;
-    ls.style = spec.style;
-    ls.width = spec.width;
-    ls.height = spec.height;
-    ls.temporal = spec.temporal;
-    ls.idRaster = spec.idRaster;
-    ls.wantStrokes = spec.wantStrokes;
     ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();  // reuse the colour pass depth
-    SF_ASSIGN(f.lines, lines_->render(ls));
+    if (!overlap) taken = lines_->sample(ls);
+    SF_ASSIGN(f.lines, lines_->render(ls, std::move(taken)));
   } else {
     f.lines.coverage = cv::Mat(spec.height, spec.width, CV_8UC1, cv::Scalar(0));
   }

@@ -227,11 +227,39 @@ void LineRenderer::selectPaths(std::uint8_t mask) {
   history_.state.clear();  // path ids changed
 }
 
-Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
+LineSamples LineRenderer::sample(const LineFrameSpec& spec) {
+  LineSamples ls;
+  const int W = spec.width, H = spec.height;
+  if (W < 1 || H < 1 || W > 16384 || H > 16384) return ls;  // render() reports the size
+  const style::Style& st = spec.style;
+  const float scale = lineScale(H);
+  auto t = Clock::now();
+  // Static paths of the enabled kinds, then this view's silhouettes.
+  selectPaths(enabledKinds(st));
+  if (st.drawSilhouettes && !lines_.silhouette.edges.empty()) ls.silhouettes = lines::findSilhouettes(lines_, spec.camera.eye);
+  ls.staticPaths = static_cast<std::uint32_t>(active_.pathCount());
+  ls.silhouetteMs = msSince(t);
+  lines::SampleOptions so;
+  so.spacingPx = std::max(0.5f, st.sampleSpacingPx) * scale;
+  so.marginPx = 8.f * scale;
+  ls.samples = lines::sampleScreenPaths(active_, spec.camera, W, H, so, 1);
+  if (ls.silhouettes.paths.pathCount() > 0)
+    lines::appendSamples(ls.samples,
+                         lines::sampleScreenPaths(ls.silhouettes.paths, spec.camera, W, H, so, ls.staticPaths + 1));
+  ls.sampleMs = msSince(t);
+  ls.width = W;
+  ls.height = H;
+  return ls;
+}
+
+Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) { return render(spec, sample(spec)); }
+
+Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamples prepared) {
   if (!gpu_) return Error{"lines: no scene uploaded"};
   const int W = spec.width, H = spec.height;
   if (W < 1 || H < 1 || W > 16384 || H > 16384)
     return Error{"lines: image size " + std::to_string(W) + "x" + std::to_string(H) + " is outside 1..16384"};
+  if (prepared.width != W || prepared.height != H) return Error{"lines: the samples were taken for another image size"};
   const style::Style& st = spec.style;
   const float scale = lineScale(H);
   const bool cpuRaster = spec.idRaster == IdRaster::Cpu || (spec.idRaster == IdRaster::Auto && softwareGl_);
@@ -239,23 +267,16 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) {
   LineFrameResult out;
   out.cpuRaster = cpuRaster;
 
-  // --- 1. samples: static paths of the enabled kinds, then this view's silhouettes ---
-  selectPaths(enabledKinds(st));
-  lines::SilhouetteLines sil;
-  if (st.drawSilhouettes && !lines_.silhouette.edges.empty()) sil = lines::findSilhouettes(lines_, spec.camera.eye);
-  const auto Ns = static_cast<std::uint32_t>(active_.pathCount());
-  out.silhouetteMs = msSince(t);
-  lines::SampleOptions so;
-  so.spacingPx = std::max(0.5f, st.sampleSpacingPx) * scale;
-  so.marginPx = 8.f * scale;
-  out.samples = lines::sampleScreenPaths(active_, spec.camera, W, H, so, 1);
-  if (sil.paths.pathCount() > 0)
-    lines::appendSamples(out.samples, lines::sampleScreenPaths(sil.paths, spec.camera, W, H, so, Ns + 1));
+  // --- 1. samples (taken by sample(), perhaps on another thread while the colour pass drew) ---
+  const lines::SilhouetteLines sil = std::move(prepared.silhouettes);
+  const std::uint32_t Ns = prepared.staticPaths;
+  out.samples = std::move(prepared.samples);
+  out.silhouetteMs = prepared.silhouetteMs;
+  out.sampleMs = prepared.sampleMs;
   out.staticPaths = Ns;
   out.silhouettePaths = sil.paths.pathCount();
   const lines::ScreenSamples& smp = out.samples;
   const std::size_t N = smp.size();
-  out.sampleMs = msSince(t);
 
   // --- 2. item buffer ---
   if (!itemFbo_ || itemFbo_->width() != W || itemFbo_->height() != H) {

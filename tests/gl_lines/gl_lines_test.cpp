@@ -559,6 +559,24 @@ TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
   EXPECT_EQ(cv::norm(g->image, f->colourOnly, cv::NORM_INF), 0.0);
 }
 
+TEST_F(GlLines, LineSamplingBesideTheColourPassGivesTheSameFrame) {
+  auto fr = gl::FrameRenderer::create();
+  ASSERT_TRUE(fr.ok()) << fr.error().message;
+  scene::Scene s = test::rowOfBoxes();
+  (*fr)->setScene(s, 35.f, {});
+  gl::FrameSpec spec = boxFrameSpec(s);
+  spec.temporal = false;
+  spec.overlapLineSampling = true;
+  auto beside = (*fr)->render(spec);
+  spec.overlapLineSampling = false;
+  auto after = (*fr)->render(spec);
+  ASSERT_TRUE(beside.ok() && after.ok());
+  EXPECT_GT(cv::countNonZero(after->lines.coverage), 1000);
+  cv::Mat diff;
+  cv::absdiff(beside->image, after->image, diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "the overlapped frame must equal the sequential one";
+}
+
 TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
   // The frame renderer copies the colour pass's depth into the item buffer instead of drawing
   // the polygons a second time; the visibility must not change.

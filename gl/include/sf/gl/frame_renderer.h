@@ -29,6 +29,9 @@ struct FrameSpec {
   bool readEmphasis = false;  // ColourFrameSpec::readEmphasis
   bool temporal = true;       // hysteresis across render() calls (style lines.hysteresis)
   IdRaster idRaster = IdRaster::Auto;  // where the item and priority buffers are rasterised
+  // Sample the lines on another thread while the colour pass draws (LineRenderer::sample). Off:
+  // one after the other, so that each part's time is its own (benchmarks).
+  bool overlapLineSampling = true;
 };
 
 struct Frame {

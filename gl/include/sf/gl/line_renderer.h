@@ -29,6 +29,7 @@
 #include "sf/io/svg_lines.h"
 #include "sf/lines/feature_edges.h"
 #include "sf/lines/screen_samples.h"
+#include "sf/lines/silhouettes.h"
 #include "sf/lines/visibility.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
@@ -88,6 +89,15 @@ struct LineFrameResult {
   double itemFillMs = 0, itemCullMs = 0, itemLinesMs = 0;  // parts of itemMs: polygons + depth read, cull, lines + id read
 };
 
+// Step 1 of a frame, CPU only: this view's silhouettes and every path's screen samples.
+struct LineSamples {
+  lines::SilhouetteLines silhouettes;
+  lines::ScreenSamples samples;  // static paths (ids 1..staticPaths), then silhouettes
+  std::uint32_t staticPaths = 0;
+  int width = 0, height = 0;     // the image they were taken for
+  double silhouetteMs = 0, sampleMs = 0;
+};
+
 class LineRenderer {
  public:
   // Needs a current GL 4.5 context; compiles the shaders and builds the line-texture array.
@@ -106,6 +116,11 @@ class LineRenderer {
   void resetHistory();
 
   Result<LineFrameResult> render(const LineFrameSpec& spec);
+  // The same in two steps. sample() uses no GL, so it may run on another thread while this
+  // thread's context draws something else (FrameRenderer overlaps it with the colour pass); call
+  // nothing else on this renderer meanwhile. render() then takes its result for the same spec.
+  LineSamples sample(const LineFrameSpec& spec);
+  Result<LineFrameResult> render(const LineFrameSpec& spec, LineSamples prepared);
   // The context's GL_RENDERER is a software rasteriser (IdRaster::Auto picks the CPU there).
   bool softwareGl() const { return softwareGl_; }
 
