@@ -604,7 +604,8 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
         const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
         const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
         const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);
-        const float ext = std::max(hw, 0.5f) + 1.f;  // geometry covers the anti-aliased fringe
+        // Geometry covers the anti-aliased fringe: coverage reaches zero half a pixel past the edge.
+        const float ext = std::max(hw, 0.5f) + 0.6f;
         const glm::vec2 dIn = i > 0 ? glm::normalize(q.p - pts[i - 1].p) : glm::normalize(pts[1].p - q.p);
         const glm::vec2 dOut = i + 1 < n ? glm::normalize(pts[i + 1].p - q.p) : dIn;
         glm::vec2 tng = dIn + dOut;

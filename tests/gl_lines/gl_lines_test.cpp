@@ -296,7 +296,9 @@ struct Measures {
   double density = 0;     // mean v over the field of parallel lines
   double overshootPx = 0; // how far ink (>= half the peak) reaches past the line's right end
 };
-constexpr float kIsoY = 250.5f, kIsoX0 = 60.f, kIsoX1 = 300.f;
+// The isolated line lies off pixel centres (250.3): on them (250.5), the rows beside it sit at
+// exactly half coverage, where float noise in the strip decides the width measure.
+constexpr float kIsoY = 250.3f, kIsoX0 = 60.f, kIsoX1 = 300.f;
 
 Measures measure(const gl::LineFrameResult& r, std::uint32_t isolatedId) {
   Measures m;
