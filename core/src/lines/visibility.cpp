@@ -93,14 +93,18 @@ std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const st
       const float r2 = r * r;
       const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
       const std::uint32_t id = s.pathId[i];
+      const int y0 = std::max(0, py - half), y1 = std::min(pri.height - 1, py + half);
+      const int x0 = std::max(0, px - half), x1 = std::min(pri.width - 1, px + half);
       int count = 0, expected = 0;
-      for (int y = std::max(0, py - half); y <= std::min(pri.height - 1, py + half); ++y)
-        for (int x = std::max(0, px - half); x <= std::min(pri.width - 1, px + half); ++x) {
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) count += pri.at(x, y) == id ? 1 : 0;
+      if (count == 0) continue;  // v = 0 whatever the expected count (at least 1)
+      for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
           const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
           const float t = segLen2 > 0.f ? std::clamp(glm::dot(c - c0, seg) / segLen2, 0.f, 1.f) : 0.f;
           const glm::vec2 q = c0 + seg * t - c;
           expected += glm::dot(q, q) <= r2 ? 1 : 0;
-          count += pri.at(x, y) == id ? 1 : 0;
         }
       if (expected == 0) expected = 1;  // a thin line between pixel centres: one pixel
       v[i] = std::min(1.f, static_cast<float>(count) / static_cast<float>(expected));
