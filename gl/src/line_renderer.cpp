@@ -17,6 +17,7 @@
 #include "sf/lines/line_cache.h"
 #include "sf/lines/priority.h"
 #include "sf/lines/silhouettes.h"
+#include "sf/lines/stroke_raster.h"
 #include "sf/style/line_textures.h"
 
 namespace sf::gl {
@@ -169,6 +170,13 @@ Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
   glVertexArrayAttribFormat(r->strokeVao_, 2, 2, GL_FLOAT, GL_FALSE, offsetof(StrokeVertex, look));
   for (GLuint a = 0; a < 3; ++a) glVertexArrayAttribBinding(r->strokeVao_, a, 0);
   return r;
+}
+
+const std::vector<lines::StrokeTexture>& LineRenderer::cpuTextures() {
+  if (cpuTextures_.empty())
+    for (const auto& name : style::lineTextureNames())
+      cpuTextures_.push_back(lines::makeStrokeTexture(style::makeLineTexture(name, kTextureLength, kTextureAcross)));
+  return cpuTextures_;
 }
 
 unsigned LineRenderer::textureArray() {
@@ -544,13 +552,14 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
   out.densityMs = msSince(t);
 
   // --- 4. strokes ---
-  // Per run: [overshoot point] samples [overshoot point], each as a pair of vertices, plus a cap
-  // pair at each end; runs joined by primitive restart.
+  // Per run, its centre line with the effects' values: [overshoot point] samples [overshoot
+  // point]. Then drawn by the GL pass (strips: each point a pair of vertices, a cap pair at each
+  // end, runs joined by primitive restart) or by the CPU (lines::drawStrokes), as the ID buffers.
   const std::size_t R = out.runs.size();
-  std::vector<std::size_t> firstVertex(R + 1, 0);
-  for (std::size_t k = 0; k < R; ++k) firstVertex[k + 1] = firstVertex[k] + 2 * (out.runs[k].last - out.runs[k].first + 1 + 4);
-  std::vector<StrokeVertex> verts(firstVertex[R]);
-  std::vector<std::uint32_t> vcount(R, 0);
+  std::vector<std::uint32_t> firstPoint(R + 1, 0);
+  for (std::size_t k = 0; k < R; ++k) firstPoint[k + 1] = firstPoint[k] + (out.runs[k].last - out.runs[k].first + 1 + 2);
+  std::vector<lines::StrokePoint> points(firstPoint[R]);
+  std::vector<std::uint32_t> pcount(R, 0);
   if (spec.wantStrokes) out.strokes.assign(R, {});
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
     struct Pt {
@@ -591,19 +600,57 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
           pts.push_back(q);
         }
       }
-      const std::size_t n = pts.size();
-      StrokeVertex* vo = verts.data() + firstVertex[k];
-      std::uint32_t c = 0;
-      auto emit = [&](glm::vec2 centre, glm::vec2 nrm, float offs, float hw, float cap, float arc, float alpha, float mix) {
-        vo[c++] = {centre - nrm * offs, glm::vec4(-offs, hw, cap, arc), glm::vec2(alpha, mix)};
-        vo[c++] = {centre + nrm * offs, glm::vec4(offs, hw, cap, arc), glm::vec2(alpha, mix)};
-      };
+      lines::StrokePoint* po = points.data() + firstPoint[k];
       io::SvgStroke* svg = spec.wantStrokes ? &out.strokes[k] : nullptr;
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < pts.size(); ++i) {
         const Pt& q = pts[i];
         const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
         const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
         const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);
+        po[i] = {q.p, hw, alpha, mix, q.arc};
+        if (svg) {
+          svg->points.push_back(q.p);
+          svg->widthPx.push_back(2.f * hw);
+          svg->opacity.push_back(alpha);
+        }
+      }
+      pcount[k] = static_cast<std::uint32_t>(pts.size());
+    }
+  });
+  const int strong = std::max(style::lineTextureIndex(st.lineTextureStrong), 0);
+  const int weak = std::max(style::lineTextureIndex(st.lineTextureWeak), 0);
+  const float periodPx = style::kLineTexturePeriodPx * scale;
+  if (cpuRaster) {
+    // The strokes' points, packed (runs of fewer than two points dropped).
+    std::vector<lines::StrokePoint> packed;
+    std::vector<std::uint32_t> start{0};
+    packed.reserve(points.size());
+    for (std::size_t k = 0; k < R; ++k) {
+      if (pcount[k] < 2) continue;
+      packed.insert(packed.end(), points.begin() + firstPoint[k], points.begin() + firstPoint[k] + pcount[k]);
+      start.push_back(static_cast<std::uint32_t>(packed.size()));
+    }
+    out.strokeVertices = 2 * packed.size();
+    const auto& textures = cpuTextures();
+    lines::StrokeLook look{&textures[static_cast<std::size_t>(strong)], &textures[static_cast<std::size_t>(weak)], periodPx};
+    out.coverage = cv::Mat::zeros(H, W, CV_8UC1);
+    lines::drawStrokes(out.coverage, packed, start, look);
+  } else {
+    std::vector<StrokeVertex> verts;
+    std::vector<std::uint32_t> idx;
+    verts.reserve(2 * points.size() + 4 * R);
+    idx.reserve(2 * points.size() + 5 * R);
+    for (std::size_t k = 0; k < R; ++k) {
+      const std::size_t n = pcount[k];
+      if (n < 2) continue;
+      const lines::StrokePoint* pts = points.data() + firstPoint[k];
+      auto push = [&](glm::vec2 at, float across, float hw, float cap, float arc, float alpha, float mix) {
+        idx.push_back(static_cast<std::uint32_t>(verts.size()));
+        verts.push_back({at, glm::vec4(across, hw, cap, arc), glm::vec2(alpha, mix)});
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const lines::StrokePoint& q = pts[i];
+        const float hw = q.halfWidth;
         // Geometry covers the anti-aliased fringe: coverage reaches zero half a pixel past the edge.
         const float ext = std::max(hw, 0.5f) + 0.6f;
         const glm::vec2 dIn = i > 0 ? glm::normalize(q.p - pts[i - 1].p) : glm::normalize(pts[1].p - q.p);
@@ -613,60 +660,55 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
         const glm::vec2 nrm(-tng.y, tng.x);
         // Miter: the offset vertex keeps distance `ext` from both neighbouring segments.
         const float cosHalf = std::max(0.5f, std::abs(glm::dot(nrm, glm::vec2(-dOut.y, dOut.x))));
-        if (i == 0) emit(q.p - dOut * ext, glm::vec2(-dOut.y, dOut.x), ext, hw, ext, q.arc - ext, alpha, mix);
+        if (i == 0) {  // start cap
+          const glm::vec2 c = q.p - dOut * ext, cn(-dOut.y, dOut.x);
+          push(c - cn * ext, -ext, hw, ext, q.arcPx - ext, q.alpha, q.textureMix);
+          push(c + cn * ext, ext, hw, ext, q.arcPx - ext, q.alpha, q.textureMix);
+        }
         const glm::vec2 miterN = nrm / cosHalf;
-        vo[c++] = {q.p - miterN * ext, glm::vec4(-ext, hw, 0.f, q.arc), glm::vec2(alpha, mix)};
-        vo[c++] = {q.p + miterN * ext, glm::vec4(ext, hw, 0.f, q.arc), glm::vec2(alpha, mix)};
-        if (i + 1 == n) emit(q.p + dIn * ext, glm::vec2(-dIn.y, dIn.x), ext, hw, ext, q.arc + ext, alpha, mix);
-        if (svg) {
-          svg->points.push_back(q.p);
-          svg->widthPx.push_back(2.f * hw);
-          svg->opacity.push_back(alpha);
+        push(q.p - miterN * ext, -ext, hw, 0.f, q.arcPx, q.alpha, q.textureMix);
+        push(q.p + miterN * ext, ext, hw, 0.f, q.arcPx, q.alpha, q.textureMix);
+        if (i + 1 == n) {  // end cap
+          const glm::vec2 c = q.p + dIn * ext, cn(-dIn.y, dIn.x);
+          push(c - cn * ext, -ext, hw, ext, q.arcPx + ext, q.alpha, q.textureMix);
+          push(c + cn * ext, ext, hw, ext, q.arcPx + ext, q.alpha, q.textureMix);
         }
       }
-      vcount[k] = c;
+      idx.push_back(kRestart);
     }
-  });
-  std::vector<std::uint32_t> idx;
-  idx.reserve(verts.size() + R);
-  for (std::size_t k = 0; k < R; ++k) {
-    if (vcount[k] == 0) continue;
-    for (std::uint32_t i = 0; i < vcount[k]; ++i) idx.push_back(static_cast<std::uint32_t>(firstVertex[k] + i));
-    idx.push_back(kRestart);
+    out.strokeVertices = verts.size();
+    strokeFbo_->bind();
+    const float zero[4] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(strokeFbo_->id(), GL_COLOR, 0, zero);
+    if (!idx.empty()) {
+      upload(strokeVbo_, verts.data(), verts.size() * sizeof(StrokeVertex));
+      upload(strokeIbo_, idx.data(), idx.size() * 4);
+      stroke_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
+      stroke_->set("uLayerStrong", static_cast<float>(strong));
+      stroke_->set("uLayerWeak", static_cast<float>(weak));
+      stroke_->set("uPeriodPx", periodPx);
+      stroke_->set("uTexels", glm::vec2(static_cast<float>(kTextureLength), static_cast<float>(kTextureAcross)));
+      stroke_->set("uTextures", 0);
+      glBindTextureUnit(0, textureArray());
+      stroke_->use();
+      glEnable(GL_BLEND);
+      glBlendEquation(GL_MAX);
+      glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+      glBindVertexArray(strokeVao_);
+      glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
+      glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
+      glBlendEquation(GL_FUNC_ADD);
+      glDisable(GL_BLEND);
+    }
+    out.coverage = cv::Mat(H, W, CV_8UC1);
+    glNamedFramebufferReadBuffer(strokeFbo_->id(), GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, strokeFbo_->id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, W, H, GL_RED, GL_UNSIGNED_BYTE, out.coverage.data);
+    cv::flip(out.coverage, out.coverage, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindVertexArray(0);
   }
-  out.strokeVertices = idx.size();
-  strokeFbo_->bind();
-  const float zero[4] = {0, 0, 0, 0};
-  glClearNamedFramebufferfv(strokeFbo_->id(), GL_COLOR, 0, zero);
-  if (!idx.empty()) {
-    upload(strokeVbo_, verts.data(), verts.size() * sizeof(StrokeVertex));
-    upload(strokeIbo_, idx.data(), idx.size() * 4);
-    int strong = style::lineTextureIndex(st.lineTextureStrong), weak = style::lineTextureIndex(st.lineTextureWeak);
-    stroke_->set("uSize", glm::vec2(static_cast<float>(W), static_cast<float>(H)));
-    stroke_->set("uLayerStrong", static_cast<float>(std::max(strong, 0)));
-    stroke_->set("uLayerWeak", static_cast<float>(std::max(weak, 0)));
-    stroke_->set("uPeriodPx", style::kLineTexturePeriodPx * scale);
-    stroke_->set("uTexels", glm::vec2(static_cast<float>(kTextureLength), static_cast<float>(kTextureAcross)));
-    stroke_->set("uTextures", 0);
-    glBindTextureUnit(0, textureArray());
-    stroke_->use();
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_MAX);
-    glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-    glBindVertexArray(strokeVao_);
-    glDrawElements(GL_TRIANGLE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-    glBlendEquation(GL_FUNC_ADD);
-    glDisable(GL_BLEND);
-  }
-  out.coverage = cv::Mat(H, W, CV_8UC1);
-  glNamedFramebufferReadBuffer(strokeFbo_->id(), GL_COLOR_ATTACHMENT0);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, strokeFbo_->id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, W, H, GL_RED, GL_UNSIGNED_BYTE, out.coverage.data);
-  cv::flip(out.coverage, out.coverage, 0);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glBindVertexArray(0);
   out.strokeMs = msSince(t);
   out.milliseconds = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;

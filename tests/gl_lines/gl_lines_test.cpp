@@ -494,8 +494,15 @@ TEST_F(GlLines, GlAndCpuIdRasterisersAgree) {
     const double inked = cv::countNonZero(g->coverage > 32);
     ASSERT_GT(inked, 1000.0);
     EXPECT_LE(cv::countNonZero(diff > 64) / inked, 0.01) << f << ": stroke pixels differing";
-    std::printf("%s: %zu of %zu visible samples flip, %.2f %% of inked pixels differ\n", f, flipped, visible,
-                100.0 * cv::countNonZero(diff > 64) / inked);
+    // The strokes themselves (GL strips with mitred joins, CPU capsules with round ones): the
+    // same coverage up to a few levels, the joins aside.
+    const cv::Mat inkedEither = (g->coverage > 0) | (c->coverage > 0);
+    const double meanDiff = cv::mean(diff, inkedEither)[0];
+    const double over16 = cv::countNonZero(diff > 16) / static_cast<double>(cv::countNonZero(inkedEither));
+    EXPECT_LE(meanDiff, 1.5) << f << ": mean |coverage_gl - coverage_cpu| (of 255) where inked";
+    EXPECT_LE(over16, 0.01) << f << ": pixels whose coverage differs by more than 16 of 255";
+    std::printf("%s: %zu of %zu visible samples flip, %.2f %% of inked pixels differ by > 64, %.2f %% by > 16, mean %.2f\n", f,
+                flipped, visible, 100.0 * cv::countNonZero(diff > 64) / inked, 100.0 * over16, meanDiff);
   }
 }
 

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/parallel_for.h>
 
 #include "sf/base/check.h"
 #include "sf/lines/id_image.h"
+#include "row_bands.h"
 
 namespace sf::lines {
 
@@ -52,40 +52,6 @@ void drawCapsule(cv::Mat& ids, cv::Mat* depth, glm::vec2 a, glm::vec2 b, float r
 }
 }  // namespace
 
-namespace {
-// Rows split into bands of 32, one task each. The items are first binned to the bands their rows
-// [rowsOf(item)] reach, in order, so within a band every item is drawn in order and the result
-// equals drawing them one after another. drawRows(item, y0, y1) draws the item's rows y0..y1.
-template <class Item, class Rows, class DrawRows>
-void drawInBands(int height, std::span<const Item> items, Rows&& rowsOf, DrawRows&& drawRows) {
-  constexpr int kBand = 32;
-  const int bands = (height + kBand - 1) / kBand;
-  std::vector<std::uint32_t> start(static_cast<std::size_t>(bands) + 1, 0);
-  auto clipped = [&](const Item& it) {
-    auto [y0, y1] = rowsOf(it);
-    return std::pair<int, int>(std::max(0, y0), std::min(height - 1, y1));
-  };
-  for (const Item& it : items) {
-    const auto [y0, y1] = clipped(it);
-    for (int b = y0 / kBand; y0 <= y1 && b <= y1 / kBand; ++b) ++start[static_cast<std::size_t>(b) + 1];
-  }
-  for (int b = 0; b < bands; ++b) start[static_cast<std::size_t>(b) + 1] += start[static_cast<std::size_t>(b)];
-  std::vector<std::uint32_t> binned(start.back()), fill(start.begin(), start.end() - 1);
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const auto [y0, y1] = clipped(items[k]);
-    for (int b = y0 / kBand; y0 <= y1 && b <= y1 / kBand; ++b) binned[fill[static_cast<std::size_t>(b)]++] = static_cast<std::uint32_t>(k);
-  }
-  tbb::parallel_for(0, bands, [&](int band) {
-    const int by0 = band * kBand, by1 = std::min(height, by0 + kBand) - 1;
-    for (std::uint32_t k = start[static_cast<std::size_t>(band)]; k < start[static_cast<std::size_t>(band) + 1]; ++k) {
-      const Item& it = items[binned[k]];
-      const auto [y0, y1] = clipped(it);
-      drawRows(it, std::max(by0, y0), std::min(by1, y1));
-    }
-  });
-}
-}  // namespace
-
 void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
   SF_CHECK_EQ(ids.type(), CV_32SC1);
   // Pixel rows (columns) whose centre y + 0.5 lies within [min - r, max + r].
@@ -94,7 +60,7 @@ void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
     return std::pair<int, int>(static_cast<int>(std::ceil(std::min(c.a.y, c.b.y) - r - 0.5f)),
                                static_cast<int>(std::floor(std::max(c.a.y, c.b.y) + r - 0.5f)));
   };
-  drawInBands(ids.rows, capsules, rowsOf, [&](const IdCapsule& c, int y0, int y1) {
+  detail::drawInRowBands(ids.rows, capsules, rowsOf, [&](const IdCapsule& c, int y0, int y1) {
     const float r = std::max(c.ra, c.rb);
     const int x0 = std::max(0, static_cast<int>(std::ceil(std::min(c.a.x, c.b.x) - r - 0.5f)));
     const int x1 = std::min(ids.cols - 1, static_cast<int>(std::floor(std::max(c.a.x, c.b.x) + r - 0.5f)));
@@ -132,7 +98,7 @@ void drawDepthTestedLines(cv::Mat& ids, cv::Mat& depth, std::span<const DepthLin
     zb = z;
     ids.at<std::int32_t>(y, x) = static_cast<std::int32_t>(l.id);
   };
-  drawInBands(ids.rows, lines, rowsOf, [&](const DepthLine& l, int y0, int y1) {
+  detail::drawInRowBands(ids.rows, lines, rowsOf, [&](const DepthLine& l, int y0, int y1) {
     const glm::vec2 d = l.b - l.a;
     if (std::abs(d.x) >= std::abs(d.y)) {  // x-major: one pixel per column
       if (d.x == 0.f) return;              // zero length: nothing, as in GL

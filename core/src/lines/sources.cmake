@@ -8,5 +8,6 @@ list(APPEND SF_CORE_SOURCES
   lines/priority.cpp
   lines/screen_samples.cpp
   lines/silhouettes.cpp
+  lines/stroke_raster.cpp
   lines/visibility.cpp
 )

@@ -30,6 +30,7 @@
 #include "sf/lines/feature_edges.h"
 #include "sf/lines/screen_samples.h"
 #include "sf/lines/silhouettes.h"
+#include "sf/lines/stroke_raster.h"
 #include "sf/lines/visibility.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
@@ -41,10 +42,11 @@ class GpuScene;
 class Program;
 class Framebuffer;
 
-// Where the priority buffer is rasterised. Both give the same buffer (the same capsule test per
-// pixel centre; tests/gl_lines checks they agree). On a software GL (Mesa llvmpipe) the CPU
-// rasteriser is faster — llvmpipe shades each capsule's whole quad through its general pipeline,
-// the CPU draws only the rows each thread owns; on a GPU the GL pass is.
+// Where the item buffer's lines, the priority buffer and the strokes are rasterised: by the GL
+// passes or by the CPU (lines::drawDepthTestedLines, drawCapsules, drawStrokes — the passes' CPU
+// references, banded over threads). tests/gl_lines checks the two agree. On a software GL (Mesa
+// llvmpipe) the CPU is the faster — llvmpipe runs every primitive through its general pipeline —
+// on a GPU the GL passes are.
 enum class IdRaster { Auto, Gl, Cpu };  // Auto: Cpu on a software GL, Gl otherwise
 
 struct LineFrameSpec {
@@ -78,7 +80,7 @@ struct LineFrameResult {
   std::vector<lines::SampleRun> runs;   // what was stroked
   std::vector<io::SvgStroke> strokes;   // the stroked runs in px (with overshoot), when wanted
   cv::Mat itemIds, priorityIds;         // when keepBuffers
-  bool cpuRaster = false;               // the priority buffer was rasterised on the CPU (IdRaster)
+  bool cpuRaster = false;               // item lines, priority buffer and strokes were drawn on the CPU (IdRaster)
   std::size_t itemPaths = 0;            // paths drawn into the item buffer (not culled by depth)
   std::size_t itemSegments = 0;         // sample-to-sample segments drawn into the item buffer
   std::size_t itemCandidates = 0;       // samples in front of the polygons' depth (the rest are hidden)
@@ -128,6 +130,7 @@ class LineRenderer {
   LineRenderer();
   void selectPaths(std::uint8_t kindMask);
   unsigned textureArray();
+  const std::vector<lines::StrokeTexture>& cpuTextures();  // the same textures' mip chains, for the CPU
 
   std::unique_ptr<GpuScene> gpu_;
   lines::FeatureLines lines_;
@@ -138,6 +141,7 @@ class LineRenderer {
   std::unique_ptr<Program> itemFill_, itemLine_, priority_, stroke_;
   std::unique_ptr<Framebuffer> itemFbo_, priorityFbo_, strokeFbo_;
   bool softwareGl_ = false;
+  std::vector<lines::StrokeTexture> cpuTextures_;
   unsigned itemVbo_ = 0, itemIbo_ = 0, itemVao_ = 0;
   unsigned priVbo_ = 0, priVao_ = 0, strokeVbo_ = 0, strokeIbo_ = 0, strokeVao_ = 0, texArray_ = 0;
 };
