@@ -60,7 +60,7 @@ void benchLines(bench::Reporter& r, const std::string& prefix, const scene::Scen
     depth.setTo(1e30f);
     lines::drawPathsIntoIdImage(item, samples, ones, order, {}, &depth);
   }, 3, 0);
-  r.report(prefix + ".lines_cpu_item_raster", itemRasterMs, "ms", "CPU reference only (GL draws it)");
+  r.report(prefix + ".lines_cpu_item_raster", itemRasterMs, "ms", "reference rasteriser: every path as capsules, one thread");
   std::vector<std::uint8_t> vis;
   const double itemMs = bench::medianMs([&] { vis = lines::testItemBuffer(samples, lines::viewOf(item)); }, 9, 2);
   const auto nVis = std::accumulate(vis.begin(), vis.end(), std::size_t{0});
@@ -76,7 +76,7 @@ void benchLines(bench::Reporter& r, const std::string& prefix, const scene::Scen
     pri.setTo(0);
     lines::drawPathsIntoIdImage(pri, samples, widths, drawOrder, vis);
   }, 3, 0);
-  r.report(prefix + ".lines_cpu_priority_raster", priRasterMs, "ms", "CPU reference only (GL draws it)");
+  r.report(prefix + ".lines_cpu_priority_raster", priRasterMs, "ms", "reference rasteriser, one thread (the renderer: banded drawCapsules)");
   std::vector<float> v;
   const double densityMs = bench::medianMs([&] { v = lines::degreeOfVisibility(samples, vis, widths, lines::viewOf(pri)); }, 9, 2);
   r.report(prefix + ".lines_density", densityMs, "ms", "degree of visibility v, w = 5");
