@@ -38,6 +38,7 @@ struct RenderArgs {
   std::string layers;
   std::string linesSvg;
   int msaa = 4;
+  std::string lineRaster = "auto";
   bool noLines = false;
   bool quiet = false;
   std::optional<float> d0, d1, e0, e1;
@@ -136,6 +137,7 @@ int runRender(const RenderArgs& a) {
     spec.width = s.width;
     spec.height = s.height;
     spec.msaa = a.msaa;
+    spec.idRaster = a.lineRaster == "gl" ? gl::IdRaster::Gl : a.lineRaster == "cpu" ? gl::IdRaster::Cpu : gl::IdRaster::Auto;
     spec.lines = wantLines;
     spec.temporal = false;
     return spec;
@@ -288,6 +290,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
   cmd->add_option("--layers", a->layers, "Also write DIR/lines.png (the lines, RGBA over transparent) and DIR/colour.png (the colour pass alone)");
   cmd->add_option("--lines-svg", a->linesSvg, "Also write the visible stylized line paths as SVG polylines (.svg)");
+  cmd->add_option("--line-raster", a->lineRaster,
+                  "Where the line passes rasterise: auto (the CPU on a software GL such as llvmpipe, where it is faster; "
+                  "the GPU otherwise), gl, cpu")
+      ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
   cmd->callback([a, &exitCode] { exitCode = runRender(*a); });

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # --layers DIR writes lines.png (RGBA over transparent) and colour.png; --lines-svg writes SVG
-# polylines; --emphasis-out writes the float map and its PNG. Checked on the default scene.
+# polylines; --emphasis-out writes the float map and its PNG; --line-raster gl and cpu agree.
+# Checked on the default scene.
 set -u
 SF=$1; WORK=$2
 rm -rf "$WORK"; mkdir -p "$WORK"
@@ -17,5 +18,14 @@ n=$(grep -o "<polyline" "$WORK/lines.svg" | wc -l)
 [ "$n" -gt 10 ] || { echo "FAIL: lines.svg has only $n polylines"; fail=1; }
 grep -q "stroke-width" "$WORK/lines.svg" || { echo "FAIL: no per-segment stroke widths in the SVG"; fail=1; }
 head -c 2 "$WORK/e.pfm" | grep -q "Pf" || { echo "FAIL: e.pfm is not a grey PFM"; fail=1; }
-[ $fail -eq 0 ] && echo "layers, SVG ($n polylines) and emphasis outputs are complete"
+# --line-raster: the GL passes and the CPU rasterisers draw the same lines (a few samples may flip
+# where paths meet).
+for r in gl cpu; do
+  "$SF" render -q --size 320x180 -o "$WORK/frame_$r.png" --lines-svg "$WORK/lines_$r.svg" --line-raster $r ||
+    { echo "FAIL: --line-raster $r exited $?"; fail=1; }
+done
+ng=$(grep -o "<polyline" "$WORK/lines_gl.svg" | wc -l); nc=$(grep -o "<polyline" "$WORK/lines_cpu.svg" | wc -l)
+[ "$ng" -gt 10 ] && [ $(( (ng - nc) * (ng - nc) * 400 )) -le $(( ng * ng )) ] ||
+  { echo "FAIL: --line-raster gl drew $ng polylines, cpu $nc (more than 5 % apart)"; fail=1; }
+[ $fail -eq 0 ] && echo "layers, SVG ($n polylines; gl $ng, cpu $nc) and emphasis outputs are complete"
 exit $fail
