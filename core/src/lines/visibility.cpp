@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "sf/base/check.h"
@@ -17,13 +18,25 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageVi
   std::vector<std::uint8_t> vis(s.size(), 0);
   const int r = std::max(0, opt.neighbourhoodRadius);
   SF_CHECK(opt.pathsDrawn.empty() || opt.pathsDrawn.size() == s.pathCount());
+  // Where the neighbourhood holds no line at all (most hidden samples), one look-up in this
+  // dilated mask of line pixels decides — exact, and cheaper than the (2r + 1)^2 look-ups.
+  cv::Mat anyLine;
+  if (r > 0 && item.width > 0 && item.height > 0) {
+    cv::Mat lineHere(item.height, item.width, CV_8UC1);
+    tbb::parallel_for(0, item.height, [&](int y) {
+      auto* row = lineHere.ptr<std::uint8_t>(y);
+      for (int x = 0; x < item.width; ++x) row[x] = item.at(x, y) != 0 ? 255 : 0;
+    });
+    cv::dilate(lineHere, anyLine, cv::Mat::ones(2 * r + 1, 2 * r + 1, CV_8U));
+  }
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.size(), 8192), [&](const auto& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) {
       if (!opt.pathsDrawn.empty() && !opt.pathsDrawn[s.pathId[i] - s.firstPathId]) continue;
       const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
       if (!item.inside(px, py)) continue;  // outside the image: not visible
+      if (!anyLine.empty() && !anyLine.at<std::uint8_t>(py, px)) continue;
       const std::uint32_t id = s.pathId[i];
-      bool hit = false;
+      bool hit = item.at(px, py) == id;
       for (int dy = -r; dy <= r && !hit; ++dy)
         for (int dx = -r; dx <= r && !hit; ++dx)
           hit = item.inside(px + dx, py + dy) && item.at(px + dx, py + dy) == id;
