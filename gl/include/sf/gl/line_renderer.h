@@ -12,6 +12,8 @@
 //   4. strokes: the runs with v above a threshold as anti-aliased triangle strips: width, opacity
 //      (x v), texture (two layers of a texture array mixed by E, along the arc length) and
 //      overshoot (path ends extended along their tangent), each a transfer function of E.
+// Steps 2-4 rasterise on GL or on the CPU (IdRaster below; the CPU on a software GL, where it is
+// faster). Step 1 uses no GL and may run on another thread (sample()).
 // The result is a one-channel ink-coverage layer (premultiplied by construction: the line colour
 // is one colour) plus every per-sample array, for the tests, the SVG export and the compositor.
 #pragma once
