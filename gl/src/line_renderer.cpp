@@ -348,24 +348,24 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
         dst[x] = src[x] >= 1.f ? std::numeric_limits<float>::infinity()
                                : 2.f * zn * zf / (zf + zn - (2.f * src[x] - 1.f) * (zf - zn));
     });
-    std::vector<lines::DepthLine> caps;
-    caps.reserve(N / 2);
+    std::vector<lines::DepthLine> segments;
+    segments.reserve(N / 2);
     const float bias = 1.f - kItemDepthBias;
     for (std::size_t p = 0; p < smp.pathCount(); ++p) {
       const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
       bool any = false;
       for (std::uint32_t i = b; i + 1 < e; ++i) {
         if ((smp.flags[i + 1] & lines::kSampleBreakBefore) || !(candidate[i] | candidate[i + 1])) continue;
-        caps.push_back({smp.pixel[i], smp.pixel[i + 1], smp.depth[i] * bias, smp.depth[i + 1] * bias, smp.pathId[i]});
+        segments.push_back({smp.pixel[i], smp.pixel[i + 1], smp.depth[i] * bias, smp.depth[i + 1] * bias, smp.pathId[i]});
         any = true;
       }
       out.itemPaths += any;
       pathDrawn[p] = any;
     }
-    out.itemSegments = caps.size();
+    out.itemSegments = segments.size();
     out.itemCullMs = msSince(t);
     cv::Mat item = cv::Mat::zeros(H, W, CV_32SC1);
-    lines::drawDepthTestedLines(item, zview, caps);
+    lines::drawDepthTestedLines(item, zview, segments);
     out.itemLinesMs = msSince(t);
     io.pathsDrawn = pathDrawn;
     out.visible = lines::testItemBuffer(smp, lines::viewOf(item), io);
