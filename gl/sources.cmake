@@ -16,10 +16,8 @@ set(SF_GL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
 )
-# The line renderer (item buffer, priority buffer, strips) appends its own sources and shaders.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)
-endif()
+# The line renderer (item buffer, priority buffer, strokes) appends its own sources and shaders.
+include(${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)
 
 string(REPLACE ";" "|" SF_GL_SHADER_ARG "${SF_GL_SHADERS}")
 set(SF_GL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)

@@ -4,7 +4,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -75,9 +74,12 @@ Result<std::string> readFileText(const fs::path& path) {
   if (fs::is_directory(path, ec)) return Error::at(path.string(), "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error::at(path.string(), std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // One read into a buffer of the file's size (the caches are tens of MB: no stream copies).
+  std::string s(static_cast<std::size_t>(fs::file_size(path, ec)), '\0');
+  if (ec) return Error::at(path.string(), "cannot size: " + ec.message());
+  in.read(s.data(), static_cast<std::streamsize>(s.size()));
+  if (in.gcount() != static_cast<std::streamsize>(s.size())) return Error::at(path.string(), "short read");
+  return s;
 }
 
 }  // namespace sf

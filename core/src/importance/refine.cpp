@@ -22,9 +22,19 @@ Status checkInputs(const cv::Mat& I, const cv::Mat& image) {
   if (I.size() != image.size()) return Error{"refine: the map and the image differ in size"};
   return okStatus();
 }
-double scaleFor(const cv::Mat& image, int workingWidth) {
-  if (workingWidth <= 0 || image.cols <= workingWidth) return 1.0;
-  return static_cast<double>(workingWidth) / image.cols;
+// The image and the map at the working width (unchanged when the image is no wider), and the
+// scale taken: both refinements work there and scale their result back.
+struct Working {
+  cv::Mat image, map;
+  double scale = 1.0;
+};
+Working workingCopies(const cv::Mat& I, const cv::Mat& image, int workingWidth) {
+  Working w{image, I, 1.0};
+  if (workingWidth <= 0 || image.cols <= workingWidth) return w;
+  w.scale = static_cast<double>(workingWidth) / image.cols;
+  cv::resize(image, w.image, cv::Size(), w.scale, w.scale, cv::INTER_AREA);
+  cv::resize(I, w.map, w.image.size(), 0, 0, cv::INTER_AREA);
+  return w;
 }
 }  // namespace
 
@@ -38,12 +48,7 @@ Result<RefineKind> parseRefine(const std::string& name) {
 
 Result<cv::Mat> refineCrossBilateral(const cv::Mat& I, const cv::Mat& image, const RefineOptions& o) {
   SF_TRY(checkInputs(I, image));
-  const double s = scaleFor(image, o.workingWidthPx);
-  cv::Mat img = image, map = I;
-  if (s < 1.0) {
-    cv::resize(image, img, cv::Size(), s, s, cv::INTER_AREA);
-    cv::resize(I, map, img.size(), 0, 0, cv::INTER_AREA);
-  }
+  const auto [img, map, s] = workingCopies(I, image, o.workingWidthPx);
   const double sigmaS = std::max(0.5, o.sigmaSpatialPx * s);
   const int d = 2 * static_cast<int>(std::ceil(2.0 * sigmaS)) + 1;
   cv::Mat joint;
@@ -138,12 +143,7 @@ Result<cv::Mat> meanShiftLabels(const cv::Mat& image, const RefineOptions& o, in
 
 Result<cv::Mat> refineSegments(const cv::Mat& I, const cv::Mat& image, const RefineOptions& o) {
   SF_TRY(checkInputs(I, image));
-  const double s = scaleFor(image, o.workingWidthPx);
-  cv::Mat img = image, map = I;
-  if (s < 1.0) {
-    cv::resize(image, img, cv::Size(), s, s, cv::INTER_AREA);
-    cv::resize(I, map, img.size(), 0, 0, cv::INTER_AREA);
-  }
+  const auto [img, map, s] = workingCopies(I, image, o.workingWidthPx);
   RefineOptions so = o;
   so.meanShiftSpatialPx = static_cast<float>(std::max(1.0, o.meanShiftSpatialPx * s));
   int n = 0;

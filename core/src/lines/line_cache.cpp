@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <type_traits>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/binary_io.h"
 
 namespace sf::lines {
 
@@ -42,47 +42,6 @@ struct Hasher {
   void str(const std::string& s) { bytes(s.data(), s.size()); }
 };
 
-struct Writer {
-  std::string buf;
-  void raw(const void* p, std::size_t n) { buf.append(static_cast<const char*>(p), n); }
-  template <class T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    raw(&v, sizeof v);
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    pod(static_cast<std::uint64_t>(v.size()));
-    if (!v.empty()) raw(v.data(), v.size() * sizeof(T));
-  }
-};
-
-struct Reader {
-  const std::string& buf;
-  std::size_t at = 0;
-  bool ok = true;
-  template <class T>
-  void pod(T& v) {
-    if (!ok || buf.size() - at < sizeof v) {
-      ok = false;
-      return;
-    }
-    std::memcpy(&v, buf.data() + at, sizeof v);
-    at += sizeof v;
-  }
-  template <class T>
-  void vec(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    pod(n);
-    if (!ok || n > (buf.size() - at) / sizeof(T)) {
-      ok = false;
-      return;
-    }
-    v.resize(n);
-    if (n) std::memcpy(v.data(), buf.data() + at, n * sizeof(T));
-    at += n * sizeof(T);
-  }
-};
 }  // namespace
 
 std::uint64_t lineCacheKey(const scene::Scene& s, const FeatureLineOptions& o) {
@@ -112,7 +71,7 @@ std::filesystem::path lineCachePath(const std::filesystem::path& dir, std::uint6
 }
 
 Status saveLineCache(const std::filesystem::path& file, const FeatureLines& l, std::uint64_t key) {
-  Writer w;
+  BinaryWriter w;
   w.raw(kMagic, sizeof kMagic);
   w.pod(kVersion);
   w.pod(key);
@@ -126,33 +85,22 @@ Status saveLineCache(const std::filesystem::path& file, const FeatureLines& l, s
   w.vec(l.silhouette.facePlanes);
   w.vec(l.silhouette.edges);
   w.pod(l.stats);
-  return writeFileAtomic(file, std::span<const std::uint8_t>(
-                                   reinterpret_cast<const std::uint8_t*>(w.buf.data()), w.buf.size()));
+  return writeFileAtomic(file, w.bytes());
 }
 
 Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint64_t key) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return Error::at(file.string(), "no line cache here");
-  std::string buf;
-  {
-    std::FILE* fp = std::fopen(file.c_str(), "rb");
-    if (!fp) return Error::at(file.string(), "cannot open line cache");
-    std::fseek(fp, 0, SEEK_END);
-    const long size = std::ftell(fp);
-    std::fseek(fp, 0, SEEK_SET);
-    buf.resize(size > 0 ? static_cast<std::size_t>(size) : 0);
-    const std::size_t got = buf.empty() ? 0 : std::fread(buf.data(), 1, buf.size(), fp);
-    std::fclose(fp);
-    if (got != buf.size()) return Error::at(file.string(), "cannot read line cache");
-  }
-  Reader r{buf};
+  auto buf = readFileText(file);
+  if (!buf.ok()) return Error::at(file.string(), "cannot read line cache");
+  BinaryReader r(*buf);
   char magic[sizeof kMagic] = {};
   std::uint32_t version = 0;
   std::uint64_t k = 0;
   for (char& c : magic) r.pod(c);
   r.pod(version);
   r.pod(k);
-  if (!r.ok || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return Error::at(file.string(), "not a line cache");
+  if (!r.ok() || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return Error::at(file.string(), "not a line cache");
   if (version != kVersion) return Error::at(file.string(), "line cache of format " + std::to_string(version) + ", expected " + std::to_string(kVersion));
   if (k != key) return Error::at(file.string(), "line cache of another model or other options");
   FeatureLines l;
@@ -167,7 +115,7 @@ Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint6
   r.vec(l.silhouette.edges);
   r.pod(l.stats);
   const std::size_t n = l.paths.kinds.size();
-  const bool consistent = r.ok && r.at == buf.size() && l.paths.pointStart.size() == n + 1 &&
+  const bool consistent = r.ok() && r.atEnd() && l.paths.pointStart.size() == n + 1 &&
                           l.paths.component.size() == n && l.paths.length3d.size() == n &&
                           l.paths.closed.size() == n && l.paths.pointStart.back() == l.paths.points.size();
   if (!consistent) return Error::at(file.string(), "truncated or inconsistent line cache");

@@ -14,19 +14,30 @@ namespace sf::lines {
 
 namespace {
 
+// Calls f(dst.array, src.array) for each per-sample array of ScreenSamples: the one list of them
+// for resizing, copying and appending.
+template <class F>
+void forEachArray(ScreenSamples& dst, const ScreenSamples& src, F&& f) {
+  f(dst.pixel, src.pixel);
+  f(dst.depth, src.depth);
+  f(dst.world, src.world);
+  f(dst.arcPx, src.arcPx);
+  f(dst.pathId, src.pathId);
+  f(dst.flags, src.flags);
+}
+
 struct Walker {
   ScreenSamples& s;
   glm::mat4 mvp;
   float width, height;
   SampleOptions opt;
 
-  void emit(const glm::vec2& px, float depth, const glm::vec3& world, float arcPx, float arc3d,
-            std::uint32_t id, std::uint8_t flags) {
+  void emit(const glm::vec2& px, float depth, const glm::vec3& world, float arcPx, std::uint32_t id,
+            std::uint8_t flags) {
     s.pixel.push_back(px);
     s.depth.push_back(depth);
     s.world.push_back(world);
     s.arcPx.push_back(arcPx);
-    s.arc3d.push_back(arc3d);
     s.pathId.push_back(id);
     s.flags.push_back(flags);
   }
@@ -35,7 +46,7 @@ struct Walker {
   }
 
   void walkPath(std::span<const glm::vec3> pts, std::uint32_t id) {
-    float arcPx = 0.f, arc3d = 0.f;
+    float arcPx = 0.f;
     bool open = false;  // the previous segment's end was emitted and continues into this one
     const float lo = -opt.marginPx, hiX = width + opt.marginPx, hiY = height + opt.marginPx;
     const float spacing = std::max(opt.spacingPx, 1e-3f);
@@ -44,12 +55,10 @@ struct Walker {
       const glm::vec4 c0 = cNext;
       cNext = mvp * glm::vec4(pts[i + 1], 1.f);
       const glm::vec4 c1 = cNext;
-      const float len3d = glm::length(pts[i + 1] - pts[i]);
       // Near plane z >= -w.
       const float d0 = c0.z + c0.w, d1 = c1.z + c1.w;
       if (d0 < 0.f && d1 < 0.f) {
         open = false;
-        arc3d += len3d;
         continue;
       }
       float tA = 0.f, tB = 1.f;
@@ -73,15 +82,13 @@ struct Walker {
       if (!in) {
         open = false;
         arcPx += lenPx;
-        arc3d += len3d;
         continue;
       }
       auto at = [&](float u, std::uint8_t flags) {
         // Screen-linear u -> clip-linear t' between cA and cB (1/w is linear in screen space).
         const float tp = (u / cB.w) / ((1.f - u) / cA.w + u / cB.w);
         const float t = tA + (tB - tA) * tp;
-        emit(sA + ds * u, cA.w + (cB.w - cA.w) * tp, glm::mix(pts[i], pts[i + 1], t), arcPx + u * lenPx,
-             arc3d + t * len3d, id, flags);
+        emit(sA + ds * u, cA.w + (cB.w - cA.w) * tp, glm::mix(pts[i], pts[i + 1], t), arcPx + u * lenPx, id, flags);
       };
       const bool startsAtVertex = u0 == 0.f && tA == 0.f;
       if (!(open && startsAtVertex))
@@ -94,7 +101,6 @@ struct Walker {
       if (u1 > u0 && lenPx > 0.f) at(u1, endsAtVertex ? kSampleCorner : 0);
       open = endsAtVertex;
       arcPx += lenPx;
-      arc3d += len3d;
     }
   }
 };
@@ -126,13 +132,7 @@ ScreenSamples sampleScreenPaths(const LinePaths& paths, const scene::Camera& cam
   std::vector<std::size_t> offset(chunks + 1, 0);
   for (std::size_t c = 0; c < chunks; ++c) offset[c + 1] = offset[c] + parts[c].size();
   const std::size_t total = offset[chunks];
-  out.pixel.resize(total);
-  out.depth.resize(total);
-  out.world.resize(total);
-  out.arcPx.resize(total);
-  out.arc3d.resize(total);
-  out.pathId.resize(total);
-  out.flags.resize(total);
+  forEachArray(out, out, [&](auto& d, const auto&) { d.resize(total); });
   out.pathSampleStart.resize(n + 1);
   out.pathSampleStart[n] = static_cast<std::uint32_t>(total);
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
@@ -140,13 +140,7 @@ ScreenSamples sampleScreenPaths(const LinePaths& paths, const scene::Camera& cam
     const auto at = static_cast<std::ptrdiff_t>(offset[c]);
     for (std::size_t k = 0; k < p.pathSampleStart.size(); ++k)
       out.pathSampleStart[c * grain + k] = static_cast<std::uint32_t>(offset[c]) + p.pathSampleStart[k];
-    std::copy(p.pixel.begin(), p.pixel.end(), out.pixel.begin() + at);
-    std::copy(p.depth.begin(), p.depth.end(), out.depth.begin() + at);
-    std::copy(p.world.begin(), p.world.end(), out.world.begin() + at);
-    std::copy(p.arcPx.begin(), p.arcPx.end(), out.arcPx.begin() + at);
-    std::copy(p.arc3d.begin(), p.arc3d.end(), out.arc3d.begin() + at);
-    std::copy(p.pathId.begin(), p.pathId.end(), out.pathId.begin() + at);
-    std::copy(p.flags.begin(), p.flags.end(), out.flags.begin() + at);
+    forEachArray(out, p, [&](auto& d, const auto& src) { std::copy(src.begin(), src.end(), d.begin() + at); });
   });
   return out;
 }
@@ -155,13 +149,7 @@ void appendSamples(ScreenSamples& dst, const ScreenSamples& src) {
   SF_CHECK_EQ(src.firstPathId, dst.firstPathId + static_cast<std::uint32_t>(dst.pathCount()));
   const auto base = static_cast<std::uint32_t>(dst.size());
   for (std::size_t i = 1; i < src.pathSampleStart.size(); ++i) dst.pathSampleStart.push_back(base + src.pathSampleStart[i]);
-  dst.pixel.insert(dst.pixel.end(), src.pixel.begin(), src.pixel.end());
-  dst.depth.insert(dst.depth.end(), src.depth.begin(), src.depth.end());
-  dst.world.insert(dst.world.end(), src.world.begin(), src.world.end());
-  dst.arcPx.insert(dst.arcPx.end(), src.arcPx.begin(), src.arcPx.end());
-  dst.arc3d.insert(dst.arc3d.end(), src.arc3d.begin(), src.arc3d.end());
-  dst.pathId.insert(dst.pathId.end(), src.pathId.begin(), src.pathId.end());
-  dst.flags.insert(dst.flags.end(), src.flags.begin(), src.flags.end());
+  forEachArray(dst, src, [](auto& d, const auto& from) { d.insert(d.end(), from.begin(), from.end()); });
 }
 
 }  // namespace sf::lines

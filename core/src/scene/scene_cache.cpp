@@ -1,10 +1,9 @@
 #include "sf/scene/scene_cache.h"
 
-#include <cstring>
-#include <fstream>
 #include <vector>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/binary_io.h"
 
 namespace sf::scene {
 namespace {
@@ -12,60 +11,10 @@ namespace {
 constexpr std::uint32_t kMagic = 0x53465343;  // "SFSC"
 constexpr std::uint32_t kVersion = 2;
 
-class Writer {
- public:
-  template <class T>
-  void pod(const T& v) {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    buf.insert(buf.end(), p, p + sizeof(T));
-  }
-  template <class T>
-  void vec(const std::vector<T>& v) {
-    pod<std::uint64_t>(v.size());
-    const auto* p = reinterpret_cast<const std::uint8_t*>(v.data());
-    buf.insert(buf.end(), p, p + v.size() * sizeof(T));
-  }
-  void str(const std::string& s) {
-    pod<std::uint64_t>(s.size());
-    buf.insert(buf.end(), s.begin(), s.end());
-  }
-  std::vector<std::uint8_t> buf;
-};
-
-class Reader {
- public:
-  explicit Reader(const std::vector<char>& d) : data(d) {}
-  template <class T>
-  bool pod(T& v) {
-    if (pos + sizeof(T) > data.size()) return false;
-    std::memcpy(&v, data.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return true;
-  }
-  template <class T>
-  bool vec(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    if (!pod(n) || n > (data.size() - pos) / sizeof(T)) return false;
-    v.resize(n);
-    std::memcpy(v.data(), data.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
-    return true;
-  }
-  bool str(std::string& s) {
-    std::uint64_t n = 0;
-    if (!pod(n) || n > data.size() - pos) return false;
-    s.assign(data.data() + pos, n);
-    pos += n;
-    return true;
-  }
-  const std::vector<char>& data;
-  std::size_t pos = 0;
-};
-
 }  // namespace
 
 Status writeSceneCache(const std::filesystem::path& file, const Scene& s, std::uint64_t key) {
-  Writer w;
+  BinaryWriter w;
   w.pod(kMagic);
   w.pod(kVersion);
   w.pod(key);
@@ -99,14 +48,13 @@ Status writeSceneCache(const std::filesystem::path& file, const Scene& s, std::u
   w.pod(s.bounds);
   w.pod(static_cast<std::int32_t>(s.sourceUp));
   w.pod(s.unitScale);
-  return writeFileAtomic(file, std::span<const std::uint8_t>(w.buf));
+  return writeFileAtomic(file, w.bytes());
 }
 
 std::optional<Scene> readSceneCache(const std::filesystem::path& file, std::uint64_t key) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::vector<char> data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Reader r(data);
+  auto data = readFileText(file);
+  if (!data.ok()) return std::nullopt;
+  BinaryReader r(*data);
   std::uint32_t magic = 0, version = 0;
   std::uint64_t k = 0;
   if (!r.pod(magic) || magic != kMagic || !r.pod(version) || version != kVersion || !r.pod(k) ||

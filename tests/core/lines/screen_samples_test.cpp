@@ -23,7 +23,9 @@ TEST(ScreenSamples, FixedScreenSpacingAlongAProjectedPath) {
     EXPECT_NEAR(s.depth[i], 10.f, 1e-3f);
     EXPECT_EQ(s.pathId[i], 1u);
   }
-  EXPECT_NEAR(s.arc3d.back(), p.length3d[0], 1e-4f);
+  // World positions (what the 3D focus models read) run from the path's first point to its last.
+  EXPECT_LT(glm::distance(s.world.front(), p.points.front()), 1e-4f);
+  EXPECT_LT(glm::distance(s.world.back(), p.points.back()), 1e-4f);
 }
 
 TEST(ScreenSamples, KeepsArcLengthAcrossVerticesAndIdsFollowFirstPathId) {

@@ -28,7 +28,6 @@ struct ScreenSamples {
   std::vector<float> depth;            // view depth (projectToPixel's z)
   std::vector<glm::vec3> world;        // world position (for 3D focus models)
   std::vector<float> arcPx;            // screen arc length from the path's start
-  std::vector<float> arc3d;            // world arc length from the path's start
   std::vector<std::uint32_t> pathId;   // firstPathId + path index: the id the ID buffers carry
   std::vector<std::uint8_t> flags;     // SampleFlag
   std::uint32_t firstPathId = 1;       // 0 is reserved for polygons
