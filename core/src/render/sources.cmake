@@ -1,0 +1,5 @@
+list(APPEND SF_CORE_SOURCES
+  render/lighting.cpp
+  render/shade_layers.cpp
+  render/triangle_raster.cpp
+)
