@@ -120,7 +120,7 @@ SF_BENCH("city_lines_gl") {
   r.report("city.frame.colour", m.colour, "ms", "colour pass inside the sequential frame");
   r.report("city.frame.composite", m.composite, "ms", "lines over colour (CPU)");
   if (m.cpuRaster) {  // the same frame with the GL item and priority passes, for comparison
-    spec.idRaster = gl::IdRaster::Gl;
+    spec.idRaster = gl::Raster::Gl;
     const Medians g = measureFrames(**fr, spec, 5);
     r.report("city.line_passes_gl_raster", g.lines, "ms", "the same, item + priority buffers drawn by llvmpipe");
     r.report("city.frame_gl_raster", g.frame, "ms", "the sequential frame, item + priority buffers drawn by llvmpipe");

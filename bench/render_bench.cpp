@@ -64,16 +64,17 @@ SF_BENCH("city") {
   spec.msaa = 1;
   spec.timeStages = true;
   // Stages: glFinish after each, medians of 7 frames.
-  std::vector<double> stage[4];
-  bool stagedOk = true;
+  std::vector<double> stage[6];
+  bool stagedOk = true, cpuGeometry = false;
   for (int i = 0; i < 7; ++i) {
     auto frame = (*ren)->render(spec);
     if (!frame.ok()) {
       stagedOk = false;
       break;
     }
-    const double v[4] = {frame->geometryMs, frame->blurMs, frame->compositeMs, frame->readbackMs};
-    for (int k = 0; k < 4; ++k) stage[k].push_back(v[k]);
+    const double v[6] = {frame->geometryMs, frame->blurMs, frame->compositeMs, frame->readbackMs, frame->rasterMs, frame->shadeMs};
+    for (int k = 0; k < 6; ++k) stage[k].push_back(v[k]);
+    cpuGeometry = frame->cpuRaster;
   }
   auto med = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -85,6 +86,10 @@ SF_BENCH("city") {
     r.report("city.colour_pass.blur", med(stage[1]), "ms", "stage: blur pyramid");
     r.report("city.colour_pass.composite", med(stage[2]), "ms", "stage: effects + paper");
     r.report("city.colour_pass.readback", med(stage[3]), "ms", "stage: glReadPixels + RGBA->BGR");
+    if (cpuGeometry) {
+      r.report("city.colour_pass.raster", med(stage[4]), "ms", "of the geometry: CPU triangles -> visibility buffer");
+      r.report("city.colour_pass.shade", med(stage[5]), "ms", "of the geometry: CPU per-pixel colour and E");
+    }
   }
   spec.msaa = 4;
   double ms4 = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);

@@ -15,6 +15,7 @@ set(SF_GL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gpu_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/raster.cpp
 )
 # The line renderer (item buffer, priority buffer, strokes) appends its own sources and shaders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)

@@ -39,6 +39,7 @@ struct RenderArgs {
   std::string linesSvg;
   int msaa = 4;
   std::string lineRaster = "auto";
+  std::string colourRaster = "auto";
   bool noLines = false;
   bool quiet = false;
   std::optional<float> d0, d1, e0, e1;
@@ -85,6 +86,10 @@ Status checkOutputPath(const std::string& path, const std::vector<std::string>& 
   std::string all;
   for (const auto& e : exts) all += (all.empty() ? "" : ", ") + e;
   return Error{std::string(flag) + " " + path + ": the extension must be one of " + all};
+}
+
+gl::Raster rasterOf(const std::string& name) {
+  return name == "gl" ? gl::Raster::Gl : name == "cpu" ? gl::Raster::Cpu : gl::Raster::Auto;
 }
 
 int runRender(const RenderArgs& a) {
@@ -137,7 +142,8 @@ int runRender(const RenderArgs& a) {
     spec.width = s.width;
     spec.height = s.height;
     spec.msaa = a.msaa;
-    spec.idRaster = a.lineRaster == "gl" ? gl::IdRaster::Gl : a.lineRaster == "cpu" ? gl::IdRaster::Cpu : gl::IdRaster::Auto;
+    spec.idRaster = rasterOf(a.lineRaster);
+    spec.colourRaster = rasterOf(a.colourRaster);
     spec.lines = wantLines;
     spec.temporal = false;
     return spec;
@@ -158,6 +164,7 @@ int runRender(const RenderArgs& a) {
     spec.width = setup->width;
     spec.height = setup->height;
     spec.msaa = a.msaa;
+    spec.raster = rasterOf(a.colourRaster);
     spec.readAux = true;
     auto probe = (*renderer)->colour().render(spec);
     if (!probe) return fail(probe.error());
@@ -293,6 +300,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--line-raster", a->lineRaster,
                   "Where the line passes rasterise: auto (the CPU on a software GL such as llvmpipe, where it is faster; "
                   "the GPU otherwise), gl, cpu")
+      ->check(CLI::IsMember({"auto", "gl", "cpu"}));
+  cmd->add_option("--colour-raster", a->colourRaster,
+                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL with --msaa 1 and an "
+                  "untextured model, where it is faster; the GPU otherwise), gl, cpu (falls back to gl for MSAA or textures)")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");

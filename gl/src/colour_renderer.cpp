@@ -11,6 +11,7 @@
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/gpu_scene.h"
 #include "sf/gl/shader.h"
+#include "sf/render/lighting.h"
 #include "sf/style/paper.h"
 
 namespace sf::gl {
@@ -79,14 +80,28 @@ Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   glCreateBuffers(1, &r->colourSsbo_);
   glCreateBuffers(1, &r->focusSsbo_);
   glCreateVertexArrays(1, &r->emptyVao_);
+  r->software_ = currentContextIsSoftware();
   return r;
 }
 
 unsigned ColourRenderer::sceneDepthFramebuffer() const {
-  return targets_ && targets_->msaa == 1 ? targets_->geometry->id() : 0;
+  return targets_ && targets_->msaa == 1 && !lastCpu_ ? targets_->geometry->id() : 0;
 }
 
-void ColourRenderer::setScene(const scene::Scene& s) { gpu_ = std::make_unique<GpuScene>(s, /*withFlat=*/true); }
+void ColourRenderer::setScene(const scene::Scene& s) {
+  gpu_ = std::make_unique<GpuScene>(s, /*withFlat=*/true);
+  cpuScene_ = std::make_unique<scene::Scene>();
+  cpuScene_->mesh = s.mesh;
+  cpuScene_->components = s.components;
+  cpuScene_->bounds = s.bounds;
+  shading_ = std::make_unique<render::SceneShading>(*cpuScene_);
+  lastCpu_ = false;
+}
+
+bool ColourRenderer::cpuRasterFor(const ColourFrameSpec& spec, int msaa) const {
+  if (spec.raster == Raster::Gl || (spec.raster == Raster::Auto && !software_)) return false;
+  return msaa == 1 && shading_ && !shading_->textured();
+}
 
 Result<const Program*> ColourRenderer::sceneProgram(const std::string& defines) {
   auto it = scenePrograms_.find(defines);
@@ -193,11 +208,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
 
   const scene::Camera& cam = spec.camera;
   const glm::mat4 vp = cam.projection(static_cast<float>(W) / static_cast<float>(H)) * cam.view();
-  const glm::vec3 fwd = cam.viewDir();
-  const glm::vec3 r = glm::normalize(glm::cross(fwd, cam.up));
-  const glm::vec3 u = glm::cross(r, fwd);
-  const float az = glm::radians(st.lightAzimuthDeg), el = glm::radians(st.lightElevationDeg);
-  const glm::vec3 light = glm::normalize(-fwd * std::cos(el) * std::cos(az) + r * std::cos(el) * std::sin(az) + u * std::sin(el));
+  const render::Lighting lighting = render::lightingFor(st, cam);
   // Scene programs for this frame: flat faces lit per vertex (unindexed triangles) or smooth,
   // the focus model compiled in, with and without a texture; the auxiliary pass evaluates
   // everything per fragment.
@@ -213,12 +224,12 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   for (const Program* sp : {plainProgram, texturedProgram, auxProgram}) {
     if (!sp) continue;
     sp->set("uViewProj", vp);
-    sp->set("uEye", cam.eye);
-    sp->set("uLightDir", light);
-    sp->set("uAmbient", st.ambient);
-    sp->set("uKey", st.keyIntensity);
+    sp->set("uEye", lighting.eye);
+    sp->set("uLightDir", lighting.towardsLight);
+    sp->set("uAmbient", lighting.ambient);
+    sp->set("uKey", lighting.key);
     sp->set("uFlat", st.flatShading ? 1 : 0);
-    sp->set("uQuantize", st.quantize);
+    sp->set("uQuantize", lighting.quantize);
     sp->set("uFocusModel", static_cast<int>(spec.focus.model));
     sp->set("uFocusPoint", spec.focus.point);
     sp->set("uFocusPointPx", spec.focus.pointPx);
@@ -260,13 +271,39 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   ColourFrame out;
 
   // --- 1. geometry pass ---
-  T.geometry->bind();
-  T.geometry->drawBuffers({0, 1});
-  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
-  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
-  glClear(GL_DEPTH_BUFFER_BIT);
-  if (msaa > 1) glEnable(GL_MULTISAMPLE);
-  drawScene(false);
+  const bool cpu = cpuRasterFor(spec, msaa);
+  out.cpuRaster = cpu;
+  lastCpu_ = cpu;
+  if (cpu) {
+    // The triangles into a visibility buffer, shaded once per pixel (core/render).
+    auto c0 = std::chrono::steady_clock::now();
+    rasteriser_.draw(cpuScene_->mesh, vp, W, H, vis_);
+    auto c1 = std::chrono::steady_clock::now();
+    render::ShadeSpec ss{cam, spec.focus, st, spec.componentColours, spec.readAux};
+    shading_->shade(*cpuScene_, vis_, ss, layers_);
+    auto c2 = std::chrono::steady_clock::now();
+    out.rasterMs = std::chrono::duration<double, std::milli>(c1 - c0).count();
+    out.shadeMs = std::chrono::duration<double, std::milli>(c2 - c1).count();
+    cv::Mat colourUp, e2(H, W, CV_32FC2);
+    cv::flip(layers_.sharp, colourUp, 0);
+    for (int y = 0; y < H; ++y) {
+      const float* e = layers_.emphasisTimesCoverage.ptr<float>(H - 1 - y);
+      const cv::Vec4b* c = layers_.sharp.ptr<cv::Vec4b>(H - 1 - y);
+      cv::Vec2f* o = e2.ptr<cv::Vec2f>(y);
+      for (int x = 0; x < W; ++x) o[x] = cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(T.geometry->colour(0).id(), 0, 0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, colourUp.data);
+    glTextureSubImage2D(T.geometry->colour(1).id(), 0, 0, 0, W, H, GL_RG, GL_FLOAT, e2.data);
+  } else {
+    T.geometry->bind();
+    T.geometry->drawBuffers({0, 1});
+    glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
+    glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    if (msaa > 1) glEnable(GL_MULTISAMPLE);
+    drawScene(false);
+  }
   const Framebuffer* sharp = T.geometry.get();
   if (msaa > 1) {
     blitColour(*T.geometry, 0, *T.resolved, 0);
@@ -382,7 +419,11 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
     cv::extractChannel(e2, out.emphasisTimesCoverage, 0);
   }
-  if (spec.readAux) {
+  if (spec.readAux && cpu) {
+    out.exactEmphasis = layers_.exactEmphasis.clone();
+    out.positions = layers_.positions.clone();
+    out.ids = layers_.ids.clone();
+  } else if (spec.readAux) {
     if (!T.aux || T.aux->width() != W || T.aux->height() != H)
       T.aux = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_RGBA8, GL_RG32F, GL_RGBA32F, GL_R32UI}, true, 1);
     T.aux->bind();

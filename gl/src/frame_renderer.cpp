@@ -77,6 +77,7 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
   cs.msaa = spec.msaa;
   cs.fxaa = spec.fxaa;
   cs.readEmphasis = spec.readEmphasis;
+  cs.raster = spec.colourRaster;
   f.drewLines = spec.lines && spec.style.linesEnabled;
   LineFrameSpec ls;
   ls.camera = spec.camera;
@@ -99,7 +100,9 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
   auto t1 = std::chrono::steady_clock::now();
   f.colourMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (f.drewLines) {
-    ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();  // reuse the colour pass depth
+    // Reuse the colour pass's depth: its framebuffer, or its CPU visibility buffer.
+    ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();
+    if (const render::VisibilityBuffer* vis = colour_->cpuVisibility()) ls.sceneDepth = vis->depth.data();
     if (!overlap) taken = lines_->sample(ls);
     SF_ASSIGN(f.lines, lines_->render(ls, std::move(taken)));
   } else {

@@ -95,12 +95,6 @@ cv::Mat topDown(const std::vector<std::uint32_t>& ids, int w, int h) {
 }
 }  // namespace
 
-bool isSoftwareRenderer(std::string_view glRenderer) {
-  for (const char* name : {"llvmpipe", "softpipe", "SWR", "Software Rasterizer"})
-    if (glRenderer.find(name) != std::string_view::npos) return true;
-  return false;
-}
-
 std::uint8_t enabledKinds(const style::Style& st) {
   std::uint8_t m = 0;
   if (st.drawCreases) m |= lines::kCrease | lines::kNonManifold;
@@ -130,8 +124,7 @@ Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
   r->itemLine_ = std::make_unique<Program>(std::move(line));
   r->priority_ = std::make_unique<Program>(std::move(pri));
   r->stroke_ = std::make_unique<Program>(std::move(stroke));
-  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  r->softwareGl_ = isSoftwareRenderer(renderer ? renderer : "");
+  r->softwareGl_ = currentContextIsSoftware();
   unsigned* bufs[] = {&r->itemVbo_, &r->itemIbo_, &r->priVbo_, &r->strokeVbo_, &r->strokeIbo_};
   for (unsigned* b : bufs) glCreateBuffers(1, b);
 
@@ -270,7 +263,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
   if (prepared.width != W || prepared.height != H) return Error{"lines: the samples were taken for another image size"};
   const style::Style& st = spec.style;
   const float scale = lineScale(H);
-  const bool cpuRaster = spec.idRaster == IdRaster::Cpu || (spec.idRaster == IdRaster::Auto && softwareGl_);
+  const bool cpuRaster = spec.idRaster == Raster::Cpu || (spec.idRaster == Raster::Auto && softwareGl_);
   auto t0 = Clock::now(), t = t0;
   LineFrameResult out;
   out.cpuRaster = cpuRaster;
@@ -301,7 +294,14 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
   glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
-  if (spec.sceneDepthFramebuffer) {
+  std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
+  const bool depthOnCpu = cpuRaster && spec.sceneDepth && !spec.sceneDepthFramebuffer;
+  if (depthOnCpu) {
+    // The colour pass's CPU depth, top row first: to GL's row order.
+    for (int y = 0; y < H; ++y)
+      std::copy_n(spec.sceneDepth + static_cast<std::size_t>(H - 1 - y) * static_cast<std::size_t>(W), W,
+                  zbuf.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(W));
+  } else if (spec.sceneDepthFramebuffer) {
     // The colour pass drew the same polygons with the same offset: copy its depth.
     glBlitNamedFramebuffer(spec.sceneDepthFramebuffer, itemFbo_->id(), 0, 0, W, H, 0, 0, W, H,
                            GL_DEPTH_BUFFER_BIT, GL_NEAREST);
@@ -320,10 +320,11 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
   // hidden samples can neither be seen nor hide a line that is seen (that line would pass the
   // same depth test there). So only segments touching a candidate sample are drawn: in a framed
   // city most of every path is hidden, and llvmpipe pays per line pixel.
-  std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf.data());
+  if (!depthOnCpu) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf.data());
+  }
   out.itemFillMs = msSince(t);
   const std::vector<std::uint8_t> candidate = depthCandidates(smp, zbuf, W, H, spec.camera.nearPlane,
                                                               spec.camera.farPlane, kItemCullTolerance);

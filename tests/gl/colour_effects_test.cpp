@@ -30,7 +30,8 @@ ThirdStats statsOf(const cv::Mat& bgr, const cv::Mat& mask) {
   return s;
 }
 
-class ColourEffects : public test::GlTest {
+// Every property holds for both geometry passes: GL's and the CPU's (ColourFrameSpec::raster).
+class ColourEffects : public test::GlTest, public ::testing::WithParamInterface<gl::Raster> {
  protected:
   gl::ColourFrame renderWith(const scene::Scene& s, const scene::Camera& cam, const std::string& focusText,
                              const style::Style& st, int W, int H, std::vector<glm::vec3> colours = {}) {
@@ -47,15 +48,17 @@ class ColourEffects : public test::GlTest {
     else for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
     spec.readAux = true;
     spec.readEmphasis = true;
+    spec.raster = GetParam();
     auto fr = renderer().render(spec);
     EXPECT_TRUE(fr.ok()) << fr.error().message;
+    EXPECT_EQ(fr->cpuRaster, GetParam() == gl::Raster::Cpu) << "the geometry pass ran elsewhere than asked";
     return std::move(fr.value());
   }
 };
 
 }  // namespace
 
-TEST_F(ColourEffects, FocusOnLeftThirdRaisesSaturationAndContrastThereAndSwapsWhenMoved) {
+TEST_P(ColourEffects, FocusOnLeftThirdRaisesSaturationAndContrastThereAndSwapsWhenMoved) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 480, H = 200;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
@@ -74,7 +77,7 @@ TEST_F(ColourEffects, FocusOnLeftThirdRaisesSaturationAndContrastThereAndSwapsWh
   }
 }
 
-TEST_F(ColourEffects, BlurGrowsMonotonicallyWithDistanceFromA3DFocus) {
+TEST_P(ColourEffects, BlurGrowsMonotonicallyWithDistanceFromA3DFocus) {
   // A black-and-white checkerboard seen from straight above; focus at its left edge; only blur.
   scene::Scene s = test::checkerboard(40);
   const int W = 640, H = 640;
@@ -113,7 +116,7 @@ TEST_F(ColourEffects, BlurGrowsMonotonicallyWithDistanceFromA3DFocus) {
   if (HasFailure()) test::dumpImages("blur", f.image);
 }
 
-TEST_F(ColourEffects, SegmentationFocusEmphasisesExactlyTheNamedComponents) {
+TEST_P(ColourEffects, SegmentationFocusEmphasisesExactlyTheNamedComponents) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 400, H = 200;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
@@ -138,7 +141,7 @@ TEST_F(ColourEffects, SegmentationFocusEmphasisesExactlyTheNamedComponents) {
   EXPECT_GT(others, 500);
 }
 
-TEST_F(ColourEffects, UnknownSegmentIsAnErrorNamingIt) {
+TEST(ColourEffectsFocus, UnknownSegmentIsAnErrorNamingIt) {
   scene::Scene s = test::rowOfBoxes();
   scene::Camera cam = scene::frameBounds(s.bounds, 2.f);
   auto f = focus::parseFocus("segment:box_zz=1");
@@ -148,7 +151,7 @@ TEST_F(ColourEffects, UnknownSegmentIsAnErrorNamingIt) {
   EXPECT_NE(ff.error().message.find("box_zz"), std::string::npos);
 }
 
-TEST_F(ColourEffects, UniformStyleRendersNoEmphasisVariation) {
+TEST_P(ColourEffects, UniformStyleRendersNoEmphasisVariation) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 400, H = 200;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
@@ -165,3 +168,6 @@ TEST_F(ColourEffects, UniformStyleRendersNoEmphasisVariation) {
   cv::absdiff(a.image, b.image, diff);
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "moving the focus must change nothing";
 }
+
+INSTANTIATE_TEST_SUITE_P(GeometryPass, ColourEffects, ::testing::Values(gl::Raster::Gl, gl::Raster::Cpu),
+                         [](const auto& param) { return std::string(param.param == gl::Raster::Gl ? "Gl" : "Cpu"); });

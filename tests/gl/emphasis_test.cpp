@@ -56,6 +56,7 @@ TEST_P(EmphasisAgreement, GlslMatchesCpuReferencePerPixel) {
   spec.style.e0 = 0.9f;
   spec.style.e1 = 0.1f;
   spec.readAux = true;
+  spec.raster = gl::Raster::Gl;  // the GLSL side (the CPU geometry pass has its own agreement test)
   auto frame = renderer().render(spec);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
   focus::EmphasisParams ep{spec.style.d0, spec.style.d1, spec.style.e0, spec.style.e1};

@@ -133,8 +133,8 @@ TEST_F(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
                             {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
                             {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
   // Both ID rasterisers (GL passes, and the CPU's used on software GL) must give these results.
-  for (gl::IdRaster backend : {gl::IdRaster::Gl, gl::IdRaster::Cpu}) {
-    SCOPED_TRACE(backend == gl::IdRaster::Gl ? "GL rasteriser" : "CPU rasteriser");
+  for (gl::Raster backend : {gl::Raster::Gl, gl::Raster::Cpu}) {
+    SCOPED_TRACE(backend == gl::Raster::Gl ? "GL rasteriser" : "CPU rasteriser");
     gl::LineFrameSpec spec = specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s);
     spec.idRaster = backend;
     auto r = lr().render(spec);
@@ -410,9 +410,9 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st;  // default density transfer: 9 px far from the focus, 1.5 px at it
   st.lineHysteresis = false;
-  for (gl::IdRaster backend : {gl::IdRaster::Gl, gl::IdRaster::Cpu})
+  for (gl::Raster backend : {gl::Raster::Gl, gl::Raster::Cpu})
   for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
-    SCOPED_TRACE(backend == gl::IdRaster::Gl ? "GL rasteriser" : "CPU rasteriser");
+    SCOPED_TRACE(backend == gl::Raster::Gl ? "GL rasteriser" : "CPU rasteriser");
     gl::LineFrameSpec spec = specOf(cam, st, f, s);
     spec.keepBuffers = true;
     spec.idRaster = backend;
@@ -471,9 +471,9 @@ TEST_F(GlLines, GlAndCpuIdRasterisersAgree) {
   st.lineHysteresis = false;
   for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
     gl::LineFrameSpec spec = specOf(cam, st, f, s);
-    spec.idRaster = gl::IdRaster::Gl;
+    spec.idRaster = gl::Raster::Gl;
     auto g = lr().render(spec);
-    spec.idRaster = gl::IdRaster::Cpu;
+    spec.idRaster = gl::Raster::Cpu;
     auto c = lr().render(spec);
     ASSERT_TRUE(g.ok() && c.ok());
     EXPECT_FALSE(g->cpuRaster);

@@ -5,6 +5,9 @@
 //   3. composite: blur B(E) from the two nearest levels, desaturation D(E), fade F(E), paper.
 // An optional 1-sample auxiliary pass returns exact per-pixel E, world positions and component
 // ids (for tests, picking a focus at a pixel, and the CPU reference comparison).
+// On a software GL the geometry pass runs on the CPU instead (ColourFrameSpec::raster): the
+// triangles into a visibility buffer, then shaded once per pixel (core/render), 3-5x faster than
+// llvmpipe's general pipeline; the GL pass stays the path on a GPU, for MSAA and for textures.
 #pragma once
 
 #include <map>
@@ -16,6 +19,9 @@
 
 #include "sf/base/result.h"
 #include "sf/focus/focus.h"
+#include "sf/gl/raster.h"
+#include "sf/render/shade_layers.h"
+#include "sf/render/triangle_raster.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
 #include "sf/style/style.h"
@@ -41,6 +47,9 @@ struct ColourFrameSpec {
   bool readAux = false;       // fill positions, ids and exactEmphasis (extra 1-sample pass)
   bool readLayers = false;    // fill sharpPremultiplied + emphasisTimesCoverage (the composite's inputs)
   bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
+  // Where the geometry pass rasterises. The CPU needs msaa == 1 and an untextured scene; where it
+  // cannot, the GL pass runs (ColourFrame::cpuRaster says which did).
+  Raster raster = Raster::Auto;
 };
 
 struct ColourFrame {
@@ -52,9 +61,12 @@ struct ColourFrame {
   cv::Mat exactEmphasis;  // CV_32F, aux pass: E at pixel centres, NaN on the background
   cv::Mat positions;      // CV_32FC3, aux pass: world position at pixel centres
   cv::Mat ids;            // CV_32S, aux pass: component + 1, 0 on the background
+  bool cpuRaster = false;   // the geometry pass ran on the CPU (ColourFrameSpec::raster)
   double milliseconds = 0;  // the whole colour pass including read-back, glFinish'ed
   // Stage times (filled when ColourFrameSpec::timeStages; each stage ends with glFinish).
   double geometryMs = 0, blurMs = 0, compositeMs = 0, readbackMs = 0;
+  // Parts of geometryMs when it ran on the CPU: transform + bin + raster, and the shading.
+  double rasterMs = 0, shadeMs = 0;
 };
 
 class ColourRenderer {
@@ -71,6 +83,9 @@ class ColourRenderer {
   // (drawn with glPolygonOffset(1, 1), as the line renderer's item fill), or 0 when the last
   // frame was multisampled. The line renderer copies it instead of drawing the polygons again.
   unsigned sceneDepthFramebuffer() const;
+  // The last render()'s visibility buffer (its depth as the GL pass writes it, top row first)
+  // when its geometry pass ran on the CPU, else nullptr.
+  const render::VisibilityBuffer* cpuVisibility() const { return lastCpu_ ? &vis_ : nullptr; }
 
  private:
   ColourRenderer();
@@ -82,7 +97,17 @@ class ColourRenderer {
   // scene.vert + scene_colour.frag with these #defines (compiled once, then cached).
   Result<const Program*> sceneProgram(const std::string& defines);
 
+  bool cpuRasterFor(const ColourFrameSpec& spec, int msaa) const;
+
   std::unique_ptr<GpuScene> gpu_;
+  // The CPU geometry pass: the mesh and components (a copy: the caller's scene may go), what
+  // shading needs of them, and the per-frame buffers, kept between frames.
+  std::unique_ptr<scene::Scene> cpuScene_;
+  std::unique_ptr<render::SceneShading> shading_;
+  render::TriangleRasteriser rasteriser_;
+  render::VisibilityBuffer vis_;
+  render::ShadedLayers layers_;
+  bool software_ = false, lastCpu_ = false;
   std::unique_ptr<Program> down_, blur_;
   std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
   std::unique_ptr<Targets> targets_;

@@ -28,7 +28,8 @@ struct FrameSpec {
   bool wantStrokes = false;   // fill Frame::lines.strokes (SVG export)
   bool readEmphasis = false;  // ColourFrameSpec::readEmphasis
   bool temporal = true;       // hysteresis across render() calls (style lines.hysteresis)
-  IdRaster idRaster = IdRaster::Auto;  // where the item and priority buffers are rasterised
+  Raster idRaster = Raster::Auto;      // where the item and priority buffers are rasterised
+  Raster colourRaster = Raster::Auto;  // where the colour pass's polygons are (ColourFrameSpec::raster)
   // Sample the lines on another thread while the colour pass draws (LineRenderer::sample). Off:
   // one after the other, so that each part's time is its own (benchmarks).
   bool overlapLineSampling = true;

@@ -12,7 +12,7 @@
 //   4. strokes: the runs with v above a threshold as anti-aliased triangle strips: width, opacity
 //      (x v), texture (two layers of a texture array mixed by E, along the arc length) and
 //      overshoot (path ends extended along their tangent), each a transfer function of E.
-// Steps 2-4 rasterise on GL or on the CPU (IdRaster below; the CPU on a software GL, where it is
+// Steps 2-4 rasterise on GL or on the CPU (Raster, sf/gl/raster.h; the CPU on a software GL, where it is
 // faster). Step 1 uses no GL and may run on another thread (sample()).
 // The result is a one-channel ink-coverage layer (premultiplied by construction: the line colour
 // is one colour) plus every per-sample array, for the tests, the SVG export and the compositor.
@@ -27,6 +27,7 @@
 #include <opencv2/core.hpp>
 
 #include "sf/base/result.h"
+#include "sf/gl/raster.h"
 #include "sf/focus/focus.h"
 #include "sf/io/svg_lines.h"
 #include "sf/lines/feature_edges.h"
@@ -44,12 +45,10 @@ class GpuScene;
 class Program;
 class Framebuffer;
 
-// Where the item buffer's lines, the priority buffer and the strokes are rasterised: by the GL
-// passes or by the CPU (lines::drawDepthTestedLines, drawCapsules, drawStrokes — the passes' CPU
-// references, banded over threads). tests/gl_lines checks the two agree. On a software GL (Mesa
-// llvmpipe) the CPU is the faster — llvmpipe runs every primitive through its general pipeline —
-// on a GPU the GL passes are.
-enum class IdRaster { Auto, Gl, Cpu };  // Auto: Cpu on a software GL, Gl otherwise
+// LineFrameSpec::idRaster: where the item buffer's lines, the priority buffer and the strokes
+// are rasterised (sf/gl/raster.h): by the GL passes or by the CPU (lines::drawDepthTestedLines,
+// drawCapsules, drawStrokes — the passes' CPU references, banded over threads). tests/gl_lines
+// checks the two agree.
 
 struct LineFrameSpec {
   scene::Camera camera;
@@ -66,7 +65,10 @@ struct LineFrameSpec {
   // A single-sample framebuffer of this size whose depth already holds the scene (drawn with
   // glPolygonOffset(1, 1) by the same scene.vert): copied instead of drawing the polygons again.
   unsigned sceneDepthFramebuffer = 0;
-  IdRaster idRaster = IdRaster::Auto;
+  // Or the same depth on the CPU (width * height window depths, top row first: the colour pass's
+  // CPU visibility buffer). Used by the CPU rasterisers; the GL ones draw the polygons instead.
+  const float* sceneDepth = nullptr;
+  Raster idRaster = Raster::Auto;
 };
 
 struct LineFrameResult {
@@ -82,7 +84,7 @@ struct LineFrameResult {
   std::vector<lines::SampleRun> runs;   // what was stroked
   std::vector<io::SvgStroke> strokes;   // the stroked runs in px (with overshoot), when wanted
   cv::Mat itemIds, priorityIds;         // when keepBuffers
-  bool cpuRaster = false;               // item lines, priority buffer and strokes were drawn on the CPU (IdRaster)
+  bool cpuRaster = false;               // item lines, priority buffer and strokes were drawn on the CPU (Raster)
   std::size_t itemPaths = 0;            // paths drawn into the item buffer (not culled by depth)
   std::size_t itemSegments = 0;         // sample-to-sample segments drawn into the item buffer
   std::size_t itemCandidates = 0;       // samples in front of the polygons' depth (the rest are hidden)
@@ -125,7 +127,7 @@ class LineRenderer {
   // nothing else on this renderer meanwhile. render() then takes its result for the same spec.
   LineSamples sample(const LineFrameSpec& spec);
   Result<LineFrameResult> render(const LineFrameSpec& spec, LineSamples prepared);
-  // The context's GL_RENDERER is a software rasteriser (IdRaster::Auto picks the CPU there).
+  // The context's GL_RENDERER is a software rasteriser (Raster::Auto picks the CPU there).
   bool softwareGl() const { return softwareGl_; }
 
  private:
@@ -148,8 +150,6 @@ class LineRenderer {
   unsigned priVbo_ = 0, priVao_ = 0, strokeVbo_ = 0, strokeIbo_ = 0, strokeVao_ = 0, texArray_ = 0;
 };
 
-// GL_RENDERER names a software rasteriser (llvmpipe, softpipe, SWR).
-bool isSoftwareRenderer(std::string_view glRenderer);
 // The style's static kinds (lines.creases, boundaries, borders, authored) as an EdgeKind mask.
 std::uint8_t enabledKinds(const style::Style& st);
 // Pixel-sized line parameters are defined at 720 lines: this image's factor.

@@ -1,0 +1,147 @@
+// The colour pass's geometry on the CPU (core/render: visibility buffer, then per-pixel shading)
+// against the GL pass (scene.vert + scene_colour.frag) for the same frame: the images, the
+// auxiliary layers (component, world position, exact E) and the depth the line renderer reuses.
+// They differ only where a pixel centre lies within rounding of an edge (fill-rule ties, 8 vs
+// GL's sub-pixel snapping) and by float rounding elsewhere.
+#include <cmath>
+
+#include <epoxy/gl.h>
+
+#include "gl_fixture.h"
+#include "sf/focus/focus.h"
+#include "sf/scene/camera.h"
+#include "test_support.h"
+
+using namespace sf;
+
+namespace {
+
+struct Case {
+  const char* focus;
+  bool flat;
+  bool fxaa;
+};
+
+class CpuGeometry : public test::GlTest, public ::testing::WithParamInterface<Case> {
+ protected:
+  gl::ColourFrame renderWith(const scene::Scene& s, const gl::ColourFrameSpec& base, gl::Raster raster) {
+    auto spec = base;
+    spec.raster = raster;
+    auto fr = renderer().render(spec);
+    EXPECT_TRUE(fr.ok()) << fr.error().message;
+    EXPECT_EQ(fr->cpuRaster, raster == gl::Raster::Cpu);
+    (void)s;
+    return std::move(fr.value());
+  }
+};
+
+double fractionAbove(const cv::Mat& a, const cv::Mat& b, int threshold) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  d = d.reshape(1);
+  return static_cast<double>(cv::countNonZero(d > threshold)) / static_cast<double>(d.total());
+}
+
+}  // namespace
+
+TEST_P(CpuGeometry, MatchesTheGlPass) {
+  const Case c = GetParam();
+  scene::Scene s = test::rowOfBoxes();
+  const int W = 400, H = 220;
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  auto f = focus::parseFocus(c.focus);
+  ASSERT_TRUE(f.ok());
+  auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
+  ASSERT_TRUE(ff.ok()) << ff.error().message;
+  renderer().setScene(s);
+  auto spec = specFor(s, cam, W, H);
+  for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
+  spec.focus = *ff;
+  spec.style.flatShading = c.flat;
+  spec.style.quantize = 0;
+  spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.9f);
+  spec.style.blur = Transfer(0.f, 1.f, 0.f, 6.f);
+  spec.fxaa = c.fxaa;
+  spec.readAux = true;
+  spec.readEmphasis = true;
+  gl::ColourFrame g = renderWith(s, spec, gl::Raster::Gl);
+  gl::ColourFrame p = renderWith(s, spec, gl::Raster::Cpu);
+
+  // Images: the blur spreads a differing edge pixel over its neighbourhood, hence the 8-step slack.
+  cv::Mat d;
+  cv::absdiff(g.image, p.image, d);
+  const double mean = cv::mean(d.reshape(1))[0];
+  const double off8 = fractionAbove(g.image, p.image, 8);
+  EXPECT_LT(mean, 0.5) << c.focus;
+  EXPECT_LT(off8, 0.005) << c.focus;
+  std::printf("%s %s fxaa=%d: mean |d| %.3f, %.3f%% of values off by > 8\n", c.focus, c.flat ? "flat" : "smooth", c.fxaa, mean, 100 * off8);
+
+  // Components: the same at all but edge pixels.
+  const double idsOff = static_cast<double>(cv::countNonZero(g.ids != p.ids)) / static_cast<double>(W * H);
+  EXPECT_LT(idsOff, 0.003);
+  // Where both see the same component: the same world point and the same E.
+  double worstPos = 0, worstE = 0;
+  int same = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (g.ids.at<int>(y, x) == 0 || g.ids.at<int>(y, x) != p.ids.at<int>(y, x)) continue;
+      ++same;
+      const cv::Vec3f a = g.positions.at<cv::Vec3f>(y, x), b = p.positions.at<cv::Vec3f>(y, x);
+      worstPos = std::max(worstPos, static_cast<double>(cv::norm(a - b)));
+      worstE = std::max(worstE, static_cast<double>(std::abs(g.exactEmphasis.at<float>(y, x) - p.exactEmphasis.at<float>(y, x))));
+    }
+  EXPECT_GT(same, W * H / 5);
+  // Per pixel the two can lie on either side of a crease seen edge-on: compare where the point
+  // is on the same triangle's plane, i.e. all but a handful; 1e-3 of the model's diameter.
+  EXPECT_LT(worstPos, 1e-3 * s.diameter()) << c.focus;
+  EXPECT_LT(worstE, 2e-3) << c.focus;
+}
+
+INSTANTIATE_TEST_SUITE_P(FocusModelsAndShading, CpuGeometry,
+                         ::testing::Values(Case{"2d:0.3,0.5", true, true}, Case{"3d:4,0.5,0", true, false},
+                                           Case{"plane:6,0,0", false, true}, Case{"segment:box_b=1,*=0", true, true},
+                                           Case{"3d:2,0.5,0", false, false}),
+                         [](const auto& param) {
+                           const std::string f = param.param.focus;
+                           return f.substr(0, f.find(':')) + (param.param.flat ? "Flat" : "Smooth") + (param.param.fxaa ? "Fxaa" : "");
+                         });
+
+class CpuDepth : public test::GlTest {};
+
+TEST_F(CpuDepth, IsTheGlPassDepthTheLineRendererReuses) {
+  scene::Scene s = test::rowOfBoxes();
+  const int W = 320, H = 180;
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  renderer().setScene(s);
+  auto spec = specFor(s, cam, W, H);
+  spec.raster = gl::Raster::Gl;
+  ASSERT_TRUE(renderer().render(spec).ok());
+  ASSERT_NE(renderer().sceneDepthFramebuffer(), 0u);
+  ASSERT_EQ(renderer().cpuVisibility(), nullptr);
+  std::vector<float> glDepth(static_cast<std::size_t>(W * H));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer().sceneDepthFramebuffer());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, glDepth.data());
+  spec.raster = gl::Raster::Cpu;
+  ASSERT_TRUE(renderer().render(spec).ok());
+  const render::VisibilityBuffer* vis = renderer().cpuVisibility();
+  ASSERT_NE(vis, nullptr);
+  EXPECT_EQ(renderer().sceneDepthFramebuffer(), 0u) << "a CPU frame leaves no GL depth to copy";
+  int compared = 0, off = 0;
+  double worst = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const float zg = glDepth[static_cast<std::size_t>((H - 1 - y) * W + x)], zc = vis->depth[vis->at(x, y)];
+      if (zg >= 1.f || zc >= 1.f) {
+        off += (zg >= 1.f) != (zc >= 1.f);
+        continue;
+      }
+      ++compared;
+      worst = std::max(worst, static_cast<double>(std::abs(zg - zc)));
+    }
+  EXPECT_GT(compared, W * H / 4);
+  EXPECT_LT(off, W * H / 200) << "coverage differs beyond edge pixels";
+  // The line renderer's depth tolerances are relative (1e-3 of view depth, far above this).
+  std::printf("CPU vs GL window depth: worst %.2e over %d pixels\n", worst, compared);
+  EXPECT_LT(worst, 1e-4);
+}
