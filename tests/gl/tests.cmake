@@ -4,4 +4,5 @@ sf_add_test(NAME test_gl_colour LABELS gl LIBS sf::gl SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/colour_effects_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shared_models_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/composite_reference_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/cpu_composite_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cpu_geometry_test.cpp)
