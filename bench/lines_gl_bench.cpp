@@ -121,9 +121,10 @@ SF_BENCH("city_lines_gl") {
   r.report("city.frame.composite", m.composite, "ms", "lines over colour (CPU)");
   if (m.cpuRaster) {  // the same frame with the GL item and priority passes, for comparison
     spec.idRaster = gl::Raster::Gl;
+    spec.colourRaster = gl::Raster::Gl;
     const Medians g = measureFrames(**fr, spec, 5);
     r.report("city.line_passes_gl_raster", g.lines, "ms", "the same, item + priority buffers drawn by llvmpipe");
-    r.report("city.frame_gl_raster", g.frame, "ms", "the sequential frame, item + priority buffers drawn by llvmpipe");
+    r.report("city.frame_gl_raster", g.frame, "ms", "the sequential frame, every pass drawn by llvmpipe");
   }
   r.report("city.peak_memory", bench::peakMemoryMB(), "MB", "whole process: load, lines, frame; target <= 1536");
 }

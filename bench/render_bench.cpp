@@ -82,10 +82,11 @@ SF_BENCH("city") {
   };
   spec.timeStages = false;
   if (stagedOk) {
-    r.report("city.colour_pass.geometry", med(stage[0]), "ms", "stage: draw (+ MSAA resolve)");
-    r.report("city.colour_pass.blur", med(stage[1]), "ms", "stage: blur pyramid");
-    r.report("city.colour_pass.composite", med(stage[2]), "ms", "stage: effects + paper");
-    r.report("city.colour_pass.readback", med(stage[3]), "ms", "stage: glReadPixels + RGBA->BGR");
+    const char* where = cpuGeometry ? " (CPU: software GL)" : " (GL)";
+    r.report("city.colour_pass.geometry", med(stage[0]), "ms", std::string("stage: geometry") + where);
+    r.report("city.colour_pass.blur", med(stage[1]), "ms", std::string("stage: blur pyramid") + where);
+    r.report("city.colour_pass.composite", med(stage[2]), "ms", std::string("stage: effects + paper") + where);
+    if (!cpuGeometry) r.report("city.colour_pass.readback", med(stage[3]), "ms", "stage: glReadPixels + RGBA->BGR");
     if (cpuGeometry) {
       r.report("city.colour_pass.raster", med(stage[4]), "ms", "of the geometry: CPU triangles -> visibility buffer");
       r.report("city.colour_pass.shade", med(stage[5]), "ms", "of the geometry: CPU per-pixel colour and E");
@@ -95,6 +96,11 @@ SF_BENCH("city") {
   double ms4 = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);
   r.report("city.colour_pass_msaa4", ms4, "ms", "the same with 4x MSAA (the CLI's still default)");
   spec.msaa = 1;
+  // The same frame with the GL geometry pass (what a software GL costs without the CPU twin).
+  spec.raster = gl::Raster::Gl;
+  double msGl = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);
+  r.report("city.colour_pass_gl_raster", msGl, "ms", "the colour pass with GL's geometry, blur and composite");
+  spec.raster = gl::Raster::Auto;
   spec.style.blur = Transfer(0, 1, 0, 0);
   double msNoBlur = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
   r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");

@@ -194,6 +194,9 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   auto t0 = std::chrono::steady_clock::now();
   const int W = spec.width, H = spec.height;
   const style::Style& st = spec.style;
+  lastCpu_ = cpuRasterFor(spec, msaa);
+  if (lastCpu_)
+    return renderOnCpu(spec, spec.camera.projection(static_cast<float>(W) / static_cast<float>(H)) * spec.camera.view(), t0);
   Targets& T = targetsFor(W, H, msaa);
 
   // --- per-frame uniforms and buffers ---
@@ -271,31 +274,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   ColourFrame out;
 
   // --- 1. geometry pass ---
-  const bool cpu = cpuRasterFor(spec, msaa);
-  out.cpuRaster = cpu;
-  lastCpu_ = cpu;
-  if (cpu) {
-    // The triangles into a visibility buffer, shaded once per pixel (core/render).
-    auto c0 = std::chrono::steady_clock::now();
-    rasteriser_.draw(cpuScene_->mesh, vp, W, H, vis_);
-    auto c1 = std::chrono::steady_clock::now();
-    render::ShadeSpec ss{cam, spec.focus, st, spec.componentColours, spec.readAux};
-    shading_->shade(*cpuScene_, vis_, ss, layers_);
-    auto c2 = std::chrono::steady_clock::now();
-    out.rasterMs = std::chrono::duration<double, std::milli>(c1 - c0).count();
-    out.shadeMs = std::chrono::duration<double, std::milli>(c2 - c1).count();
-    cv::Mat colourUp, e2(H, W, CV_32FC2);
-    cv::flip(layers_.sharp, colourUp, 0);
-    for (int y = 0; y < H; ++y) {
-      const float* e = layers_.emphasisTimesCoverage.ptr<float>(H - 1 - y);
-      const cv::Vec4b* c = layers_.sharp.ptr<cv::Vec4b>(H - 1 - y);
-      cv::Vec2f* o = e2.ptr<cv::Vec2f>(y);
-      for (int x = 0; x < W; ++x) o[x] = cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
-    }
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(T.geometry->colour(0).id(), 0, 0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, colourUp.data);
-    glTextureSubImage2D(T.geometry->colour(1).id(), 0, 0, 0, W, H, GL_RG, GL_FLOAT, e2.data);
-  } else {
+  {
     T.geometry->bind();
     T.geometry->drawBuffers({0, 1});
     glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
@@ -419,11 +398,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
     cv::extractChannel(e2, out.emphasisTimesCoverage, 0);
   }
-  if (spec.readAux && cpu) {
-    out.exactEmphasis = layers_.exactEmphasis.clone();
-    out.positions = layers_.positions.clone();
-    out.ids = layers_.ids.clone();
-  } else if (spec.readAux) {
+  if (spec.readAux) {
     if (!T.aux || T.aux->width() != W || T.aux->height() != H)
       T.aux = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_RGBA8, GL_RG32F, GL_RGBA32F, GL_R32UI}, true, 1);
     T.aux->bind();
@@ -445,6 +420,59 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     out.ids = readTexture(T.aux->id(), 3, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, CV_32SC1);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return out;
+}
+
+Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj,
+                                               std::chrono::steady_clock::time_point t0) {
+  const int W = spec.width, H = spec.height;
+  const style::Style& st = spec.style;
+  auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  ColourFrame out;
+  out.cpuRaster = true;
+  // The triangles into a visibility buffer, shaded once per pixel, then the blur pyramid and the
+  // composite: core/render and core/filters, the twins of the GL passes below.
+  auto c0 = std::chrono::steady_clock::now();
+  rasteriser_.draw(cpuScene_->mesh, viewProj, W, H, vis_);
+  auto c1 = std::chrono::steady_clock::now();
+  render::ShadeSpec ss{spec.camera, spec.focus, st, spec.componentColours, spec.readAux};
+  shading_->shade(*cpuScene_, vis_, ss, layers_);
+  auto c2 = std::chrono::steady_clock::now();
+  filters::CompositeOptions co;
+  co.fxaa = spec.fxaa;
+  composite_.run(layers_.sharp, layers_.emphasisTimesCoverage, st, co, out.image);
+  auto c3 = std::chrono::steady_clock::now();
+  out.rasterMs = ms(c0, c1);
+  out.shadeMs = ms(c1, c2);
+  if (spec.timeStages) {
+    out.geometryMs = ms(t0, c2);
+    out.blurMs = composite_.timings().levelsMs;
+    out.compositeMs = ms(c2, c3) - out.blurMs;
+  }
+  out.milliseconds = ms(t0, c3);
+
+  if (spec.readEmphasis) {
+    out.coverage = cv::Mat(H, W, CV_32F);
+    out.emphasis = cv::Mat(H, W, CV_32F);
+    const float weakest = std::min(st.e0, st.e1);
+    for (int y = 0; y < H; ++y) {
+      const cv::Vec4b* c = layers_.sharp.ptr<cv::Vec4b>(y);
+      const float* e = layers_.emphasisTimesCoverage.ptr<float>(y);
+      for (int x = 0; x < W; ++x) {
+        out.coverage.at<float>(y, x) = c[x][3] ? 1.f : 0.f;
+        out.emphasis.at<float>(y, x) = c[x][3] ? std::clamp(e[x], 0.f, 1.f) : weakest;
+      }
+    }
+  }
+  if (spec.readLayers) {
+    layers_.sharp.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);
+    out.emphasisTimesCoverage = layers_.emphasisTimesCoverage.clone();
+  }
+  if (spec.readAux) {
+    out.exactEmphasis = layers_.exactEmphasis.clone();
+    out.positions = layers_.positions.clone();
+    out.ids = layers_.ids.clone();
+  }
   return out;
 }
 

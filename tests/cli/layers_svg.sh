@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # --layers DIR writes lines.png (RGBA over transparent) and colour.png; --lines-svg writes SVG
-# polylines; --emphasis-out writes the float map and its PNG; --line-raster gl and cpu agree.
+# polylines; --emphasis-out writes the float map and its PNG; --line-raster and --colour-raster gl
+# and cpu agree.
 # Checked on the default scene.
 set -u
 SF=$1; WORK=$2
@@ -27,5 +28,15 @@ done
 ng=$(grep -o "<polyline" "$WORK/lines_gl.svg" | wc -l); nc=$(grep -o "<polyline" "$WORK/lines_cpu.svg" | wc -l)
 [ "$ng" -gt 10 ] && [ $(( (ng - nc) * (ng - nc) * 400 )) -le $(( ng * ng )) ] ||
   { echo "FAIL: --line-raster gl drew $ng polylines, cpu $nc (more than 5 % apart)"; fail=1; }
-[ $fail -eq 0 ] && echo "layers, SVG ($n polylines; gl $ng, cpu $nc) and emphasis outputs are complete"
+# --colour-raster: with one sample per pixel the colour pass's geometry runs on GL or the CPU; the
+# lines, depth-tested against either pass's depth, come out the same.
+for r in gl cpu; do
+  "$SF" render -q --size 320x180 --msaa 1 -o "$WORK/colour_$r.png" --lines-svg "$WORK/colour_$r.svg" --colour-raster $r ||
+    { echo "FAIL: --colour-raster $r exited $?"; fail=1; }
+  [ -s "$WORK/colour_$r.png" ] || { echo "FAIL: --colour-raster $r wrote no image"; fail=1; }
+done
+cg=$(grep -o "<polyline" "$WORK/colour_gl.svg" | wc -l); cc=$(grep -o "<polyline" "$WORK/colour_cpu.svg" | wc -l)
+[ "$cg" -gt 10 ] && [ $(( (cg - cc) * (cg - cc) * 400 )) -le $(( cg * cg )) ] ||
+  { echo "FAIL: --colour-raster gl gave $cg polylines, cpu $cc (more than 5 % apart)"; fail=1; }
+[ $fail -eq 0 ] && echo "layers, SVG ($n polylines; line raster gl $ng, cpu $nc; colour raster gl $cg, cpu $cc) and emphasis outputs are complete"
 exit $fail

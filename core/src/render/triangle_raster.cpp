@@ -16,7 +16,7 @@ using ScreenTriangle = TriangleRasteriser::ScreenTriangle;
 
 constexpr int kSubBits = 8;  // sub-pixel precision of the vertex positions (as llvmpipe)
 constexpr double kSub = 1 << kSubBits;
-constexpr int kBandRows = 16;
+constexpr int kBandRows = 32;
 constexpr std::size_t kChunk = 8192;  // triangles binned per task
 // Vertices within +-kGuard * w in x and y need no clipping: their fixed-point window coordinates
 // stay far inside int64 products.
@@ -100,8 +100,8 @@ inline std::int64_t toFixed(float v) {
 // float depth buffer).
 inline double depthStep(float z) {
   if (!(z > 0.f)) return 0.0;
-  const int e = static_cast<int>((std::bit_cast<std::uint32_t>(z) >> 23) & 0xff) - 127;
-  return std::ldexp(1.0, e - 23);
+  const int biased = static_cast<int>((std::bit_cast<std::uint32_t>(z) >> 23) & 0xff) - 23;  // e - 23, biased
+  return biased > 0 ? static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(biased) << 23)) : 0.0;
 }
 
 // Draws one triangle's rows [rowLo, rowHi] (one band): edge functions in fixed point with a

@@ -10,6 +10,7 @@
 // llvmpipe's general pipeline; the GL pass stays the path on a GPU, for MSAA and for textures.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -18,6 +19,7 @@
 #include <opencv2/core.hpp>
 
 #include "sf/base/result.h"
+#include "sf/filters/colour_composite.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/raster.h"
 #include "sf/render/shade_layers.h"
@@ -98,6 +100,8 @@ class ColourRenderer {
   Result<const Program*> sceneProgram(const std::string& defines);
 
   bool cpuRasterFor(const ColourFrameSpec& spec, int msaa) const;
+  Result<ColourFrame> renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj,
+                                  std::chrono::steady_clock::time_point t0);
 
   std::unique_ptr<GpuScene> gpu_;
   // The CPU geometry pass: the mesh and components (a copy: the caller's scene may go), what
@@ -107,6 +111,7 @@ class ColourRenderer {
   render::TriangleRasteriser rasteriser_;
   render::VisibilityBuffer vis_;
   render::ShadedLayers layers_;
+  filters::ColourComposite composite_;
   bool software_ = false, lastCpu_ = false;
   std::unique_ptr<Program> down_, blur_;
   std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
