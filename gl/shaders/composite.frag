@@ -42,7 +42,9 @@ vec4 textureBSpline(sampler2D tex, vec2 uv) {
   vec2 w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0;
   vec2 w3 = f3 / 6.0;
   vec2 g0 = w0 + w1, g1 = w2 + w3;
-  vec2 h0 = (w1 / g0) - 0.5 + (floor(p) + 0.5), h1 = (w3 / g1) + 1.5 + (floor(p) + 0.5);
+  // The two bilinear fetches, in texel units with centres at k + 0.5: texels floor(p) - 1 and
+  // floor(p) blended by w1 / g0, texels floor(p) + 1 and floor(p) + 2 by w3 / g1.
+  vec2 h0 = (w1 / g0) - 1.0 + (floor(p) + 0.5), h1 = (w3 / g1) + 1.0 + (floor(p) + 0.5);
   h0 /= size;
   h1 /= size;
   return g0.y * (g0.x * texture(tex, vec2(h0.x, h0.y)) + g1.x * texture(tex, vec2(h1.x, h0.y))) +

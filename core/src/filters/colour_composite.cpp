@@ -522,14 +522,12 @@ Taps identityTaps(int size, float scale) {
   return t;
 }
 
-// composite.frag's textureBSpline, as written: 4 bilinear fetches (Sigg & Hadwiger) at
-//   h0 = floor(p) + w1 / g0,  h1 = floor(p) + 2 + w3 / g1   (in texels, uv * size; p = uv * size -
-//   0.5)
-// weighted g0 = w0 + w1, g1 = w2 + w3. Those positions sit half a texel above the textbook ones
-// (floor(p) - 0.5 + w1 / g0, floor(p) + 1.5 + w3 / g1), so GL's upsample is the B-spline shifted
-// by +0.5 texel along GL's u and v (right, and up = toward row 0 here) and slightly wider; this
-// replicates it, clamp-to-edge included. The fetches are float bilinears (llvmpipe rounds each to
-// 8 bits; within one step of this). `mirrored`: the axis runs opposite to GL's (image rows).
+// composite.frag's textureBSpline: the cubic B-spline from 4 bilinear fetches (Sigg & Hadwiger)
+// at h0 = floor(p) - 0.5 + w1 / g0 and h1 = floor(p) + 1.5 + w3 / g1 (in uv * size; p = uv * size
+// - 0.5), weighted g0 = w0 + w1, g1 = w2 + w3; clamp-to-edge. (Both sides once placed the fetches
+// half a texel further along u and v, shifting level 1 by a pixel at 720 lines.) The fetches are
+// float bilinears (llvmpipe rounds each to 8 bits; within one step of this). `mirrored`: the axis
+// runs opposite to GL's (image rows).
 Taps glBsplineTaps(int dst, int src, bool mirrored) {
   Taps t;
   t.n = 4;
@@ -542,7 +540,7 @@ Taps glBsplineTaps(int dst, int src, bool mirrored) {
     const double w0 = (1.0 - 3.0 * f + 3.0 * f2 - f3) / 6.0, w1 = (4.0 - 6.0 * f2 + 3.0 * f3) / 6.0;
     const double w2 = (1.0 + 3.0 * f + 3.0 * f2 - 3.0 * f3) / 6.0, w3 = f3 / 6.0;
     const double g[2] = {w0 + w1, w2 + w3};
-    const double h[2] = {(w1 / g[0]) - 0.5 + (fl + 0.5), (w3 / g[1]) + 1.5 + (fl + 0.5)};
+    const double h[2] = {(w1 / g[0]) - 1.0 + (fl + 0.5), (w3 / g[1]) + 1.0 + (fl + 0.5)};
     for (int k = 0; k < 2; ++k) {
       const double q = h[k] - 0.5, q0 = std::floor(q), a = q - q0;  // the bilinear fetch at h
       const int taps[2] = {static_cast<int>(q0), static_cast<int>(q0) + 1};
