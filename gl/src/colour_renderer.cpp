@@ -11,24 +11,17 @@
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/gpu_scene.h"
 #include "sf/gl/shader.h"
+#include "sf/filters/blur_levels.h"
 #include "sf/render/lighting.h"
 #include "sf/style/paper.h"
 
 namespace sf::gl {
 
 namespace {
-constexpr float kReferenceHeight = 720.f;   // pixel-sized parameters are defined at 720 lines
-constexpr float kMaxBlurPx = 8.f;           // the radius of the most blurred level
-constexpr int kLevels = 3;                  // blurred levels beside the sharp one
+constexpr int kLevels = filters::kBlurLevels;  // blurred levels beside the sharp one
 
-// A transfer function as common.glsl's transferFn takes it: (scale, offset, atLo, atHi) with
-// outputs multiplied by outScale. lo >= hi is a step at hi (Transfer's rule); the steep ramp
-// below hi is 1e-5 wide, far under one 8-bit step of E.
-glm::vec4 tf(const Transfer& t, float outScale = 1.f) {
-  const float scale = t.hi > t.lo ? 1.f / (t.hi - t.lo) : 1e5f;
-  const float offset = t.hi > t.lo ? -t.lo * scale : 1.f - t.hi * scale;
-  return {scale, offset, t.atLo * outScale, t.atHi * outScale};
-}
+// A transfer function as common.glsl's transferFn takes it (filters::transferCoeffs).
+glm::vec4 tf(const filters::TransferCoeffs& c) { return {c.scale, c.offset, c.atLo, c.atHi}; }
 
 cv::Mat readTexture(GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type, int cvType) {
   cv::Mat m(h, w, cvType);
@@ -121,12 +114,11 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   t.msaa = msaa;
   t.geometry = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, true, msaa);
   t.resolved = msaa > 1 ? std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, false, 1) : nullptr;
-  // Each blur level lives at the coarsest resolution (full, 1/2, 1/4) whose upsampling blur
-  // (a cubic B-spline: sigma 0.577 texels) stays below the level's sigma: a blurred image holds no
-  // detail above its cut-off, and llvmpipe pays per texel. 8-bit storage: the levels are blended
-  // and quantised to 8 bits at the end anyway.
+  // The levels as filters::planBlurLevels lays them out (the CPU composite builds the same):
+  // each at the coarsest resolution (full, 1/2, 1/4) whose upsampling blur stays below its sigma —
+  // a blurred image holds no detail above its cut-off, and llvmpipe pays per texel. 8-bit
+  // storage: the levels are blended and quantised to 8 bits at the end anyway.
   const std::vector<GLenum> fmt{GL_RGBA8, GL_RG8};
-  const float scale = static_cast<float>(h) / kReferenceHeight;
   auto sizeAt = [&](int f) { return std::pair<int, int>(std::max(1, (w + f - 1) / f), std::max(1, (h + f - 1) / f)); };
   for (int i = 1; i <= 2; ++i) {
     auto [sw, sh] = sizeAt(1 << i);
@@ -134,14 +126,11 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
     t.scratch[i] = std::make_unique<Framebuffer>(sw, sh, fmt, false, 1);
   }
   t.scratch[0] = std::make_unique<Framebuffer>(w, h, fmt, false, 1);
+  const filters::BlurLevelPlan plan = filters::planBlurLevels(h);
   for (int k = 1; k <= kLevels; ++k) {
-    float sigma = static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f;
-    int f = 4;
-    while (f > 1 && 0.577f * static_cast<float>(f) > 0.9f * sigma) f /= 2;
-    if (k > 1) f = std::max(f, t.factor[k - 1]);
-    t.factor[k] = f;
-    t.cubic[k] = f > 1 && k == 1;
-    auto [lw, lh] = sizeAt(f);
+    t.factor[k] = plan.level[k].factor;
+    t.cubic[k] = plan.level[k].cubic;
+    auto [lw, lh] = sizeAt(t.factor[k]);
     t.level[k] = std::make_unique<Framebuffer>(lw, lh, fmt, false, 1);
   }
   t.output = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8}, false, 1);
@@ -292,91 +281,92 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   }
   lap(out.geometryMs);
 
-  // --- 2. blur pyramid (half resolution) ---
-  glDisable(GL_DEPTH_TEST);
-  glBindVertexArray(emptyVao_);
-  const float scale = static_cast<float>(H) / kReferenceHeight;
-  const bool blurs = st.blur.atLo > 0.f || st.blur.atHi > 0.f;
-  auto pass = [&](const Program& p, const Framebuffer& dst, GLuint c, GLuint e) {
-    dst.bind();
-    p.use();
-    glBindTextureUnit(0, c);
-    glBindTextureUnit(1, e);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  };
-  if (blurs) {
-    // Sigma of level k in full-res px: radius k * 8/3 at 720 lines, sigma = radius / 2. Variance
-    // bookkeeping in full-res px: a 2x2 box downsample at factor f adds sigma f/4 (half a source
-    // texel); the composite's B-spline upsample of a level at factor f > 1 adds 0.577 f. Each level
-    // blurs its source by the missing variance so that, after its upsample, it totals the target.
-    auto sigmaFull = [&](int k) { return static_cast<float>(k) * kMaxBlurPx / kLevels * scale * 0.5f; };
-    auto missing = [](float want, float have) { return std::sqrt(std::max(want * want - have * have, 0.f)); };
-    auto log2i = [](int factor) { return factor == 4 ? 2 : factor == 2 ? 1 : 0; };
-    const Framebuffer* src = sharp;
-    int srcFactor = 1;
-    float have = 0.f;
-    for (int k = 1; k <= kLevels; ++k) {
-      const int f = T.factor[k];
-      while (srcFactor < f) {
-        const Framebuffer& dst = *T.down[log2i(srcFactor * 2)];
-        pass(*down_, dst, src->colour(0).id(), src->colour(1).id());
-        have = std::sqrt(have * have + 0.25f * static_cast<float>(srcFactor * srcFactor));
-        src = &dst;
-        srcFactor *= 2;
-      }
-      // Upsampling blur: B-spline sigma 0.577 texels, bilinear (tent) 0.408 texels.
-      const float bs = f == 1 ? 0.f : (T.cubic[k] ? 0.577f : 0.408f) * static_cast<float>(f);
-      const float pre = std::sqrt(std::max(sigmaFull(k) * sigmaFull(k) - bs * bs, have * have));
-      if (pre <= have + 1e-3f && src != sharp) {  // nothing left to add
-        T.levelSource[k] = src;
-        continue;
-      }
-      const float sigmaTexels = missing(pre, have) / static_cast<float>(f);
-      if (sigmaTexels < 0.35f && src != sharp) {
-        // The downsample already holds (nearly) this level's blur: use it as the level.
-        T.levelSource[k] = src;
-        continue;
-      }
-      const Framebuffer& tmp = *T.scratch[log2i(f)];
-      blur_->set("uSigma", std::max(sigmaTexels, 0.3f));
-      blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src->width()), 0.f));
-      pass(*blur_, tmp, src->colour(0).id(), src->colour(1).id());
-      blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src->height())));
-      pass(*blur_, *T.level[k], tmp.colour(0).id(), tmp.colour(1).id());
-      have = std::max(pre, have);
-      src = T.level[k].get();
-      T.levelSource[k] = src;
+  // On a software GL the blur pyramid and composite run on the CPU (filters::ColourComposite, the
+  // same algorithm) from the read-back layers, unless GL was asked for throughout.
+  const bool cpuComposite = spec.raster == Raster::Cpu || (spec.raster == Raster::Auto && software_);
+  out.cpuComposite = cpuComposite;
+  if (cpuComposite) {
+    cv::Mat rgba8 = readTexture(sharp->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
+    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
+    lap(out.readbackMs);
+    filters::CompositeOptions co;
+    co.fxaa = spec.fxaa && msaa == 1;
+    composite_.run(rgba8, e2, st, co, out.image);
+    if (spec.timeStages) {
+      out.blurMs = composite_.timings().levelsMs;
+      out.compositeMs = composite_.timings().totalMs - out.blurMs;
     }
+  } else {
+
+    // --- 2. blur pyramid (half resolution) ---
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(emptyVao_);
+    const bool blurs = filters::styleBlurs(st.blur);
+    auto pass = [&](const Program& p, const Framebuffer& dst, GLuint c, GLuint e) {
+      dst.bind();
+      p.use();
+      glBindTextureUnit(0, c);
+      glBindTextureUnit(1, e);
+      glDrawArrays(GL_TRIANGLES, 0, 3);
+    };
+    if (blurs) {
+      // filters::planBlurLevels: per level, the 2x2 downsamples before it and the separable
+      // Gaussian (the variance still missing) that makes it, or none where a downsample already
+      // holds its blur.
+      const filters::BlurLevelPlan plan = filters::planBlurLevels(H);
+      auto log2i = [](int factor) { return factor == 4 ? 2 : factor == 2 ? 1 : 0; };
+      const Framebuffer* src = sharp;
+      int srcFactor = 1;
+      for (int k = 1; k <= kLevels; ++k) {
+        const filters::BlurLevel& L = plan.level[k];
+        for (int d = 0; d < L.downsamples; ++d) {
+          const Framebuffer& dst = *T.down[log2i(srcFactor * 2)];
+          pass(*down_, dst, src->colour(0).id(), src->colour(1).id());
+          src = &dst;
+          srcFactor *= 2;
+        }
+        if (L.sigmaTexels > 0.f) {
+          const Framebuffer& tmp = *T.scratch[log2i(L.factor)];
+          blur_->set("uSigma", L.sigmaTexels);
+          blur_->set("uDirection", glm::vec2(1.f / static_cast<float>(src->width()), 0.f));
+          pass(*blur_, tmp, src->colour(0).id(), src->colour(1).id());
+          blur_->set("uDirection", glm::vec2(0.f, 1.f / static_cast<float>(src->height())));
+          pass(*blur_, *T.level[k], tmp.colour(0).id(), tmp.colour(1).id());
+          src = T.level[k].get();
+        }
+        T.levelSource[k] = src;
+      }
+    }
+    lap(out.blurMs);
+
+    // --- 3. composite ---
+    GLuint paper = paperTexture(st.paperTexture);
+    SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.cubic));
+    const Program& cp = *composite;
+    cp.set("uDesaturation", tf(filters::transferCoeffs(st.desaturation)));
+    cp.set("uFade", tf(filters::transferCoeffs(st.fade)));
+    // Blur as a position in the pyramid: radius (px at 720 lines) / the radius step between levels.
+    cp.set("uBlurLevel", tf(filters::blurLevelCoeffs(st.blur)));
+    cp.set("uBackground", st.background);
+    cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
+    cp.set("uWeakestE", std::min(st.e0, st.e1));
+    cp.set("uPaperOpacity", st.paperOpacity);
+    const float tile = filters::paperTilePx(H, st.paperScale);
+    cp.set("uPaperScale", glm::vec2(1.f / tile, 1.f / tile));
+    T.output->bind();
+    cp.use();
+    glBindTextureUnit(0, sharp->colour(0).id());
+    for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.levelSource[k]->colour(0).id() : sharp->colour(0).id());
+    glBindTextureUnit(4, sharp->colour(1).id());
+    glBindTextureUnit(5, blurs ? T.levelSource[kLevels]->colour(1).id() : sharp->colour(1).id());
+    if (paper) glBindTextureUnit(6, paper);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    lap(out.compositeMs);
+
+    cv::Mat rgba = readTexture(T.output->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
+    cv::cvtColor(rgba, out.image, cv::COLOR_RGBA2BGR);
+    lap(out.readbackMs);
   }
-  lap(out.blurMs);
-
-  // --- 3. composite ---
-  GLuint paper = paperTexture(st.paperTexture);
-  SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.cubic));
-  const Program& cp = *composite;
-  cp.set("uDesaturation", tf(st.desaturation));
-  cp.set("uFade", tf(st.fade));
-  // Blur as a position in the pyramid: radius (px at 720 lines) / the radius step between levels.
-  cp.set("uBlurLevel", tf(st.blur, static_cast<float>(kLevels) / kMaxBlurPx));
-  cp.set("uBackground", st.background);
-  cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
-  cp.set("uWeakestE", std::min(st.e0, st.e1));
-  cp.set("uPaperOpacity", st.paperOpacity);
-  float tile = 512.f * st.paperScale * scale;
-  cp.set("uPaperScale", glm::vec2(1.f / tile, 1.f / tile));
-  T.output->bind();
-  cp.use();
-  glBindTextureUnit(0, sharp->colour(0).id());
-  for (int k = 1; k <= kLevels; ++k) glBindTextureUnit(static_cast<GLuint>(k), blurs ? T.levelSource[k]->colour(0).id() : sharp->colour(0).id());
-  glBindTextureUnit(4, sharp->colour(1).id());
-  glBindTextureUnit(5, blurs ? T.levelSource[kLevels]->colour(1).id() : sharp->colour(1).id());
-  if (paper) glBindTextureUnit(6, paper);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  lap(out.compositeMs);
-
-  cv::Mat rgba = readTexture(T.output->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
-  cv::cvtColor(rgba, out.image, cv::COLOR_RGBA2BGR);
-  lap(out.readbackMs);
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   if (spec.readEmphasis) {
@@ -429,7 +419,7 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   const style::Style& st = spec.style;
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   ColourFrame out;
-  out.cpuRaster = true;
+  out.cpuRaster = out.cpuComposite = true;
   // The triangles into a visibility buffer, shaded once per pixel, then the blur pyramid and the
   // composite: core/render and core/filters, the twins of the GL passes below.
   auto c0 = std::chrono::steady_clock::now();

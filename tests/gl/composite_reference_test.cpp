@@ -38,6 +38,7 @@ class CompositeReference : public test::GlTest {
     spec.style = st;
     spec.style.paperTexture = "none";
     spec.msaa = 4;  // real coverage at silhouettes
+    spec.raster = gl::Raster::Gl;  // the GL composite (the CPU one has its own agreement test)
     spec.readLayers = true;
     auto fr = renderer().render(spec);
     EXPECT_TRUE(fr.ok());

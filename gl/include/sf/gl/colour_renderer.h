@@ -50,7 +50,8 @@ struct ColourFrameSpec {
   bool readLayers = false;    // fill sharpPremultiplied + emphasisTimesCoverage (the composite's inputs)
   bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
   // Where the geometry pass rasterises. The CPU needs msaa == 1 and an untextured scene; where it
-  // cannot, the GL pass runs (ColourFrame::cpuRaster says which did).
+  // cannot, the GL pass runs (ColourFrame::cpuRaster says which did). The blur pyramid and
+  // composite follow: on the CPU for Cpu, and for Auto on a software GL; on GL for Gl.
   Raster raster = Raster::Auto;
 };
 
@@ -63,7 +64,8 @@ struct ColourFrame {
   cv::Mat exactEmphasis;  // CV_32F, aux pass: E at pixel centres, NaN on the background
   cv::Mat positions;      // CV_32FC3, aux pass: world position at pixel centres
   cv::Mat ids;            // CV_32S, aux pass: component + 1, 0 on the background
-  bool cpuRaster = false;   // the geometry pass ran on the CPU (ColourFrameSpec::raster)
+  bool cpuRaster = false;     // the geometry pass ran on the CPU (ColourFrameSpec::raster)
+  bool cpuComposite = false;  // the blur pyramid and composite did (always with cpuRaster)
   double milliseconds = 0;  // the whole colour pass including read-back, glFinish'ed
   // Stage times (filled when ColourFrameSpec::timeStages; each stage ends with glFinish).
   double geometryMs = 0, blurMs = 0, compositeMs = 0, readbackMs = 0;
