@@ -11,17 +11,8 @@
 using namespace sf;
 
 namespace {
-struct Diff {
-  double mean = 0, p99 = 0, max = 0;
-};
-Diff diffOf(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  d = d.reshape(1);
-  std::vector<uchar> v(d.begin<uchar>(), d.end<uchar>());
-  std::sort(v.begin(), v.end());
-  return {cv::mean(d)[0], static_cast<double>(v[v.size() * 99 / 100]), static_cast<double>(v.back())};
-}
+using Diff = test::ImageDiff;
+Diff diffOf(const cv::Mat& a, const cv::Mat& b) { return test::imageDiff(a, b); }
 
 class CompositeReference : public test::GlTest {
  protected:

@@ -5,6 +5,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <vector>
+
 namespace sf::test {
 namespace fs = std::filesystem;
 
@@ -42,6 +45,17 @@ fs::path dumpImages(const std::string& name, const cv::Mat& actual, const cv::Ma
     cv::imwrite((dir / "diff.png").string(), d * 4);
   }
   return dir;
+}
+
+ImageDiff imageDiff(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  d = d.reshape(1);
+  std::vector<uchar> v(d.begin<uchar>(), d.end<uchar>());
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return {};
+  return {cv::mean(d)[0], static_cast<double>(v[v.size() * 99 / 100]), static_cast<double>(v[v.size() * 999 / 1000]),
+          static_cast<double>(v.back())};
 }
 
 }  // namespace sf::test

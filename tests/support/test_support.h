@@ -20,6 +20,12 @@ std::filesystem::path outputDir();
 std::filesystem::path dumpImages(const std::string& name, const cv::Mat& actual,
                                  const cv::Mat& expected = cv::Mat());
 
+// Per-channel absolute differences of two 8-bit images of one size, in 8-bit steps.
+struct ImageDiff {
+  double mean = 0, p99 = 0, p999 = 0, max = 0;
+};
+ImageDiff imageDiff(const cv::Mat& a, const cv::Mat& b);
+
 }  // namespace sf::test
 
 // Skips the test, with a message naming what is missing, when a ../shared asset is absent.
