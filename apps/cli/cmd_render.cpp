@@ -302,8 +302,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "the GPU otherwise), gl, cpu")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_option("--colour-raster", a->colourRaster,
-                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL with --msaa 1 and an "
-                  "untextured model, where it is faster; the GPU otherwise), gl, cpu (falls back to gl for MSAA or textures)")
+                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL with --msaa 1, "
+                  "where it is faster; the GPU otherwise), gl, cpu (falls back to gl for MSAA)")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");

@@ -87,13 +87,14 @@ void ColourRenderer::setScene(const scene::Scene& s) {
   cpuScene_->mesh = s.mesh;
   cpuScene_->components = s.components;
   cpuScene_->bounds = s.bounds;
+  cpuScene_->textures = s.textures;
   shading_ = std::make_unique<render::SceneShading>(*cpuScene_);
   lastCpu_ = false;
 }
 
 bool ColourRenderer::cpuRasterFor(const ColourFrameSpec& spec, int msaa) const {
   if (spec.raster == Raster::Gl || (spec.raster == Raster::Auto && !software_)) return false;
-  return msaa == 1 && shading_ && !shading_->textured();
+  return msaa == 1 && shading_;
 }
 
 Result<const Program*> ColourRenderer::sceneProgram(const std::string& defines) {

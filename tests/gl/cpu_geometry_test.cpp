@@ -10,6 +10,7 @@
 #include "gl_fixture.h"
 #include "sf/focus/focus.h"
 #include "sf/scene/camera.h"
+#include "sf/scene/primitives.h"
 #include "test_support.h"
 
 using namespace sf;
@@ -144,4 +145,74 @@ TEST_F(CpuDepth, IsTheGlPassDepthTheLineRendererReuses) {
   // The line renderer's depth tolerances are relative (1e-3 of view depth, far above this).
   std::printf("CPU vs GL window depth: worst %.2e over %d pixels\n", worst, compared);
   EXPECT_LT(worst, 1e-4);
+}
+
+namespace {
+// A ground grid and a box, both textured with a smooth 64x64 pattern (stripes, a gradient and a
+// soft checker), planar-mapped so that the ground recedes through several mip levels.
+scene::Scene texturedScene() {
+  scene::Scene s;
+  scene::addGrid(s, {0.f, 0.f, 0.f}, {10.f, 0.f, 10.f}, 8, 8, "ground");
+  scene::addBox(s, {3.f, 0.f, 3.f}, {6.f, 2.f, 6.f}, "box", glm::vec3(0.8f));
+  s.mesh.uvs.resize(s.mesh.positions.size());
+  for (std::size_t i = 0; i < s.mesh.positions.size(); ++i) {
+    const glm::vec3 p = s.mesh.positions[i];
+    s.mesh.uvs[i] = glm::vec2(p.x * 0.4f, p.z * 0.4f + p.y * 0.3f);
+  }
+  scene::Texture t;
+  t.name = "pattern";
+  t.width = t.height = 64;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float stripes = 0.5f + 0.4f * std::sin(6.2831853f * static_cast<float>(x) / 16.f);
+      const float checker = 0.5f + 0.35f * std::sin(6.2831853f * static_cast<float>(x) / 32.f) * std::sin(6.2831853f * static_cast<float>(y) / 32.f);
+      t.rgba.push_back(static_cast<std::uint8_t>(255.f * stripes));
+      t.rgba.push_back(static_cast<std::uint8_t>(60 + 3 * y));
+      t.rgba.push_back(static_cast<std::uint8_t>(255.f * checker));
+      t.rgba.push_back(255);
+    }
+  s.textures.push_back(std::move(t));
+  for (auto& c : s.components) c.textureIndex = 0;
+  scene::finalizeScene(s);
+  return s;
+}
+}  // namespace
+
+class CpuTextures : public test::GlTest {};
+
+TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
+  scene::Scene s = texturedScene();
+  const int W = 400, H = 240;
+  scene::FramingOptions fo;
+  fo.elevationDeg = 18.f;  // grazing: the far ground samples coarse mip levels
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H, fo);
+  renderer().setScene(s);
+  auto spec = specFor(s, cam, W, H);
+  spec.fxaa = false;
+  spec.style.blur = Transfer(0.f, 1.f, 0.f, 0.f);
+  spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.f);
+  spec.style.fade = Transfer(0.f, 1.f, 0.f, 0.f);
+  spec.raster = gl::Raster::Gl;
+  auto g = renderer().render(spec);
+  spec.raster = gl::Raster::Cpu;
+  auto p = renderer().render(spec);
+  ASSERT_TRUE(g.ok() && p.ok());
+  ASSERT_TRUE(p->cpuRaster);
+  const test::ImageDiff d = test::imageDiff(g->image, p->image);
+  const double off8 = fractionAbove(g->image, p->image, 8);
+  std::printf("textured: mean |d| %.3f, p99 %.0f, max %.0f, %.3f%% of values off by > 8\n", d.mean, d.p99, d.max, 100 * off8);
+  // Mip selection differs slightly (GL takes derivatives per 2x2 quad; measured mean 0.10, p99 2,
+  // max 4 steps).
+  EXPECT_LT(d.mean, 0.5);
+  EXPECT_LE(d.p99, 3.0);
+  EXPECT_LE(d.max, 12.0);
+  EXPECT_LT(off8, 0.001);
+  if (HasFailure()) test::dumpImages("textured", p->image, g->image);
+  // The texture is really applied: without it the image is far from GL's.
+  scene::Scene plain = s;
+  for (auto& c : plain.components) c.textureIndex = -1;
+  renderer().setScene(plain);
+  auto u = renderer().render(spec);
+  ASSERT_TRUE(u.ok());
+  EXPECT_GT(test::imageDiff(g->image, u->image).mean, 5.0) << "the texture should change the image";
 }

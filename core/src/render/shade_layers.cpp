@@ -23,6 +23,8 @@ SceneShading::SceneShading(const scene::Scene& s) {
     }
   });
   for (const auto& c : s.components) textured_ |= c.textureIndex >= 0 && c.indexCount > 0;
+  textures_.reserve(s.textures.size());
+  for (const auto& t : s.textures) textures_.emplace_back(t);
 }
 
 void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out) const {
@@ -51,7 +53,8 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
   const glm::vec3 dy = -up * (tanY * 2.f / static_cast<float>(H));
   const glm::vec3 d00 = fwd - right * tanX + up * tanY;  // the ray at pixel coordinates (0, 0)
   const bool flat = st.flatShading;
-  const bool needPoint = !flat || spec.aux || ff.model == focus::FocusModel::FocalPlane || ff.model == focus::FocusModel::Point3D;
+  const bool hasUvs = m.uvs.size() == m.positions.size();
+  const bool needPoint = !flat || spec.aux || textured_ || ff.model == focus::FocusModel::FocalPlane || ff.model == focus::FocusModel::Point3D;
   const std::size_t ncomp = spec.componentColours.size();
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
@@ -80,32 +83,49 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
         const std::uint32_t comp = m.componentOfVertex[i2];  // the provoking vertex, as GL's flat varyings
         const glm::vec3& n = faceNormal_[t];
         const float cx = static_cast<float>(x) + 0.5f;
-        glm::vec3 p = m.positions[i2];
-        if (needPoint) {
-          // The pixel's point: its view ray met with the triangle's plane.
-          const glm::vec3 d = d00 + dx * cx + dy * cy;
+        const glm::vec3 &a = m.positions[i0], &b = m.positions[i1], &c = m.positions[i2];
+        // The point of the triangle's plane on the view ray through window point (px, py).
+        auto pointAt = [&](float px, float py, const glm::vec3& fallback) {
+          const glm::vec3 d = d00 + dx * px + dy * py;
           const float denom = glm::dot(d, n);
-          if (std::abs(denom) > 1e-12f) p = cam.eye + d * (glm::dot(m.positions[i0] - cam.eye, n) / denom);
-        }
+          return std::abs(denom) > 1e-12f ? cam.eye + d * (glm::dot(a - cam.eye, n) / denom) : fallback;
+        };
+        // Barycentric weights of a point of the plane (GL's perspective-correct interpolation).
+        const float area = glm::dot(glm::cross(b - a, c - a), n);
+        auto weightsAt = [&](const glm::vec3& q) {
+          if (!(std::abs(area) > 0.f)) return glm::vec3(1.f / 3.f);
+          const float wa = glm::dot(glm::cross(b - q, c - q), n) / area, wb = glm::dot(glm::cross(c - q, a - q), n) / area;
+          return glm::vec3(wa, wb, 1.f - wa - wb);
+        };
+        const glm::vec3 p = needPoint ? pointAt(cx, cy, c) : c;
         const glm::vec3 base = comp < ncomp ? spec.componentColours[comp] : glm::vec3(0.8f);
         float light;
         if (flat) {
-          light = lightOf(L, n, m.positions[i2]);  // the face lit once, at its provoking vertex
+          light = lightOf(L, n, c);  // the face lit once, at its provoking vertex
         } else {
-          // Barycentric weights of p for the interpolated vertex normal.
-          const glm::vec3 a = m.positions[i0], b = m.positions[i1], c = m.positions[i2];
-          const float area = glm::dot(glm::cross(b - a, c - a), n);
-          glm::vec3 w(1.f / 3.f);
-          if (std::abs(area) > 0.f) {
-            w.x = glm::dot(glm::cross(b - p, c - p), n) / area;
-            w.y = glm::dot(glm::cross(c - p, a - p), n) / area;
-            w.z = 1.f - w.x - w.y;
-          }
+          const glm::vec3 w = weightsAt(p);
           const glm::vec3 ns = w.x * m.normals[i0] + w.y * m.normals[i1] + w.z * m.normals[i2];
           const float len = glm::length(ns);
           light = lightOf(L, len > 0.f ? ns / len : n, p);
         }
-        const glm::vec3 lit = glm::clamp(base * light, 0.f, 1.f);
+        glm::vec3 texel(1.f);
+        const int texture = comp < s.components.size() ? s.components[comp].textureIndex : -1;
+        if (texture >= 0 && static_cast<std::size_t>(texture) < textures_.size()) {
+          // uv at the pixel and one pixel right and down on the same plane: the derivatives GL
+          // takes across its 2x2 quads, for the level of detail.
+          const TexturePyramid& tex = textures_[static_cast<std::size_t>(texture)];
+          auto uvAt = [&](const glm::vec3& q) {
+            if (!hasUvs) return glm::vec2(0.f);
+            const glm::vec3 w = weightsAt(q);
+            return w.x * m.uvs[i0] + w.y * m.uvs[i1] + w.z * m.uvs[i2];
+          };
+          const glm::vec2 uv = uvAt(p);
+          const glm::vec2 size(static_cast<float>(tex.width()), static_cast<float>(tex.height()));
+          const glm::vec2 ddx = (uvAt(pointAt(cx + 1.f, cy, p)) - uv) * size, ddy = (uvAt(pointAt(cx, cy + 1.f, p)) - uv) * size;
+          const float rho = std::max(glm::length(ddx), glm::length(ddy));
+          texel = tex.sample(uv, rho > 0.f ? std::log2(rho) : 0.f);
+        }
+        const glm::vec3 lit = glm::clamp(base * light * texel, 0.f, 1.f);
         rgba[x] = cv::Vec4b(static_cast<uchar>(lit.r * 255.f + 0.5f), static_cast<uchar>(lit.g * 255.f + 0.5f),
                             static_cast<uchar>(lit.b * 255.f + 0.5f), 255);
         const float E = focus::emphasis(focus::focusValue(ff, p, glm::vec2(cx, cy), comp), ep);

@@ -3,8 +3,8 @@
 // The CPU twin of gl/shaders/scene.vert + scene_colour.frag: flat faces lit from their face normal
 // at the provoking (last) vertex, smooth ones from the interpolated normal; E from the focus
 // model at the pixel's world point (the view ray met with the triangle's plane, which is what
-// GL's perspective-correct interpolation gives at the pixel centre). Untextured scenes only: a
-// textured component needs GL's filtered texture look-ups (gl/ColourRenderer falls back to GL).
+// GL's perspective-correct interpolation gives at the pixel centre); diffuse textures sampled as
+// GL does (render/texture_pyramid.h), the level of detail from the uv one pixel right and down.
 #pragma once
 
 #include <vector>
@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "sf/focus/focus.h"
+#include "sf/render/texture_pyramid.h"
 #include "sf/render/triangle_raster.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
@@ -46,6 +47,7 @@ class SceneShading {
 
  private:
   std::vector<glm::vec3> faceNormal_;  // per triangle: unit normal (the vertex normal if degenerate)
+  std::vector<TexturePyramid> textures_;  // one per scene texture
   bool textured_ = false;
 };
 

@@ -7,7 +7,7 @@
 // ids (for tests, picking a focus at a pixel, and the CPU reference comparison).
 // On a software GL the geometry pass runs on the CPU instead (ColourFrameSpec::raster): the
 // triangles into a visibility buffer, then shaded once per pixel (core/render), 3-5x faster than
-// llvmpipe's general pipeline; the GL pass stays the path on a GPU, for MSAA and for textures.
+// llvmpipe's general pipeline; the GL pass stays the path on a GPU and for MSAA.
 #pragma once
 
 #include <chrono>
@@ -49,8 +49,7 @@ struct ColourFrameSpec {
   bool readAux = false;       // fill positions, ids and exactEmphasis (extra 1-sample pass)
   bool readLayers = false;    // fill sharpPremultiplied + emphasisTimesCoverage (the composite's inputs)
   bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
-  // Where the geometry pass rasterises. The CPU needs msaa == 1 and an untextured scene; where it
-  // cannot, the GL pass runs (ColourFrame::cpuRaster says which did). The blur pyramid and
+  // Where the geometry pass rasterises. The CPU needs msaa == 1; with MSAA the GL pass runs (ColourFrame::cpuRaster says which did). The blur pyramid and
   // composite follow: on the CPU for Cpu, and for Auto on a software GL; on GL for Gl.
   Raster raster = Raster::Auto;
 };
