@@ -26,9 +26,11 @@ constexpr std::uint32_t kClippedBit = 0x80000000u;
 enum : std::uint8_t {
   kLeft = 1, kRight = 2, kBelow = 4, kAbove = 8, kNear = 16, kFar = 32,  // outside the frustum
   kGuardBand = 64,                                                       // outside the guard band
+  kInvalid = 128,                                                        // not a finite point
 };
 
 std::uint8_t outcodeOf(const glm::vec4& c) {
+  if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w))) return kInvalid;
   std::uint8_t o = 0;
   if (c.x < -c.w) o |= kLeft;
   if (c.x > c.w) o |= kRight;
@@ -257,7 +259,7 @@ void TriangleRasteriser::draw(const scene::Mesh& mesh, const glm::mat4& viewProj
     for (std::size_t k = c * kChunk; k < end; ++k) {
       const std::uint32_t i0 = mesh.indices[3 * k], i1 = mesh.indices[3 * k + 1], i2 = mesh.indices[3 * k + 2];
       const std::uint8_t o0 = outcode_[i0], o1 = outcode_[i1], o2 = outcode_[i2];
-      if (o0 & o1 & o2 & 0x3f) continue;  // wholly outside one side of the frustum
+      if ((o0 & o1 & o2 & 0x3f) || ((o0 | o1 | o2) & kInvalid)) continue;  // wholly outside one side, or not finite
       if ((o0 | o1 | o2) & (kNear | kGuardBand)) {
         const glm::vec4 cv[3] = {viewProj * glm::vec4(mesh.positions[i0], 1.f), viewProj * glm::vec4(mesh.positions[i1], 1.f),
                                  viewProj * glm::vec4(mesh.positions[i2], 1.f)};

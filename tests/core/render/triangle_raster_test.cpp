@@ -195,3 +195,15 @@ TEST(TriangleRaster, TheResultDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(many.depth, one.depth);
   EXPECT_GT(W * H - static_cast<int>(count(many, 0)), W * H / 4) << "the scene should fill a good part of the frame";
 }
+
+TEST(TriangleRaster, ATriangleWithANonFiniteVertexDrawsNothing) {
+  const int W = 32, H = 32;
+  const float nan = std::nanf("");
+  scene::Mesh m = meshOf({{2.f, 2.f, 0.5f}, {30.f, 2.f, 0.5f}, {nan, 30.f, 0.5f},    // dropped
+                          {2.f, 2.f, 0.6f}, {30.f, 2.f, 0.6f}, {2.f, 30.f, 0.6f}});  // drawn
+  render::TriangleRasteriser r;
+  render::VisibilityBuffer v;
+  r.draw(m, pixelSpace(W, H), W, H, v);
+  EXPECT_EQ(count(v, 1), 0u);
+  EXPECT_GT(count(v, 2), 300u);
+}
