@@ -5,6 +5,7 @@
 
 #include "bench_support.h"
 #include "sf/base/paths.h"
+#include "sf/filters/colour_composite.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/colour_renderer.h"
 #include "sf/gl/context.h"
@@ -104,4 +105,22 @@ SF_BENCH("city") {
   spec.style.blur = Transfer(0, 1, 0, 0);
   double msNoBlur = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
   r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");
+}
+
+// The CPU blur pyramid + composite alone (filters::ColourComposite) on synthetic 720p layers:
+// boxes with hard edges, E a ramp; blur, FXAA and paper on. Needs neither GL nor ../shared.
+SF_BENCH("colour_composite") {
+  const int W = 1280, H = 720;
+  cv::Mat sharp(H, W, CV_8UC4, cv::Scalar::all(0)), ec(H, W, CV_32F, cv::Scalar(0));
+  for (int i = 0; i < 12; ++i) {
+    const cv::Rect box((i * W) / 12 + W / 48, H / 5 + (i % 3) * H / 7, W / 16, H / 3);
+    sharp(box).setTo(cv::Scalar(40 + 15 * i, 200 - 12 * i, 90 + (i % 4) * 40, 255));
+    ec(box).setTo(cv::Scalar(1.f - static_cast<float>(i) / 11.f));
+  }
+  style::Style st;
+  st.blur = Transfer(0.f, 1.f, 8.f, 0.f);
+  filters::ColourComposite cc;
+  cv::Mat out;
+  double ms = bench::medianMs([&] { cc.run(sharp, ec, st, {}, out); }, 7, 2);
+  r.report("colour_composite_720p", ms, "ms", "CPU blur pyramid + composite (blur, FXAA, paper), synthetic layers");
 }

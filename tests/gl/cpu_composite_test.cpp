@@ -186,36 +186,6 @@ TEST_F(CpuComposite, CoverageFromAlphaIsCloseToGlsCoverageChannel) {
   expectClose(d, 2.0, 0.02);
 }
 
-TEST_F(CpuComposite, TimingAt720pWithBlurFxaaAndPaper) {
-  style::Style st;
-  st.blur = Transfer(0.f, 1.f, 8.f, 0.f);
-  Layers L = render(st, 1280, 720, 1, true, "2d:0.3,0.5");
-  cv::Mat out;
-  filters::CompositeOptions o;
-  double best = 1e9, bestLevels = 0, bestComposite = 0;
-  for (int i = 0; i < 7; ++i) {
-    composite_.run(L.sharp, L.emphasis, st, o, out);
-    if (composite_.timings().totalMs < best) {
-      best = composite_.timings().totalMs;
-      bestLevels = composite_.timings().levelsMs;
-      bestComposite = composite_.timings().compositeMs;
-    }
-  }
-  cv::Mat ec;
-  cv::extractChannel(L.emphasis, ec, 0);
-  double bestC1 = 1e9;
-  for (int i = 0; i < 7; ++i) {
-    composite_.run(L.sharp, ec, st, o, out);
-    bestC1 = std::min(bestC1, composite_.timings().totalMs);
-  }
-  std::printf(
-      "CPU composite 1280x720, blur + FXAA + paper: min of 7 %.2f ms (levels %.2f, composite "
-      "%.2f); "
-      "E*cov input %.2f ms\n",
-      best, bestLevels, bestComposite, bestC1);
-  EXPECT_GT(best, 0.0);
-}
-
 // The single passes against downsample.frag and blur.frag run on GL textures of the same formats.
 class CpuCompositePasses : public test::GlTest {
  protected:

@@ -1,6 +1,6 @@
 // The CPU blur pyramid + composite (sf/filters/colour_composite.h) without GL: its level plan
-// is GL's, flat images stay flat, and a frame of 1280x720 is timed (the agreement with the GL
-// passes is tests/gl/cpu_composite_test.cpp).
+// is GL's, flat images stay flat, odd sizes work (the agreement with the GL passes is
+// tests/gl/cpu_composite_test.cpp; its speed is sf_bench's colour_composite_720p).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -213,27 +213,4 @@ TEST(ColourComposite, EmphasisWithCoverageChannelEqualsCoverageFromAlpha) {
   filters::ColourComposite cc;
   cv::Mat a = cc.run(sharp, ec, st), b = cc.run(sharp, e2, st);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
-}
-
-TEST(ColourComposite, TimingAt720p) {
-  cv::Mat sharp, ec;
-  syntheticLayers(1280, 720, sharp, ec);
-  style::Style st;  // paper, desaturation, fade on
-  st.blur = Transfer(0.f, 1.f, 8.f, 0.f);
-  filters::ColourComposite cc;
-  filters::CompositeOptions o;
-  o.fxaa = true;
-  cv::Mat out;
-  double best = 1e9, levels = 0, composite = 0;
-  for (int i = 0; i < 7; ++i) {
-    cc.run(sharp, ec, st, o, out);
-    if (cc.timings().totalMs < best) {
-      best = cc.timings().totalMs;
-      levels = cc.timings().levelsMs;
-      composite = cc.timings().compositeMs;
-    }
-  }
-  std::printf("1280x720 blur + FXAA + paper: min of 7 %.2f ms (levels %.2f, composite %.2f)\n",
-              best, levels, composite);
-  EXPECT_GT(best, 0.0);
 }
