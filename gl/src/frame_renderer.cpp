@@ -94,10 +94,12 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
   std::future<LineSamples> samples;
   if (overlap) samples = std::async(std::launch::async, [&] { return lines_->sample(ls); });
   auto colour = colour_->render(cs);
+  // The colour pass's own time; the lines' time below starts where it ended, so waiting for the
+  // overlapped sampling counts to the lines.
+  auto t1 = std::chrono::steady_clock::now();
   LineSamples taken = overlap ? samples.get() : LineSamples{};
   if (!colour.ok()) return colour.error();
   f.colour = std::move(*colour);
-  auto t1 = std::chrono::steady_clock::now();
   f.colourMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (f.drewLines) {
     // Reuse the colour pass's depth: its framebuffer, or its CPU visibility buffer.

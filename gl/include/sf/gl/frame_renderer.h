@@ -42,6 +42,8 @@ struct Frame {
   ColourFrame colour;  // the colour pass (its image is the colour-only layer)
   LineFrameResult lines;
   bool drewLines = false;
+  // colourMs: the colour pass alone; linesMs: from its end to the lines' end (with the overlapped
+  // sampling, what of it outlasted the colour pass); compositeMs: lines over colour.
   double colourMs = 0, linesMs = 0, compositeMs = 0, milliseconds = 0;
 };
 
