@@ -82,7 +82,9 @@ unsigned ColourRenderer::sceneDepthFramebuffer() const {
 }
 
 void ColourRenderer::setScene(const scene::Scene& s) {
-  gpu_ = std::make_unique<GpuScene>(s, /*withFlat=*/true);
+  // The GL copy is made on the first frame that draws on GL: a software GL's frames at one sample
+  // never need it, and uploading the flat and indexed vertices costs 200 ms for the city there.
+  gpu_.reset();
   cpuScene_ = std::make_unique<scene::Scene>();
   cpuScene_->mesh = s.mesh;
   cpuScene_->components = s.components;
@@ -172,11 +174,11 @@ unsigned ColourRenderer::paperTexture(const std::string& kind) {
 }
 
 Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
-  if (!gpu_) return Error{"render: no scene uploaded"};
+  if (!cpuScene_) return Error{"render: no scene uploaded"};
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384)
     return Error{"render: image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                  " is outside 1..16384"};
-  if (spec.componentColours.size() != gpu_->componentCount())
+  if (spec.componentColours.size() != cpuScene_->components.size())
     return Error{"render: one colour per component is needed"};
   GLint maxSamples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -187,6 +189,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   lastCpu_ = cpuRasterFor(spec, msaa);
   if (lastCpu_)
     return renderOnCpu(spec, spec.camera.projection(static_cast<float>(W) / static_cast<float>(H)) * spec.camera.view(), t0);
+  if (!gpu_) gpu_ = std::make_unique<GpuScene>(*cpuScene_, /*withFlat=*/true);
   Targets& T = targetsFor(W, H, msaa);
 
   // --- per-frame uniforms and buffers ---

@@ -79,7 +79,7 @@ class ColourRenderer {
   ~ColourRenderer();
 
   void setScene(const scene::Scene& s);
-  bool hasScene() const { return gpu_ != nullptr; }
+  bool hasScene() const { return cpuScene_ != nullptr; }
   Result<ColourFrame> render(const ColourFrameSpec& spec);
 
   // The single-sample framebuffer whose depth attachment holds the last render()'s scene depth
@@ -105,8 +105,9 @@ class ColourRenderer {
                                   std::chrono::steady_clock::time_point t0);
 
   std::unique_ptr<GpuScene> gpu_;
-  // The CPU geometry pass: the mesh and components (a copy: the caller's scene may go), what
-  // shading needs of them, and the per-frame buffers, kept between frames.
+  // The scene: the mesh, components and textures (a copy: the caller's scene may go; the GL copy
+  // gpu_ is made from it on the first GL frame), what CPU shading needs of them, and the CPU
+  // pass's per-frame buffers, kept between frames.
   std::unique_ptr<scene::Scene> cpuScene_;
   std::unique_ptr<render::SceneShading> shading_;
   render::TriangleRasteriser rasteriser_;
