@@ -302,8 +302,8 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "the GPU otherwise), gl, cpu")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_option("--colour-raster", a->colourRaster,
-                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL with --msaa 1, "
-                  "where it is faster; the GPU otherwise), gl, cpu (falls back to gl for MSAA)")
+                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL, "
+                  "where it is faster; the GPU otherwise), gl, cpu (with 1, 2 or 4 samples; other --msaa counts use gl)")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");

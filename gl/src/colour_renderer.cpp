@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
 
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/gpu_scene.h"
@@ -74,6 +75,12 @@ Result<std::unique_ptr<ColourRenderer>> ColourRenderer::create() {
   glCreateBuffers(1, &r->focusSsbo_);
   glCreateVertexArrays(1, &r->emptyVao_);
   r->software_ = currentContextIsSoftware();
+  // The sample counts a multisampled RGBA8 target can have here (llvmpipe: 4 only): a request
+  // gets the smallest at or above it, as glRenderbufferStorageMultisample allocates.
+  GLint counts = 0;
+  glGetInternalformativ(GL_RENDERBUFFER, GL_RGBA8, GL_NUM_SAMPLE_COUNTS, 1, &counts);
+  r->sampleCounts_.assign(static_cast<std::size_t>(std::max(counts, 0)), 0);
+  if (counts > 0) glGetInternalformativ(GL_RENDERBUFFER, GL_RGBA8, GL_SAMPLES, counts, r->sampleCounts_.data());
   return r;
 }
 
@@ -94,9 +101,18 @@ void ColourRenderer::setScene(const scene::Scene& s) {
   lastCpu_ = false;
 }
 
+int ColourRenderer::samplesFor(int msaa) const {
+  if (msaa <= 1) return 1;
+  int best = 0;
+  for (int c : sampleCounts_)
+    if (c >= msaa && (best == 0 || c < best)) best = c;
+  return best ? best : msaa;
+}
+
 bool ColourRenderer::cpuRasterFor(const ColourFrameSpec& spec, int msaa) const {
   if (spec.raster == Raster::Gl || (spec.raster == Raster::Auto && !software_)) return false;
-  return msaa == 1 && shading_;
+  const int samples = samplesFor(msaa);
+  return (samples == 1 || samples == 2 || samples == 4) && shading_;
 }
 
 Result<const Program*> ColourRenderer::sceneProgram(const std::string& defines) {
@@ -188,7 +204,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   const style::Style& st = spec.style;
   lastCpu_ = cpuRasterFor(spec, msaa);
   if (lastCpu_)
-    return renderOnCpu(spec, spec.camera.projection(static_cast<float>(W) / static_cast<float>(H)) * spec.camera.view(), t0);
+    return renderOnCpu(spec, spec.camera.projection(static_cast<float>(W) / static_cast<float>(H)) * spec.camera.view(), msaa, t0);
   if (!gpu_) gpu_ = std::make_unique<GpuScene>(*cpuScene_, /*withFlat=*/true);
   Targets& T = targetsFor(W, H, msaa);
 
@@ -417,7 +433,18 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   return out;
 }
 
-Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj,
+namespace {
+const std::vector<glm::vec2>& cpuSamplePattern(int samples) {
+  // The standard 2x and 4x sample positions (GL's, y up: (0.75, 0.75) (0.25, 0.25), and (0.375,
+  // 0.125) (0.875, 0.375) (0.125, 0.625) (0.625, 0.875)), here within the pixel from its top-left,
+  // y down. One sample: none (the pixel centre, no resolve).
+  static const std::vector<glm::vec2> none, two{{0.75f, 0.25f}, {0.25f, 0.75f}},
+      four{{0.375f, 0.875f}, {0.875f, 0.625f}, {0.125f, 0.375f}, {0.625f, 0.125f}};
+  return samples <= 1 ? none : samples == 2 ? two : four;
+}
+}  // namespace
+
+Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj, int msaa,
                                                std::chrono::steady_clock::time_point t0) {
   const int W = spec.width, H = spec.height;
   const style::Style& st = spec.style;
@@ -430,11 +457,50 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   rasteriser_.draw(cpuScene_->mesh, viewProj, W, H, vis_);
   auto c1 = std::chrono::steady_clock::now();
   render::ShadeSpec ss{spec.camera, spec.focus, st, spec.componentColours, spec.readAux};
-  shading_->shade(*cpuScene_, vis_, ss, layers_);
+  const std::vector<glm::vec2>& samples = cpuSamplePattern(samplesFor(msaa));
+  // One sample per pixel: the layers are the pass's own. Several: the centre pass above gives the
+  // depth (for the line renderer) and the auxiliary layers; each sample position is a pass of its
+  // own (the projection shifted by a fraction of a pixel, the view rays through the sample), and
+  // the premultiplied layers are averaged — what GL's MSAA resolve does, shaded per sample.
+  if (samples.empty() || spec.readAux) shading_->shade(*cpuScene_, vis_, ss, layers_);
+  cv::Mat sharp = layers_.sharp, emphasis = layers_.emphasisTimesCoverage;  // CV_32F: coverage from alpha
+  if (!samples.empty()) {
+    ss.aux = false;
+    cv::Mat sumColour(H, W, CV_32SC4, cv::Scalar::all(0)), sumE(H, W, CV_32FC2, cv::Scalar::all(0));
+    for (const glm::vec2& o : samples) {
+      // Sample o (from the pixel's top-left) lands on the pixel centre when the image moves by
+      // (0.5 - o) px: right in x, down in y (NDC y runs up).
+      glm::mat4 shift(1.f);
+      shift[3][0] = 2.f * (0.5f - o.x) / static_cast<float>(W);
+      shift[3][1] = -2.f * (0.5f - o.y) / static_cast<float>(H);
+      rasteriser_.draw(cpuScene_->mesh, shift * viewProj, W, H, sampleVis_);
+      ss.samplePosition = o;
+      shading_->shade(*cpuScene_, sampleVis_, ss, sampleLayers_);
+      tbb::parallel_for(0, H, [&](int y) {
+        const cv::Vec4b* c = sampleLayers_.sharp.ptr<cv::Vec4b>(y);
+        const float* e = sampleLayers_.emphasisTimesCoverage.ptr<float>(y);
+        cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
+        cv::Vec2f* se = sumE.ptr<cv::Vec2f>(y);
+        for (int x = 0; x < W; ++x) {
+          sc[x] += cv::Vec4i(c[x][0], c[x][1], c[x][2], c[x][3]);
+          se[x] += cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
+        }
+      });
+    }
+    const int n = static_cast<int>(samples.size());
+    sharp.create(H, W, CV_8UC4);
+    emphasis = sumE * (1.0 / n);
+    tbb::parallel_for(0, H, [&](int y) {
+      const cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
+      cv::Vec4b* d = sharp.ptr<cv::Vec4b>(y);
+      for (int x = 0; x < W; ++x)
+        for (int k = 0; k < 4; ++k) d[x][k] = static_cast<uchar>((sc[x][k] + n / 2) / n);
+    });
+  }
   auto c2 = std::chrono::steady_clock::now();
   filters::CompositeOptions co;
-  co.fxaa = spec.fxaa;
-  composite_.run(layers_.sharp, layers_.emphasisTimesCoverage, st, co, out.image);
+  co.fxaa = spec.fxaa && samples.empty();
+  composite_.run(sharp, emphasis, st, co, out.image);
   auto c3 = std::chrono::steady_clock::now();
   out.rasterMs = ms(c0, c1);
   out.shadeMs = ms(c1, c2);
@@ -445,22 +511,29 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   }
   out.milliseconds = ms(t0, c3);
 
+  // E and coverage per pixel: (E * cov, cov) after a resolve, E * cov with coverage from alpha for one sample.
+  cv::Mat eTimesCov, cov;
+  if (emphasis.channels() == 2) {
+    cv::extractChannel(emphasis, eTimesCov, 0);
+    cv::extractChannel(emphasis, cov, 1);
+  } else {
+    eTimesCov = emphasis;
+    cv::extractChannel(sharp, cov, 3);
+    cov.convertTo(cov, CV_32F, 1.0 / 255.0);
+  }
   if (spec.readEmphasis) {
-    out.coverage = cv::Mat(H, W, CV_32F);
+    out.coverage = cov.clone();
     out.emphasis = cv::Mat(H, W, CV_32F);
     const float weakest = std::min(st.e0, st.e1);
-    for (int y = 0; y < H; ++y) {
-      const cv::Vec4b* c = layers_.sharp.ptr<cv::Vec4b>(y);
-      const float* e = layers_.emphasisTimesCoverage.ptr<float>(y);
+    for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
-        out.coverage.at<float>(y, x) = c[x][3] ? 1.f : 0.f;
-        out.emphasis.at<float>(y, x) = c[x][3] ? std::clamp(e[x], 0.f, 1.f) : weakest;
+        const float c = cov.at<float>(y, x);
+        out.emphasis.at<float>(y, x) = c > 1e-3f ? std::clamp(eTimesCov.at<float>(y, x) / c, 0.f, 1.f) : weakest;
       }
-    }
   }
   if (spec.readLayers) {
-    layers_.sharp.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);
-    out.emphasisTimesCoverage = layers_.emphasisTimesCoverage.clone();
+    sharp.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);
+    out.emphasisTimesCoverage = eTimesCov.clone();
   }
   if (spec.readAux) {
     out.exactEmphasis = layers_.exactEmphasis.clone();

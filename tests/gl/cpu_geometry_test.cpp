@@ -216,3 +216,42 @@ TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   ASSERT_TRUE(u.ok());
   EXPECT_GT(test::imageDiff(g->image, u->image).mean, 5.0) << "the texture should change the image";
 }
+
+class CpuMultisample : public test::GlTest {};
+
+TEST_F(CpuMultisample, FramesMatchGlsMsaaResolve) {
+  scene::Scene s = test::rowOfBoxes();
+  const int W = 400, H = 220;
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  auto ff = focus::makeFocusFrame(*focus::parseFocus("3d:4,0.5,0"), s, cam, W, H);
+  ASSERT_TRUE(ff.ok());
+  renderer().setScene(s);
+  auto spec = specFor(s, cam, W, H);
+  for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
+  spec.focus = *ff;
+  spec.style.blur = Transfer(0.f, 1.f, 0.f, 6.f);
+  spec.readEmphasis = true;
+  for (int msaa : {2, 4}) {
+    spec.msaa = msaa;
+    spec.raster = gl::Raster::Gl;
+    auto g = renderer().render(spec);
+    spec.raster = gl::Raster::Cpu;
+    auto p = renderer().render(spec);
+    ASSERT_TRUE(g.ok() && p.ok());
+    ASSERT_TRUE(p->cpuRaster);
+    spec.msaa = 1;
+    auto one = renderer().render(spec);
+    ASSERT_TRUE(one.ok());
+    const test::ImageDiff d = test::imageDiff(g->image, p->image), d1 = test::imageDiff(g->image, one->image);
+    std::printf("%dx: CPU vs GL MSAA mean %.3f p99 %.0f max %.0f; one sample vs GL MSAA mean %.3f\n", msaa, d.mean, d.p99, d.max, d1.mean);
+    // The same sample positions as GL's (llvmpipe gives 4 samples for a request of 2): measured
+    // mean 0.014, p99 0; a few pixels where an edge passes within rounding of a sample differ more.
+    EXPECT_LT(d.mean, 0.1);
+    EXPECT_LE(d.p99, 1.0);
+    // The samples really anti-alias: the one-sample frame is further from GL's MSAA at the edges.
+    EXPECT_LT(d.mean, 0.5 * d1.mean);
+    // Coverage is fractional at silhouettes, as after GL's resolve.
+    cv::Mat partial = (p->coverage > 0.1f) & (p->coverage < 0.9f);
+    EXPECT_GT(cv::countNonZero(partial), 200);
+  }
+}

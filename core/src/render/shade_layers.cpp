@@ -66,7 +66,7 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
       auto* pos = spec.aux ? out.positions.ptr<cv::Vec3f>(y) : nullptr;
       std::int32_t* ids = spec.aux ? out.ids.ptr<std::int32_t>(y) : nullptr;
       const std::uint32_t* tri = vis.triangle.data() + vis.at(0, y);
-      const float cy = static_cast<float>(y) + 0.5f;
+      const float cy = static_cast<float>(y) + spec.samplePosition.y;
       for (int x = 0; x < W; ++x) {
         if (tri[x] == 0) {
           rgba[x] = cv::Vec4b(0, 0, 0, 0);
@@ -82,7 +82,7 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
         const std::uint32_t i0 = m.indices[3 * t], i1 = m.indices[3 * t + 1], i2 = m.indices[3 * t + 2];
         const std::uint32_t comp = m.componentOfVertex[i2];  // the provoking vertex, as GL's flat varyings
         const glm::vec3& n = faceNormal_[t];
-        const float cx = static_cast<float>(x) + 0.5f;
+        const float cx = static_cast<float>(x) + spec.samplePosition.x;
         const glm::vec3 &a = m.positions[i0], &b = m.positions[i1], &c = m.positions[i2];
         // The point of the triangle's plane on the view ray through window point (px, py).
         auto pointAt = [&](float px, float py, const glm::vec3& fallback) {

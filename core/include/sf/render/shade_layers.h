@@ -27,6 +27,10 @@ struct ShadeSpec {
   style::Style style;
   std::vector<glm::vec3> componentColours;  // one per component
   bool aux = false;  // also fill positions, ids and exactEmphasis
+  // Where in each pixel (from its top-left corner, in pixels) the view rays pass: the centre, or
+  // a sample position for a multisampled frame (whose visibility buffer was rasterised with the
+  // projection shifted to match).
+  glm::vec2 samplePosition{0.5f, 0.5f};
 };
 
 struct ShadedLayers {

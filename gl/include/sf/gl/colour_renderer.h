@@ -7,7 +7,7 @@
 // ids (for tests, picking a focus at a pixel, and the CPU reference comparison).
 // On a software GL the geometry pass runs on the CPU instead (ColourFrameSpec::raster): the
 // triangles into a visibility buffer, then shaded once per pixel (core/render), 3-5x faster than
-// llvmpipe's general pipeline; the GL pass stays the path on a GPU and for MSAA.
+// llvmpipe's general pipeline; the GL pass stays the path on a GPU.
 #pragma once
 
 #include <chrono>
@@ -49,8 +49,10 @@ struct ColourFrameSpec {
   bool readAux = false;       // fill positions, ids and exactEmphasis (extra 1-sample pass)
   bool readLayers = false;    // fill sharpPremultiplied + emphasisTimesCoverage (the composite's inputs)
   bool timeStages = false;    // glFinish after each stage and fill the *Ms fields
-  // Where the geometry pass rasterises. The CPU needs msaa == 1; with MSAA the GL pass runs (ColourFrame::cpuRaster says which did). The blur pyramid and
-  // composite follow: on the CPU for Cpu, and for Auto on a software GL; on GL for Gl.
+  // Where the geometry pass rasterises. The CPU takes 1, 2 or 4 samples (the count GL would give
+  // msaa; llvmpipe has 4 only), one pass per sample position at GL's positions; other counts run
+  // the GL pass (ColourFrame::cpuRaster says which ran). The blur pyramid and composite follow:
+  // on the CPU for Cpu, and for Auto on a software GL; on GL for Gl.
   Raster raster = Raster::Auto;
 };
 
@@ -101,7 +103,8 @@ class ColourRenderer {
   Result<const Program*> sceneProgram(const std::string& defines);
 
   bool cpuRasterFor(const ColourFrameSpec& spec, int msaa) const;
-  Result<ColourFrame> renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj,
+  int samplesFor(int msaa) const;  // the samples GL would give a target asked for msaa
+  Result<ColourFrame> renderOnCpu(const ColourFrameSpec& spec, const glm::mat4& viewProj, int msaa,
                                   std::chrono::steady_clock::time_point t0);
 
   std::unique_ptr<GpuScene> gpu_;
@@ -113,8 +116,11 @@ class ColourRenderer {
   render::TriangleRasteriser rasteriser_;
   render::VisibilityBuffer vis_;
   render::ShadedLayers layers_;
+  render::VisibilityBuffer sampleVis_;    // one sample position's pass (msaa > 1)
+  render::ShadedLayers sampleLayers_;
   filters::ColourComposite composite_;
   bool software_ = false, lastCpu_ = false;
+  std::vector<int> sampleCounts_;  // the multisample counts GL supports for RGBA8
   std::unique_ptr<Program> down_, blur_;
   std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
   std::unique_ptr<Targets> targets_;
