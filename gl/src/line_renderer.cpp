@@ -200,7 +200,17 @@ void LineRenderer::setScene(const scene::Scene& s, float creaseAngleDeg, const s
 }
 
 void LineRenderer::setScene(const scene::Scene& s, lines::FeatureLines featureLines) {
-  gpu_ = std::make_unique<GpuScene>(s);
+  // The polygons for the item buffer's own depth pass, uploaded to GL when a frame first needs
+  // them: frames given the colour pass's depth (the usual case) never do.
+  gpu_.reset();
+  polygons_ = std::make_unique<scene::Scene>();
+  polygons_->mesh.positions = s.mesh.positions;
+  polygons_->mesh.normals = s.mesh.normals;
+  polygons_->mesh.componentOfVertex = s.mesh.componentOfVertex;
+  polygons_->mesh.indices = s.mesh.indices;
+  polygons_->components = s.components;
+  for (auto& c : polygons_->components) c.textureIndex = -1;
+  polygons_->bounds = s.bounds;
   lines_ = std::move(featureLines);
   activeMask_ = -1;
   resetHistory();
@@ -256,7 +266,7 @@ LineSamples LineRenderer::sample(const LineFrameSpec& spec) {
 Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec) { return render(spec, sample(spec)); }
 
 Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamples prepared) {
-  if (!gpu_) return Error{"lines: no scene uploaded"};
+  if (!polygons_) return Error{"lines: no scene uploaded"};
   const int W = spec.width, H = spec.height;
   if (W < 1 || H < 1 || W > 16384 || H > 16384)
     return Error{"lines: image size " + std::to_string(W) + "x" + std::to_string(H) + " is outside 1..16384"};
@@ -312,6 +322,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
     glPolygonOffset(1.f, 1.f);
     itemFill_->set("uViewProj", vp);
     itemFill_->use();
+    if (!gpu_) gpu_ = std::make_unique<GpuScene>(*polygons_);
     gpu_->draw([](int) {});
     glDisable(GL_POLYGON_OFFSET_FILL);
   }

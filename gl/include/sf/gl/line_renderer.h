@@ -116,7 +116,7 @@ class LineRenderer {
                 const std::filesystem::path& cacheDir = {});
   // The same with feature lines given (tests: synthetic paths over any occluders).
   void setScene(const scene::Scene& s, lines::FeatureLines featureLines);
-  bool hasScene() const { return gpu_ != nullptr; }
+  bool hasScene() const { return polygons_ != nullptr; }
   const lines::FeatureLines& featureLines() const { return lines_; }
   // Forgets the per-path hysteresis state (a cut, another camera).
   void resetHistory();
@@ -136,6 +136,7 @@ class LineRenderer {
   unsigned textureArray();
   const std::vector<lines::StrokeTexture>& cpuTextures();  // the same textures' mip chains, for the CPU
 
+  std::unique_ptr<scene::Scene> polygons_;  // the mesh, for gpu_ (made on first use)
   std::unique_ptr<GpuScene> gpu_;
   lines::FeatureLines lines_;
   lines::LinePaths active_;                 // static paths of the enabled kinds
