@@ -109,7 +109,7 @@ SF_BENCH("city_lines_gl") {
   r.report("city.lines.silhouettes", m.silhouettes, "ms", "per-view silhouette edges");
   r.report("city.lines.sample", m.sample, "ms", std::to_string(m.samples) + " samples");
   r.report("city.lines.item_pass", m.item, "ms", "polygon depth + cull + id lines + read-back");
-  r.report("city.lines.item_pass.fill", m.fill, "ms", "polygon depth (copied from the colour pass) + read-back");
+  r.report("city.lines.item_pass.fill", m.fill, "ms", "polygon depth: the colour pass's (its CPU buffer, or GL's copied and read back)");
   r.report("city.lines.item_pass.cull", m.cull, "ms", std::to_string(m.itemCandidates) + " samples in front of the depth");
   r.report("city.lines.item_pass.lines", m.itemLines, "ms",
            std::to_string(m.itemSegments) + " segments of " + std::to_string(m.itemPaths) + " paths, with ids");

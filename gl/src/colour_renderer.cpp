@@ -24,6 +24,30 @@ constexpr int kLevels = filters::kBlurLevels;  // blurred levels beside the shar
 // A transfer function as common.glsl's transferFn takes it (filters::transferCoeffs).
 glm::vec4 tf(const filters::TransferCoeffs& c) { return {c.scale, c.offset, c.atLo, c.atHi}; }
 
+// E per pixel from the coverage-weighted layers: E * cov / cov where the model covers the pixel
+// (any part of it), the weakest emphasis elsewhere.
+cv::Mat emphasisOf(const cv::Mat& eTimesCov, const cv::Mat& cov, float weakest) {
+  cv::Mat e(eTimesCov.size(), CV_32F);
+  for (int y = 0; y < e.rows; ++y) {
+    const float* ec = eTimesCov.ptr<float>(y);
+    const float* c = cov.ptr<float>(y);
+    float* o = e.ptr<float>(y);
+    for (int x = 0; x < e.cols; ++x) o[x] = c[x] > 1e-3f ? std::clamp(ec[x] / c[x], 0.f, 1.f) : weakest;
+  }
+  return e;
+}
+
+// A program compiled once per set of #defines.
+Result<const Program*> cachedProgram(std::map<std::string, std::unique_ptr<Program>>& cache, const char* vert,
+                                     const char* frag, const std::string& defines) {
+  auto it = cache.find(defines);
+  if (it != cache.end()) return it->second.get();
+  SF_ASSIGN(Program p, Program::build(vert, frag, defines));
+  auto& slot = cache[defines];
+  slot = std::make_unique<Program>(std::move(p));
+  return slot.get();
+}
+
 cv::Mat readTexture(GLuint fbo, int attachment, int w, int h, GLenum format, GLenum type, int cvType) {
   cv::Mat m(h, w, cvType);
   glNamedFramebufferReadBuffer(fbo, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(attachment));
@@ -116,12 +140,7 @@ bool ColourRenderer::cpuRasterFor(const ColourFrameSpec& spec, int msaa) const {
 }
 
 Result<const Program*> ColourRenderer::sceneProgram(const std::string& defines) {
-  auto it = scenePrograms_.find(defines);
-  if (it != scenePrograms_.end()) return it->second.get();
-  SF_ASSIGN(Program p, Program::build("scene.vert", "scene_colour.frag", defines));
-  auto& slot = scenePrograms_[defines];
-  slot = std::make_unique<Program>(std::move(p));
-  return slot.get();
+  return cachedProgram(scenePrograms_, "scene.vert", "scene_colour.frag", defines);
 }
 
 ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
@@ -163,12 +182,7 @@ Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool p
   if (paper) defines += "#define SF_PAPER\n";
   for (int k = 1; k <= 3; ++k)
     if (blur && cubic[k]) defines += "#define SF_CUBIC" + std::to_string(k) + "\n";
-  auto it = composites_.find(defines);
-  if (it != composites_.end()) return it->second.get();
-  SF_ASSIGN(Program p, Program::build("fullscreen.vert", "composite.frag", defines));
-  auto& slot = composites_[defines];
-  slot = std::make_unique<Program>(std::move(p));
-  return slot.get();
+  return cachedProgram(composites_, "fullscreen.vert", "composite.frag", defines);
 }
 
 unsigned ColourRenderer::paperTexture(const std::string& kind) {
@@ -283,15 +297,13 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   ColourFrame out;
 
   // --- 1. geometry pass ---
-  {
-    T.geometry->bind();
-    T.geometry->drawBuffers({0, 1});
-    glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
-    glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    if (msaa > 1) glEnable(GL_MULTISAMPLE);
-    drawScene(false);
-  }
+  T.geometry->bind();
+  T.geometry->drawBuffers({0, 1});
+  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 0, zero);
+  glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  if (msaa > 1) glEnable(GL_MULTISAMPLE);
+  drawScene(false);
   const Framebuffer* sharp = T.geometry.get();
   if (msaa > 1) {
     blitColour(*T.geometry, 0, *T.resolved, 0);
@@ -305,9 +317,11 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   // same algorithm) from the read-back layers, unless GL was asked for throughout.
   const bool cpuComposite = spec.raster == Raster::Cpu || (spec.raster == Raster::Auto && software_);
   out.cpuComposite = cpuComposite;
+  // The sharp layers on the CPU (read once), for the CPU composite and what the caller asked for.
+  cv::Mat rgba8, e2;
+  if (cpuComposite || spec.readLayers) rgba8 = readTexture(sharp->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
+  if (cpuComposite || spec.readLayers || spec.readEmphasis) e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
   if (cpuComposite) {
-    cv::Mat rgba8 = readTexture(sharp->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
-    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
     lap(out.readbackMs);
     filters::CompositeOptions co;
     co.fxaa = spec.fxaa && msaa == 1;
@@ -317,7 +331,6 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
       out.compositeMs = composite_.timings().totalMs - out.blurMs;
     }
   } else {
-
     // --- 2. blur pyramid (half resolution) ---
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(emptyVao_);
@@ -390,22 +403,13 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   if (spec.readEmphasis) {
-    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
-    cv::Mat ch[2];
-    cv::split(e2, ch);
-    out.coverage = ch[1];
-    out.emphasis = cv::Mat(H, W, CV_32F);
-    const float weakest = std::min(st.e0, st.e1);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        float c = ch[1].at<float>(y, x);
-        out.emphasis.at<float>(y, x) = c > 1e-3f ? std::clamp(ch[0].at<float>(y, x) / c, 0.f, 1.f) : weakest;
-      }
+    cv::extractChannel(e2, out.coverage, 1);
+    cv::Mat eTimesCov;
+    cv::extractChannel(e2, eTimesCov, 0);
+    out.emphasis = emphasisOf(eTimesCov, out.coverage, std::min(st.e0, st.e1));
   }
   if (spec.readLayers) {
-    cv::Mat rgba8 = readTexture(sharp->id(), 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, CV_8UC4);
     rgba8.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);
-    cv::Mat e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
     cv::extractChannel(e2, out.emphasisTimesCoverage, 0);
   }
   if (spec.readAux) {
@@ -421,10 +425,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     glClearNamedFramebufferuiv(T.aux->id(), GL_COLOR, 3, zeroU);
     glClear(GL_DEPTH_BUFFER_BIT);
     drawScene(true);
-    cv::Mat e2 = readTexture(T.aux->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
-    cv::Mat ch[2];
-    cv::split(e2, ch);
-    out.exactEmphasis = ch[0];
+    cv::extractChannel(readTexture(T.aux->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2), out.exactEmphasis, 0);
     cv::Mat pos4 = readTexture(T.aux->id(), 2, W, H, GL_RGBA, GL_FLOAT, CV_32FC4);
     cv::cvtColor(pos4, out.positions, cv::COLOR_RGBA2RGB);
     out.ids = readTexture(T.aux->id(), 3, W, H, GL_RED_INTEGER, GL_UNSIGNED_INT, CV_32SC1);
@@ -453,9 +454,14 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   out.cpuRaster = out.cpuComposite = true;
   // The triangles into a visibility buffer, shaded once per pixel, then the blur pyramid and the
   // composite: core/render and core/filters, the twins of the GL passes below.
-  auto c0 = std::chrono::steady_clock::now();
-  rasteriser_.draw(cpuScene_->mesh, viewProj, W, H, vis_);
-  auto c1 = std::chrono::steady_clock::now();
+  // Raster and shading times, summed over the passes.
+  double rasterMs = 0;
+  auto raster = [&](const glm::mat4& m, render::VisibilityBuffer& into) {
+    const auto r0 = std::chrono::steady_clock::now();
+    rasteriser_.draw(cpuScene_->mesh, m, W, H, into);
+    rasterMs += ms(r0, std::chrono::steady_clock::now());
+  };
+  raster(viewProj, vis_);
   render::ShadeSpec ss{spec.camera, spec.focus, st, spec.componentColours, spec.readAux};
   const std::vector<glm::vec2>& samples = cpuSamplePattern(samplesFor(msaa));
   // One sample per pixel: the layers are the pass's own. Several: the centre pass above gives the
@@ -473,7 +479,7 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
       glm::mat4 shift(1.f);
       shift[3][0] = 2.f * (0.5f - o.x) / static_cast<float>(W);
       shift[3][1] = -2.f * (0.5f - o.y) / static_cast<float>(H);
-      rasteriser_.draw(cpuScene_->mesh, shift * viewProj, W, H, sampleVis_);
+      raster(shift * viewProj, sampleVis_);
       ss.samplePosition = o;
       shading_->shade(*cpuScene_, sampleVis_, ss, sampleLayers_);
       tbb::parallel_for(0, H, [&](int y) {
@@ -502,8 +508,8 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   co.fxaa = spec.fxaa && samples.empty();
   composite_.run(sharp, emphasis, st, co, out.image);
   auto c3 = std::chrono::steady_clock::now();
-  out.rasterMs = ms(c0, c1);
-  out.shadeMs = ms(c1, c2);
+  out.rasterMs = rasterMs;
+  out.shadeMs = ms(t0, c2) - rasterMs;
   if (spec.timeStages) {
     out.geometryMs = ms(t0, c2);
     out.blurMs = composite_.timings().levelsMs;
@@ -523,13 +529,7 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   }
   if (spec.readEmphasis) {
     out.coverage = cov.clone();
-    out.emphasis = cv::Mat(H, W, CV_32F);
-    const float weakest = std::min(st.e0, st.e1);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const float c = cov.at<float>(y, x);
-        out.emphasis.at<float>(y, x) = c > 1e-3f ? std::clamp(eTimesCov.at<float>(y, x) / c, 0.f, 1.f) : weakest;
-      }
+    out.emphasis = emphasisOf(eTimesCov, cov, std::min(st.e0, st.e1));
   }
   if (spec.readLayers) {
     sharp.convertTo(out.sharpPremultiplied, CV_32FC4, 1.0 / 255.0);

@@ -54,14 +54,15 @@ void upload(unsigned buf, const void* data, std::size_t bytes) {
 }
 
 // 1 for the samples inside the image that may be in front of the polygons: some pixel of the
-// sample's 3x3 neighbourhood has window depth `zbuf` (bottom row first) at or beyond the sample's
-// view depth pulled toward the eye by `tolerance` of itself, or no polygon at all.
-std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const std::vector<float>& zbuf, int W,
-                                          int H, float zn, float zf, float tolerance) {
+// sample's 3x3 neighbourhood has window depth `depth` (CV_32F, top row first) at or beyond the
+// sample's view depth pulled toward the eye by `tolerance` of itself, or no polygon at all.
+std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const cv::Mat& depth, float zn, float zf,
+                                          float tolerance) {
   // The 3x3 maximum of the depth, once: then each sample is one look-up, compared in window depth
   // (monotonic in view depth) rather than linearising nine buffer values per sample.
-  cv::Mat z(H, W, CV_32F, const_cast<float*>(zbuf.data())), zmax;
-  cv::dilate(z, zmax, cv::Mat::ones(3, 3, CV_8U), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0.0));
+  const int W = depth.cols, H = depth.rows;
+  cv::Mat zmax;
+  cv::dilate(depth, zmax, cv::Mat::ones(3, 3, CV_8U), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0.0));
   const float a = (zf + zn) / (zf - zn), b = 2.f * zf * zn / (zf - zn);
   std::vector<std::uint8_t> cand(smp.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, smp.size(), 8192), [&](const auto& r) {
@@ -70,7 +71,7 @@ std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const
       if (x < 0 || y < 0 || x >= W || y >= H) continue;  // outside the image: never visible
       const float zv = smp.depth[i] * (1.f - tolerance);
       const float d = zv > 0.f ? 0.5f * (a - b / zv) + 0.5f : 0.f;  // window depth of the biased sample
-      const float dm = zmax.at<float>(H - 1 - y, x);
+      const float dm = zmax.at<float>(y, x);
       cand[i] = dm >= 1.f || d <= dm ? 1 : 0;
     }
   });
@@ -300,44 +301,45 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDisable(GL_MULTISAMPLE);
-  itemFbo_->bind();
-  glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
-  glDepthMask(GL_TRUE);
-  glEnable(GL_DEPTH_TEST);
-  std::vector<float> zbuf(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
+  // The polygons' window depth, top row first: the colour pass's CPU depth as it stands, or GL's
+  // (copied from the colour pass, or drawn here) read back.
+  cv::Mat depth;
   const bool depthOnCpu = cpuRaster && spec.sceneDepth && !spec.sceneDepthFramebuffer;
   if (depthOnCpu) {
-    // The colour pass's CPU depth, top row first: to GL's row order.
-    for (int y = 0; y < H; ++y)
-      std::copy_n(spec.sceneDepth + static_cast<std::size_t>(H - 1 - y) * static_cast<std::size_t>(W), W,
-                  zbuf.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(W));
-  } else if (spec.sceneDepthFramebuffer) {
-    // The colour pass drew the same polygons with the same offset: copy its depth.
-    glBlitNamedFramebuffer(spec.sceneDepthFramebuffer, itemFbo_->id(), 0, 0, W, H, 0, 0, W, H,
-                           GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    depth = cv::Mat(H, W, CV_32F, const_cast<float*>(spec.sceneDepth));
   } else {
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glDepthFunc(GL_LESS);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.f, 1.f);
-    itemFill_->set("uViewProj", vp);
-    itemFill_->use();
-    if (!gpu_) gpu_ = std::make_unique<GpuScene>(*polygons_);
-    gpu_->draw([](int) {});
-    glDisable(GL_POLYGON_OFFSET_FILL);
+    itemFbo_->bind();
+    glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    if (spec.sceneDepthFramebuffer) {
+      // The colour pass drew the same polygons with the same offset: copy its depth.
+      glBlitNamedFramebuffer(spec.sceneDepthFramebuffer, itemFbo_->id(), 0, 0, W, H, 0, 0, W, H,
+                             GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    } else {
+      glClear(GL_DEPTH_BUFFER_BIT);
+      glDepthFunc(GL_LESS);
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.f, 1.f);
+      itemFill_->set("uViewProj", vp);
+      itemFill_->use();
+      if (!gpu_) gpu_ = std::make_unique<GpuScene>(*polygons_);
+      gpu_->draw([](int) {});
+      glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    depth.create(H, W, CV_32F);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data);
+    cv::flip(depth, depth, 0);
   }
   // Cull before drawing lines. A sample none of whose 3x3 neighbourhood lies behind it in the
   // polygons' depth (with the lines' own bias as tolerance) is hidden; a segment between two
   // hidden samples can neither be seen nor hide a line that is seen (that line would pass the
   // same depth test there). So only segments touching a candidate sample are drawn: in a framed
   // city most of every path is hidden, and llvmpipe pays per line pixel.
-  if (!depthOnCpu) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf.data());
-  }
   out.itemFillMs = msSince(t);
-  const std::vector<std::uint8_t> candidate = depthCandidates(smp, zbuf, W, H, spec.camera.nearPlane,
+  const std::vector<std::uint8_t> candidate = depthCandidates(smp, depth, spec.camera.nearPlane,
                                                               spec.camera.farPlane, kItemCullTolerance);
   out.itemCandidates = 0;
   for (std::uint8_t c : candidate) out.itemCandidates += c;
@@ -354,7 +356,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
     cv::Mat zview(H, W, CV_32FC1);
     const float zn = spec.camera.nearPlane, zf = spec.camera.farPlane;
     tbb::parallel_for(0, H, [&](int y) {
-      const float* src = zbuf.data() + static_cast<std::size_t>(H - 1 - y) * static_cast<std::size_t>(W);
+      const float* src = depth.ptr<float>(y);
       float* dst = zview.ptr<float>(y);
       for (int x = 0; x < W; ++x)
         dst[x] = src[x] >= 1.f ? std::numeric_limits<float>::infinity()

@@ -4,6 +4,7 @@
 // They differ only where a pixel centre lies within rounding of an edge (fill-rule ties, 8 vs
 // GL's sub-pixel snapping) and by float rounding elsewhere.
 #include <cmath>
+#include <utility>
 
 #include <epoxy/gl.h>
 
@@ -23,18 +24,21 @@ struct Case {
   bool fxaa;
 };
 
-class CpuGeometry : public test::GlTest, public ::testing::WithParamInterface<Case> {
- protected:
-  gl::ColourFrame renderWith(const scene::Scene& s, const gl::ColourFrameSpec& base, gl::Raster raster) {
-    auto spec = base;
-    spec.raster = raster;
-    auto fr = renderer().render(spec);
+class CpuGeometry : public test::GlTest, public ::testing::WithParamInterface<Case> {};
+
+// The same frame through GL's geometry pass and the CPU's: {GL, CPU}.
+std::pair<gl::ColourFrame, gl::ColourFrame> glAndCpu(gl::ColourRenderer& r, gl::ColourFrameSpec spec) {
+  gl::ColourFrame out[2];
+  for (int k = 0; k < 2; ++k) {
+    spec.raster = k ? gl::Raster::Cpu : gl::Raster::Gl;
+    auto fr = r.render(spec);
     EXPECT_TRUE(fr.ok()) << fr.error().message;
-    EXPECT_EQ(fr->cpuRaster, raster == gl::Raster::Cpu);
-    (void)s;
-    return std::move(fr.value());
+    if (!fr.ok()) return {};
+    EXPECT_EQ(fr->cpuRaster, k == 1) << "the geometry pass ran elsewhere than asked";
+    out[k] = std::move(*fr);
   }
-};
+  return {std::move(out[0]), std::move(out[1])};
+}
 
 double fractionAbove(const cv::Mat& a, const cv::Mat& b, int threshold) {
   cv::Mat d;
@@ -65,8 +69,7 @@ TEST_P(CpuGeometry, MatchesTheGlPass) {
   spec.fxaa = c.fxaa;
   spec.readAux = true;
   spec.readEmphasis = true;
-  gl::ColourFrame g = renderWith(s, spec, gl::Raster::Gl);
-  gl::ColourFrame p = renderWith(s, spec, gl::Raster::Cpu);
+  const auto [g, p] = glAndCpu(renderer(), spec);
 
   // Images: the blur spreads a differing edge pixel over its neighbourhood, hence the 8-step slack.
   cv::Mat d;
@@ -192,14 +195,10 @@ TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   spec.style.blur = Transfer(0.f, 1.f, 0.f, 0.f);
   spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.f);
   spec.style.fade = Transfer(0.f, 1.f, 0.f, 0.f);
-  spec.raster = gl::Raster::Gl;
-  auto g = renderer().render(spec);
-  spec.raster = gl::Raster::Cpu;
-  auto p = renderer().render(spec);
-  ASSERT_TRUE(g.ok() && p.ok());
-  ASSERT_TRUE(p->cpuRaster);
-  const test::ImageDiff d = test::imageDiff(g->image, p->image);
-  const double off8 = fractionAbove(g->image, p->image, 8);
+  const auto [g, p] = glAndCpu(renderer(), spec);
+  ASSERT_FALSE(p.image.empty());
+  const test::ImageDiff d = test::imageDiff(g.image, p.image);
+  const double off8 = fractionAbove(g.image, p.image, 8);
   std::printf("textured: mean |d| %.3f, p99 %.0f, max %.0f, %.3f%% of values off by > 8\n", d.mean, d.p99, d.max, 100 * off8);
   // Mip selection differs slightly (GL takes derivatives per 2x2 quad; measured mean 0.10, p99 2,
   // max 4 steps).
@@ -207,14 +206,15 @@ TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   EXPECT_LE(d.p99, 3.0);
   EXPECT_LE(d.max, 12.0);
   EXPECT_LT(off8, 0.001);
-  if (HasFailure()) test::dumpImages("textured", p->image, g->image);
+  if (HasFailure()) test::dumpImages("textured", p.image, g.image);
   // The texture is really applied: without it the image is far from GL's.
   scene::Scene plain = s;
   for (auto& c : plain.components) c.textureIndex = -1;
   renderer().setScene(plain);
+  spec.raster = gl::Raster::Cpu;
   auto u = renderer().render(spec);
   ASSERT_TRUE(u.ok());
-  EXPECT_GT(test::imageDiff(g->image, u->image).mean, 5.0) << "the texture should change the image";
+  EXPECT_GT(test::imageDiff(g.image, u->image).mean, 5.0) << "the texture should change the image";
 }
 
 class CpuMultisample : public test::GlTest {};
@@ -233,16 +233,13 @@ TEST_F(CpuMultisample, FramesMatchGlsMsaaResolve) {
   spec.readEmphasis = true;
   for (int msaa : {2, 4}) {
     spec.msaa = msaa;
-    spec.raster = gl::Raster::Gl;
-    auto g = renderer().render(spec);
-    spec.raster = gl::Raster::Cpu;
-    auto p = renderer().render(spec);
-    ASSERT_TRUE(g.ok() && p.ok());
-    ASSERT_TRUE(p->cpuRaster);
+    const auto [g, p] = glAndCpu(renderer(), spec);
+    ASSERT_FALSE(p.image.empty());
     spec.msaa = 1;
+    spec.raster = gl::Raster::Cpu;
     auto one = renderer().render(spec);
     ASSERT_TRUE(one.ok());
-    const test::ImageDiff d = test::imageDiff(g->image, p->image), d1 = test::imageDiff(g->image, one->image);
+    const test::ImageDiff d = test::imageDiff(g.image, p.image), d1 = test::imageDiff(g.image, one->image);
     std::printf("%dx: CPU vs GL MSAA mean %.3f p99 %.0f max %.0f; one sample vs GL MSAA mean %.3f\n", msaa, d.mean, d.p99, d.max, d1.mean);
     // The same sample positions as GL's (llvmpipe gives 4 samples for a request of 2): measured
     // mean 0.014, p99 0; a few pixels where an edge passes within rounding of a sample differ more.
@@ -251,7 +248,7 @@ TEST_F(CpuMultisample, FramesMatchGlsMsaaResolve) {
     // The samples really anti-alias: the one-sample frame is further from GL's MSAA at the edges.
     EXPECT_LT(d.mean, 0.5 * d1.mean);
     // Coverage is fractional at silhouettes, as after GL's resolve.
-    cv::Mat partial = (p->coverage > 0.1f) & (p->coverage < 0.9f);
+    cv::Mat partial = (p.coverage > 0.1f) & (p.coverage < 0.9f);
     EXPECT_GT(cv::countNonZero(partial), 200);
   }
 }

@@ -587,17 +587,15 @@ TEST_F(GlLines, LineSamplingBesideTheColourPassGivesTheSameFrame) {
 }
 
 TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
-  // The frame renderer copies the colour pass's depth into the item buffer instead of drawing
-  // the polygons a second time; the visibility must not change.
+  // The frame renderer hands the colour pass's depth to the item buffer — GL's depth framebuffer
+  // (blitted) or the CPU pass's visibility buffer — instead of drawing the polygons a second
+  // time; the visibility must not change either way.
   auto fr = gl::FrameRenderer::create();
   ASSERT_TRUE(fr.ok()) << fr.error().message;
   scene::Scene s = test::rowOfBoxes();
   (*fr)->setScene(s, 35.f, {});
   gl::FrameSpec spec = boxFrameSpec(s);
   spec.temporal = false;
-  auto shared = (*fr)->render(spec);
-  ASSERT_TRUE(shared.ok()) << shared.error().message;
-
   auto lr = gl::LineRenderer::create();
   ASSERT_TRUE(lr.ok()) << lr.error().message;
   (*lr)->setScene(s, 35.f, {});
@@ -610,12 +608,19 @@ TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
   ls.temporal = false;
   auto own = (*lr)->render(ls);
   ASSERT_TRUE(own.ok()) << own.error().message;
-  ASSERT_EQ(own->visible.size(), shared->lines.visible.size());
-  std::size_t differ = 0, visible = 0;
-  for (std::size_t i = 0; i < own->visible.size(); ++i) {
-    differ += own->visible[i] != shared->lines.visible[i];
-    visible += own->visible[i];
+  for (gl::Raster colour : {gl::Raster::Gl, gl::Raster::Cpu}) {
+    spec.colourRaster = colour;
+    auto shared = (*fr)->render(spec);
+    ASSERT_TRUE(shared.ok()) << shared.error().message;
+    EXPECT_EQ(shared->colour.cpuRaster, colour == gl::Raster::Cpu);
+    ASSERT_EQ(own->visible.size(), shared->lines.visible.size());
+    std::size_t differ = 0, visible = 0;
+    for (std::size_t i = 0; i < own->visible.size(); ++i) {
+      differ += own->visible[i] != shared->lines.visible[i];
+      visible += own->visible[i];
+    }
+    EXPECT_GT(visible, 100u);
+    EXPECT_EQ(differ, 0u) << "of " << own->visible.size() << " samples, colour pass on "
+                          << (colour == gl::Raster::Cpu ? "the CPU" : "GL");
   }
-  EXPECT_GT(visible, 100u);
-  EXPECT_EQ(differ, 0u) << "of " << own->visible.size() << " samples";
 }

@@ -3,5 +3,6 @@ list(APPEND SF_CORE_SOURCES
   base/atomic_file.cpp
   base/params.cpp
   base/paths.cpp
+  base/srgb.cpp
   base/strings.cpp
 )

@@ -10,6 +10,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "sf/base/srgb.h"
+
 namespace sf::compose::detail {
 
 namespace {
@@ -30,15 +32,8 @@ cv::Mat greyOfEqualLuminance(const cv::Mat& bgr) {
       float lin[256];
       uchar enc[4097];
     } t{};
-    for (int i = 0; i < 256; ++i) {
-      const double c = i / 255.0;
-      t.lin[i] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-    }
-    for (int i = 0; i <= 4096; ++i) {
-      const double y = i / 4096.0;
-      const double c = y <= 0.0031308 ? 12.92 * y : 1.055 * std::pow(y, 1 / 2.4) - 0.055;
-      t.enc[i] = cv::saturate_cast<uchar>(255.0 * c);
-    }
+    for (int i = 0; i < 256; ++i) t.lin[i] = srgbToLinear(static_cast<std::uint8_t>(i));
+    for (int i = 0; i <= 4096; ++i) t.enc[i] = linearToSrgb(static_cast<float>(i) / 4096.f);
     return t;
   }();
   cv::Mat out(bgr.size(), CV_8UC3);

@@ -1,37 +1,18 @@
 #include "sf/render/texture_pyramid.h"
 
+#include "sf/base/srgb.h"
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace sf::render {
 
 namespace {
-const std::array<float, 256>& decodeTable() {
-  static const std::array<float, 256> table = [] {
-    std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) {
-      const double c = i / 255.0;
-      t[static_cast<std::size_t>(i)] = static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
-    }
-    return t;
-  }();
-  return table;
-}
-
 int wrap(int i, int n) {
   const int m = i % n;
   return m < 0 ? m + n : m;
 }
 }  // namespace
-
-float srgbToLinear(std::uint8_t v) { return decodeTable()[v]; }
-
-std::uint8_t linearToSrgb(float v) {
-  v = std::clamp(v, 0.f, 1.f);
-  const float c = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.f / 2.4f) - 0.055f;
-  return static_cast<std::uint8_t>(std::lround(c * 255.f));
-}
 
 TexturePyramid::TexturePyramid(const scene::Texture& t) {
   if (t.width < 1 || t.height < 1 || t.rgba.size() < static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height) * 4)

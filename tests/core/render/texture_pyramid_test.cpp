@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sf/base/srgb.h"
 #include "sf/render/texture_pyramid.h"
 
 using namespace sf;
@@ -22,8 +23,8 @@ scene::Texture texture(int w, int h, auto&& colourAt) {
 }  // namespace
 
 TEST(TexturePyramid, SrgbConversionRoundTrips) {
-  for (int v = 0; v < 256; ++v) EXPECT_EQ(render::linearToSrgb(render::srgbToLinear(static_cast<std::uint8_t>(v))), v);
-  EXPECT_NEAR(render::srgbToLinear(128), 0.2158f, 1e-4f);  // sRGB mid-grey is ~22 % linear
+  for (int v = 0; v < 256; ++v) EXPECT_EQ(sf::linearToSrgb(sf::srgbToLinear(static_cast<std::uint8_t>(v))), v);
+  EXPECT_NEAR(sf::srgbToLinear(128), 0.2158f, 1e-4f);  // sRGB mid-grey is ~22 % linear
 }
 
 TEST(TexturePyramid, LevelsHalveDownToOneTexelAndKeepAConstantColour) {
@@ -31,8 +32,8 @@ TEST(TexturePyramid, LevelsHalveDownToOneTexelAndKeepAConstantColour) {
   EXPECT_EQ(p.levelCount(), 5);  // 20x12, 10x6, 5x3, 2x1, 1x1
   for (float lod : {0.f, 0.5f, 1.7f, 3.f, 9.f}) {
     const glm::vec3 c = p.sample({0.37f, 0.61f}, lod);
-    EXPECT_NEAR(c.r, render::srgbToLinear(200), 2e-3f) << "lod " << lod;
-    EXPECT_NEAR(c.b, render::srgbToLinear(30), 2e-3f);
+    EXPECT_NEAR(c.r, sf::srgbToLinear(200), 2e-3f) << "lod " << lod;
+    EXPECT_NEAR(c.b, sf::srgbToLinear(30), 2e-3f);
   }
 }
 

@@ -45,7 +45,6 @@ struct ShadedLayers {
 class SceneShading {
  public:
   explicit SceneShading(const scene::Scene& s);
-  bool textured() const { return textured_; }  // some component has a diffuse texture
   // vis must come from rasterising s's mesh with spec.camera at the image size of vis.
   void shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out) const;
 

@@ -33,8 +33,4 @@ class TexturePyramid {
   std::vector<Level> levels_;
 };
 
-// sRGB 8-bit <-> linear [0, 1], as GL's sRGB formats convert.
-float srgbToLinear(std::uint8_t v);
-std::uint8_t linearToSrgb(float v);
-
 }  // namespace sf::render

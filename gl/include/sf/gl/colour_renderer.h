@@ -70,7 +70,8 @@ struct ColourFrame {
   double milliseconds = 0;  // the whole colour pass including read-back, glFinish'ed
   // Stage times (filled when ColourFrameSpec::timeStages; each stage ends with glFinish).
   double geometryMs = 0, blurMs = 0, compositeMs = 0, readbackMs = 0;
-  // Parts of geometryMs when it ran on the CPU: transform + bin + raster, and the shading.
+  // Parts of geometryMs when it ran on the CPU: transform + bin + raster, and the shading (with
+  // the resolve), each summed over the sample passes.
   double rasterMs = 0, shadeMs = 0;
 };
 
