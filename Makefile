@@ -1,5 +1,6 @@
 # The two commands of the README:  `make demo`  and  `make test`.
 # Each installs what it needs (scripts/install-deps.sh is idempotent), configures and builds.
+SHELL     := /bin/bash
 BUILD_DIR ?= build
 JOBS      ?= $(shell nproc)
 WERROR    := $(if $(CI),ON,OFF)
@@ -21,8 +22,10 @@ build: configure
 demo: build
 	@bash scripts/demo.sh $(BUILD_DIR)
 
+# After the run: the skipped tests with their reasons, then ctest's verdict again as the last line.
 test: build
-	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 900
+	@set -o pipefail; ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 900 | tee $(BUILD_DIR)/ctest.out; rc=$$?; \
+	  bash scripts/test-summary.sh $(BUILD_DIR); grep -E 'tests passed|tests failed' $(BUILD_DIR)/ctest.out | tail -1; exit $$rc
 
 bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)

@@ -7,14 +7,17 @@ set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config git
   libassimp-dev libglm-dev
-  libepoxy-dev libegl-dev libgl-dev libglfw3-dev libegl-mesa0 libgl1-mesa-dri
+  libepoxy-dev libegl-dev libgl-dev libopengl-dev libglfw3-dev libegl-mesa0 libgl1-mesa-dri
   libopencv-dev libopencv-contrib-dev
-  nlohmann-json3-dev libcli11-dev libtbb-dev
+  nlohmann-json3-dev libcli11-dev libtbb-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libimgui-dev
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev ffmpeg
   xvfb xauth
 )
+
+# --list: print the package names, one a line (scripts/check-deps.sh reads them).
+if [ "${1:-}" = "--list" ]; then printf '%s\n' "${PKGS[@]}"; exit 0; fi
 
 missing=()
 for p in "${PKGS[@]}"; do
@@ -39,5 +42,9 @@ fi
 echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
+# How much that is (apt's own estimate, with the dependencies): a first install is large.
+size=$(LC_ALL=C $SUDO apt-get install --assume-no --no-install-recommends "${missing[@]}" 2>/dev/null \
+         | grep -E '^(Need to get|After this operation)' | tr '\n' ' ' || true)
+[ -z "$size" ] || echo "install-deps: $size"
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 echo "install-deps: done"

@@ -19,6 +19,9 @@ function(sf_add_test)
   target_link_libraries(${T_NAME} PRIVATE sf_test_support GTest::gtest_main ${T_LIBS} sf::warnings)
   gtest_discover_tests(${T_NAME}
     DISCOVERY_MODE PRE_TEST
+    # Names without the parameter's printed value (a struct prints as its raw bytes): stable
+    # from run to run, so `ctest -R` and `--rerun-failed` work; the suites name their cases.
+    NO_PRETTY_VALUES
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "STYLEFOCUS_CACHE=${CMAKE_BINARY_DIR}/test-cache")
 endfunction()
 

@@ -14,3 +14,7 @@ add_test(NAME cli.LayersSvgAndEmphasisOutputs
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layers_svg.sh $<TARGET_FILE:stylefocus>
           ${CMAKE_BINARY_DIR}/test-output/cli_layers)
 set_tests_properties(cli.LayersSvgAndEmphasisOutputs PROPERTIES LABELS "gl;cli")
+# The set-up guard: every system file the build uses comes from a package install-deps.sh installs.
+add_test(NAME setup.InstallDepsCoversEverythingTheBuildUses
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-deps.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(setup.InstallDepsCoversEverythingTheBuildUses PROPERTIES LABELS "cpu;setup" SKIP_RETURN_CODE 77)
