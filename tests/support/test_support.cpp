@@ -1,5 +1,7 @@
 #include "test_support.h"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -24,6 +26,20 @@ fs::path outputDir() {
   fs::path p = fs::path(SF_TEST_OUTPUT_DIR);
   if (info) p = p / info->test_suite_name() / info->name();
   fs::create_directories(p);
+  return p;
+}
+
+fs::path freshDir(const std::string& name) {
+  fs::path d = outputDir() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path writeFile(const std::string& folder, const std::string& name, const std::string& content) {
+  fs::path p = outputDir() / folder / name;
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << content;
   return p;
 }
 

@@ -15,6 +15,11 @@ std::filesystem::path testData(const std::string& rel);
 // A per-test folder under build/test-output/ for files a person can look at.
 std::filesystem::path outputDir();
 
+// outputDir()/name, emptied: a scratch folder of the test's own.
+std::filesystem::path freshDir(const std::string& name);
+// Writes `content` to outputDir()/folder/name (folders made) and returns its path.
+std::filesystem::path writeFile(const std::string& folder, const std::string& name, const std::string& content);
+
 // Writes actual.png (and expected.png + diff.png when given) under outputDir()/name, for
 // failures a person should look at. Returns the folder.
 std::filesystem::path dumpImages(const std::string& name, const cv::Mat& actual,

@@ -1,4 +1,5 @@
 #include "sf/base/atomic_file.h"
+#include "sf/base/input_file.h"
 
 #include <atomic>
 #include <cerrno>
@@ -70,8 +71,7 @@ Status writeFileAtomic(const fs::path& path, const std::string& text) {
 
 Result<std::string> readFileText(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return Error::at(path.string(), "no such file");
-  if (fs::is_directory(path, ec)) return Error::at(path.string(), "is a folder, not a file");
+  SF_TRY(checkInputFile(path));
   std::ifstream in(path, std::ios::binary);
   if (!in) return Error::at(path.string(), std::string("cannot open: ") + std::strerror(errno));
   // One read into a buffer of the file's size (the caches are tens of MB: no stream copies).

@@ -1,6 +1,9 @@
 list(APPEND SF_CORE_SOURCES
   base/allocator.cpp
   base/atomic_file.cpp
+  base/input_file.cpp
+  base/json_input.cpp
+  base/library_quiet.cpp
   base/params.cpp
   base/paths.cpp
   base/srgb.cpp

@@ -1,0 +1,60 @@
+#include "sf/base/json_input.h"
+
+#include <cmath>
+
+#include "sf/base/input_file.h"
+
+namespace sf {
+
+Result<nlohmann::json> parseJsonText(std::string_view text, const std::string& where) {
+  const int depth = inputLimits().maxJsonDepth;
+  if (int line = jsonNestingExceeds(text, depth); line > 0)
+    return Error::at(where, line, "JSON nested deeper than " + std::to_string(depth) + " levels");
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is the offset of the error: turn it into a line number.
+    int line = 1;
+    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
+    std::string msg = e.what();
+    auto p = msg.find("parse error");
+    return Error::at(where, line, "invalid JSON: " + (p == std::string::npos ? msg : msg.substr(p)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // 406: a number too large for a double (1e999). Locate it and the key it belongs to.
+    std::string msg = e.what();
+    const auto q0 = msg.find('\''), q1 = msg.rfind('\'');
+    if (e.id == 406 && q0 != std::string::npos && q1 > q0 + 1) {
+      const std::string number = msg.substr(q0 + 1, q1 - q0 - 1);
+      const std::size_t at = text.find(number);
+      int line = 1;
+      std::string key;
+      if (at != std::string_view::npos) {
+        for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
+        // The nearest "key": before the number, if any.
+        std::size_t colon = text.rfind(':', at);
+        if (colon != std::string_view::npos) {
+          std::size_t close = text.rfind('"', colon);
+          std::size_t open = close == std::string_view::npos || close == 0 ? std::string_view::npos
+                                                                           : text.rfind('"', close - 1);
+          if (open != std::string_view::npos && close - open - 1 <= 200)
+            key = std::string(text.substr(open + 1, close - open - 1));
+        }
+        return Error::at(where, line, (key.empty() ? std::string() : "\"" + key + "\": ") + "the number " +
+                                          number + " is out of range (numbers must be finite)");
+      }
+      return Error::at(where, "the number " + number + " is out of range (numbers must be finite)");
+    }
+    return Error::at(where, "invalid JSON: " + msg);
+  } catch (const std::exception& e) {
+    return Error::at(where, std::string("invalid JSON: ") + e.what());
+  }
+}
+
+Result<double> finiteNumber(const nlohmann::json& j, const std::string& where, const std::string& key) {
+  if (!j.is_number()) return Error::at(where, "\"" + key + "\" must be a number");
+  double v = j.get<double>();
+  if (!std::isfinite(v)) return Error::at(where, "\"" + key + "\" must be a finite number");
+  return v;
+}
+
+}  // namespace sf
