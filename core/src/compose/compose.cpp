@@ -36,6 +36,13 @@ Result<cv::Mat> toBgr8(const cv::Mat& image, const char* what) {
 Status checkMap(const cv::Mat& m, const cv::Size& size, const char* what) {
   if (m.empty()) return Error{std::string(what) + " is empty"};
   if (m.type() != CV_32F) return Error{std::string(what) + " must be a 1-channel float map"};
+  cv::Point bad;
+  if (!cv::checkRange(m, true, &bad)) {
+    std::ostringstream s;
+    s << what << " holds a value that is not a finite number (NaN or infinity) at pixel (" << bad.x << ", "
+      << bad.y << ")";
+    return Error{s.str()};
+  }
   if (m.size() != size) {
     std::ostringstream s;
     s << what << " is " << m.cols << "x" << m.rows << " but the image is " << size.width << "x"
@@ -238,6 +245,11 @@ void classifyRow(const float* I, int w, const float* E, const float* invGap, int
     for (int x = 0; x < m; ++x) {
       float t = std::max(0.f, (ef[x] - v[x]) * igf[x]);  // 0 for I >= E_0 and at I = E_f
       std::int32_t fx = f[x];
+      // t rounds to 1 just above a level (I = 1e-23 over E = 0): that is style f + 1 alone, and
+      // style f, of weight 0 everywhere, must not be marked as needed (its layer stays empty).
+      const bool whole = t >= 1.f;
+      fx += whole ? 1 : 0;
+      t = whole ? 0.f : t;
       if (n > 1 && v[x] < e0 && !(v[x] > last)) {
         fx = n - 1;
         t = 0.f;
@@ -351,6 +363,8 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
       auto weightOf = [&](int y, int x) { return wt.ptr<float>(y)[x]; };
       levels[i] = prepareLevels(options.styles[i], in, guides, options.settings, r, K, weightOf);
       flattenLevels(levels[i], r.size(), K, weightOf);
+      if (levels[i].L.empty() || levels[i].L[0].empty())  // no weight anywhere: any layer will do
+        levels[i].L.assign(1, detail::evalStyle(options.styles[i], in, guides, options.settings, r, 0.f));
       perStyle[i]++;
       evals[i] += levels[i].evals;
     }

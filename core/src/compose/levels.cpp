@@ -27,7 +27,7 @@ Status checkLevels(const std::vector<float>& levels, std::size_t styleCount,
     float e = levels[i];
     if (!std::isfinite(e) || e < 0.f || e > 1.f) {
       std::ostringstream s;
-      s << "level " << i << " is " << e << ": levels must lie in [0, 1]";
+      s << "level " << i << " is " << e << ": levels must be finite numbers in [0, 1]";
       return Error::at(where, s.str());
     }
     if (i > 0 && !(e < levels[i - 1])) {
@@ -44,6 +44,10 @@ Result<std::vector<float>> parseLevels(const std::string& text, std::size_t styl
                                        const std::string& where) {
   auto nums = parseNumberList(text);
   if (!nums) return Error::at(where, "\"" + text + "\" is not a comma-separated list of numbers");
+  for (std::size_t i = 0; i < nums->size(); ++i)
+    if (!std::isfinite((*nums)[i]))
+      return Error::at(where, "\"" + text + "\": level " + std::to_string(i) +
+                                  " is not a finite number (levels lie in [0, 1])");
   std::vector<float> e(nums->begin(), nums->end());
   SF_TRY(checkLevels(e, styleCount, where));
   return e;

@@ -116,6 +116,12 @@ Status setStyleParam(StyleSettings& s, const std::string& key, const std::string
 }
 
 Status setStyleParam(StyleSettings& s, const std::string& assignment) {
+  if (!isValidUtf8(assignment)) {
+    const auto eq = assignment.find('=');
+    const std::string key = assignment.substr(0, eq);
+    if (eq == std::string::npos || !isValidUtf8(key)) return Error{"the key is not valid UTF-8"};
+    return Error{"\"" + trim(key) + "\": the value is not valid UTF-8"};
+  }
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     return Error{"expected key=value, got \"" + assignment + "\""};

@@ -19,6 +19,14 @@ const char* focusModelName(FocusModel m) {
 
 Result<FocusFrame> makeFocusFrame(const Focus& f, const scene::Scene& s, const scene::Camera& cam,
                                   int width, int height) {
+  if (!std::isfinite(f.point.x) || !std::isfinite(f.point.y) || !std::isfinite(f.point.z) ||
+      !std::isfinite(f.point2d.x) || !std::isfinite(f.point2d.y))
+    return Error{"focus: the focus point must be finite"};
+  for (const auto& rule : f.segments)
+    if (!(rule.value >= 0.f && rule.value <= 1.f))
+      return Error{"focus: the value of \"" + rule.pattern + "\" must be a finite number in [0, 1]"};
+  if (!(f.segmentDefault >= 0.f && f.segmentDefault <= 1.f))
+    return Error{"focus: the default value must be a finite number in [0, 1]"};
   FocusFrame ff;
   ff.model = f.model;
   ff.point = f.point;
@@ -76,6 +84,15 @@ float emphasis(float f, const EmphasisParams& e) {
   return (1.f - T) * e.e0 + T * e.e1;
 }
 
+namespace {
+// Coordinates of focus points: finite, and small enough that squared distances stay finite in
+// float arithmetic.
+constexpr double kMaxCoordinate = 1e18;
+bool coordinatesOk(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::fabs(x) <= kMaxCoordinate; });
+}
+}  // namespace
+
 Result<Focus> parseFocus(const std::string& text) {
   auto colon = text.find(':');
   if (colon == std::string::npos)
@@ -85,6 +102,8 @@ Result<Focus> parseFocus(const std::string& text) {
   if (kind == "3d" || kind == "plane") {
     auto v = parseNumberList(rest, 3);
     if (!v) return Error{"--focus " + kind + ": expected three numbers X,Y,Z, got \"" + rest + "\""};
+    if (!coordinatesOk(*v))
+      return Error{"--focus " + text + ": the coordinates must be finite numbers (at most 1e18 in size)"};
     f.model = kind == "3d" ? FocusModel::Point3D : FocusModel::FocalPlane;
     f.point = glm::vec3((*v)[0], (*v)[1], (*v)[2]);
     return f;
@@ -92,7 +111,8 @@ Result<Focus> parseFocus(const std::string& text) {
   if (kind == "2d") {
     auto v = parseNumberList(rest, 2);
     if (!v) return Error{"--focus 2d: expected U,V (fractions of the image from the top left), got \"" + rest + "\""};
-    if ((*v)[0] < 0 || (*v)[0] > 1 || (*v)[1] < 0 || (*v)[1] > 1)
+    if (!allFinite(*v)) return Error{"--focus " + text + ": U and V must be finite numbers in [0, 1]"};
+    if (!((*v)[0] >= 0 && (*v)[0] <= 1 && (*v)[1] >= 0 && (*v)[1] <= 1))
       return Error{"--focus 2d: U and V must lie in [0, 1], got \"" + rest + "\""};
     f.model = FocusModel::Point2D;
     f.point2d = glm::vec2((*v)[0], (*v)[1]);
@@ -104,7 +124,9 @@ Result<Focus> parseFocus(const std::string& text) {
       auto eq = part.rfind('=');
       std::string pat = trim(part.substr(0, eq));
       std::optional<double> val = eq == std::string::npos ? std::optional<double>(1.0) : parseDouble(part.substr(eq + 1));
-      if (pat.empty() || !val || *val < 0 || *val > 1)
+      if (val && !std::isfinite(*val))
+        return Error{"--focus segment: \"" + part + "\": the focus value must be a finite number in [0, 1]"};
+      if (pat.empty() || !val || !(*val >= 0 && *val <= 1))
         return Error{"--focus segment: \"" + part + "\" should be PATTERN=F with F in [0, 1]"};
       if (pat == "*") f.segmentDefault = static_cast<float>(*val);
       else f.segments.push_back({pat, static_cast<float>(*val)});

@@ -9,16 +9,20 @@
 #include <nlohmann/json.hpp>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/json_input.h"
 #include "sf/base/strings.h"
 
 namespace sf::importance {
 
 namespace {
+constexpr double kMaxGradientCoordinate = 1e7;  // pixels: far beyond any image, squares stay finite
 inline float clamp01(float v) { return v < 0.f ? 0.f : (v > 1.f ? 1.f : v); }
 }  // namespace
 
 Result<cv::Mat> makeGradient(const GradientSpec& g, const cv::Size& size) {
   if (size.width <= 0 || size.height <= 0) return Error{"cannot make a gradient for an empty image"};
+  if (!std::isfinite(g.begin.x) || !std::isfinite(g.begin.y) || !std::isfinite(g.end.x) || !std::isfinite(g.end.y))
+    return Error{"the gradient's points must be finite"};
   const cv::Point2f d = g.end - g.begin;
   const float len2 = d.dot(d);
   if (!(len2 > 0.f)) return Error{"the gradient's two points coincide"};
@@ -47,7 +51,7 @@ Result<cv::Mat> makeGradient(const GradientSpec& g, const cv::Size& size) {
 Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size) {
   auto colon = text.find(':');
   if (colon == std::string::npos)
-    return Error{"\"" + text + "\": expected radial:X0,Y0,X1,Y1 (or linear:, symmetric:)"};
+    return Error{"expected radial:X0,Y0,X1,Y1 (or linear:, symmetric:)"};
   std::string kind = toLower(text.substr(0, colon));
   GradientSpec g;
   if (kind == "radial") g.kind = GradientKind::Radial;
@@ -55,14 +59,19 @@ Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size
   else if (kind == "symmetric" || kind == "symmetrical") g.kind = GradientKind::Symmetric;
   else return Error{"unknown gradient \"" + kind + "\" (radial, linear or symmetric)"};
   auto nums = parseNumberList(text.substr(colon + 1), 4);
-  if (!nums) return Error{"\"" + text + "\": expected four numbers X0,Y0,X1,Y1"};
+  if (!nums) return Error{"expected four numbers X0,Y0,X1,Y1"};
   const auto& v = *nums;
+  if (!allFinite(v)) return Error{"the coordinates must be finite numbers"};
+  if (std::any_of(v.begin(), v.end(), [](double a) { return std::fabs(a) > kMaxGradientCoordinate; }))
+    return Error{"the coordinates must lie within +-1e7 pixels"};
   const bool fractions = std::all_of(v.begin(), v.end(), [](double a) { return a >= 0 && a <= 1; });
-  const float sx = fractions ? static_cast<float>(size.width - 1) : 1.f;
-  const float sy = fractions ? static_cast<float>(size.height - 1) : 1.f;
+  // Fractions of the image's extent; a one-pixel-wide image still spans one pixel, so that the
+  // two points stay apart on it.
+  const float sx = fractions ? static_cast<float>(std::max(1, size.width - 1)) : 1.f;
+  const float sy = fractions ? static_cast<float>(std::max(1, size.height - 1)) : 1.f;
   g.begin = {static_cast<float>(v[0]) * sx, static_cast<float>(v[1]) * sy};
   g.end = {static_cast<float>(v[2]) * sx, static_cast<float>(v[3]) * sy};
-  if (g.begin == g.end) return Error{"\"" + text + "\": the two points coincide"};
+  if (g.begin == g.end) return Error{"the two points coincide"};
   return g;
 }
 
@@ -121,33 +130,52 @@ Result<cv::Mat> makeStrokeMap(const std::vector<Stroke>& strokes, const std::vec
 Result<std::vector<Stroke>> parseStrokes(const std::string& text, const std::string& where,
                                          const std::vector<std::string>& styleNames,
                                          const cv::Size& size) {
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded()) return Error::at(where, "not valid JSON");
+  SF_ASSIGN(nlohmann::json j, parseJsonText(text, where));
   if (!j.is_object() || !j.contains("strokes") || !j["strokes"].is_array())
     return Error::at(where, "expected {\"strokes\": [{\"style\": ..., \"circles\": [[x, y, r], ...]}]}");
+  // Line of the k-th stroke's text, for messages: the k-th "style" key after "strokes".
+  auto locOf = [&](std::size_t k) {
+    std::size_t p = text.find("\"strokes\"");
+    for (std::size_t i = 0; i <= k && p != std::string::npos; ++i) p = text.find("\"style\"", p + 1);
+    if (p == std::string::npos) return where + ": stroke " + std::to_string(k);
+    int line = 1;
+    for (std::size_t i = 0; i < p; ++i) line += text[i] == '\n';
+    return where + ":" + std::to_string(line) + ": stroke " + std::to_string(k);
+  };
   std::vector<Stroke> out;
   const auto& arr = j["strokes"];
+  // Every number must be finite (1e999 reads as infinity) and within +-1e7 pixels.
+  for (std::size_t k = 0; k < arr.size(); ++k) {
+    const auto& s = arr[k];
+    if (s.is_object() && s.contains("circles") && s["circles"].is_array())
+      for (const auto& c : s["circles"])
+        if (c.is_array())
+          for (const auto& v : c)
+            if (v.is_number() && !(std::isfinite(v.get<double>()) && std::fabs(v.get<double>()) <= kMaxGradientCoordinate))
+              return Error{locOf(k) + ": circle numbers must be finite (within +-1e7 pixels)"};
+  }
   // Fractions when every coordinate and radius lies in [0, 1].
   bool fractions = true;
   for (const auto& s : arr)
-    if (s.contains("circles") && s["circles"].is_array())
+    if (s.is_object() && s.contains("circles") && s["circles"].is_array())
       for (const auto& c : s["circles"])
         if (c.is_array())
           for (const auto& v : c) fractions = fractions && v.is_number() && v.get<double>() >= 0 && v.get<double>() <= 1;
-  const float sx = fractions ? static_cast<float>(size.width - 1) : 1.f;
-  const float sy = fractions ? static_cast<float>(size.height - 1) : 1.f;
+  const float sx = fractions ? static_cast<float>(std::max(1, size.width - 1)) : 1.f;
+  const float sy = fractions ? static_cast<float>(std::max(1, size.height - 1)) : 1.f;
   const float sr = fractions ? std::sqrt(sx * sx + sy * sy) : 1.f;
   for (std::size_t k = 0; k < arr.size(); ++k) {
     const auto& s = arr[k];
-    const std::string at = where + ": stroke " + std::to_string(k);
+    const std::string at = locOf(k);
     if (!s.is_object() || !s.contains("style") || !s.contains("circles") || !s["circles"].is_array())
       return Error{at + ": needs \"style\" and \"circles\""};
     Stroke st;
     if (s["style"].is_number_integer()) {
-      st.style = s["style"].get<int>();
-      if (st.style < 0 || static_cast<std::size_t>(st.style) >= styleNames.size())
-        return Error{at + ": style index " + std::to_string(st.style) + " is out of range (" +
+      // Compared as a JSON number: a huge index must not wrap into range.
+      if (!(s["style"] >= 0) || !(s["style"] < styleNames.size()))
+        return Error{at + ": style index " + s["style"].dump() + " is out of range (" +
                      std::to_string(styleNames.size()) + " styles)"};
+      st.style = s["style"].get<int>();
     } else if (s["style"].is_string()) {
       auto name = s["style"].get<std::string>();
       auto it = std::find(styleNames.begin(), styleNames.end(), name);

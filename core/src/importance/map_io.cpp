@@ -9,6 +9,7 @@
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/strings.h"
+#include "sf/io/image_io.h"
 
 namespace sf::importance {
 
@@ -20,32 +21,57 @@ void enableExr() { ::setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0); }
 }  // namespace
 
 Result<cv::Mat> loadImportanceMap(const fs::path& path, const cv::Size& expected) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return Error::at(path.string(), "no such file");
+  const std::string where = path.string();
   enableExr();
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH);
-  if (m.empty()) return Error::at(path.string(), "cannot read as an image (PNG, EXR, PFM, ...)");
-  if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);
-  if (m.channels() == 3) {
-    std::vector<cv::Mat> ch;
-    cv::split(m, ch);
-    m = ch[0] * (1.0 / 3) + ch[1] * (1.0 / 3) + ch[2] * (1.0 / 3);  // equal channels stay exact
+  cv::Mat m;
+  if (toLower(path.extension().string()) == ".pfm") {
+    SF_ASSIGN(m, io::readPfm(path));
+  } else {
+    SF_ASSIGN(m, io::readImage(path, cv::IMREAD_UNCHANGED | cv::IMREAD_ANYDEPTH, "importance map"));
+  }
+  if (m.empty() || m.rows == 0 || m.cols == 0) return Error::at(where, "importance map: the image is empty");
+  if (m.dims != 2) return Error::at(where, "importance map: not a 2-D image");
+  double scale = 1.0;
+  switch (m.depth()) {
+    case CV_8U: scale = 1.0 / 255.0; break;
+    case CV_16U: scale = 1.0 / 65535.0; break;
+    case CV_32F:
+    case CV_64F: {
+      cv::Point at;
+      if (!cv::checkRange(m, true, &at, -1e30, 1e30)) {
+        std::ostringstream s;
+        s << "importance map: the value at pixel (" << at.x << ", " << at.y
+          << ") is not a finite number (NaN, infinity or beyond 1e30)";
+        return Error::at(where, s.str());
+      }
+      break;
+    }
+    default: return Error::at(where, "importance map: unsupported pixel type (use 8/16-bit or float)");
+  }
+  switch (m.channels()) {
+    case 1: break;
+    case 2: cv::extractChannel(m, m, 0); break;  // grey + alpha: the grey
+    case 3:
+    case 4: {  // grey from the colour channels (alpha ignored)
+      std::vector<cv::Mat> ch;
+      cv::split(m, ch);
+      cv::Mat f[3];
+      for (int c = 0; c < 3; ++c) ch[static_cast<std::size_t>(c)].convertTo(f[c], CV_64F);
+      m = (f[0] + f[1] + f[2]) * (1.0 / 3);  // equal channels stay exact
+      break;
+    }
+    default:
+      return Error::at(where, "importance map: " + std::to_string(m.channels()) +
+                                  " channels (use a grey, RGB or RGBA image)");
   }
   cv::Mat I;
-  switch (m.depth()) {
-    case CV_8U: m.convertTo(I, CV_32F, 1.0 / 255.0); break;
-    case CV_16U: m.convertTo(I, CV_32F, 1.0 / 65535.0); break;
-    case CV_32F:
-    case CV_64F: m.convertTo(I, CV_32F); break;
-    default: return Error::at(path.string(), "unsupported pixel type (use 8/16-bit or float)");
-  }
-  cv::patchNaNs(I, 0.0);
+  m.convertTo(I, CV_32F, scale);
   cv::min(cv::max(I, 0.0), 1.0, I);
   if (expected.width > 0 && I.size() != expected) {
     std::ostringstream s;
     s << "the map is " << I.cols << "x" << I.rows << " but the image is " << expected.width << "x"
       << expected.height << " (sizes must match)";
-    return Error::at(path.string(), s.str());
+    return Error::at(where, s.str());
   }
   return I;
 }

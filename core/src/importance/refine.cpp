@@ -32,7 +32,9 @@ Working workingCopies(const cv::Mat& I, const cv::Mat& image, int workingWidth) 
   Working w{image, I, 1.0};
   if (workingWidth <= 0 || image.cols <= workingWidth) return w;
   w.scale = static_cast<double>(workingWidth) / image.cols;
-  cv::resize(image, w.image, cv::Size(), w.scale, w.scale, cv::INTER_AREA);
+  // An explicit size: a wide strip (10000 x 1) must not round to zero rows.
+  const cv::Size ws(workingWidth, std::max(1, static_cast<int>(std::lround(image.rows * w.scale))));
+  cv::resize(image, w.image, ws, 0, 0, cv::INTER_AREA);
   cv::resize(I, w.map, w.image.size(), 0, 0, cv::INTER_AREA);
   return w;
 }

@@ -132,7 +132,15 @@ Result<cv::Mat> computeSaliency(const cv::Mat& image, const SaliencyOptions& o) 
   if (image.empty()) return Error{"saliency: the image is empty"};
   if (image.depth() != CV_8U) return Error{"saliency: the image must be 8-bit"};
   if (o.workingWidthPx < 16) return Error{"saliency: the working width must be at least 16 px"};
-  if (o.centrePrior < 0 || o.centrePrior > 1) return Error{"saliency: centre prior must lie in [0, 1]"};
+  // Written so that NaN fails each check.
+  if (!(o.centrePrior >= 0.f && o.centrePrior <= 1.f))
+    return Error{"saliency: the centre prior must be a finite number in [0, 1]"};
+  if (!(o.centreSigma > 0.f && o.centreSigma <= 100.f))
+    return Error{"saliency: the centre sigma must be a finite number in (0, 100]"};
+  if (!(o.blurFraction >= 0.f && o.blurFraction <= 1.f))
+    return Error{"saliency: the blur fraction must be a finite number in [0, 1]"};
+  if (!(o.gamma >= 0.f && o.gamma <= 100.f)) return Error{"saliency: gamma must be a finite number in [0, 100]"};
+  if (o.dilationPx < 0 || o.dilationPx > 1000) return Error{"saliency: the dilation must lie in [0, 1000] px"};
   cv::Mat bgr = image;
   if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
   else if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);

@@ -1,10 +1,15 @@
 #include "sf/io/scene_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/json_input.h"
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
+#include "sf/io/render_setup.h"
+#include "sf/style/style.h"
 
 namespace sf::io {
 namespace fs = std::filesystem;
@@ -33,10 +38,48 @@ struct Ctx {
     int line = detail::lineOfKey(text, dottedKey);
     return line > 0 ? where + ":" + std::to_string(line) : where;
   }
+  // The line of a key that may itself contain dots ("set": {"blur.at_lo": 6}), inside `parent`.
+  std::string locIn(const std::string& parent, const std::string& literalKey) const {
+    std::size_t p = text.find("\"" + parent + "\"");
+    if (p == std::string::npos) return where;
+    std::size_t q = text.find("\"" + literalKey + "\"", p + parent.size() + 2);
+    if (q == std::string::npos) return loc(parent);
+    int line = 1;
+    for (std::size_t i = 0; i < q; ++i) line += text[i] == '\n';
+    return where + ":" + std::to_string(line);
+  }
 };
+
+// What a JSON value is, for messages ("got a number").
+std::string kindOf(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "a list";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "true/false";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "something else";
+  }
+}
+
+Status needObject(const Ctx& c, const json& j, const std::string& key, const std::string& what = "an object") {
+  if (!j.is_object()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + kindOf(j));
+  return okStatus();
+}
+
+Result<std::string> stringAt(const Ctx& c, const json& j, const std::string& key, const std::string& what) {
+  if (!j.is_string()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + kindOf(j));
+  std::string v = j.get<std::string>();
+  if (v.find('\0') != std::string::npos) return Error::at(c.loc(key), "\"" + key + "\" holds a NUL character");
+  return v;
+}
 
 Status checkKeys(const Ctx& c, const json& j, const std::string& prefix,
                  const std::vector<std::string>& allowed) {
+  if (!j.is_object()) return Error::at(c.loc(prefix), "\"" + prefix + "\" must be an object, got " + kindOf(j));
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
@@ -48,19 +91,35 @@ Status checkKeys(const Ctx& c, const json& j, const std::string& prefix,
   return okStatus();
 }
 
+// A coordinate: a number, finite as a float and at most kMaxCoordinate in size.
+bool coordinateOk(const json& v) {
+  if (!v.is_number()) return false;
+  const double d = v.get<double>();
+  return std::isfinite(d) && std::fabs(d) <= static_cast<double>(kMaxCoordinate);
+}
+
 Result<glm::vec3> vec3At(const Ctx& c, const json& j, const std::string& key) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
     return Error::at(c.loc(key), "\"" + key + "\" must be [x, y, z]");
+  if (!coordinateOk(j[0]) || !coordinateOk(j[1]) || !coordinateOk(j[2]))
+    return Error::at(c.loc(key), "\"" + key + "\" must hold finite numbers (at most 1e18 in size)");
   return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
 }
 
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 Result<float> numberAt(const Ctx& c, const json& j, const std::string& key, float lo, float hi) {
-  if (!j.is_number()) return Error::at(c.loc(key), "\"" + key + "\" must be a number");
-  float v = j.get<float>();
-  if (!(v >= lo && v <= hi))
-    return Error::at(c.loc(key), "\"" + key + "\" = " + j.dump() + " is out of range [" +
-                                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return v;
+  if (!j.is_number()) return Error::at(c.loc(key), "\"" + key + "\" must be a number, got " + kindOf(j));
+  const double d = j.get<double>();
+  if (!std::isfinite(d)) return Error::at(c.loc(key), "\"" + key + "\" must be a finite number");
+  if (!(d >= lo && d <= hi))
+    return Error::at(c.loc(key), "\"" + key + "\" = " + fmt(d) + " is out of range [" + fmt(lo) + ", " +
+                                     fmt(hi) + "]");
+  return static_cast<float>(d);
 }
 
 json v3(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
@@ -69,27 +128,21 @@ json v3(const glm::vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 Result<SceneFile> parseSceneFile(const std::string& text, const std::string& where,
                                  const fs::path& baseDir) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    int line = 1;
-    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
-    return Error::at(where, line, "invalid JSON");
-  }
+  SF_ASSIGN(json j, parseJsonText(text, where));
   Ctx c{text, where};
-  if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object");
+  if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object, got " + kindOf(j));
   SF_TRY(checkKeys(c, j, "", {"format", "version", "model", "up", "camera", "light", "focus", "style",
                               "set", "colour_rules", "output"}));
-  if (j.value("format", "") != "stylefocus-scene")
+  if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != "stylefocus-scene")
     return Error::at(c.loc("format"), "\"format\" must be \"stylefocus-scene\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != 1)
+  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"] != 1)
     return Error::at(c.loc("version"), "\"version\" must be 1");
   SceneFile s;
   s.baseDir = baseDir;
-  if (!j.contains("model") || !j["model"].is_string())
+  if (!j.contains("model"))
     return Error::at(where, "\"model\" (the model file, relative to the scene file) is required");
-  s.model = j["model"].get<std::string>();
+  SF_ASSIGN(s.model, stringAt(c, j["model"], "model", "the model file's path (a string)"));
+  if (s.model.empty()) return Error::at(c.loc("model"), "\"model\" is empty");
   if (j.contains("up")) {
     std::string u = j["up"].is_string() ? toLower(j["up"].get<std::string>()) : "";
     if (u == "y") s.up = scene::UpAxis::Y;
@@ -99,11 +152,10 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
   }
   if (j.contains("camera")) {
     const json& cj = j["camera"];
-    if (!cj.is_object()) return Error::at(c.loc("camera"), "\"camera\" must be an object");
+    SF_TRY(needObject(c, cj, "camera"));
     if (cj.contains("auto")) {
       SF_TRY(checkKeys(c, cj, "camera", {"auto"}));
       const json& a = cj["auto"];
-      if (!a.is_object()) return Error::at(c.loc("camera.auto"), "\"camera.auto\" must be an object");
       SF_TRY(checkKeys(c, a, "camera.auto", {"azimuth_deg", "elevation_deg", "fov_deg", "margin"}));
       if (a.contains("azimuth_deg")) { SF_ASSIGN(s.camera.framing.azimuthDeg, numberAt(c, a["azimuth_deg"], "camera.auto.azimuth_deg", -360, 360)); }
       if (a.contains("elevation_deg")) { SF_ASSIGN(s.camera.framing.elevationDeg, numberAt(c, a["elevation_deg"], "camera.auto.elevation_deg", -89, 89)); }
@@ -118,13 +170,13 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
       SF_ASSIGN(s.camera.camera.target, vec3At(c, cj["target"], "camera.target"));
       if (cj.contains("up")) { SF_ASSIGN(s.camera.camera.up, vec3At(c, cj["up"], "camera.up")); }
       if (cj.contains("fov_deg")) { SF_ASSIGN(s.camera.camera.fovYDeg, numberAt(c, cj["fov_deg"], "camera.fov_deg", 1, 170)); }
-      if (glm::length(s.camera.camera.eye - s.camera.camera.target) <= 0.f)
+      if (!(glm::length(s.camera.camera.eye - s.camera.camera.target) > 0.f))
         return Error::at(c.loc("camera.eye"), "camera eye and target coincide");
+      SF_TRY(checkCamera(s.camera.camera, c.loc("camera")));
     }
   }
   if (j.contains("light")) {
     const json& l = j["light"];
-    if (!l.is_object()) return Error::at(c.loc("light"), "\"light\" must be an object");
     SF_TRY(checkKeys(c, l, "light", {"azimuth_deg", "elevation_deg"}));
     if (l.contains("azimuth_deg")) { SF_ASSIGN(s.lightAzimuthDeg, numberAt(c, l["azimuth_deg"], "light.azimuth_deg", -180, 180)); }
     if (l.contains("elevation_deg")) { SF_ASSIGN(s.lightElevationDeg, numberAt(c, l["elevation_deg"], "light.elevation_deg", -90, 90)); }
@@ -145,9 +197,12 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
       const json& p = f.value("point", json());
       if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
         return Error::at(c.loc("focus.point"), "focus \"2d\" needs \"point\": [u, v] in [0, 1]");
-      fo.point2d = glm::vec2(p[0].get<float>(), p[1].get<float>());
-      if (fo.point2d.x < 0 || fo.point2d.x > 1 || fo.point2d.y < 0 || fo.point2d.y > 1)
+      const double u = p[0].get<double>(), v = p[1].get<double>();
+      if (!std::isfinite(u) || !std::isfinite(v))
+        return Error::at(c.loc("focus.point"), "focus \"2d\" point must hold finite numbers in [0, 1]");
+      if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1))
         return Error::at(c.loc("focus.point"), "focus \"2d\" point must lie in [0, 1]");
+      fo.point2d = glm::vec2(static_cast<float>(u), static_cast<float>(v));
     } else if (m == "segment") {
       fo.model = focus::FocusModel::Segmentation;
       const json& v = f.value("values", json());
@@ -156,6 +211,9 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
       for (const auto& r : v) {
         if (!r.is_object() || !r.contains("pattern") || !r["pattern"].is_string())
           return Error::at(c.loc("focus.values"), "each focus value needs a \"pattern\" string");
+        for (auto it = r.begin(); it != r.end(); ++it)
+          if (it.key() != "pattern" && it.key() != "value")
+            return Error::at(c.loc("focus.values"), "unknown key \"" + it.key() + "\" in a focus value (\"pattern\", \"value\")");
         SF_ASSIGN(float val, numberAt(c, r.value("value", json(1.0)), "focus.values", 0, 1));
         fo.segments.push_back({r["pattern"].get<std::string>(), val});
       }
@@ -166,21 +224,32 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
     s.focus = fo;
   }
   if (j.contains("style")) {
-    if (!j["style"].is_string()) return Error::at(c.loc("style"), "\"style\" must be a name or a file path");
-    s.style = j["style"].get<std::string>();
+    SF_ASSIGN(s.style, stringAt(c, j["style"], "style", "a name or a file path (a string)"));
+    if (s.style.empty()) return Error::at(c.loc("style"), "\"style\" is empty");
   }
   if (j.contains("set")) {
-    if (!j["set"].is_object()) return Error::at(c.loc("set"), "\"set\" must be an object of style keys");
-    s.styleOverrides = j["set"];
+    const json& st = j["set"];
+    SF_TRY(needObject(c, st, "set", "an object of style keys"));
+    // Each override is checked now, where its line is known (the style it applies to comes later).
+    const auto& table = style::styleParams();
+    style::Style probe;
+    for (auto it = st.begin(); it != st.end(); ++it) {
+      const std::string at = c.locIn("set", it.key());
+      const auto* e = table.find(it.key());
+      if (!e) return Error::at(at, "\"set\": " + table.unknownKeyMessage(it.key()));
+      Status ok = table.set(probe, *e, it.value());
+      if (!ok.ok()) return Error::at(at, "\"set\": \"" + it.key() + "\": " + ok.error().message);
+    }
+    s.styleOverrides = st;
   }
   if (j.contains("colour_rules")) {
     const json& r = j["colour_rules"];
-    if (!r.is_array()) return Error::at(c.loc("colour_rules"), "\"colour_rules\" must be a list");
+    if (!r.is_array()) return Error::at(c.loc("colour_rules"), "\"colour_rules\" must be a list, got " + kindOf(r));
     for (const auto& e : r) {
       if (!e.is_object() || !e.contains("pattern") || !e["pattern"].is_string() || !e.contains("colour"))
         return Error::at(c.loc("colour_rules"), "each colour rule needs \"pattern\" and \"colour\"");
       SF_ASSIGN(glm::vec3 col, vec3At(c, e["colour"], "colour_rules"));
-      if (glm::any(glm::lessThan(col, glm::vec3(0.f))) || glm::any(glm::greaterThan(col, glm::vec3(1.f))))
+      if (!glm::all(glm::greaterThanEqual(col, glm::vec3(0.f))) || !glm::all(glm::lessThanEqual(col, glm::vec3(1.f))))
         return Error::at(c.loc("colour_rules"), "colour channels must lie in [0, 1]");
       s.colourRules.push_back({e["pattern"].get<std::string>(), col});
     }
@@ -190,11 +259,14 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
     SF_TRY(checkKeys(c, o, "output", {"width", "height"}));
     for (const char* k : {"width", "height"}) {
       if (!o.contains(k)) continue;
-      if (!o[k].is_number_integer() || o[k].get<int>() < 1 || o[k].get<int>() > 16384)
-        return Error::at(c.loc(std::string("output.") + k), std::string("\"output.") + k + "\" must be a whole number in [1, 16384]");
+      const json& v = o[k];
+      // Compared as JSON numbers: a huge integer must not wrap into range on conversion.
+      if (!v.is_number_integer() || !(v >= 1) || !(v <= kMaxImageSide))
+        return Error::at(c.loc(std::string("output.") + k), std::string("\"output.") + k +
+                                                               "\" must be a whole number in [1, " +
+                                                               std::to_string(kMaxImageSide) + "]");
+      (std::string(k) == "width" ? s.width : s.height) = v.get<int>();
     }
-    s.width = o.value("width", s.width);
-    s.height = o.value("height", s.height);
   }
   return s;
 }

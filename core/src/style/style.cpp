@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/json_input.h"
 #include "sf/base/paths.h"
 #include "sf/base/strings.h"
 
@@ -25,17 +26,7 @@ const ParamTable<Style>& styleParams() {
 bool isUniform(const Style& s) { return s.e0 == s.e1; }
 
 Result<Style> parseStyle(const std::string& text, const std::string& where) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is the offset of the error: turn it into a line number.
-    int line = 1;
-    for (std::size_t i = 0; i < e.byte && i < text.size(); ++i) line += text[i] == '\n';
-    std::string msg = e.what();
-    auto p = msg.find("parse error");
-    return Error::at(where, line, "invalid JSON: " + (p == std::string::npos ? msg : msg.substr(p)));
-  }
+  SF_ASSIGN(nlohmann::json j, parseJsonText(text, where));
   if (!j.is_object()) return Error::at(where, "a style file must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     static const std::vector<std::string> top{"format", "version", "name", "params"};
@@ -46,13 +37,18 @@ Result<Style> parseStyle(const std::string& text, const std::string& where) {
                                 " (parameters go inside \"params\")");
     }
   }
-  if (j.contains("format") && j["format"] != "stylefocus-style")
-    return Error::at(where, "\"format\" must be \"stylefocus-style\"");
-  if (j.contains("version") && (!j["version"].is_number_integer() || j["version"].get<int>() > 1))
-    return Error::at(where, "unsupported style version " + j["version"].dump() + " (this build reads 1)");
+  auto locOf = [&](const std::string& key) {
+    int line = detail::lineOfKey(text, key);
+    return line > 0 ? where + ":" + std::to_string(line) : where;
+  };
+  if (j.contains("format") && (!j["format"].is_string() || j["format"] != "stylefocus-style"))
+    return Error::at(locOf("format"), "\"format\" must be \"stylefocus-style\"");
+  // Compared as JSON numbers (a huge integer must not wrap to 1 on conversion).
+  if (j.contains("version") && (!j["version"].is_number_integer() || !(j["version"] >= 0) || !(j["version"] <= 1)))
+    return Error::at(locOf("version"), "unsupported style version " + detail::shortDump(j["version"]) + " (this build reads 1)");
   Style s;
   if (j.contains("name")) {
-    if (!j["name"].is_string()) return Error::at(where, "\"name\" must be a string");
+    if (!j["name"].is_string()) return Error::at(locOf("name"), "\"name\" must be a string");
     s.name = j["name"].get<std::string>();
   }
   if (j.contains("params")) SF_TRY(styleParams().fromJson(s, j["params"], where, text));

@@ -181,11 +181,15 @@ class ParamTable {
 namespace detail {
 // Type-independent helpers (params.cpp).
 Status checkAndConvert(const ParamInfo& info, const nlohmann::json& in, nlohmann::json& out);
-nlohmann::json parseSetValue(const ParamInfo& info, const std::string& value);
+// `--set` text -> JSON; errors for invalid UTF-8 and malformed JSON (nesting limited).
+Result<nlohmann::json> parseSetValue(const ParamInfo& info, const std::string& value);
+// A value for a message: at most `maxChars` characters, invalid UTF-8 replaced, never throws.
+std::string shortDump(const nlohmann::json& j, std::size_t maxChars = 60);
 std::string unknownKeyMessage(const std::string& key, const std::vector<std::string>& keys);
 int lineOfKey(const std::string& text, const std::string& dottedKey);
-void flattenJson(const nlohmann::json& j, const std::string& prefix,
-                 std::vector<std::pair<std::string, const nlohmann::json*>>& out);
+// Leaves of nested objects by dotted key, without recursion; nesting past `maxDepth` is an error.
+Status flattenJson(const nlohmann::json& j, const std::string& prefix,
+                   std::vector<std::pair<std::string, const nlohmann::json*>>& out, int maxDepth = 8);
 }  // namespace detail
 
 template <class T>
@@ -212,7 +216,9 @@ template <class T>
 Status ParamTable<T>::setFromString(T& t, const std::string& key, const std::string& value) const {
   const Entry* e = find(key);
   if (!e) return Error{unknownKeyMessage(key)};
-  Status st = set(t, *e, detail::parseSetValue(e->info, value));
+  auto parsed = detail::parseSetValue(e->info, value);
+  if (!parsed.ok()) return Error{"\"" + key + "\": " + parsed.error().message};
+  Status st = set(t, *e, *parsed);
   if (!st.ok()) return Error{"\"" + key + "\": " + st.error().message};
   return okStatus();
 }
@@ -222,7 +228,11 @@ Status ParamTable<T>::fromJson(T& t, const nlohmann::json& j, const std::string&
                                const std::string& text) const {
   if (!j.is_object()) return Error::at(where, "expected an object of parameters");
   std::vector<std::pair<std::string, const nlohmann::json*>> leaves;
-  detail::flattenJson(j, "", leaves);
+  if (Status st = detail::flattenJson(j, "", leaves); !st.ok()) {
+    const std::string key = st.error().message.substr(1, st.error().message.find('"', 1) - 1);
+    int line = detail::lineOfKey(text, key);
+    return Error::at(line > 0 ? where + ":" + std::to_string(line) : where, st.error().message);
+  }
   for (const auto& [key, val] : leaves) {
     int line = detail::lineOfKey(text, key);
     std::string loc = line > 0 ? where + ":" + std::to_string(line) : where;
