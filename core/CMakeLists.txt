@@ -18,4 +18,4 @@ target_link_libraries(sf_core
   PRIVATE assimp::assimp Threads::Threads sf::warnings)
 target_include_directories(sf_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(sf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(sf_core PRIVATE PkgConfig::LIBAV)
+target_link_libraries(sf_core PRIVATE PkgConfig::LIBAV PkgConfig::XXHASH)

@@ -1,10 +1,15 @@
-// A binary cache of FeatureLines: magic, format version, key, then each array as a count and
-// its raw bytes (little-endian, as this machine writes them). Written atomically.
+// A binary cache of FeatureLines: magic, format version, key, payload length, XXH3 checksum of
+// the payload, then each array as a count and its raw bytes (little-endian, as this machine
+// writes them). Written atomically; on reading, the checksum and every offset and index are
+// checked, so a damaged or tampered entry is refused (and rebuilt) instead of reaching the
+// renderer.
 #include "sf/lines/line_cache.h"
 
 #include <cstdio>
 #include <cstring>
 #include <string>
+
+#include <xxhash.h>
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/binary_io.h"
@@ -13,7 +18,8 @@ namespace sf::lines {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'L', 'I', 'N', 'E', 'S', '\0'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
+constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 8 + 8;
 
 struct Hasher {
   std::uint64_t h = 0x9E3779B97F4A7C15ull;
@@ -71,20 +77,25 @@ std::filesystem::path lineCachePath(const std::filesystem::path& dir, std::uint6
 }
 
 Status saveLineCache(const std::filesystem::path& file, const FeatureLines& l, std::uint64_t key) {
+  BinaryWriter p;
+  p.vec(l.paths.points);
+  p.vec(l.paths.pointStart);
+  p.vec(l.paths.kinds);
+  p.vec(l.paths.component);
+  p.vec(l.paths.length3d);
+  p.vec(l.paths.closed);
+  p.vec(l.silhouette.vertices);
+  p.vec(l.silhouette.facePlanes);
+  p.vec(l.silhouette.edges);
+  p.pod(l.stats);
+  const std::string& payload = p.bytes();
   BinaryWriter w;
   w.raw(kMagic, sizeof kMagic);
   w.pod(kVersion);
   w.pod(key);
-  w.vec(l.paths.points);
-  w.vec(l.paths.pointStart);
-  w.vec(l.paths.kinds);
-  w.vec(l.paths.component);
-  w.vec(l.paths.length3d);
-  w.vec(l.paths.closed);
-  w.vec(l.silhouette.vertices);
-  w.vec(l.silhouette.facePlanes);
-  w.vec(l.silhouette.edges);
-  w.pod(l.stats);
+  w.pod<std::uint64_t>(payload.size());
+  w.pod<std::uint64_t>(XXH3_64bits(payload.data(), payload.size()));
+  w.raw(payload.data(), payload.size());
   return writeFileAtomic(file, w.bytes());
 }
 
@@ -103,6 +114,13 @@ Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint6
   if (!r.ok() || std::memcmp(magic, kMagic, sizeof kMagic) != 0) return Error::at(file.string(), "not a line cache");
   if (version != kVersion) return Error::at(file.string(), "line cache of format " + std::to_string(version) + ", expected " + std::to_string(kVersion));
   if (k != key) return Error::at(file.string(), "line cache of another model or other options");
+  std::uint64_t length = 0, sum = 0;
+  r.pod(length);
+  r.pod(sum);
+  if (!r.ok() || length != buf->size() - kHeaderBytes) return Error::at(file.string(), "truncated or extended line cache");
+  const std::string_view payload = std::string_view(*buf).substr(kHeaderBytes);
+  if (XXH3_64bits(payload.data(), payload.size()) != sum) return Error::at(file.string(), "line cache checksum mismatch (damaged)");
+  r = BinaryReader(payload);
   FeatureLines l;
   r.vec(l.paths.points);
   r.vec(l.paths.pointStart);
@@ -118,7 +136,10 @@ Result<FeatureLines> loadLineCache(const std::filesystem::path& file, std::uint6
   const bool consistent = r.ok() && r.atEnd() && l.paths.pointStart.size() == n + 1 &&
                           l.paths.component.size() == n && l.paths.length3d.size() == n &&
                           l.paths.closed.size() == n && l.paths.pointStart.back() == l.paths.points.size();
-  if (!consistent) return Error::at(file.string(), "truncated or inconsistent line cache");
+  if (!consistent || l.paths.pointStart.front() != 0) return Error::at(file.string(), "truncated or inconsistent line cache");
+  for (std::size_t i = 0; i < n; ++i)
+    if (l.paths.pointStart[i] > l.paths.pointStart[i + 1] || l.paths.closed[i] > 1)
+      return Error::at(file.string(), "inconsistent line cache (path offsets out of order)");
   for (const auto& e : l.silhouette.edges)
     if (e.v0 >= l.silhouette.vertices.size() || e.v1 >= l.silhouette.vertices.size() ||
         e.f0 >= l.silhouette.facePlanes.size() || e.f1 >= l.silhouette.facePlanes.size() ||
@@ -135,6 +156,17 @@ FeatureLines extractFeatureLinesCached(const scene::Scene& scene, const FeatureL
   const auto file = lineCachePath(cacheDir, key);
   auto cached = loadLineCache(file, key);
   if (cached.ok()) {
+    // Component ids must name the scene's components (the key is a hash, not a proof).
+    const std::size_t nc = scene.components.size();
+    bool inRange = true;
+    for (auto c : cached->paths.component) inRange = inRange && (c == kNoComponent || c < nc);
+    for (const auto& e : cached->silhouette.edges) inRange = inRange && (e.component == kNoComponent || e.component < nc);
+    if (!inRange) cached = Error::at(file.string(), "line cache names components the scene lacks");
+  }
+  if (!cached.ok()) {
+    std::error_code ec;
+    if (std::filesystem::exists(file, ec)) std::filesystem::remove(file, ec);  // rebuilt below
+  } else {
     if (fromCache) *fromCache = true;
     return std::move(cached).value();
   }

@@ -1,6 +1,12 @@
+// The processed-scene record (see scene_cache.h): writing, checksumming, and reading back with
+// every array and range validated.
 #include "sf/scene/scene_cache.h"
 
+#include <cmath>
+#include <system_error>
 #include <vector>
+
+#include <xxhash.h>
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/binary_io.h"
@@ -9,15 +15,15 @@ namespace sf::scene {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x53465343;  // "SFSC"
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
+// magic, version, key, payload length, checksum
+constexpr std::size_t kHeaderBytes = 4 + 4 + 8 + 8 + 8;
+// The fewest bytes a component / texture takes in the payload (three empty strings + fields).
+constexpr std::size_t kMinComponentBytes = 3 * 8 + sizeof(glm::vec3) + 1 + 4 + 4 + 4;
+constexpr std::size_t kMinTextureBytes = 8 + 4 + 4 + 8;
 
-}  // namespace
-
-Status writeSceneCache(const std::filesystem::path& file, const Scene& s, std::uint64_t key) {
+std::string payloadOf(const Scene& s) {
   BinaryWriter w;
-  w.pod(kMagic);
-  w.pod(kVersion);
-  w.pod(key);
   w.str(s.sourcePath);
   w.vec(s.mesh.positions);
   w.vec(s.mesh.normals);
@@ -48,25 +54,81 @@ Status writeSceneCache(const std::filesystem::path& file, const Scene& s, std::u
   w.pod(s.bounds);
   w.pod(static_cast<std::int32_t>(s.sourceUp));
   w.pod(s.unitScale);
-  return writeFileAtomic(file, w.bytes());
+  return w.bytes();
 }
 
-std::optional<Scene> readSceneCache(const std::filesystem::path& file, std::uint64_t key) {
-  auto data = readFileText(file);
-  if (!data.ok()) return std::nullopt;
-  BinaryReader r(*data);
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Every range and cross-reference the renderer, the line extraction and the palette code rely on.
+Status validate(const Scene& s, bool pendingTextures) {
+  const std::size_t nv = s.mesh.positions.size();
+  const std::size_t nc = s.components.size();
+  if (s.mesh.normals.size() != nv || s.mesh.componentOfVertex.size() != nv)
+    return Error{"per-vertex arrays disagree with the vertex count"};
+  if (!s.mesh.uvs.empty() && s.mesh.uvs.size() != nv) return Error{"texture coordinates disagree with the vertex count"};
+  if (s.mesh.indices.size() % 3 != 0) return Error{"the index count is not a multiple of 3"};
+  for (auto i : s.mesh.indices)
+    if (i >= nv) return Error{"an index names a vertex past the vertex count"};
+  for (auto c : s.mesh.componentOfVertex)
+    if (c >= nc) return Error{"a vertex names a component that does not exist"};
+  for (const auto& c : s.components) {
+    if (std::uint64_t{c.firstIndex} + c.indexCount > s.mesh.indices.size() || c.indexCount % 3 != 0)
+      return Error{"a component's index range lies outside the index array"};
+    if (c.textureIndex < -1 || c.textureIndex >= static_cast<std::int64_t>(s.textures.size()))
+      return Error{"a component names a texture that does not exist"};
+  }
+  if (s.lines.segments.size() % 2 != 0 || s.lines.componentOfSegment.size() != s.lines.segments.size() / 2)
+    return Error{"line segment arrays disagree"};
+  for (auto i : s.lines.segments)
+    if (i >= s.lines.points.size()) return Error{"a line segment names a point that does not exist"};
+  for (auto c : s.lines.componentOfSegment)
+    if (c >= nc) return Error{"a line segment names a component that does not exist"};
+  for (const auto& t : s.textures)
+    if (pendingTextures && t.width == 0 && t.height == 0) continue;
+    else if (t.width <= 0 || t.height <= 0 || t.width > 65536 || t.height > 65536 ||
+        std::uint64_t(t.width) * std::uint64_t(t.height) * 4 != t.rgba.size())
+      return Error{"a texture's size disagrees with its pixels"};
+  for (const auto& p : s.mesh.positions)
+    if (!finite(p)) return Error{"a vertex position is not finite"};
+  if (static_cast<int>(s.sourceUp) < 0 || static_cast<int>(s.sourceUp) > 2) return Error{"bad up axis"};
+  if (!std::isfinite(s.unitScale) || s.unitScale <= 0) return Error{"bad unit scale"};
+  return okStatus();
+}
+
+}  // namespace
+
+std::string serializeScene(const Scene& s, std::uint64_t key) {
+  const std::string payload = payloadOf(s);
+  BinaryWriter w;
+  w.pod(kMagic);
+  w.pod(kVersion);
+  w.pod(key);
+  w.pod<std::uint64_t>(payload.size());
+  w.pod<std::uint64_t>(XXH3_64bits(payload.data(), payload.size()));
+  w.raw(payload.data(), payload.size());
+  return w.bytes();
+}
+
+Result<Scene> deserializeScene(std::string_view record, std::uint64_t key, bool pendingTextures) {
+  BinaryReader h(record);
   std::uint32_t magic = 0, version = 0;
-  std::uint64_t k = 0;
-  if (!r.pod(magic) || magic != kMagic || !r.pod(version) || version != kVersion || !r.pod(k) ||
-      k != key)
-    return std::nullopt;
+  std::uint64_t k = 0, length = 0, sum = 0;
+  if (!h.pod(magic) || magic != kMagic) return Error{"not a scene record"};
+  if (!h.pod(version) || version != kVersion) return Error{"a scene record of another format version"};
+  if (!h.pod(k) || k != key) return Error{"a scene record of another model or other options"};
+  if (!h.pod(length) || !h.pod(sum) || length != record.size() - kHeaderBytes)
+    return Error{"the record's length disagrees with its size (truncated or extended)"};
+  const std::string_view payload = record.substr(kHeaderBytes);
+  if (XXH3_64bits(payload.data(), payload.size()) != sum) return Error{"checksum mismatch (damaged)"};
+
+  BinaryReader r(payload);
   Scene s;
   bool ok = r.str(s.sourcePath) && r.vec(s.mesh.positions) && r.vec(s.mesh.normals) &&
             r.vec(s.mesh.uvs) && r.vec(s.mesh.componentOfVertex) && r.vec(s.mesh.indices) &&
             r.vec(s.lines.points) && r.vec(s.lines.segments) && r.vec(s.lines.componentOfSegment);
   std::uint64_t n = 0;
-  ok = ok && r.pod(n) && n < (1u << 24);
-  if (!ok) return std::nullopt;
+  ok = ok && r.pod(n) && n <= r.remaining() / kMinComponentBytes;
+  if (!ok) return Error{"truncated or inconsistent arrays"};
   s.components.resize(n);
   for (auto& c : s.components) {
     std::uint8_t has = 0;
@@ -75,21 +137,33 @@ std::optional<Scene> readSceneCache(const std::filesystem::path& file, std::uint
          r.pod(c.indexCount);
     c.hasMaterialColour = has != 0;
   }
-  ok = ok && r.pod(n) && n < (1u << 16);
-  if (!ok) return std::nullopt;
+  ok = ok && r.pod(n) && n <= r.remaining() / kMinTextureBytes;
+  if (!ok) return Error{"truncated component list"};
   s.textures.resize(n);
   for (auto& t : s.textures) ok = ok && r.str(t.name) && r.pod(t.width) && r.pod(t.height) && r.vec(t.rgba);
   std::int32_t up = 0;
-  ok = ok && r.pod(s.bounds) && r.pod(up) && r.pod(s.unitScale);
-  if (!ok) return std::nullopt;
+  ok = ok && r.pod(s.bounds) && r.pod(up) && r.pod(s.unitScale) && r.atEnd();
+  if (!ok) return Error{"truncated or extended record"};
   s.sourceUp = static_cast<UpAxis>(up);
-  // Structural sanity: a corrupt cache must never reach the renderer.
-  for (auto i : s.mesh.indices)
-    if (i >= s.mesh.positions.size()) return std::nullopt;
-  if (s.mesh.normals.size() != s.mesh.positions.size() ||
-      s.mesh.componentOfVertex.size() != s.mesh.positions.size())
-    return std::nullopt;
+  if (Status st = validate(s, pendingTextures); !st.ok()) return st.error();
   return s;
+}
+
+Status writeSceneCache(const std::filesystem::path& file, const Scene& s, std::uint64_t key) {
+  return writeFileAtomic(file, serializeScene(s, key));
+}
+
+std::optional<Scene> readSceneCache(const std::filesystem::path& file, std::uint64_t key) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;
+  auto data = readFileText(file);
+  if (!data.ok()) return std::nullopt;
+  auto s = deserializeScene(*data, key);
+  if (!s.ok()) {
+    std::filesystem::remove(file, ec);  // rebuilt by the caller's import
+    return std::nullopt;
+  }
+  return std::move(s).value();
 }
 
 }  // namespace sf::scene

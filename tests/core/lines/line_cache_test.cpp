@@ -74,3 +74,31 @@ TEST(LineCache, CachedExtractionLoadsTheSecondTime) {
 
 }  // namespace
 }  // namespace sf::lines
+
+namespace sf::lines {
+namespace {
+
+TEST(LineCache, ATamperedEntryIsRefusedAndRebuilt) {
+  const scene::Scene s = houseLike();
+  const FeatureLines f = extractFeatureLines(s);
+  const auto key = lineCacheKey(s, {});
+  const auto dir = sf::test::outputDir() / "line_cache_tamper";
+  const auto file = lineCachePath(dir, key);
+  ASSERT_TRUE(saveLineCache(file, f, key).ok());
+  {
+    std::fstream io(file, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekp(static_cast<std::streamoff>(std::filesystem::file_size(file) / 2));
+    io.put('\x5a');
+  }
+  auto r = loadLineCache(file, key);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("checksum"), std::string::npos) << r.error().message;
+  bool fromCache = true;
+  const FeatureLines again = extractFeatureLinesCached(s, {}, dir, &fromCache);
+  EXPECT_FALSE(fromCache);
+  EXPECT_EQ(again.paths.points.size(), f.paths.points.size());
+  EXPECT_TRUE(loadLineCache(file, key).ok()) << "the bad entry is replaced by a rebuilt one";
+}
+
+}  // namespace
+}  // namespace sf::lines

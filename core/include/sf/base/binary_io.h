@@ -66,6 +66,11 @@ class BinaryReader {
   }
   bool ok() const { return ok_; }
   bool atEnd() const { return at_ == data_.size(); }
+  // Bytes not yet read: a count read from the record can be checked against it before any
+  // allocation (n items of at least k bytes each need n <= remaining() / k).
+  std::size_t remaining() const { return ok_ ? data_.size() - at_ : 0; }
+  // Marks the record bad (a caller's own consistency check failed).
+  void fail() { ok_ = false; }
 
  private:
   std::string_view data_;

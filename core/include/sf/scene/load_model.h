@@ -1,6 +1,10 @@
 // Model import through Assimp: glTF/GLB, OBJ+MTL, COLLADA, FBX, 3DS, PLY, OFF, IFC, ... into one
 // world-space Scene that keeps node, mesh and material names (the components of a segmentation
 // focus), material colours and diffuse textures, and authored line primitives.
+//
+// Hostile files: the bytes are pre-checked first (model_precheck.h), Assimp then runs in a child
+// process (import_isolated.h) so that a crash, hang or runaway allocation inside it becomes an
+// Error, and the files the model names must stay inside its folder (input_file.h).
 #pragma once
 
 #include <filesystem>
@@ -15,11 +19,21 @@ struct LoadOptions {
   // Overrides the file's declared up axis (OBJ and PLY carry none; Y is assumed).
   std::optional<UpAxis> upAxis;
   bool loadTextures = true;
-  // Use the processed-scene cache in sf::cacheDir() (keyed by path, size, mtime and options).
+  // Use the processed-scene cache in sf::cacheDir() (keyed by the content of the model and the
+  // files it names, and the options).
   bool useCache = true;
+  // Run Assimp in a forked child process (memory-limited, time-limited); false imports in this
+  // process (for environments where fork is unwanted).
+  bool isolate = true;
+  // The isolated import is killed after this long.
+  int importTimeoutSeconds = 300;
 };
 
 Result<Scene> loadModel(const std::filesystem::path& path, const LoadOptions& opt = {});
+
+// The scene-cache entry loadModel uses for this model's current content and these options
+// (an empty path when the cache is off); errors as loadModel's for unreadable input.
+Result<std::filesystem::path> sceneCachePath(const std::filesystem::path& path, const LoadOptions& opt = {});
 
 // What was loaded, for `stylefocus info`: counts, bounds, up axis, components, materials.
 std::string describeScene(const Scene& s, bool listComponents = true);
