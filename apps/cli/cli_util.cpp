@@ -4,12 +4,61 @@
 
 #include <unistd.h>
 
+#include "sf/base/input_file.h"
+#include "sf/base/library_quiet.h"
+#include "sf/base/strings.h"
+
 namespace sf::cli {
+
+CommonOptions& commonOptions() {
+  static CommonOptions o;
+  return o;
+}
+
+void addCommonOptions(CLI::App* cmd) {
+  CommonOptions& o = commonOptions();
+  cmd->add_flag("-q,--quiet", o.quiet, "Print nothing on success");
+  cmd->add_flag("--verbose", o.verbose, "Also show the warnings of the libraries underneath (libpng, FFmpeg, Assimp)");
+  cmd->add_flag("--allow-external-files", o.allowExternal,
+                "Let a model or scene reach files outside its own folder (absolute paths, \"..\")");
+  cmd->add_option("--memory-limit", o.memoryLimit,
+                  "Refuse work estimated to need more memory than this, e.g. 8G, 512M (default: a quarter of RAM)");
+  cmd->add_option("--max-image-pixels", o.maxImagePixels,
+                  "Refuse to decode images larger than this many pixels, e.g. 300M (default 268M = 16384x16384)");
+}
+
+Status applyCommonOptions() {
+  const CommonOptions& o = commonOptions();
+  InputLimits l = inputLimits();
+  l.allowExternalFiles = o.allowExternal;
+  if (!o.memoryLimit.empty()) {
+    auto b = parseByteSize(o.memoryLimit);
+    if (!b || *b == 0) return Error{"--memory-limit \"" + o.memoryLimit + "\": expected a size such as 8G or 512M"};
+    l.memoryLimitBytes = *b;
+  }
+  if (!o.maxImagePixels.empty()) {
+    auto b = parseByteSize(o.maxImagePixels);
+    if (!b || *b == 0) return Error{"--max-image-pixels \"" + o.maxImagePixels + "\": expected a count such as 300M"};
+    l.maxImagePixels = *b;
+  }
+  setInputLimits(l);
+  setLibraryChatter(o.verbose);
+  return okStatus();
+}
 
 int fail(const Error& e) { return fail(e.message); }
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "stylefocus: error: %s\n", message.c_str());
+  // One line, always: a library's message may carry newlines of its own.
+  // Nor may it carry a terminal's control bytes or invalid UTF-8 the user typed (shown as '?').
+  std::string line = message;
+  const bool utf8 = isValidUtf8(line);
+  for (char& c : line) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) c = ' ';
+    else if (u >= 0x80 && !utf8) c = '?';
+  }
+  std::fprintf(stderr, "stylefocus: error: %s\n", line.c_str());
   return 1;
 }
 
@@ -36,6 +85,10 @@ void Progress::update(long done) {
 void Progress::finish() {
   if (finished_) return;
   finished_ = true;
+  if (commonOptions().quiet) {
+    if (tty_) std::fprintf(stderr, "\r\033[K");
+    return;
+  }
   double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (tty_) std::fprintf(stderr, "\r\033[K");

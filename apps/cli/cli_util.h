@@ -1,19 +1,35 @@
-// Helpers shared by the subcommands: one-line errors, progress on long work.
+// Helpers shared by the subcommands: the options every subcommand has, one-line errors,
+// progress on long work.
 #pragma once
 
 #include <chrono>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "sf/base/result.h"
 
 namespace sf::cli {
 
-// Prints "stylefocus: error: <message>" on stderr and returns the exit code to use (1).
+// Options every subcommand takes, with the same meaning everywhere.
+struct CommonOptions {
+  bool quiet = false;          // -q: nothing on success
+  bool verbose = false;        // --verbose: the libraries' own warnings too
+  bool allowExternal = false;  // --allow-external-files
+  std::string memoryLimit;     // --memory-limit 8G
+  std::string maxImagePixels;  // --max-image-pixels 300M
+};
+CommonOptions& commonOptions();
+void addCommonOptions(CLI::App* cmd);
+// Applies them to the library's limits; the error names the option.
+Status applyCommonOptions();
+
+// Prints "stylefocus: error: <message>" on stderr (one line) and returns the exit code to use (1).
 int fail(const Error& e);
 int fail(const std::string& message);
 
 // A progress bar on stderr (only when stderr is a terminal, or always with force=true);
-// a final summary line in any case.
+// a final summary line in any case (unless quiet).
 class Progress {
  public:
   Progress(std::string label, long total, bool force = false);

@@ -5,7 +5,12 @@
 
 #include "cli_util.h"
 #include "commands.h"
-#include "sf/base/atomic_file.h"
+#include <cmath>
+
+#include "sf/base/input_file.h"
+#include "sf/io/image_io.h"
+#include "sf/io/output_set.h"
+#include "sf/render/memory_estimate.h"
 #include "sf/base/strings.h"
 #include "sf/compose/compose.h"
 #include "sf/importance/gradients.h"
@@ -33,12 +38,7 @@ struct ComposeArgs {
 };
 
 Result<cv::Mat> readImage(const std::string& path, int flags, const char* what) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return Error::at(path, std::string(what) + ": no such file");
-  cv::Mat m = cv::imread(path, flags);
-  if (m.empty()) return Error::at(path, std::string(what) + ": cannot read as an image");
-  if (m.rows == 0 || m.cols == 0) return Error::at(path, std::string(what) + ": zero-sized image");
-  return m;
+  return io::readImage(path, flags, what);
 }
 
 cv::Mat to8Bit(const cv::Mat& m) {
@@ -104,7 +104,33 @@ Result<cv::Mat> frameImportance(const std::vector<ImportanceSpec>& specs, const 
   return I;
 }
 
+// Every output, declared before any work (a video goes to a video container only).
+Status declareOutputs(const ComposeArgs& a, bool isVideo, io::OutputSet& out) {
+  if (isVideo) {
+    if (!a.importanceOut.empty() || !a.levelsOut.empty())
+      return Error{"--importance-out and --levels-out apply to images, not video"};
+    if (Status st = video::checkVideoOutput(a.output); !st.ok()) return Error{"-o " + st.error().message};
+    return out.declare("-o", a.output, {});
+  }
+  if (video::looksLikeVideo(a.output))
+    return Error{"-o " + a.output + ": the input is an image; give an image output (.png, .jpg, ...)"};
+  SF_TRY(out.declare("-o", a.output, io::kImageOutputExtensions));
+  if (!a.importanceOut.empty()) SF_TRY(out.declare("--importance-out", a.importanceOut, {".png", ".exr", ".pfm"}));
+  if (!a.levelsOut.empty()) SF_TRY(out.declare("--levels-out", a.levelsOut, io::kImageOutputExtensions));
+  return okStatus();
+}
+
 int run(const ComposeArgs& a) {
+  if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
+  const bool quiet = commonOptions().quiet;
+  if (Status st = checkInputFile(a.input); !st.ok()) return fail(st.error());
+  const bool isVideo = video::looksLikeVideo(a.input);
+  io::OutputSet outputs;
+  if (Status st = declareOutputs(a, isVideo, outputs); !st.ok()) return fail(st.error());
+  if (!std::isfinite(a.centrePrior) || a.centrePrior < 0.f || a.centrePrior > 1.f)
+    return fail("--centre-prior " + std::to_string(a.centrePrior) + ": must lie in [0, 1]");
+  if (!std::isfinite(a.temporalAlpha) || a.temporalAlpha <= 0.f || a.temporalAlpha > 1.f)
+    return fail("--temporal-alpha: must lie in (0, 1]");
   // Styles, levels, parameters.
   auto kinds = compose::parseStyleList(a.styles);
   if (!kinds) return fail(kinds.error());
@@ -134,7 +160,7 @@ int run(const ComposeArgs& a) {
   }
 
   // Video.
-  if (video::looksLikeVideo(a.input)) {
+  if (isVideo) {
     if (!a.normals.empty() || !a.depth.empty()) return fail("--normals/--depth apply to images, not video");
     video::VideoComposeOptions vo;
     vo.compose = opt;
@@ -147,9 +173,20 @@ int run(const ComposeArgs& a) {
       if (!progress) progress = std::make_unique<Progress>("compose", total);
       progress->update(done);
     };
-    auto rep = video::composeVideo(a.input, a.output, vo);
+    Result<video::VideoReport> rep = Error{""};
+    Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) -> Status {
+      rep = video::composeVideo(a.input, tmp, vo);
+      if (rep) return okStatus();
+      // Name the path the user typed, not the temporary file's.
+      std::string m = rep.error().message;
+      for (auto p = m.find(tmp.string()); p != std::string::npos; p = m.find(tmp.string()))
+        m.replace(p, tmp.string().size(), a.output);
+      return Error{m};
+    });
     if (progress) progress->finish();
-    if (!rep) return fail(rep.error());
+    if (st.ok()) st = outputs.commit();
+    if (!st.ok()) return fail(st.error());
+    if (quiet) return 0;
     std::fprintf(stderr, "%d frames at %.2f fps, audio %s; importance flicker %.4f raw, %.4f smoothed (alpha %.2f)\n",
                  rep->frames, rep->fps, rep->audioKept ? "kept" : "none in the input", rep->flickerRaw,
                  rep->flickerSmoothed, a.temporalAlpha);
@@ -178,33 +215,27 @@ int run(const ComposeArgs& a) {
   }
   if ((!in.normals.empty() || !in.depth.empty()) && opt.settings.lines.source == "image")
     opt.settings.lines.source = "both";
+  if (Status st = checkMemoryEstimate(render::estimateComposeBytes(in.image.cols, in.image.rows,
+                                                                   static_cast<int>(opt.styles.size())),
+                                      "composing " + std::to_string(in.image.cols) + "x" + std::to_string(in.image.rows));
+      !st.ok())
+    return fail(st.error());
   auto I = frameImportance(specs, in.image, a, names, levels, *op, *refine);
   if (!I) return fail(I.error());
   auto out = compose::compose(in, *I, opt);
   if (!out) return fail(out.error());
-  // Write everything only once everything has succeeded.
-  std::vector<uchar> bytes;
-  try {
-    const std::string ext = std::filesystem::path(a.output).extension().string();
-    if (ext.empty() || !cv::imencode(ext, *out, bytes)) return fail(Error::at(a.output, "unknown image format (use .png or .jpg)"));
-  } catch (const cv::Exception&) {
-    return fail(Error::at(a.output, "unknown image format (use .png or .jpg)"));
-  }
-  if (!a.importanceOut.empty()) {
-    auto st = importance::saveImportanceMap(a.importanceOut, *I);
-    if (!st) return fail(st.error());
-  }
-  if (!a.levelsOut.empty()) {
-    std::vector<uchar> vb;
-    const std::string ext = std::filesystem::path(a.levelsOut).extension().string();
-    if (ext.empty() || !cv::imencode(ext, compose::visualizeLevels(*I, levels), vb))
-      return fail(Error::at(a.levelsOut, "unknown image format (use .png or .jpg)"));
-    auto st = writeFileAtomic(a.levelsOut, std::span<const std::uint8_t>(vb.data(), vb.size()));
-    if (!st) return fail(st.error());
-  }
-  auto st = writeFileAtomic(a.output, std::span<const std::uint8_t>(bytes.data(), bytes.size()));
-  if (!st) return fail(st.error());
-  std::printf("%s\n", a.output.c_str());
+  // Every output is staged, then all are committed together: a failure leaves none of them.
+  Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) { return io::writeImage(tmp, *out); });
+  if (st.ok() && !a.importanceOut.empty())
+    st = outputs.stage(a.importanceOut, [&](const std::filesystem::path& tmp) { return importance::saveImportanceMap(tmp, *I); });
+  if (st.ok() && !a.levelsOut.empty())
+    st = outputs.stage(a.levelsOut, [&](const std::filesystem::path& tmp) {
+      return io::writeImage(tmp, compose::visualizeLevels(*I, levels));
+    });
+  if (st.ok()) st = outputs.commit();
+  if (!st.ok()) return fail(st.error());
+  if (!quiet)
+    for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
   return 0;
 }
 
@@ -236,7 +267,7 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       "  stylefocus compose render.png --normals normals.png --depth depth.exr -o out.png \\\n"
       "      --importance map:emphasis.pfm");
   cmd->add_option("input", args->input, "image or video to compose")->required();
-  cmd->add_option("-o,--output", args->output, "output image (.png, .jpg) or video (.mp4, .mkv, ...)")->required();
+  cmd->add_option("-o,--output", args->output, "output image (.png, .jpg, .webp, ...) or video (.mp4, .mkv, ...)")->required();
   cmd->add_option("--styles", args->styles, "comma-separated styles, most important first")->capture_default_str();
   cmd->add_option("--levels", args->levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
   cmd->add_option("--importance", args->importance, "importance source (repeatable; see below)")->capture_default_str();

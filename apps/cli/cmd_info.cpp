@@ -21,6 +21,10 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--brief", *brief, "Counts only, no component list");
   cmd->add_option("--up", *up, "Override the file's up axis")->check(CLI::IsMember({"x", "y", "z"}));
   cmd->callback([=, &exitCode] {
+    if (Status st = applyCommonOptions(); !st.ok()) {
+      exitCode = fail(st.error());
+      return;
+    }
     scene::LoadOptions opt;
     if (*up == "z") opt.upAxis = scene::UpAxis::Z;
     if (*up == "x") opt.upAxis = scene::UpAxis::X;

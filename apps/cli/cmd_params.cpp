@@ -20,6 +20,10 @@ void addParamsCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--markdown", *markdown, "Write a Markdown table (for docs)");
   cmd->add_option("--style", *styleName, "Print this style's complete JSON instead");
   cmd->callback([=, &exitCode] {
+    if (Status st = applyCommonOptions(); !st.ok()) {
+      exitCode = fail(st.error());
+      return;
+    }
     if (!styleName->empty()) {
       auto s = style::resolveStyle(*styleName);
       if (!s) {

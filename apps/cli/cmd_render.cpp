@@ -1,4 +1,5 @@
 // stylefocus render: a stylized-focus still of a model or scene file (Cole et al. 2006).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -6,6 +7,7 @@
 
 #include "cli_util.h"
 #include "commands.h"
+#include "sf/base/input_file.h"
 #include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/focus/focus.h"
@@ -13,6 +15,8 @@
 #include "sf/gl/frame_renderer.h"
 #include "sf/io/svg_lines.h"
 #include "sf/io/image_io.h"
+#include "sf/io/output_set.h"
+#include "sf/render/memory_estimate.h"
 #include "sf/io/render_setup.h"
 #include "sf/io/scene_file.h"
 #include "sf/scene/load_model.h"
@@ -41,17 +45,16 @@ struct RenderArgs {
   std::string lineRaster = "auto";
   std::string colourRaster = "auto";
   bool noLines = false;
-  bool quiet = false;
   std::optional<float> d0, d1, e0, e1;
 };
 
 // Everything that can fail on input is checked here, before the GL context is made.
 Result<io::SceneFile> sceneFileFor(const RenderArgs& a) {
   fs::path in = a.input.empty() ? assetDir() / "scenes" / "default.json" : fs::path(a.input);
-  std::error_code ec;
-  if (!fs::exists(in, ec)) return Error::at(in.string(), "no such file");
+  SF_TRY(checkInputFile(in));
   if (io::isSceneFile(in)) return io::loadSceneFile(in);
   io::SceneFile s;
+  std::error_code ec;
   s.model = fs::absolute(in, ec).string();
   s.baseDir = in.parent_path();
   return s;
@@ -79,32 +82,36 @@ Result<io::Overrides> overridesFor(const RenderArgs& a) {
   return o;
 }
 
-Status checkOutputPath(const std::string& path, const std::vector<std::string>& exts, const char* flag) {
-  std::string ext = fs::path(path).extension().string();
-  for (const auto& e : exts)
-    if (ext == e) return okStatus();
-  std::string all;
-  for (const auto& e : exts) all += (all.empty() ? "" : ", ") + e;
-  return Error{std::string(flag) + " " + path + ": the extension must be one of " + all};
-}
-
 gl::Raster rasterOf(const std::string& name) {
   return name == "gl" ? gl::Raster::Gl : name == "cpu" ? gl::Raster::Cpu : gl::Raster::Auto;
 }
 
-int runRender(const RenderArgs& a) {
-  if (a.output.empty()) return fail("render: give an output image with -o OUT.png");
-  if (auto st = checkOutputPath(a.output, {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff"}, "-o"); !st.ok()) return fail(st.error());
-  if (!a.emphasisOut.empty())
-    if (auto st = checkOutputPath(a.emphasisOut, {".pfm", ".exr"}, "--emphasis-out"); !st.ok()) return fail(st.error());
-  if (!a.linesSvg.empty())
-    if (auto st = checkOutputPath(a.linesSvg, {".svg"}, "--lines-svg"); !st.ok()) return fail(st.error());
+// Every output of the run, declared before any work: bad paths and clashes are errors up front.
+Status declareOutputs(const RenderArgs& a, io::OutputSet& out) {
+  if (a.output.empty()) return Error{"render: give an output image with -o OUT.png"};
+  SF_TRY(out.declare("-o", a.output, io::kImageOutputExtensions));
+  if (!a.emphasisOut.empty()) {
+    SF_TRY(out.declare("--emphasis-out", a.emphasisOut, {".pfm", ".exr"}));
+    fs::path png = fs::path(a.emphasisOut).replace_extension(".png");
+    SF_TRY(out.declare("--emphasis-out (its 8-bit copy)", png, {".png"}));
+  }
   if (!a.layers.empty()) {
     std::error_code ec;
     if (fs::exists(a.layers, ec) && !fs::is_directory(a.layers, ec))
-      return fail("--layers " + a.layers + ": exists and is not a folder");
+      return Error{"--layers " + a.layers + ": exists and is not a folder"};
+    SF_TRY(out.declare("--layers", fs::path(a.layers) / "lines.png", {".png"}));
+    SF_TRY(out.declare("--layers", fs::path(a.layers) / "colour.png", {".png"}));
   }
-  if (a.msaa < 1 || a.msaa > 16) return fail("--msaa must lie in 1..16");
+  if (!a.linesSvg.empty()) SF_TRY(out.declare("--lines-svg", a.linesSvg, {".svg"}));
+  if (!a.saveScene.empty()) SF_TRY(out.declare("--save-scene", a.saveScene, {".json"}));
+  return okStatus();
+}
+
+int runRender(const RenderArgs& a) {
+  if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
+  io::OutputSet outputs;
+  if (Status st = declareOutputs(a, outputs); !st.ok()) return fail(st.error());
+  if (a.msaa < 1 || a.msaa > 16) return fail("--msaa " + std::to_string(a.msaa) + ": must lie in 1..16");
   auto sceneFile = sceneFileFor(a);
   if (!sceneFile) return fail(sceneFile.error());
   if (!a.up.empty()) sceneFile->up = a.up == "z" ? scene::UpAxis::Z : a.up == "x" ? scene::UpAxis::X : scene::UpAxis::Y;
@@ -122,6 +129,11 @@ int runRender(const RenderArgs& a) {
 
   auto setup = io::resolveSetup(*sceneFile, *model, *over);
   if (!setup) return fail(setup.error());
+  if (Status st = checkMemoryEstimate(render::estimateFrameBytes(setup->width, setup->height, a.msaa,
+                                                                 model->mesh.triangleCount(), !a.noLines),
+                                      "rendering " + std::to_string(setup->width) + "x" + std::to_string(setup->height));
+      !st.ok())
+    return fail(st.error());
 
   auto ctx = gl::createHeadlessContext();
   if (!ctx) return fail(ctx.error());
@@ -151,7 +163,7 @@ int runRender(const RenderArgs& a) {
 
   if (!a.focusAtPixel.empty()) {
     auto xy = parseNumberList(a.focusAtPixel, 2);
-    if (!xy) return fail("--focus-at-pixel \"" + a.focusAtPixel + "\": expected X,Y in pixels");
+    if (!xy || !std::isfinite((*xy)[0]) || !std::isfinite((*xy)[1]) || std::abs((*xy)[0]) > 1e6 || std::abs((*xy)[1]) > 1e6) return fail("--focus-at-pixel \"" + a.focusAtPixel + "\": expected X,Y in pixels");
     int px = static_cast<int>((*xy)[0]), py = static_cast<int>((*xy)[1]);
     if (px < 0 || py < 0 || px >= setup->width || py >= setup->height)
       return fail("--focus-at-pixel " + a.focusAtPixel + ": outside the " + std::to_string(setup->width) + "x" +
@@ -177,7 +189,7 @@ int runRender(const RenderArgs& a) {
     over->focus = f;
     setup = io::resolveSetup(*sceneFile, *model, *over);
     if (!setup) return fail(setup.error());
-    if (!a.quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px, py, focus::focusToString(f).c_str());
+    if (!commonOptions().quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px, py, focus::focusToString(f).c_str());
   }
 
   auto spec = specFor(*setup);
@@ -187,42 +199,30 @@ int runRender(const RenderArgs& a) {
   auto frame = (*renderer)->render(spec);
   if (!frame) return fail(frame.error());
 
-  // Each file is written atomically; when a later one fails, the ones this run wrote are removed.
-  std::vector<std::string> written;
-  auto undo = [&](const Error& e) {
-    std::error_code ec;
-    for (const auto& w : written) fs::remove(w, ec);
-    return fail(e);
+  // Every output is staged, then all are committed together: a failure leaves none of them.
+  auto stageImage = [&](const fs::path& p, const cv::Mat& m) {
+    return outputs.stage(p, [&](const fs::path& tmp) { return io::writeImage(tmp, m); });
   };
-  if (auto st = io::writeImage(a.output, frame->image); !st.ok()) return fail(st.error());
-  written.push_back(a.output);
-  if (!a.emphasisOut.empty()) {
+  Status st = stageImage(a.output, frame->image);
+  if (st.ok() && !a.emphasisOut.empty()) {
     fs::path ep(a.emphasisOut);
-    fs::path png = ep;
-    png.replace_extension(".png");
     cv::Mat e8;
     frame->colour.emphasis.convertTo(e8, CV_8U, 255.0);
-    if (Status st = io::writeFloatImage(ep, frame->colour.emphasis); !st.ok()) return undo(st.error());
-    written.push_back(ep.string());
-    if (Status st = io::writeImage(png, e8); !st.ok()) return undo(st.error());
-    written.push_back(png.string());
+    st = outputs.stage(ep, [&](const fs::path& tmp) { return io::writeFloatImage(tmp, frame->colour.emphasis); });
+    if (st.ok()) st = stageImage(fs::path(ep).replace_extension(".png"), e8);
   }
-  if (!a.layers.empty()) {
-    fs::path dir(a.layers);
-    if (Status st = io::writeImage(dir / "lines.png", frame->linesRgba); !st.ok()) return undo(st.error());
-    written.push_back((dir / "lines.png").string());
-    if (Status st = io::writeImage(dir / "colour.png", frame->colourOnly); !st.ok()) return undo(st.error());
-    written.push_back((dir / "colour.png").string());
+  if (st.ok() && !a.layers.empty()) {
+    st = stageImage(fs::path(a.layers) / "lines.png", frame->linesRgba);
+    if (st.ok()) st = stageImage(fs::path(a.layers) / "colour.png", frame->colourOnly);
   }
-  if (!a.linesSvg.empty()) {
+  if (st.ok() && !a.linesSvg.empty()) {
     io::SvgLinesOptions so;
     so.width = setup->width;
     so.height = setup->height;
     so.colour = setup->style.lineColour;
-    if (Status st = io::writeLinesSvg(a.linesSvg, frame->lines.strokes, so); !st.ok()) return undo(st.error());
-    written.push_back(a.linesSvg);
+    st = outputs.stage(a.linesSvg, [&](const fs::path& tmp) { return io::writeLinesSvg(tmp, frame->lines.strokes, so); });
   }
-  if (!a.saveScene.empty()) {
+  if (st.ok() && !a.saveScene.empty()) {
     io::SceneFile out = *sceneFile;
     out.focus = setup->focus;
     out.width = setup->width;
@@ -238,10 +238,12 @@ int runRender(const RenderArgs& a) {
     }
     std::error_code ec;
     out.model = fs::absolute(sceneFile->modelPath(), ec).string();
-    if (auto st = io::saveSceneFile(a.saveScene, out); !st.ok()) return undo(st.error());
-    written.push_back(a.saveScene);
+    st = outputs.stage(a.saveScene, [&](const fs::path& tmp) { return io::saveSceneFile(tmp, out); });
   }
-  if (!a.quiet) {
+  if (st.ok()) st = outputs.commit();
+  if (!st.ok()) return fail(st.error());
+  const bool quiet = commonOptions().quiet;
+  if (!quiet) {
     std::fprintf(stderr, "%s: %zu triangles, %dx%d, style \"%s\", focus %s\n", sceneFile->modelPath().string().c_str(),
                  model->mesh.triangleCount(), setup->width, setup->height, setup->style.name.c_str(),
                  focus::focusToString(setup->focus).c_str());
@@ -251,7 +253,7 @@ int runRender(const RenderArgs& a) {
                    frame->linesMs, linesSetupMs, frame->lines.staticPaths, frame->lines.silhouettePaths,
                    frame->lines.samples.size(), frame->lines.runs.size());
     std::fprintf(stderr, "\n");
-    for (const auto& w : written) std::printf("wrote %s\n", w.c_str());
+    for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
   }
   return 0;
 }
@@ -306,7 +308,6 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
                   "where it is faster; the GPU otherwise), gl, cpu (with 1, 2 or 4 samples; other --msaa counts use gl)")
       ->check(CLI::IsMember({"auto", "gl", "cpu"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
-  cmd->add_flag("-q,--quiet", a->quiet, "Print nothing on success");
   cmd->callback([a, &exitCode] { exitCode = runRender(*a); });
 }
 

@@ -1,45 +1,63 @@
 #!/usr/bin/env bash
-# Bad input gets one clear line on stderr, a non-zero exit, and leaves no output file behind.
+# Bad and hostile input gets one clear line on stderr ("stylefocus: error: ..." naming the file,
+# line, option or field), a non-zero exit (never a signal, never a hang), and leaves nothing
+# behind: no output, no temporary file, and an existing output untouched.
+#
 # usage: bad_input.sh STYLEFOCUS DATA_DIR WORK_DIR
+#
+# The cases live in tests/cli/bad_cases/*.sh, sourced here. Each calls
+#   bad NAME EXPECT [--within SECONDS] -- SUBCOMMAND ARGS...
+# where EXPECT is a fixed substring the error line must hold, and the ARGS may use
+#   $DATA  tests/data (the committed corpus is $DATA/bad)
+#   $GEN   a folder of generated hostile files (large, binary, FIFOs), made by the case files
+#   $OUT   an empty folder, except for $OUT/existing.png, where outputs must not appear;
+#          name $OUT/existing.png as an output to check that a failed run keeps it intact.
+# A case file may also define more checks of its own; they report through pass / fail_case.
 set -u
 SF=$1; DATA=$2; WORK=$3
-rm -rf "$WORK"; mkdir -p "$WORK"
-pass=0; fail=0
-check() {  # check NAME EXPECTED_SUBSTRING -- ARGS...
-  local name=$1 expect=$2; shift 3
-  local out="$WORK/$name.png"
-  "$SF" render "$@" -o "$out" 2>"$WORK/$name.err" >/dev/null
+HERE=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$WORK"; mkdir -p "$WORK/gen"
+GEN=$WORK/gen
+export STYLEFOCUS_CACHE=off
+npass=0; nfail=0; failures=()
+pass() { npass=$((npass+1)); echo "ok   $1"; }
+fail_case() { nfail=$((nfail+1)); failures+=("$1"); echo "FAIL $1: $2"; }
+
+SENTINEL_SUM=""
+bad() {  # bad NAME EXPECT [--within S] -- ARGS...
+  local name=$1 expect=$2 within=30; shift 2
+  if [ "${1:-}" = "--within" ]; then within=$2; shift 2; fi
+  [ "${1:-}" = "--" ] && shift
+  OUT=$WORK/cases/$name
+  rm -rf "$OUT"; mkdir -p "$OUT"
+  # A tiny valid PNG as the existing output a failed run must keep.
+  printf '\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\1\0\0\0\1\x08\0\0\0\0\x3a\x7e\x9b\x55\0\0\0\nIDATx\x9cc\0\1\0\0\5\0\1\x0d\x0a\x2d\xb4\0\0\0\0IEND\xaeB`\x82' >"$OUT/existing.png"
+  local sum; sum=$(md5sum <"$OUT/existing.png")
+  # $OUT, $DATA and $GEN in single-quoted arguments are replaced now that $OUT is this case's folder.
+  local args=() a
+  for a in "$@"; do a=${a//\$OUT/$OUT}; a=${a//\$DATA/$DATA}; a=${a//\$GEN/$GEN}; args+=("$a"); done
+  local errf=$WORK/cases/$name.err
+  timeout -k 2 "$within" "$SF" "${args[@]}" </dev/null >/dev/null 2>"$errf"
   local rc=$?
-  local lines; lines=$(wc -l <"$WORK/$name.err")
   local problems=""
-  [ "$rc" -ne 0 ] || problems+=" exit code 0;"
+  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then problems+=" did not finish within ${within} s (hang);"
+  elif [ "$rc" -ge 128 ]; then problems+=" killed by signal $((rc-128));"
+  elif [ "$rc" -eq 0 ]; then problems+=" exit code 0;"; fi
+  local lines; lines=$(wc -l <"$errf")
   [ "$lines" -eq 1 ] || problems+=" stderr has $lines lines;"
-  grep -q -- "$expect" "$WORK/$name.err" || problems+=" message lacks '$expect';"
-  grep -q "^stylefocus: error: " "$WORK/$name.err" || problems+=" no 'stylefocus: error:' prefix;"
-  [ ! -e "$out" ] || problems+=" left $out behind;"
-  [ -z "$(ls -A "$WORK" | grep -v '\.err$')" ] || problems+=" left files: $(ls -A "$WORK" | grep -v '\.err$' | tr '\n' ' ');"
-  if [ -z "$problems" ]; then pass=$((pass+1)); echo "ok   $name: $(cat "$WORK/$name.err")";
-  else fail=$((fail+1)); echo "FAIL $name:$problems stderr: $(cat "$WORK/$name.err")"; fi
+  head -1 "$errf" | grep -q "^stylefocus: error: " || problems+=" no 'stylefocus: error:' prefix;"
+  grep -qF -- "$expect" "$errf" || problems+=" message lacks '$expect';"
+  local left; left=$(cd "$OUT" && find . -mindepth 1 ! -name existing.png | sed 's|^\./||' | tr '\n' ' ')
+  [ -z "$left" ] || problems+=" left behind: $left;"
+  [ "$(md5sum <"$OUT/existing.png" 2>/dev/null)" = "$sum" ] || problems+=" the existing output was changed;"
+  if [ -z "$problems" ]; then pass "$name: $(head -c 300 "$errf")"
+  else fail_case "$name" "$problems stderr: $(head -c 600 "$errf" | tr '\n' '|')"; fi
 }
-check missing_file      "no such file"          -- "$DATA/does_not_exist.obj"
-check missing_vertex    "missing_vertex.obj"    -- "$DATA/bad/missing_vertex.obj"
-check truncated_gltf    "cut short"        -- "$DATA/bad/truncated.gltf"
-check no_geometry       "no geometry"           -- "$DATA/bad/no_geometry.obj"
-check style_unknown_key "blur.at_lo"            -- "$DATA/two_triangles.obj" --style "$DATA/bad/style_unknown_key.json"
-check style_out_of_range "out of range"         -- "$DATA/two_triangles.obj" --style "$DATA/bad/style_out_of_range.json"
-check set_unknown_key   "did you mean"          -- "$DATA/two_triangles.obj" --set blur.at_loo=3
-check unknown_component "tri_zz"                -- "$DATA/two_triangles.obj" --focus "segment:tri_zz=1"
-check size_zero         "at least 1"            -- "$DATA/two_triangles.obj" --size 0x0
-check bad_focus         "unknown focus model"   -- "$DATA/two_triangles.obj" --focus "sphere:1,2,3"
-check unknown_style     "unknown style"         -- "$DATA/two_triangles.obj" --style watercolour
-check bad_extension     "extension"             -- "$DATA/two_triangles.obj" --emphasis-out "$WORK/e.txt"
-# A good render next to an existing file replaces it atomically, and a failed one keeps it.
-good="$WORK/keep.png"
-"$SF" render "$DATA/two_triangles.obj" -o "$good" -q --size 64x48 || { echo "FAIL good render"; fail=$((fail+1)); }
-before=$(md5sum "$good" | cut -d' ' -f1)
-"$SF" render "$DATA/bad/missing_vertex.obj" -o "$good" -q 2>/dev/null
-after=$(md5sum "$good" 2>/dev/null | cut -d' ' -f1)
-if [ "$before" = "$after" ]; then pass=$((pass+1)); echo "ok   failed run keeps the previous output";
-else fail=$((fail+1)); echo "FAIL a failed run damaged the previous output"; fi
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+
+for f in "$HERE"/bad_cases/*.sh; do
+  # shellcheck source=/dev/null
+  source "$f"
+done
+
+echo "$npass passed, $nfail failed"
+[ "$nfail" -eq 0 ] || { printf 'failed: %s\n' "${failures[@]}"; exit 1; }

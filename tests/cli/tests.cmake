@@ -2,7 +2,7 @@ add_test(NAME cli.BadInputIsOneClearErrorAndNoOutput
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/bad_input.sh $<TARGET_FILE:stylefocus>
           ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/test-output/cli_bad_input)
 set_tests_properties(cli.BadInputIsOneClearErrorAndNoOutput PROPERTIES LABELS "gl;cli"
-  ENVIRONMENT "STYLEFOCUS_CACHE=off")
+  ENVIRONMENT "STYLEFOCUS_CACHE=off" TIMEOUT 1200)
 add_test(NAME cli.ParamsListsEveryKey COMMAND $<TARGET_FILE:stylefocus> params --markdown)
 set_tests_properties(cli.ParamsListsEveryKey PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "desaturation.at_lo.*paper.scale")

@@ -6,7 +6,13 @@
 
 #include <opencv2/videoio.hpp>
 
+extern "C" {
+#include <libavformat/avformat.h>
+}
+
 #include "sf/base/atomic_file.h"
+#include "sf/base/input_file.h"
+#include "sf/base/library_quiet.h"
 #include "sf/base/strings.h"
 
 namespace sf::video {
@@ -18,6 +24,16 @@ bool looksLikeVideo(const fs::path& path) {
                                ".mpg", ".mpeg", ".wmv", ".flv", ".ogv", ".ts"};
   const std::string e = toLower(path.extension().string());
   return std::any_of(std::begin(kExt), std::end(kExt), [&](const char* k) { return e == k; });
+}
+
+std::string videoExtensionList() { return ".mp4, .m4v, .mov, .avi, .mkv, .webm, .mpg, .mpeg, .wmv, .flv, .ogv, .ts"; }
+
+Status checkVideoOutput(const fs::path& output) {
+  if (!looksLikeVideo(output))
+    return Error::at(output.string(), "the input is a video: give a video output (" + videoExtensionList() + ")");
+  if (!av_guess_format(nullptr, output.filename().c_str(), nullptr))
+    return Error::at(output.string(), "FFmpeg has no muxer for \"" + output.extension().string() + "\"");
+  return okStatus();
 }
 
 double meanAbsChange(const cv::Mat& a, const cv::Mat& b) {
@@ -41,9 +57,14 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
   if (!o.importance) return Error{"video: no importance source given"};
   if (!(o.temporalAlpha > 0.f && o.temporalAlpha <= 1.f))
     return Error{"video: temporal smoothing alpha must lie in (0, 1]"};
-  std::error_code ec;
-  if (!fs::exists(input, ec)) return Error::at(input.string(), "no such file");
-  cv::VideoCapture cap(input.string());
+  SF_TRY(checkInputFile(input));
+  SF_TRY(checkVideoOutput(output));
+  cv::VideoCapture cap;
+  {
+    // FFmpeg only (GStreamer would print its own warnings and may wait on odd files).
+    LibraryQuiet quiet;
+    cap.open(input.string(), cv::CAP_FFMPEG);
+  }
   if (!cap.isOpened()) return Error::at(input.string(), "cannot open as a video");
   const double fps = cap.get(cv::CAP_PROP_FPS) > 0 ? cap.get(cv::CAP_PROP_FPS) : 25.0;
   const long total = static_cast<long>(cap.get(cv::CAP_PROP_FRAME_COUNT));
@@ -67,7 +88,11 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
   cv::Mat prevRaw, prevSmooth;
   double sumRaw = 0, sumSmooth = 0;
   cv::Mat frame;
-  while (cap.read(frame)) {
+  auto readFrame = [&] {
+    LibraryQuiet quiet;  // a damaged stream makes FFmpeg print a line per bad packet
+    return cap.read(frame);
+  };
+  while (readFrame()) {
     if (frame.empty()) break;
     const int index = rep.frames;
     auto raw = o.importance(frame, index);
@@ -82,9 +107,16 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     auto c = compose::compose(frame, I, o.compose);
     if (!c) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + c.error().message);
     if (!writer.isOpened()) {
+      const auto bytes = static_cast<std::uint64_t>(c->total()) * 3 * 24;  // frame, map, style layers
+      SF_TRY(checkMemoryEstimate(bytes, "composing frames of " + std::to_string(c->cols) + "x" + std::to_string(c->rows)));
       const std::string& f = o.fourcc;
       if (f.size() != 4) return Error{"video: the codec must be a four-character code"};
-      if (!writer.open(silent.string(), cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, c->size()))
+      bool opened = false;
+      {
+        LibraryQuiet quiet;
+        opened = writer.open(silent.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, c->size());
+      }
+      if (!opened)
         return Error::at(output.string(), "cannot open a video writer (" + f + ")");
     }
     writer.write(*c);
@@ -92,13 +124,17 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     if (o.progress) o.progress(rep.frames, std::max(total, static_cast<long>(rep.frames)));
   }
   if (rep.frames == 0) return Error::at(input.string(), "the video has no frames");
-  writer.release();
+  {
+    LibraryQuiet quiet;
+    writer.release();
+  }
   if (rep.frames > 1) {
     rep.flickerRaw = sumRaw / (rep.frames - 1);
     rep.flickerSmoothed = sumSmooth / (rep.frames - 1);
   }
   bool audio = false;
   SF_TRY(produceFileAtomic(output, [&](const fs::path& tmp) {
+    LibraryQuiet quiet;
     return remuxWithAudio(silent, input, tmp, &audio);
   }));
   rep.audioKept = audio;

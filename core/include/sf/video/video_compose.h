@@ -18,6 +18,11 @@ namespace sf::video {
 // By extension: .mp4 .m4v .mov .avi .mkv .webm .mpg .mpeg .wmv .flv .ogv .ts
 bool looksLikeVideo(const std::filesystem::path& path);
 
+// The extensions looksLikeVideo accepts, as a list for messages.
+std::string videoExtensionList();
+// A video output path FFmpeg can mux, by extension; checked before any frame is composed.
+Status checkVideoOutput(const std::filesystem::path& output);
+
 // Flicker of a map sequence: the mean absolute change per pixel between consecutive frames.
 double meanAbsChange(const cv::Mat& a, const cv::Mat& b);
 
