@@ -20,10 +20,15 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 include(cmake/warnings.cmake)
 include(cmake/dependencies.cmake)
+include(cmake/sanitize.cmake)  # SF_SANITIZE (make test-sanitize), SF_FUZZ (make fuzz)
 
 add_subdirectory(core)
-add_subdirectory(gl)
-add_subdirectory(apps/cli)
+if(SF_FUZZ)  # the libFuzzer build (build-fuzz/) needs sf::core only
+  add_subdirectory(fuzz)
+else()
+  add_subdirectory(gl)
+  add_subdirectory(apps/cli)
+endif()
 
 if(SF_BUILD_TESTS)
   enable_testing()

@@ -32,3 +32,20 @@ bench: build
 
 clean:
 	@rm -rf $(BUILD_DIR) out
+
+# Fuzzing and sanitizers (scripts/fuzz.sh, scripts/test-sanitize.sh; clang, libFuzzer and the
+# sanitizer runtimes come from scripts/install-fuzz-deps.sh, which both scripts call).
+# `make fuzz`: every libFuzzer harness in fuzz/ for FUZZ_SECONDS each (build-fuzz/); non-zero exit
+# on any crash, timeout, OOM or sanitizer report. `make test-sanitize`: the whole test suite
+# under ASan+UBSan (build-asan/).
+FUZZ_SECONDS  ?= 60
+SANITIZE_DIR  ?= build-asan
+SANITIZE_JOBS ?= 2
+
+.PHONY: fuzz test-sanitize
+
+fuzz: deps
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz.sh
+
+test-sanitize: deps
+	@JOBS=$(SANITIZE_JOBS) bash scripts/test-sanitize.sh $(SANITIZE_DIR)
