@@ -75,15 +75,20 @@ std::optional<std::string> nearestWord(std::string_view word,
                                        const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
   std::size_t bestD = static_cast<std::size_t>(-1);
+  // Accept suggestions within a third of the word's length (at least 2 edits).
+  const std::size_t accept = std::max<std::size_t>(2, word.size() / 3);
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: a candidate too short or too long
+    // cannot be accepted, and a pasted 10 KB "key" costs no quadratic comparisons.
+    const std::size_t gap = word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (gap > accept) continue;
     std::size_t d = editDistance(word, c);
     if (d < bestD) {
       bestD = d;
       best = c;
     }
   }
-  // Accept suggestions within a third of the word's length (at least 2 edits).
-  if (best && bestD <= std::max<std::size_t>(2, word.size() / 3)) return best;
+  if (best && bestD <= accept) return best;
   return std::nullopt;
 }
 

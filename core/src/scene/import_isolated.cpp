@@ -54,8 +54,8 @@ bool writeAll(int fd, const char* p, std::size_t n) {
   return true;
 }
 
-// The child's message: one tag byte, then a scene record ('S'), an error message ('E'), or
-// nothing ('M': out of memory).
+// The child's message: one tag byte and the length of what follows (8 bytes), then a scene
+// record ('S'), an error message ('E'), or nothing ('M': out of memory).
 [[noreturn]] void runChild(int fd, const fs::path& path, const LoadOptions& opt, std::uint64_t asLimit) {
   // Default signal dispositions, so that a crash is reported by its signal.
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGPIPE}) ::signal(sig, SIG_DFL);
@@ -63,21 +63,31 @@ bool writeAll(int fd, const char* p, std::size_t n) {
     rlimit rl{asLimit, asLimit};
     ::setrlimit(RLIMIT_AS, &rl);
   }
+  char tag = 'E';
   std::string msg;
   try {
     if (testHook()) testHook()();
     auto s = importWithAssimp(path, opt);
-    if (s.ok()) msg = "S" + serializeScene(*s, kChildKey);
-    else msg = "E" + s.error().message;
+    if (s.ok()) {
+      tag = 'S';
+      msg = serializeScene(*s, kChildKey);
+    } else {
+      msg = s.error().message;
+    }
   } catch (const std::bad_alloc&) {
-    msg = "M";
+    tag = 'M';
   } catch (const std::exception& e) {
-    msg = "E" + path.string() + ": cannot import: " + e.what();
+    msg = path.string() + ": cannot import: " + e.what();
   } catch (...) {
-    msg = "E" + path.string() + ": cannot import: unknown failure";
+    msg = path.string() + ": cannot import: unknown failure";
   }
-  if (msg.size() > 1 && msg[0] == 'E' && msg.find("bad_alloc") != std::string::npos) msg = "M";
-  const bool ok = writeAll(fd, msg.data(), msg.size());
+  if (tag == 'E' && msg.find("bad_alloc") != std::string::npos) tag = 'M';
+  if (tag == 'M') msg.clear();
+  char head[1 + sizeof(std::uint64_t)];
+  head[0] = tag;
+  const std::uint64_t n = msg.size();
+  std::memcpy(head + 1, &n, sizeof n);
+  const bool ok = writeAll(fd, head, sizeof head) && writeAll(fd, msg.data(), msg.size());
   ::_exit(ok ? 0 : 3);
 }
 
@@ -106,8 +116,10 @@ Result<Scene> importIsolated(const fs::path& path, const LoadOptions& opt) {
 
   // Read until the child closes its end (it exits), or the time is up.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(std::max(1, opt.importTimeoutSeconds));
+  // The message is read into a buffer of the size its header announces (no regrowth).
   std::string msg;
   bool timedOut = false;
+  bool sized = false;
   char buf[1 << 16];
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
@@ -121,6 +133,12 @@ Result<Scene> importIsolated(const fs::path& path, const LoadOptions& opt) {
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     msg.append(buf, static_cast<std::size_t>(n));
+    if (!sized && msg.size() >= 1 + sizeof(std::uint64_t)) {
+      std::uint64_t len = 0;
+      std::memcpy(&len, msg.data() + 1, sizeof len);
+      if (len < (std::uint64_t{1} << 40)) msg.reserve(1 + sizeof len + len);
+      sized = true;
+    }
   }
   ::close(fds[0]);
   if (timedOut) ::kill(pid, SIGKILL);
@@ -135,11 +153,14 @@ Result<Scene> importIsolated(const fs::path& path, const LoadOptions& opt) {
     if (sig == SIGKILL) return Error::at(where, oom + " (killed)");
     return Error::at(where, "the importer crashed (signal " + std::to_string(sig) + ", " + strsignal(sig) + ") reading this file");
   }
-  if (msg.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  constexpr std::size_t kHead = 1 + sizeof(std::uint64_t);
+  std::uint64_t len = 0;
+  if (msg.size() >= kHead) std::memcpy(&len, msg.data() + 1, sizeof len);
+  if (msg.size() < kHead || len != msg.size() - kHead || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     return Error::at(where, "the importer failed without a result (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
   if (msg[0] == 'M') return Error::at(where, oom);
-  if (msg[0] == 'E') return Error{msg.substr(1)};
-  auto s = deserializeScene(std::string_view(msg).substr(1), kChildKey, true);
+  if (msg[0] == 'E') return Error{msg.substr(kHead)};
+  auto s = deserializeScene(std::string_view(msg).substr(kHead), kChildKey, true);
   if (!s.ok()) return Error::at(where, "the importer's result is damaged: " + s.error().message);
   return std::move(s).value();
 }

@@ -22,8 +22,9 @@ constexpr std::size_t kHeaderBytes = 4 + 4 + 8 + 8 + 8;
 constexpr std::size_t kMinComponentBytes = 3 * 8 + sizeof(glm::vec3) + 1 + 4 + 4 + 4;
 constexpr std::size_t kMinTextureBytes = 8 + 4 + 4 + 8;
 
-std::string payloadOf(const Scene& s) {
-  BinaryWriter w;
+// The record's payload, for a BinaryWriter or a ByteCounter.
+template <class W>
+void writePayload(W& w, const Scene& s) {
   w.str(s.sourcePath);
   w.vec(s.mesh.positions);
   w.vec(s.mesh.normals);
@@ -33,7 +34,7 @@ std::string payloadOf(const Scene& s) {
   w.vec(s.lines.points);
   w.vec(s.lines.segments);
   w.vec(s.lines.componentOfSegment);
-  w.pod<std::uint64_t>(s.components.size());
+  w.pod(static_cast<std::uint64_t>(s.components.size()));
   for (const auto& c : s.components) {
     w.str(c.name);
     w.str(c.meshName);
@@ -44,7 +45,7 @@ std::string payloadOf(const Scene& s) {
     w.pod(c.firstIndex);
     w.pod(c.indexCount);
   }
-  w.pod<std::uint64_t>(s.textures.size());
+  w.pod(static_cast<std::uint64_t>(s.textures.size()));
   for (const auto& t : s.textures) {
     w.str(t.name);
     w.pod(t.width);
@@ -54,7 +55,6 @@ std::string payloadOf(const Scene& s) {
   w.pod(s.bounds);
   w.pod(static_cast<std::int32_t>(s.sourceUp));
   w.pod(s.unitScale);
-  return w.bytes();
 }
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -98,15 +98,19 @@ Status validate(const Scene& s, bool pendingTextures) {
 }  // namespace
 
 std::string serializeScene(const Scene& s, std::uint64_t key) {
-  const std::string payload = payloadOf(s);
+  ByteCounter count;
+  writePayload(count, s);
   BinaryWriter w;
+  w.reserve(kHeaderBytes + count.size());
   w.pod(kMagic);
   w.pod(kVersion);
   w.pod(key);
-  w.pod<std::uint64_t>(payload.size());
-  w.pod<std::uint64_t>(XXH3_64bits(payload.data(), payload.size()));
-  w.raw(payload.data(), payload.size());
-  return w.bytes();
+  w.pod<std::uint64_t>(count.size());
+  w.pod<std::uint64_t>(0);  // the checksum, patched in below
+  writePayload(w, s);
+  const std::string_view payload = std::string_view(w.bytes()).substr(kHeaderBytes);
+  w.patch(kHeaderBytes - sizeof(std::uint64_t), static_cast<std::uint64_t>(XXH3_64bits(payload.data(), payload.size())));
+  return w.take();
 }
 
 Result<Scene> deserializeScene(std::string_view record, std::uint64_t key, bool pendingTextures) {

@@ -15,7 +15,18 @@ namespace sf {
 
 class BinaryWriter {
  public:
+  // Large records are written once into a buffer of their final size: growing one by doubling
+  // touches every page several times, and page faults are what a 10 MB record costs.
+  void reserve(std::size_t n) { buf_.reserve(n); }
   void raw(const void* p, std::size_t n) { buf_.append(static_cast<const char*>(p), n); }
+  // Overwrites bytes already written (a header field known only after the payload).
+  template <class T>
+  void patch(std::size_t at, const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::memcpy(buf_.data() + at, &v, sizeof v);
+  }
+  std::size_t size() const { return buf_.size(); }
+  std::string take() { return std::move(buf_); }
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -35,6 +46,21 @@ class BinaryWriter {
 
  private:
   std::string buf_;
+};
+
+// The same interface as BinaryWriter, counting bytes only: a record's exact size before writing.
+class ByteCounter {
+ public:
+  void raw(const void*, std::size_t n) { n_ += n; }
+  template <class T>
+  void pod(const T&) { n_ += sizeof(T); }
+  template <class T>
+  void vec(const std::vector<T>& v) { n_ += sizeof(std::uint64_t) + v.size() * sizeof(T); }
+  void str(const std::string& s) { n_ += sizeof(std::uint64_t) + s.size(); }
+  std::size_t size() const { return n_; }
+
+ private:
+  std::size_t n_ = 0;
 };
 
 class BinaryReader {
