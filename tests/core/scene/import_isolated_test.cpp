@@ -63,6 +63,10 @@ TEST(ImportIsolated, AHangIsKilledAfterTheTimeLimit) {
 }
 
 TEST(ImportIsolated, ARunawayAllocationBecomesAnOutOfMemoryError) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "under AddressSanitizer an allocation past the limit aborts the child (ASan's own "
+                  "out-of-memory report) instead of throwing std::bad_alloc; the normal build tests this";
+#endif
   HookGuard g;
   InputLimits saved = inputLimits();
   InputLimits small = saved;
