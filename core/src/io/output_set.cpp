@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include "sf/base/atomic_file.h"
 #include "sf/base/strings.h"
 
 namespace sf::io {
@@ -115,14 +116,7 @@ Status OutputSet::stage(const fs::path& path, const std::function<Status(const f
 }
 
 Status OutputSet::stageBytes(const fs::path& path, std::span<const std::uint8_t> bytes) {
-  return stage(path, [&](const fs::path& tmp) -> Status {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return Error::at(path.string(), std::string("cannot open for writing: ") + std::strerror(errno));
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) return Error::at(path.string(), "write failed (disk full?)");
-    return okStatus();
-  });
+  return stage(path, [&](const fs::path& tmp) { return writeFileAtomic(tmp, bytes); });
 }
 
 Status OutputSet::stageText(const fs::path& path, const std::string& text) {
