@@ -5,7 +5,7 @@
 
 #include "bench_support.h"
 #include "sf/base/paths.h"
-#include "sf/filters/colour_composite.h"
+#include "sf/colour/colour_composite.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/colour_renderer.h"
 #include "sf/gl/context.h"
@@ -107,7 +107,7 @@ SF_BENCH("city") {
   r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");
 }
 
-// The CPU blur pyramid + composite alone (filters::ColourComposite) on synthetic 720p layers:
+// The CPU blur pyramid + composite alone (colour::ColourComposite) on synthetic 720p layers:
 // boxes with hard edges, E a ramp; blur, FXAA and paper on. Needs neither GL nor ../shared.
 SF_BENCH("colour_composite") {
   const int W = 1280, H = 720;
@@ -119,7 +119,7 @@ SF_BENCH("colour_composite") {
   }
   style::Style st;
   st.blur = Transfer(0.f, 1.f, 8.f, 0.f);
-  filters::ColourComposite cc;
+  colour::ColourComposite cc;
   cv::Mat out;
   double ms = bench::medianMs([&] { cc.run(sharp, ec, st, {}, out); }, 7, 2);
   r.report("colour_composite_720p", ms, "ms", "CPU blur pyramid + composite (blur, FXAA, paper), synthetic layers");

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "fuzz_common.h"
-#include "sf/io/render_setup.h"
+#include "sf/frame/frame_setup.h"
 #include "sf/io/scene_file.h"
 #include "sf/style/style.h"
 
@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   static const std::vector<std::string> builtins = sf::style::builtinStyleNames();
   if (std::find(builtins.begin(), builtins.end(), s.style) == builtins.end()) s.style = "ink-wash";
-  auto st = sf::io::resolveStyle(s, sf::io::Overrides{});
+  auto st = sf::frame::resolveStyle(s, sf::frame::Overrides{});
   if (st.ok()) {
     auto back = sf::style::parseStyle(sf::style::styleToJson(*st), "resolved.style.json");
     if (!back.ok()) sf::fuzz::fail("fuzz_scene", "a resolved style does not save and load: " + back.error().message);

@@ -25,8 +25,8 @@ function(sf_add_test)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "STYLEFOCUS_CACHE=${CMAKE_BINARY_DIR}/test-cache")
 endfunction()
 
-foreach(dir core/base core/scene core/focus core/style core/filters core/io core/importance
-            core/compose core/lines core/render core/eval gl gl_lines cli fuzz)
+foreach(dir core/base core/scene core/focus core/style core/colour core/io core/importance
+            core/compose core/lines core/frame core/eval gl gl_lines cli fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tests.cmake)
   endif()

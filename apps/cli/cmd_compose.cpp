@@ -10,7 +10,7 @@
 #include "sf/base/input_file.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
-#include "sf/render/memory_estimate.h"
+#include "sf/frame/memory_estimate.h"
 #include "sf/base/strings.h"
 #include "sf/compose/compose.h"
 #include "sf/importance/gradients.h"
@@ -215,7 +215,7 @@ int run(const ComposeArgs& a) {
   }
   if ((!in.normals.empty() || !in.depth.empty()) && opt.settings.lines.source == "image")
     opt.settings.lines.source = "both";
-  if (Status st = checkMemoryEstimate(render::estimateComposeBytes(in.image.cols, in.image.rows,
+  if (Status st = checkMemoryEstimate(frame::estimateComposeBytes(in.image.cols, in.image.rows,
                                                                    static_cast<int>(opt.styles.size())),
                                       "composing " + std::to_string(in.image.cols) + "x" + std::to_string(in.image.rows));
       !st.ok())

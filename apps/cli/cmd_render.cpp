@@ -16,8 +16,8 @@
 #include "sf/io/svg_lines.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
-#include "sf/render/memory_estimate.h"
-#include "sf/io/render_setup.h"
+#include "sf/frame/memory_estimate.h"
+#include "sf/frame/frame_setup.h"
 #include "sf/io/scene_file.h"
 #include "sf/scene/load_model.h"
 
@@ -60,8 +60,8 @@ Result<io::SceneFile> sceneFileFor(const RenderArgs& a) {
   return s;
 }
 
-Result<io::Overrides> overridesFor(const RenderArgs& a) {
-  io::Overrides o;
+Result<frame::Overrides> overridesFor(const RenderArgs& a) {
+  frame::Overrides o;
   if (!a.style.empty()) o.style = a.style;
   for (const auto& kv : a.set) {
     auto eq = kv.find('=');
@@ -118,7 +118,7 @@ int runRender(const RenderArgs& a) {
   auto over = overridesFor(a);
   if (!over) return fail(over.error());
   // Validate the style before the (slow) model import.
-  if (auto st = io::resolveStyle(*sceneFile, *over); !st.ok()) return fail(st.error());
+  if (auto st = frame::resolveStyle(*sceneFile, *over); !st.ok()) return fail(st.error());
 
   scene::LoadOptions lo;
   lo.upAxis = sceneFile->up;
@@ -127,9 +127,9 @@ int runRender(const RenderArgs& a) {
   if (!model) return fail(model.error());
   double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  auto setup = io::resolveSetup(*sceneFile, *model, *over);
+  auto setup = frame::resolveSetup(*sceneFile, *model, *over);
   if (!setup) return fail(setup.error());
-  if (Status st = checkMemoryEstimate(render::estimateFrameBytes(setup->width, setup->height, a.msaa,
+  if (Status st = checkMemoryEstimate(frame::estimateFrameBytes(setup->width, setup->height, a.msaa,
                                                                  model->mesh.triangleCount(), !a.noLines),
                                       "rendering " + std::to_string(setup->width) + "x" + std::to_string(setup->height));
       !st.ok())
@@ -145,7 +145,7 @@ int runRender(const RenderArgs& a) {
   else (*renderer)->colour().setScene(*model);
   double linesSetupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
 
-  auto specFor = [&](const io::RenderSetup& s) {
+  auto specFor = [&](const frame::RenderSetup& s) {
     gl::FrameSpec spec;
     spec.camera = s.camera;
     spec.focus = s.focusFrame;
@@ -187,7 +187,7 @@ int runRender(const RenderArgs& a) {
     f.model = a.pickModel == "plane" ? focus::FocusModel::FocalPlane : focus::FocusModel::Point3D;
     f.point = glm::vec3(p[0], p[1], p[2]);
     over->focus = f;
-    setup = io::resolveSetup(*sceneFile, *model, *over);
+    setup = frame::resolveSetup(*sceneFile, *model, *over);
     if (!setup) return fail(setup.error());
     if (!commonOptions().quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px, py, focus::focusToString(f).c_str());
   }

@@ -12,17 +12,17 @@
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/gpu_scene.h"
 #include "sf/gl/shader.h"
-#include "sf/filters/blur_levels.h"
-#include "sf/render/lighting.h"
-#include "sf/style/paper.h"
+#include "sf/colour/blur_levels.h"
+#include "sf/colour/lighting.h"
+#include "sf/colour/paper.h"
 
 namespace sf::gl {
 
 namespace {
-constexpr int kLevels = filters::kBlurLevels;  // blurred levels beside the sharp one
+constexpr int kLevels = colour::kBlurLevels;  // blurred levels beside the sharp one
 
-// A transfer function as common.glsl's transferFn takes it (filters::transferCoeffs).
-glm::vec4 tf(const filters::TransferCoeffs& c) { return {c.scale, c.offset, c.atLo, c.atHi}; }
+// A transfer function as common.glsl's transferFn takes it (colour::transferCoeffs).
+glm::vec4 tf(const colour::TransferCoeffs& c) { return {c.scale, c.offset, c.atLo, c.atHi}; }
 
 // E per pixel from the coverage-weighted layers: E * cov / cov where the model covers the pixel
 // (any part of it), the weakest emphasis elsewhere.
@@ -121,7 +121,7 @@ void ColourRenderer::setScene(const scene::Scene& s) {
   cpuScene_->components = s.components;
   cpuScene_->bounds = s.bounds;
   cpuScene_->textures = s.textures;
-  shading_ = std::make_unique<render::SceneShading>(*cpuScene_);
+  shading_ = std::make_unique<colour::SceneShading>(*cpuScene_);
   lastCpu_ = false;
 }
 
@@ -152,7 +152,7 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
   t.msaa = msaa;
   t.geometry = std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, true, msaa);
   t.resolved = msaa > 1 ? std::make_unique<Framebuffer>(w, h, std::vector<GLenum>{GL_RGBA8, GL_RG16F}, false, 1) : nullptr;
-  // The levels as filters::planBlurLevels lays them out (the CPU composite builds the same):
+  // The levels as colour::planBlurLevels lays them out (the CPU composite builds the same):
   // each at the coarsest resolution (full, 1/2, 1/4) whose upsampling blur stays below its sigma —
   // a blurred image holds no detail above its cut-off, and llvmpipe pays per texel. 8-bit
   // storage: the levels are blended and quantised to 8 bits at the end anyway.
@@ -164,7 +164,7 @@ ColourRenderer::Targets& ColourRenderer::targetsFor(int w, int h, int msaa) {
     t.scratch[i] = std::make_unique<Framebuffer>(sw, sh, fmt, false, 1);
   }
   t.scratch[0] = std::make_unique<Framebuffer>(w, h, fmt, false, 1);
-  const filters::BlurLevelPlan plan = filters::planBlurLevels(h);
+  const colour::BlurLevelPlan plan = colour::planBlurLevels(h);
   for (int k = 1; k <= kLevels; ++k) {
     t.factor[k] = plan.level[k].factor;
     t.cubic[k] = plan.level[k].cubic;
@@ -187,7 +187,7 @@ Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool p
 
 unsigned ColourRenderer::paperTexture(const std::string& kind) {
   if (auto it = paper_.find(kind); it != paper_.end()) return it->second;
-  cv::Mat p = style::makePaperTexture(kind, 512);
+  cv::Mat p = colour::makePaperTexture(kind, 512);
   GLuint tex = 0;
   if (!p.empty()) {
     glCreateTextures(GL_TEXTURE_2D, 1, &tex);
@@ -234,7 +234,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
 
   const scene::Camera& cam = spec.camera;
   const glm::mat4 vp = cam.projection(static_cast<float>(W) / static_cast<float>(H)) * cam.view();
-  const render::Lighting lighting = render::lightingFor(st, cam);
+  const colour::Lighting lighting = colour::lightingFor(st, cam);
   // Scene programs for this frame: flat faces lit per vertex (unindexed triangles) or smooth,
   // the focus model compiled in, with and without a texture; the auxiliary pass evaluates
   // everything per fragment.
@@ -313,7 +313,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   }
   lap(out.geometryMs);
 
-  // On a software GL the blur pyramid and composite run on the CPU (filters::ColourComposite, the
+  // On a software GL the blur pyramid and composite run on the CPU (colour::ColourComposite, the
   // same algorithm) from the read-back layers, unless GL was asked for throughout.
   const bool cpuComposite = spec.raster == Raster::Cpu || (spec.raster == Raster::Auto && software_);
   out.cpuComposite = cpuComposite;
@@ -323,7 +323,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
   if (cpuComposite || spec.readLayers || spec.readEmphasis) e2 = readTexture(sharp->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2);
   if (cpuComposite) {
     lap(out.readbackMs);
-    filters::CompositeOptions co;
+    colour::CompositeOptions co;
     co.fxaa = spec.fxaa && msaa == 1;
     composite_.run(rgba8, e2, st, co, out.image);
     if (spec.timeStages) {
@@ -334,7 +334,7 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     // --- 2. blur pyramid (half resolution) ---
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(emptyVao_);
-    const bool blurs = filters::styleBlurs(st.blur);
+    const bool blurs = colour::styleBlurs(st.blur);
     auto pass = [&](const Program& p, const Framebuffer& dst, GLuint c, GLuint e) {
       dst.bind();
       p.use();
@@ -343,15 +343,15 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
       glDrawArrays(GL_TRIANGLES, 0, 3);
     };
     if (blurs) {
-      // filters::planBlurLevels: per level, the 2x2 downsamples before it and the separable
+      // colour::planBlurLevels: per level, the 2x2 downsamples before it and the separable
       // Gaussian (the variance still missing) that makes it, or none where a downsample already
       // holds its blur.
-      const filters::BlurLevelPlan plan = filters::planBlurLevels(H);
+      const colour::BlurLevelPlan plan = colour::planBlurLevels(H);
       auto log2i = [](int factor) { return factor == 4 ? 2 : factor == 2 ? 1 : 0; };
       const Framebuffer* src = sharp;
       int srcFactor = 1;
       for (int k = 1; k <= kLevels; ++k) {
-        const filters::BlurLevel& L = plan.level[k];
+        const colour::BlurLevel& L = plan.level[k];
         for (int d = 0; d < L.downsamples; ++d) {
           const Framebuffer& dst = *T.down[log2i(srcFactor * 2)];
           pass(*down_, dst, src->colour(0).id(), src->colour(1).id());
@@ -376,15 +376,15 @@ Result<ColourFrame> ColourRenderer::render(const ColourFrameSpec& spec) {
     GLuint paper = paperTexture(st.paperTexture);
     SF_ASSIGN(const Program* composite, compositeFor(spec.fxaa && msaa == 1, blurs, paper != 0, T.cubic));
     const Program& cp = *composite;
-    cp.set("uDesaturation", tf(filters::transferCoeffs(st.desaturation)));
-    cp.set("uFade", tf(filters::transferCoeffs(st.fade)));
+    cp.set("uDesaturation", tf(colour::transferCoeffs(st.desaturation)));
+    cp.set("uFade", tf(colour::transferCoeffs(st.fade)));
     // Blur as a position in the pyramid: radius (px at 720 lines) / the radius step between levels.
-    cp.set("uBlurLevel", tf(filters::blurLevelCoeffs(st.blur)));
+    cp.set("uBlurLevel", tf(colour::blurLevelCoeffs(st.blur)));
     cp.set("uBackground", st.background);
     cp.set("uTexel", glm::vec2(1.f / static_cast<float>(W), 1.f / static_cast<float>(H)));
     cp.set("uWeakestE", std::min(st.e0, st.e1));
     cp.set("uPaperOpacity", st.paperOpacity);
-    const float tile = filters::paperTilePx(H, st.paperScale);
+    const float tile = colour::paperTilePx(H, st.paperScale);
     cp.set("uPaperScale", glm::vec2(1.f / tile, 1.f / tile));
     T.output->bind();
     cp.use();
@@ -456,13 +456,13 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
   // composite: core/render and core/filters, the twins of the GL passes below.
   // Raster and shading times, summed over the passes.
   double rasterMs = 0;
-  auto raster = [&](const glm::mat4& m, render::VisibilityBuffer& into) {
+  auto raster = [&](const glm::mat4& m, colour::VisibilityBuffer& into) {
     const auto r0 = std::chrono::steady_clock::now();
     rasteriser_.draw(cpuScene_->mesh, m, W, H, into);
     rasterMs += ms(r0, std::chrono::steady_clock::now());
   };
   raster(viewProj, vis_);
-  render::ShadeSpec ss{spec.camera, spec.focus, st, spec.componentColours, spec.readAux};
+  colour::ShadeSpec ss{spec.camera, spec.focus, st, spec.componentColours, spec.readAux};
   const std::vector<glm::vec2>& samples = cpuSamplePattern(samplesFor(msaa));
   // One sample per pixel: the layers are the pass's own. Several: the centre pass above gives the
   // depth (for the line renderer) and the auxiliary layers; each sample position is a pass of its
@@ -504,7 +504,7 @@ Result<ColourFrame> ColourRenderer::renderOnCpu(const ColourFrameSpec& spec, con
     });
   }
   auto c2 = std::chrono::steady_clock::now();
-  filters::CompositeOptions co;
+  colour::CompositeOptions co;
   co.fxaa = spec.fxaa && samples.empty();
   composite_.run(sharp, emphasis, st, co, out.image);
   auto c3 = std::chrono::steady_clock::now();

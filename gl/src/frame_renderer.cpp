@@ -104,7 +104,7 @@ Result<Frame> FrameRenderer::render(const FrameSpec& spec) {
   if (f.drewLines) {
     // Reuse the colour pass's depth: its framebuffer, or its CPU visibility buffer.
     ls.sceneDepthFramebuffer = colour_->sceneDepthFramebuffer();
-    if (const render::VisibilityBuffer* vis = colour_->cpuVisibility()) ls.sceneDepth = vis->depth.data();
+    if (const colour::VisibilityBuffer* vis = colour_->cpuVisibility()) ls.sceneDepth = vis->depth.data();
     if (!overlap) taken = lines_->sample(ls);
     SF_ASSIGN(f.lines, lines_->render(ls, std::move(taken)));
   } else {

@@ -3,7 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "gl_fixture.h"
-#include "sf/filters/colour_effects.h"
+#include "sf/colour/colour_effects.h"
 #include "sf/focus/focus.h"
 #include "sf/scene/camera.h"
 #include "test_support.h"
@@ -33,8 +33,8 @@ class CompositeReference : public test::GlTest {
     spec.readLayers = true;
     auto fr = renderer().render(spec);
     EXPECT_TRUE(fr.ok());
-    filters::ColourLayers layers{fr->sharpPremultiplied, fr->emphasisTimesCoverage};
-    return {fr->image, filters::applyColourEffects(layers, spec.style)};
+    colour::ColourLayers layers{fr->sharpPremultiplied, fr->emphasisTimesCoverage};
+    return {fr->image, colour::applyColourEffects(layers, spec.style)};
   }
 };
 }  // namespace

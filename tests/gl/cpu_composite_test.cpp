@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "gl_fixture.h"
-#include "sf/filters/colour_composite.h"
+#include "sf/colour/colour_composite.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/shader.h"
@@ -88,7 +88,7 @@ class CpuComposite : public test::GlTest {
   Diff compare(const std::string& name, const style::Style& st, int W, int H, int msaa, bool fxaa,
                const char* focusText = "2d:0.25,0.5") {
     Layers L = render(st, W, H, msaa, fxaa, focusText);
-    filters::CompositeOptions o;
+    colour::CompositeOptions o;
     o.fxaa = fxaa && msaa == 1;
     cv::Mat cpu = composite_.run(L.sharp, L.emphasis, st, o);
     Diff d = diffOf(L.glImage, cpu);
@@ -104,7 +104,7 @@ class CpuComposite : public test::GlTest {
     return d;
   }
 
-  filters::ColourComposite composite_;
+  colour::ColourComposite composite_;
 };
 
 style::Style noPaper(style::Style st) {
@@ -177,7 +177,7 @@ TEST_F(CpuComposite, CoverageFromAlphaIsCloseToGlsCoverageChannel) {
   Layers L = render(st, 640, 480, 4, false, "2d:0.25,0.5");
   cv::Mat ec;
   cv::extractChannel(L.emphasis, ec, 0);
-  filters::CompositeOptions o;
+  colour::CompositeOptions o;
   o.fxaa = false;
   cv::Mat cpu = composite_.run(L.sharp, ec, st, o);
   Diff d = diffOf(L.glImage, cpu);
@@ -280,7 +280,7 @@ TEST_F(CpuCompositePasses, DownsampleAndBlurMatchTheShaders) {
       const cv::Mat& e = floatE ? e32 : e8;
       auto [glC, glE] = glPass(*down, colour, e, (w + 1) / 2, (h + 1) / 2);
       cv::Mat cpuC, cpuE;
-      filters::detail::downsample(colour, e, cpuC, cpuE);
+      colour::detail::downsample(colour, e, cpuC, cpuE);
       const std::string tag =
           std::to_string(w) + "x" + std::to_string(h) + (floatE ? " E16F" : " E8");
       report(("downsample colour " + tag).c_str(), glC, cpuC, 0, 0);  // the same 8-bit lerps
@@ -294,7 +294,7 @@ TEST_F(CpuCompositePasses, DownsampleAndBlurMatchTheShaders) {
                                              : glm::vec2(0.f, 1.f / static_cast<float>(h)));
           auto [gbC, gbE] = glPass(*blur, colour, e, w, h);
           cv::Mat cbC, cbE;
-          filters::detail::blur(colour, e, sigma, horizontal, cbC, cbE);
+          colour::detail::blur(colour, e, sigma, horizontal, cbC, cbE);
           char what[96];
           std::snprintf(what, sizeof what, "blur %s sigma %.2f %s", horizontal ? "H" : "V",
                         static_cast<double>(sigma), tag.c_str());

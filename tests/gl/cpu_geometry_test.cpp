@@ -128,7 +128,7 @@ TEST_F(CpuDepth, IsTheGlPassDepthTheLineRendererReuses) {
   glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, glDepth.data());
   spec.raster = gl::Raster::Cpu;
   ASSERT_TRUE(renderer().render(spec).ok());
-  const render::VisibilityBuffer* vis = renderer().cpuVisibility();
+  const colour::VisibilityBuffer* vis = renderer().cpuVisibility();
   ASSERT_NE(vis, nullptr);
   EXPECT_EQ(renderer().sceneDepthFramebuffer(), 0u) << "a CPU frame leaves no GL depth to copy";
   int compared = 0, off = 0;

@@ -13,7 +13,7 @@
 #include "sf/base/paths.h"
 #include "sf/gl/frame_renderer.h"
 #include "sf/gl/line_renderer.h"
-#include "sf/io/render_setup.h"
+#include "sf/frame/frame_setup.h"
 #include "sf/io/svg_lines.h"
 #include "sf/lines/line_frame.h"
 #include "sf/scene/camera.h"

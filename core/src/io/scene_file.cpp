@@ -8,7 +8,7 @@
 #include "sf/base/json_input.h"
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
-#include "sf/io/render_setup.h"
+#include "sf/io/view_text.h"
 #include "sf/style/style.h"
 
 namespace sf::io {

@@ -2,7 +2,7 @@ list(APPEND SF_CORE_SOURCES
   io/image_io.cpp
   io/image_read.cpp
   io/output_set.cpp
-  io/render_setup.cpp
+  io/view_text.cpp
   io/scene_file.cpp
   io/svg_lines.cpp
 )

@@ -1,6 +1,5 @@
 list(APPEND SF_CORE_SOURCES
   style/style.cpp
   style/palette.cpp
-  style/paper.cpp
   style/line_textures.cpp
 )

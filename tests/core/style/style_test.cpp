@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "sf/style/paper.h"
+#include "sf/colour/paper.h"
 
 using namespace sf;
 
@@ -63,7 +63,7 @@ TEST(Style, UnknownBuiltinSuggestsNearest) {
 }
 
 TEST(Paper, TextureIsTileableAndMidGrey) {
-  cv::Mat p = style::makePaperTexture("cold-press", 128);
+  cv::Mat p = colour::makePaperTexture("cold-press", 128);
   ASSERT_EQ(p.rows, 128);
   double m = cv::mean(p)[0];
   EXPECT_GT(m, 80);

@@ -1,4 +1,3 @@
 sf_add_test(NAME test_core_style LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/style_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/hostile_style_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/scene_file_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/hostile_style_test.cpp)

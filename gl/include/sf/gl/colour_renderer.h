@@ -19,11 +19,11 @@
 #include <opencv2/core.hpp>
 
 #include "sf/base/result.h"
-#include "sf/filters/colour_composite.h"
+#include "sf/colour/colour_composite.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/raster.h"
-#include "sf/render/shade_layers.h"
-#include "sf/render/triangle_raster.h"
+#include "sf/colour/shade_layers.h"
+#include "sf/colour/triangle_raster.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
 #include "sf/style/style.h"
@@ -91,7 +91,7 @@ class ColourRenderer {
   unsigned sceneDepthFramebuffer() const;
   // The last render()'s visibility buffer (its depth as the GL pass writes it, top row first)
   // when its geometry pass ran on the CPU, else nullptr.
-  const render::VisibilityBuffer* cpuVisibility() const { return lastCpu_ ? &vis_ : nullptr; }
+  const colour::VisibilityBuffer* cpuVisibility() const { return lastCpu_ ? &vis_ : nullptr; }
 
  private:
   ColourRenderer();
@@ -113,13 +113,13 @@ class ColourRenderer {
   // gpu_ is made from it on the first GL frame), what CPU shading needs of them, and the CPU
   // pass's per-frame buffers, kept between frames.
   std::unique_ptr<scene::Scene> cpuScene_;
-  std::unique_ptr<render::SceneShading> shading_;
-  render::TriangleRasteriser rasteriser_;
-  render::VisibilityBuffer vis_;
-  render::ShadedLayers layers_;
-  render::VisibilityBuffer sampleVis_;    // one sample position's pass (msaa > 1)
-  render::ShadedLayers sampleLayers_;
-  filters::ColourComposite composite_;
+  std::unique_ptr<colour::SceneShading> shading_;
+  colour::TriangleRasteriser rasteriser_;
+  colour::VisibilityBuffer vis_;
+  colour::ShadedLayers layers_;
+  colour::VisibilityBuffer sampleVis_;    // one sample position's pass (msaa > 1)
+  colour::ShadedLayers sampleLayers_;
+  colour::ColourComposite composite_;
   bool software_ = false, lastCpu_ = false;
   std::vector<int> sampleCounts_;  // the multisample counts GL supports for RGBA8
   std::unique_ptr<Program> down_, blur_;

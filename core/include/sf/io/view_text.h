@@ -1,0 +1,28 @@
+// The view as a user writes it: an image size ("1280x720") and an explicit camera
+// ("EX,EY,EZ,TX,TY,TZ[,FOV]"), parsed and checked with errors that name what was given. Used by
+// the scene file's reader and by the command line's --size and --camera.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "sf/base/result.h"
+#include "sf/scene/camera.h"
+
+namespace sf::io {
+
+// The largest image side a render accepts (--size, a scene file's "output").
+inline constexpr int kMaxImageSide = 16384;
+// The largest camera or focus coordinate magnitude (squares stay finite in float).
+inline constexpr float kMaxCoordinate = 1e18f;
+
+// An explicit camera is usable: finite coordinates, eye and target apart, up not zero nor along
+// the view, field of view in (1, 170). Errors start with `where`.
+Status checkCamera(const scene::Camera& c, const std::string& where);
+
+// "1280x720" -> (1280, 720), with a clear error for 0x0, junk or > kMaxImageSide.
+Result<std::pair<int, int>> parseSize(const std::string& text);
+// "EX,EY,EZ,TX,TY,TZ[,FOV]" -> an explicit camera (up = +Y).
+Result<scene::Camera> parseCamera(const std::string& text);
+
+}  // namespace sf::io

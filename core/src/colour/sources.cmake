@@ -1,0 +1,17 @@
+# The Cole colour pass (Cole et al. 2006, §3.2): geometry into a visibility buffer, shading,
+# the blur pyramid, the composite, and their full-resolution reference.
+list(APPEND SF_CORE_SOURCES
+  colour/blur_levels.cpp
+  colour/colour_composite.cpp
+  colour/colour_effects.cpp
+  colour/lighting.cpp
+  colour/paper.cpp
+  colour/shade_layers.cpp
+  colour/texture_pyramid.cpp
+  colour/triangle_raster.cpp
+)
+# The composite's per-pixel loops select between float results (clamps, guarded divisions):
+# without trapping maths the compiler if-converts and vectorises them (no code here reads FP
+# exceptions); GCC's default cost model at -O2 would leave most of them scalar.
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/colour_composite.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")

@@ -1,0 +1,87 @@
+#include "sf/frame/frame_setup.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sf/base/strings.h"
+#include "sf/style/palette.h"
+
+namespace sf::frame {
+
+Result<style::Style> resolveStyle(const io::SceneFile& sfile, const Overrides& o) {
+  const std::string name = o.style.value_or(sfile.style);
+  std::string ref = name;
+  // A style path in a scene file is relative to the scene file.
+  if ((name.find('/') != std::string::npos || name.find(".json") != std::string::npos) && !o.style &&
+      !std::filesystem::path(name).is_absolute())
+    ref = (sfile.baseDir / name).string();
+  SF_ASSIGN(style::Style st, style::resolveStyle(ref));
+  const auto& table = style::styleParams();
+  for (auto it = sfile.styleOverrides.begin(); it != sfile.styleOverrides.end(); ++it) {
+    const auto* e = table.find(it.key());
+    if (!e) return Error{"scene file \"set\": " + table.unknownKeyMessage(it.key())};
+    Status s = table.set(st, *e, it.value());
+    if (!s.ok()) return Error{"scene file \"set\": \"" + it.key() + "\": " + s.error().message};
+  }
+  if (sfile.lightAzimuthDeg) st.lightAzimuthDeg = *sfile.lightAzimuthDeg;
+  if (sfile.lightElevationDeg) st.lightElevationDeg = *sfile.lightElevationDeg;
+  for (const auto& [k, v] : o.set) {
+    if (!isValidUtf8(k)) return Error{"--set: the key is not valid UTF-8"};
+    if (!isValidUtf8(v)) return Error{"--set " + k + ": the value is not valid UTF-8"};
+    Status s = table.setFromString(st, k, v);
+    // The value as typed, shortened (a hostile one may be kilobytes long).
+    std::size_t cut = std::min<std::size_t>(v.size(), 40);
+    while (cut > 0 && cut < v.size() && (static_cast<unsigned char>(v[cut]) & 0xC0u) == 0x80u) --cut;
+    const std::string shown = cut < v.size() ? v.substr(0, cut) + "..." : v;
+    if (!s.ok()) return Error{"--set " + k + "=" + shown + ": " + s.error().message};
+  }
+  // NaN fails every comparison: the checks are written so that it fails them.
+  auto inRange = [](const char* flag, float v, float lo, float hi) -> Status {
+    if (!std::isfinite(v)) return Error{std::string(flag) + " must be a finite number, got " + std::to_string(v)};
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream m;
+      m << flag << " must lie in [" << lo << ", " << hi << "], got " << v;
+      return Error{m.str()};
+    }
+    return okStatus();
+  };
+  if (o.d0) { SF_TRY(inRange("--d0", *o.d0, 0.f, 2.f)); st.d0 = *o.d0; }
+  if (o.d1) { SF_TRY(inRange("--d1", *o.d1, 0.f, 2.f)); st.d1 = *o.d1; }
+  if (o.e0) { SF_TRY(inRange("--e0", *o.e0, 0.f, 1.f)); st.e0 = *o.e0; }
+  if (o.e1) { SF_TRY(inRange("--e1", *o.e1, 0.f, 1.f)); st.e1 = *o.e1; }
+  if (st.d1 < st.d0) return Error{"focus.d1 must be >= focus.d0 (got d0 = " + std::to_string(st.d0) + ", d1 = " + std::to_string(st.d1) + ")"};
+  return st;
+}
+
+Result<RenderSetup> resolveSetup(const io::SceneFile& sfile, const scene::Scene& s, const Overrides& o) {
+  RenderSetup r;
+  r.width = o.width.value_or(sfile.width);
+  r.height = o.height.value_or(sfile.height);
+  if (r.width < 1 || r.height < 1) return Error{"image size must be at least 1x1"};
+  if (r.width > io::kMaxImageSide || r.height > io::kMaxImageSide)
+    return Error{"image size " + std::to_string(r.width) + "x" + std::to_string(r.height) + " is over " +
+                 std::to_string(io::kMaxImageSide) + " per side"};
+  if (o.camera) SF_TRY(io::checkCamera(*o.camera, "--camera"));
+  SF_ASSIGN(r.style, resolveStyle(sfile, o));
+  const float aspect = static_cast<float>(r.width) / static_cast<float>(r.height);
+  if (o.camera) {
+    r.camera = *o.camera;
+    scene::fitClipPlanes(r.camera, s.bounds);
+  } else if (o.framing || sfile.camera.automatic) {
+    r.camera = scene::frameScene(s, aspect, o.framing.value_or(sfile.camera.framing));
+  } else {
+    r.camera = sfile.camera.camera;
+    scene::fitClipPlanes(r.camera, s.bounds);
+  }
+  if (o.focus) r.focus = *o.focus;
+  else if (sfile.focus) r.focus = *sfile.focus;
+  else {  // no focus given: the middle of the model
+    r.focus.model = focus::FocusModel::Point3D;
+    r.focus.point = s.bounds.centre();
+  }
+  SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, s, r.camera, r.width, r.height));
+  r.componentColours = style::componentColours(s, r.style, sfile.colourRules);
+  return r;
+}
+
+}  // namespace sf::frame

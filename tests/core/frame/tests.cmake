@@ -1,0 +1,2 @@
+sf_add_test(NAME test_core_frame LABELS cpu SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/frame_setup_test.cpp)
