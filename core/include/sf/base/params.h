@@ -11,6 +11,7 @@
 // four-number transfer function of emphasis that expands to four keys.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <variant>
@@ -45,6 +46,19 @@ struct Transfer {
 enum class ParamType { Float, Int, Bool, Colour, String };
 const char* paramTypeName(ParamType t);
 
+// What a change to a parameter makes a live renderer (sf/frame/live_renderer.h) redo. Each value
+// redoes its own stage and every stage after it; nothing before it.
+enum class Invalidates : std::uint8_t {
+  Emphasis,       // E and what follows it: the composite, priority buffer, density and strokes
+                  // (focus.*, every effect's transfer function, colours, paper)
+  Shading,        // the lit colour and what follows; not the visibility buffer (light.*,
+                  // shading.flat, colour.quantize)
+  LineSelection,  // the line samples and the item buffer; not the colour pass (which kinds of
+                  // line, sample spacing)
+  SceneColours,   // the per-component colours (colour.source, colour.palette, colour.variation)
+  FeatureLines,   // the scene's feature lines, extracted again (lines.crease_angle_deg)
+};
+
 struct ParamInfo {
   std::string key;    // dotted, e.g. "desaturation.at_lo"
   ParamType type = ParamType::Float;
@@ -53,6 +67,7 @@ struct ParamInfo {
   std::string unit;
   std::string help;
   nlohmann::json defaultValue;
+  Invalidates invalidates = Invalidates::Emphasis;
 };
 
 template <class T>
