@@ -13,6 +13,9 @@ endif()
 option(SF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SF_BUILD_TESTS "Build the test suite" ON)
 option(SF_BUILD_BENCH "Build the benchmarks" ON)
+# Off: no gl/, no EGL, no epoxy — `stylefocus render` and `compose` on the CPU backend alone
+# (make test builds this too: build-nogl/).
+option(SF_WITH_GL "Build the OpenGL backend (gl/)" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -26,7 +29,10 @@ add_subdirectory(core)
 if(SF_FUZZ)  # the libFuzzer build (build-fuzz/) needs sf::core only
   add_subdirectory(fuzz)
 else()
-  add_subdirectory(gl)
+  if(SF_WITH_GL)
+    add_subdirectory(gl)
+  endif()
+  add_subdirectory(backends)
   add_subdirectory(apps/cli)
 endif()
 

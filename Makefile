@@ -4,8 +4,11 @@ SHELL     := /bin/bash
 BUILD_DIR ?= build
 JOBS      ?= $(shell nproc)
 WERROR    := $(if $(CI),ON,OFF)
+# The build without GL (SF_WITH_GL=OFF: no gl/, no EGL): `make test` builds its stylefocus too and
+# checks that it renders what the full build's CPU backend renders (cli.BuildWithoutGl...).
+NOGL_DIR  ?= build-nogl
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build build-nogl demo test bench clean
 
 all: build
 
@@ -13,17 +16,23 @@ deps:
 	@bash scripts/install-deps.sh
 
 configure: deps
-	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DSF_WARNINGS_AS_ERRORS=$(WERROR) >/dev/null
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DSF_WARNINGS_AS_ERRORS=$(WERROR) \
+	  -DSF_NOGL_BUILD_DIR=$(abspath $(NOGL_DIR)) >/dev/null
 	@echo "configured $(BUILD_DIR)/ (Release, warnings as errors: $(WERROR))"
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
+build-nogl: deps
+	@cmake -S . -B $(NOGL_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DSF_WITH_GL=OFF -DSF_BUILD_TESTS=OFF \
+	  -DSF_BUILD_BENCH=OFF -DSF_WARNINGS_AS_ERRORS=$(WERROR) >/dev/null
+	@cmake --build $(NOGL_DIR) -j $(JOBS) --target stylefocus
+
 demo: build
 	@bash scripts/demo.sh $(BUILD_DIR)
 
 # After the run: the skipped tests with their reasons, then ctest's verdict again as the last line.
-test: build
+test: build build-nogl
 	@set -o pipefail; ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) --timeout 900 | tee $(BUILD_DIR)/ctest.out; rc=$$?; \
 	  bash scripts/test-summary.sh $(BUILD_DIR); grep -E 'tests passed|tests failed' $(BUILD_DIR)/ctest.out | tail -1; exit $$rc
 
@@ -31,7 +40,7 @@ bench: build
 	@bash scripts/bench.sh $(BUILD_DIR)
 
 clean:
-	@rm -rf $(BUILD_DIR) out
+	@rm -rf $(BUILD_DIR) $(NOGL_DIR) out
 
 # Fuzzing and sanitizers (scripts/fuzz.sh, scripts/test-sanitize.sh; clang, libFuzzer and the
 # sanitizer runtimes come from scripts/install-fuzz-deps.sh, which both scripts call).

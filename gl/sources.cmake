@@ -14,8 +14,9 @@ set(SF_GL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/shader.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gpu_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/framebuffer.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/colour_renderer.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/raster.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/backend_gl.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/backend_gl_lines.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/software_gl.cpp
 )
 # The line renderer (item buffer, priority buffer, strokes) appends its own sources and shaders.
 include(${CMAKE_CURRENT_SOURCE_DIR}/lines.cmake)

@@ -31,3 +31,8 @@ foreach(dir core/base core/scene core/focus core/style core/colour core/io core/
     include(${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tests.cmake)
   endif()
 endforeach()
+
+# Tools the test scripts use (scripts/compare-frames.sh).
+add_executable(sf_image_diff tools/image_diff.cpp)
+target_link_libraries(sf_image_diff PRIVATE ${OpenCV_LIBS} sf::warnings)
+target_include_directories(sf_image_diff SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -7,5 +7,5 @@ add_executable(stylefocus
   cmd_render.cpp
   cmd_compose.cpp
 )
-target_link_libraries(stylefocus PRIVATE sf::core sf::gl CLI11::CLI11 sf::warnings)
+target_link_libraries(stylefocus PRIVATE sf::core sf::backends CLI11::CLI11 sf::warnings)
 target_compile_features(stylefocus PRIVATE cxx_std_20)

@@ -11,8 +11,8 @@
 #include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/focus/focus.h"
-#include "sf/gl/context.h"
-#include "sf/gl/frame_renderer.h"
+#include "sf/backends/open_backend.h"
+#include "sf/frame/renderer.h"
 #include "sf/io/svg_lines.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
@@ -42,8 +42,7 @@ struct RenderArgs {
   std::string layers;
   std::string linesSvg;
   int msaa = 4;
-  std::string lineRaster = "auto";
-  std::string colourRaster = "auto";
+  std::string backend = "auto";
   bool noLines = false;
   std::optional<float> d0, d1, e0, e1;
 };
@@ -80,10 +79,6 @@ Result<frame::Overrides> overridesFor(const RenderArgs& a) {
   o.e0 = a.e0;
   o.e1 = a.e1;
   return o;
-}
-
-gl::Raster rasterOf(const std::string& name) {
-  return name == "gl" ? gl::Raster::Gl : name == "cpu" ? gl::Raster::Cpu : gl::Raster::Auto;
 }
 
 // Every output of the run, declared before any work: bad paths and clashes are errors up front.
@@ -135,29 +130,19 @@ int runRender(const RenderArgs& a) {
       !st.ok())
     return fail(st.error());
 
-  auto ctx = gl::createHeadlessContext();
-  if (!ctx) return fail(ctx.error());
-  auto renderer = gl::FrameRenderer::create();
-  if (!renderer) return fail(renderer.error());
+  auto choice = backends::parseChoice(a.backend);
+  if (!choice) return fail(choice.error());
+  auto opened = backends::openBackend(*choice);
+  if (!opened) return fail(opened.error());
+  if (commonOptions().verbose) std::fprintf(stderr, "backend: %s\n", opened->why.c_str());
+  frame::Renderer renderer(std::move(opened->backend));
   const bool wantLines = !a.noLines && setup->style.linesEnabled;
-  auto t1 = std::chrono::steady_clock::now();
-  if (wantLines) (*renderer)->setScene(*model, setup->style.creaseAngleDeg, cacheDir());
-  else (*renderer)->colour().setScene(*model);
-  double linesSetupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  renderer.setScene(*model, {sceneFile->colourRules, cacheDir()});
 
   auto specFor = [&](const frame::RenderSetup& s) {
-    gl::FrameSpec spec;
-    spec.camera = s.camera;
-    spec.focus = s.focusFrame;
-    spec.style = s.style;
-    spec.componentColours = s.componentColours;
-    spec.width = s.width;
-    spec.height = s.height;
+    frame::FrameSpec spec = frame::frameSpecFor(s);
     spec.msaa = a.msaa;
-    spec.idRaster = rasterOf(a.lineRaster);
-    spec.colourRaster = rasterOf(a.colourRaster);
     spec.lines = wantLines;
-    spec.temporal = false;
     return spec;
   };
 
@@ -168,24 +153,12 @@ int runRender(const RenderArgs& a) {
     if (px < 0 || py < 0 || px >= setup->width || py >= setup->height)
       return fail("--focus-at-pixel " + a.focusAtPixel + ": outside the " + std::to_string(setup->width) + "x" +
                   std::to_string(setup->height) + " image");
-    gl::ColourFrameSpec spec;
-    spec.camera = setup->camera;
-    spec.focus = setup->focusFrame;
-    spec.style = setup->style;
-    spec.componentColours = setup->componentColours;
-    spec.width = setup->width;
-    spec.height = setup->height;
-    spec.msaa = a.msaa;
-    spec.raster = rasterOf(a.colourRaster);
-    spec.readAux = true;
-    auto probe = (*renderer)->colour().render(spec);
-    if (!probe) return fail(probe.error());
-    if (probe->ids.at<int>(py, px) == 0)
-      return fail("--focus-at-pixel " + a.focusAtPixel + ": no model under that pixel (background)");
-    cv::Vec3f p = probe->positions.at<cv::Vec3f>(py, px);
+    auto picked = renderer.pick(specFor(*setup), px, py);
+    if (!picked) return fail(picked.error());
+    if (!*picked) return fail("--focus-at-pixel " + a.focusAtPixel + ": no model under that pixel (background)");
     focus::Focus f;
     f.model = a.pickModel == "plane" ? focus::FocusModel::FocalPlane : focus::FocusModel::Point3D;
-    f.point = glm::vec3(p[0], p[1], p[2]);
+    f.point = (*picked)->position;
     over->focus = f;
     setup = frame::resolveSetup(*sceneFile, *model, *over);
     if (!setup) return fail(setup.error());
@@ -196,8 +169,10 @@ int runRender(const RenderArgs& a) {
   spec.readEmphasis = !a.emphasisOut.empty();
   spec.wantLayers = !a.layers.empty();
   spec.wantStrokes = !a.linesSvg.empty();
-  auto frame = (*renderer)->render(spec);
+  auto t1 = std::chrono::steady_clock::now();
+  auto frame = renderer.render(spec);
   if (!frame) return fail(frame.error());
+  const double frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
 
   // Every output is staged, then all are committed together: a failure leaves none of them.
   auto stageImage = [&](const fs::path& p, const cv::Mat& m) {
@@ -207,8 +182,8 @@ int runRender(const RenderArgs& a) {
   if (st.ok() && !a.emphasisOut.empty()) {
     fs::path ep(a.emphasisOut);
     cv::Mat e8;
-    frame->colour.emphasis.convertTo(e8, CV_8U, 255.0);
-    st = outputs.stage(ep, [&](const fs::path& tmp) { return io::writeFloatImage(tmp, frame->colour.emphasis); });
+    frame->emphasis.convertTo(e8, CV_8U, 255.0);
+    st = outputs.stage(ep, [&](const fs::path& tmp) { return io::writeFloatImage(tmp, frame->emphasis); });
     if (st.ok()) st = stageImage(fs::path(ep).replace_extension(".png"), e8);
   }
   if (st.ok() && !a.layers.empty()) {
@@ -247,11 +222,12 @@ int runRender(const RenderArgs& a) {
     std::fprintf(stderr, "%s: %zu triangles, %dx%d, style \"%s\", focus %s\n", sceneFile->modelPath().string().c_str(),
                  model->mesh.triangleCount(), setup->width, setup->height, setup->style.name.c_str(),
                  focus::focusToString(setup->focus).c_str());
-    std::fprintf(stderr, "load %.0f ms, colour pass %.1f ms", loadMs, frame->colourMs);
+    std::fprintf(stderr, "load %.0f ms, frame %.0f ms (colour pass %.1f ms", loadMs, frameMs, frame->colourMs);
     if (frame->drewLines)
-      std::fprintf(stderr, ", lines %.1f ms (feature lines %.0f ms; %zu + %zu paths, %zu samples, %zu strokes)",
-                   frame->linesMs, linesSetupMs, frame->lines.staticPaths, frame->lines.silhouettePaths,
-                   frame->lines.samples.size(), frame->lines.runs.size());
+      std::fprintf(stderr, ", lines %.1f ms: %zu + %zu paths, %zu samples, %zu strokes", frame->linesMs,
+                   frame->lines.staticPaths, frame->lines.silhouettePaths, frame->lines.samples.size(),
+                   frame->lines.runs.size());
+    std::fprintf(stderr, ")");
     std::fprintf(stderr, "\n");
     for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
   }
@@ -299,14 +275,10 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
   cmd->add_option("--layers", a->layers, "Also write DIR/lines.png (the lines, RGBA over transparent) and DIR/colour.png (the colour pass alone)");
   cmd->add_option("--lines-svg", a->linesSvg, "Also write the visible stylized line paths as SVG polylines (.svg)");
-  cmd->add_option("--line-raster", a->lineRaster,
-                  "Where the line passes rasterise: auto (the CPU on a software GL such as llvmpipe, where it is faster; "
-                  "the GPU otherwise), gl, cpu")
-      ->check(CLI::IsMember({"auto", "gl", "cpu"}));
-  cmd->add_option("--colour-raster", a->colourRaster,
-                  "Where the colour pass's polygons rasterise: auto (the CPU on a software GL, "
-                  "where it is faster; the GPU otherwise), gl, cpu (with 1, 2 or 4 samples; other --msaa counts use gl)")
-      ->check(CLI::IsMember({"auto", "gl", "cpu"}));
+  cmd->add_option("--backend", a->backend,
+                  "Where the frame rasterises: auto (the GPU through OpenGL; the CPU where the GL is a software "
+                  "rasteriser such as llvmpipe, or none can be made), cpu, gl")
+      ->check(CLI::IsMember({"auto", "cpu", "gl"}));
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines (the same as --set lines.enabled=false)");
   cmd->callback([a, &exitCode] { exitCode = runRender(*a); });
 }

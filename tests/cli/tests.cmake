@@ -18,3 +18,17 @@ set_tests_properties(cli.LayersSvgAndEmphasisOutputs PROPERTIES LABELS "gl;cli")
 add_test(NAME setup.InstallDepsCoversEverythingTheBuildUses
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-deps.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(setup.InstallDepsCoversEverythingTheBuildUses PROPERTIES LABELS "cpu;setup" SKIP_RETURN_CODE 77)
+# Nothing changed in the pictures: the small scenes against the goldens drawn before the frame
+# moved out of gl/ (tests/cli/golden_cases.sh), on each backend.
+add_test(NAME cli.FramesMatchTheirGoldens
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/golden_frames.sh $<TARGET_FILE:stylefocus> $<TARGET_FILE:sf_image_diff>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/test-output/golden_frames)
+set_tests_properties(cli.FramesMatchTheirGoldens PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# The build without GL (make test builds it in build-nogl/): render and compose on the CPU alone,
+# the default scene byte for byte as the full build's CPU backend draws it.
+set(SF_NOGL_BUILD_DIR "" CACHE PATH "A build configured with SF_WITH_GL=OFF, checked against this one")
+add_test(NAME cli.BuildWithoutGlRendersTheSameImage
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/no_gl_build.sh $<TARGET_FILE:stylefocus> "${SF_NOGL_BUILD_DIR}"
+          ${CMAKE_BINARY_DIR}/test-output/no_gl_build)
+set_tests_properties(cli.BuildWithoutGlRendersTheSameImage PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77
+  ENVIRONMENT "STYLEFOCUS_CACHE=off")

@@ -8,6 +8,16 @@
 
 namespace sf::frame {
 
+FrameSpec frameSpecFor(const RenderSetup& s) {
+  FrameSpec spec;
+  spec.camera = s.camera;
+  spec.focus = s.focusFrame;
+  spec.style = s.style;
+  spec.width = s.width;
+  spec.height = s.height;
+  return spec;
+}
+
 Result<style::Style> resolveStyle(const io::SceneFile& sfile, const Overrides& o) {
   const std::string name = o.style.value_or(sfile.style);
   std::string ref = name;

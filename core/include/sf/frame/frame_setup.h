@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sf/base/result.h"
+#include "sf/frame/frame_spec.h"
 #include "sf/io/scene_file.h"
 #include "sf/io/view_text.h"
 #include "sf/scene/scene.h"
@@ -31,6 +32,11 @@ struct RenderSetup {
   std::vector<glm::vec3> componentColours;
   int width = 1280, height = 720;
 };
+
+// The frame a still of this setup draws: its camera, focus, style and size. The component colours
+// are left to the renderer, which derives them from the style and the scene file's colour rules
+// (SceneOptions), so that a palette change on a live renderer takes effect.
+FrameSpec frameSpecFor(const RenderSetup& s);
 
 // The style with the scene file's "set" and "light", then the command line's overrides.
 Result<style::Style> resolveStyle(const io::SceneFile& sf, const Overrides& o);

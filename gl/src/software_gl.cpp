@@ -1,4 +1,4 @@
-#include "sf/gl/raster.h"
+#include "sf/gl/software_gl.h"
 
 #include <epoxy/gl.h>
 

@@ -1,0 +1,361 @@
+// The line passes (Cole et al. 2006, §3.2–3.3; DESIGN.md 3D pipeline steps 2, 3, 5, 6), written
+// once over a Backend:
+//   1. samples: the static paths of the enabled kinds and this view's silhouettes, walked at a
+//      fixed screen spacing (lines::sampleScreenPaths);
+//   2. item buffer: the paths as 1-px lines with their ids, depth-tested against the polygons'
+//      depth with a relative view-depth bias; a sample is visible where its id lies in its 3x3
+//      neighbourhood (lines::testItemBuffer, radius 1). Only the segments next to a sample in
+//      front of the polygons' depth are drawn: the others can neither be seen nor hide a line;
+//   3. priority buffer: the visible segments as capsules of the width the density transfer gives
+//      E, lowest priority first; degree of visibility v per sample in a w x w window
+//      (lines::degreeOfVisibility), with per-path hysteresis;
+//   4. strokes: the runs with v above a threshold, with width, opacity (x v), texture (two
+//      textures mixed by E, along the arc length) and overshoot (path ends extended along their
+//      tangent), each a transfer function of E.
+#include "line_passes.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
+
+#include "sf/base/pixel_scale.h"
+#include "sf/lines/priority.h"
+#include "sf/style/line_textures.h"
+
+namespace sf::frame::detail {
+
+namespace {
+constexpr float kItemDepthBias = 2e-3f;  // relative view-depth offset of item-buffer lines
+constexpr float kItemCullTolerance = kItemDepthBias;  // as the lines' own bias: culling never changes the result
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point& t) {
+  auto now = Clock::now();
+  double ms = std::chrono::duration<double, std::milli>(now - t).count();
+  t = now;
+  return ms;
+}
+
+// 1 for the samples inside the image that may be in front of the polygons: some pixel of the
+// sample's 3x3 neighbourhood has window depth `depth` (CV_32F, top row first) at or beyond the
+// sample's view depth pulled toward the eye by `tolerance` of itself, or no polygon at all.
+std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const cv::Mat& depth, float zn, float zf,
+                                          float tolerance) {
+  // The 3x3 maximum of the depth, once: then each sample is one look-up, compared in window depth
+  // (monotonic in view depth) rather than linearising nine buffer values per sample.
+  const int W = depth.cols, H = depth.rows;
+  cv::Mat zmax;
+  cv::dilate(depth, zmax, cv::Mat::ones(3, 3, CV_8U), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0.0));
+  const float a = (zf + zn) / (zf - zn), b = 2.f * zf * zn / (zf - zn);
+  std::vector<std::uint8_t> cand(smp.size(), 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, smp.size(), 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      const int x = static_cast<int>(std::floor(smp.pixel[i].x)), y = static_cast<int>(std::floor(smp.pixel[i].y));
+      if (x < 0 || y < 0 || x >= W || y >= H) continue;  // outside the image: never visible
+      const float zv = smp.depth[i] * (1.f - tolerance);
+      const float d = zv > 0.f ? 0.5f * (a - b / zv) + 0.5f : 0.f;  // window depth of the biased sample
+      const float dm = zmax.at<float>(y, x);
+      cand[i] = dm >= 1.f || d <= dm ? 1 : 0;
+    }
+  });
+  return cand;
+}
+}  // namespace
+
+std::uint8_t enabledKinds(const style::Style& st) {
+  std::uint8_t m = 0;
+  if (st.drawCreases) m |= lines::kCrease | lines::kNonManifold;
+  if (st.drawBoundaries) m |= lines::kBoundary;
+  if (st.drawBorders) m |= lines::kComponentBorder | lines::kMaterialBorder;
+  if (st.drawAuthored) m |= lines::kAuthored;
+  return m;
+}
+
+void selectPaths(const lines::LinePaths& all, std::uint8_t mask, ActivePaths& out) {
+  out.mask = mask;
+  out.paths = lines::LinePaths{};
+  out.ofAll.assign(all.pathCount(), ~0u);
+  lines::LinePaths& a = out.paths;
+  for (std::size_t p = 0; p < all.pathCount(); ++p) {
+    if (!(all.kinds[p] & mask)) continue;
+    out.ofAll[p] = static_cast<std::uint32_t>(a.pathCount());
+    a.points.insert(a.points.end(), all.points.begin() + all.pointStart[p], all.points.begin() + all.pointStart[p + 1]);
+    a.pointStart.push_back(static_cast<std::uint32_t>(a.points.size()));
+    a.kinds.push_back(all.kinds[p]);
+    a.component.push_back(all.component[p]);
+    a.length3d.push_back(all.length3d[p]);
+    a.closed.push_back(all.closed[p]);
+  }
+}
+
+void sampleView(const lines::FeatureLines& fl, const ActivePaths& active, const style::Style& st, const View& v,
+                LineView& out) {
+  const float scale = pixelScale(v.height);
+  auto t = Clock::now();
+  out.silhouettes = {};
+  if (st.drawSilhouettes && !fl.silhouette.edges.empty()) out.silhouettes = lines::findSilhouettes(fl, v.camera.eye);
+  out.staticPaths = static_cast<std::uint32_t>(active.paths.pathCount());
+  out.silhouetteMs = msSince(t);
+  lines::SampleOptions so;
+  so.spacingPx = std::max(0.5f, st.sampleSpacingPx) * scale;
+  so.marginPx = 8.f * scale;
+  out.samples = lines::sampleScreenPaths(active.paths, v.camera, v.width, v.height, so, 1);
+  if (out.silhouettes.paths.pathCount() > 0)
+    lines::appendSamples(out.samples, lines::sampleScreenPaths(out.silhouettes.paths, v.camera, v.width, v.height, so,
+                                                               out.staticPaths + 1));
+  out.sampleMs = msSince(t);
+}
+
+void testVisibility(Backend& b, const View& v, bool keepBuffer, LineView& lv) {
+  const lines::ScreenSamples& smp = lv.samples;
+  auto t = Clock::now();
+  // Cull before drawing lines. A sample none of whose 3x3 neighbourhood lies behind it in the
+  // polygons' depth (with the lines' own bias as tolerance) is hidden; a segment between two
+  // hidden samples can neither be seen nor hide a line that is seen (that line would pass the
+  // same depth test there). So only segments touching a candidate sample are drawn: in a framed
+  // city most of every path is hidden, and a software rasteriser pays per line pixel.
+  const std::vector<std::uint8_t> candidate =
+      depthCandidates(smp, b.depth(), v.camera.nearPlane, v.camera.farPlane, kItemCullTolerance);
+  lv.itemCandidates = static_cast<std::size_t>(std::count(candidate.begin(), candidate.end(), 1));
+  std::vector<std::uint8_t> drawSegment(smp.size(), 0), pathDrawn(smp.pathCount(), 0);
+  lv.itemPaths = lv.itemSegments = 0;
+  for (std::size_t p = 0; p < smp.pathCount(); ++p) {
+    bool any = false;
+    for (std::uint32_t i = smp.pathSampleStart[p]; i + 1 < smp.pathSampleStart[p + 1]; ++i) {
+      if ((smp.flags[i + 1] & lines::kSampleBreakBefore) || !(candidate[i] | candidate[i + 1])) continue;
+      drawSegment[i] = 1;
+      ++lv.itemSegments;
+      any = true;
+    }
+    lv.itemPaths += any;
+    pathDrawn[p] = any;
+  }
+  lv.itemCullMs = msSince(t);
+  const IdBuffer item = b.drawItemBuffer({&smp, drawSegment, &v, kItemDepthBias});
+  lv.itemLinesMs = msSince(t);
+  lines::ItemBufferOptions io;
+  // 1-px lines (GL's, or the CPU's drawn the same way): the diamond-exit rule may pick the next row.
+  io.neighbourhoodRadius = 1;
+  io.pathsDrawn = pathDrawn;
+  lv.visible = lines::testItemBuffer(smp, item.view(), io);
+  lv.itemIds = keepBuffer ? item.topDown() : cv::Mat();
+  lv.itemTestMs = msSince(t);
+}
+
+namespace {
+
+// Visible segments as capsules, lowest priority first. Consecutive segments that are collinear
+// (within 0.05 px) and whose widths stay linear (within 0.05 px) merge into one capsule, up to
+// 64 px: the pixels covered are the same, and a rasteriser shades each pixel once instead of
+// about width / spacing times.
+std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, const LineResult& out) {
+  const std::size_t N = smp.size();
+  std::vector<lines::IdCapsule> segs;
+  segs.reserve(N / 8);
+  auto radius = [&](std::uint32_t i) { return 0.5f * std::max(out.priorityWidthPx[i], 1.f); };
+  auto joined = [&](std::uint32_t i) {  // sample i and i + 1 form a drawn segment
+    return i + 1 < N && !(smp.flags[i + 1] & lines::kSampleBreakBefore) && out.visible[i] && out.visible[i + 1] &&
+           smp.pathId[i + 1] == smp.pathId[i];
+  };
+  for (std::uint32_t p : out.drawOrder) {
+    const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
+    std::uint32_t i = b;
+    while (i + 1 < e) {
+      if (!joined(i)) {
+        ++i;
+        continue;
+      }
+      std::uint32_t j = i + 1;  // the capsule spans samples i..j
+      while (j + 1 < e && joined(j)) {
+        const glm::vec2 a = smp.pixel[i], c = smp.pixel[j + 1];
+        const glm::vec2 d = c - a;
+        const float len = glm::length(d);
+        if (len > 64.f) break;
+        bool ok = len > 1e-4f;
+        for (std::uint32_t k = i + 1; k <= j && ok; ++k) {
+          const glm::vec2 q = smp.pixel[k] - a;
+          const float u = glm::dot(q, d) / (len * len);
+          const float off = std::abs(q.x * d.y - q.y * d.x) / len;
+          const float rLin = radius(i) + (radius(j + 1) - radius(i)) * u;
+          ok = u > 0.f && u < 1.f && off < 0.05f && std::abs(rLin - radius(k)) < 0.05f;
+        }
+        if (!ok) break;
+        ++j;
+      }
+      segs.push_back({smp.pixel[i], smp.pixel[j], radius(i), radius(j), smp.firstPathId + p});
+      i = j;
+    }
+  }
+  return segs;
+}
+
+// Per run, its centre line with the effects' values: [overshoot point] samples [overshoot
+// point]; runs of fewer than two points dropped. Fills `points`/`start` (Strokes) and, when
+// wanted, out.strokes.
+void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg, LineResult& out,
+                  std::vector<lines::StrokePoint>& packed, std::vector<std::uint32_t>& start) {
+  const std::size_t R = out.runs.size();
+  std::vector<std::uint32_t> firstPoint(R + 1, 0);
+  for (std::size_t k = 0; k < R; ++k) firstPoint[k + 1] = firstPoint[k] + (out.runs[k].last - out.runs[k].first + 1 + 2);
+  std::vector<lines::StrokePoint> points(firstPoint[R]);
+  std::vector<std::uint32_t> pcount(R, 0);
+  if (wantSvg) out.strokes.assign(R, {});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
+    struct Pt {
+      glm::vec2 p;
+      float E, v, arc;
+    };
+    std::vector<Pt> pts;
+    for (std::size_t k = rr.begin(); k < rr.end(); ++k) {
+      const lines::SampleRun& run = out.runs[k];
+      pts.clear();
+      for (std::uint32_t i = run.first; i <= run.last; ++i) {
+        if (!pts.empty() && glm::distance(pts.back().p, smp.pixel[i]) < 1e-3f) continue;
+        pts.push_back({smp.pixel[i], out.emphasis[i], out.v[i], smp.arcPx[i]});
+      }
+      if (pts.size() < 2) continue;
+      // Overshoot: path ends (not ends made by occlusion) extend along their tangent, by at most a
+      // third of the run's screen length (tiny details would otherwise grow whiskers).
+      const float maxOvershoot = (smp.arcPx[run.last] - smp.arcPx[run.first]) / 3.f;
+      const bool pathStart = run.first == smp.begin(run.pathId), pathEnd = run.last + 1 == smp.end(run.pathId);
+      if (pathStart) {
+        const float os = std::min(std::max(0.f, st.lineOvershoot(pts.front().E)) * scale, maxOvershoot);
+        if (os > 0.05f) {
+          glm::vec2 d = glm::normalize(pts[0].p - pts[1].p);
+          Pt q = pts.front();
+          q.p += d * os;
+          q.arc -= os;
+          pts.insert(pts.begin(), q);
+        }
+      }
+      if (pathEnd) {
+        const float os = std::min(std::max(0.f, st.lineOvershoot(pts.back().E)) * scale, maxOvershoot);
+        if (os > 0.05f) {
+          const std::size_t n = pts.size();
+          glm::vec2 d = glm::normalize(pts[n - 1].p - pts[n - 2].p);
+          Pt q = pts.back();
+          q.p += d * os;
+          q.arc += os;
+          pts.push_back(q);
+        }
+      }
+      lines::StrokePoint* po = points.data() + firstPoint[k];
+      io::SvgStroke* svg = wantSvg ? &out.strokes[k] : nullptr;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Pt& q = pts[i];
+        const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
+        const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
+        const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);
+        po[i] = {q.p, hw, alpha, mix, q.arc};
+        if (svg) {
+          svg->points.push_back(q.p);
+          svg->widthPx.push_back(2.f * hw);
+          svg->opacity.push_back(alpha);
+        }
+      }
+      pcount[k] = static_cast<std::uint32_t>(pts.size());
+    }
+  });
+  packed.clear();
+  packed.reserve(points.size());
+  start.assign(1, 0);
+  for (std::size_t k = 0; k < R; ++k) {
+    if (pcount[k] < 2) continue;
+    packed.insert(packed.end(), points.begin() + firstPoint[k], points.begin() + firstPoint[k] + pcount[k]);
+    start.push_back(static_cast<std::uint32_t>(packed.size()));
+  }
+}
+
+}  // namespace
+
+void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const FrameSpec& spec,
+               LineHistory* history, LineResult& out) {
+  const style::Style& st = spec.style;
+  const float scale = pixelScale(spec.height);
+  const lines::ScreenSamples& smp = out.samples;
+  const std::size_t N = smp.size();
+  const std::uint32_t Ns = lv.staticPaths;
+  const lines::SilhouetteLines& sil = lv.silhouettes;
+  auto t = Clock::now();
+
+  // --- 3. emphasis, priority, priority buffer ---
+  const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+  out.emphasis.assign(N, 0.f);
+  out.priorityWidthPx.assign(N, 1.f);
+  auto componentOf = [&](std::uint32_t id) -> std::uint32_t {
+    const std::uint32_t p = id - 1;
+    return p < Ns ? active.paths.component[p] : sil.paths.component[p - Ns];
+  };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, N, 8192), [&](const auto& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      if (!out.visible[i]) continue;
+      const float E = focus::emphasis(focus::focusValue(spec.focus, smp.world[i], smp.pixel[i], componentOf(smp.pathId[i])), ep);
+      out.emphasis[i] = E;
+      out.priorityWidthPx[i] = std::max(0.f, st.lineDensity(E)) * scale;
+    }
+  });
+  {
+    lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
+    meta.kinds = active.paths.kinds;
+    meta.length3d = active.paths.length3d;
+    meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
+    meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
+    std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);
+    for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
+      if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
+    lines::PriorityOptions po;
+    po.rule = st.linePriority == "silhouettes-first" ? lines::PriorityRule::SilhouettesBoundariesFirst
+                                                     : lines::PriorityRule::Length3d;
+    out.priority = lines::computePriority(meta, po, frameKinds);
+  }
+  std::vector<std::uint32_t> visiblePaths;
+  for (std::size_t p = 0; p < smp.pathCount(); ++p)
+    for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1]; ++i)
+      if (out.visible[i]) {
+        visiblePaths.push_back(static_cast<std::uint32_t>(p));
+        break;
+      }
+  std::stable_sort(visiblePaths.begin(), visiblePaths.end(),
+                   [&](std::uint32_t a, std::uint32_t c) { return out.priority[a] < out.priority[c]; });
+  out.drawOrder = std::move(visiblePaths);
+  const std::vector<lines::IdCapsule> segs = priorityCapsules(smp, out);
+  out.prioritySegments = segs.size();
+  const IdBuffer pri = b.drawPriorityBuffer(segs);
+  if (spec.keepLineBuffers) out.priorityIds = pri.topDown();
+  out.priorityMs = msSince(t);
+
+  lines::DensityOptions dopt;
+  // The window scales with the image like every pixel-sized parameter; kept odd.
+  dopt.windowPx = std::max(3, static_cast<int>(std::lround(static_cast<float>(st.densityWindowPx) * scale)) | 1);
+  dopt.minWidthPx = 1.f;
+  out.v = lines::degreeOfVisibility(smp, out.visible, out.priorityWidthPx, pri.view(), dopt);
+  if (st.lineHysteresis && history) {
+    // Only static paths keep their id from frame to frame: silhouettes start fresh every frame.
+    lines::PathHysteresis& h = history->hysteresis;
+    if (h.state.size() > Ns) h.state.resize(Ns);
+    h.apply(smp, out.v);
+  }
+  std::vector<std::uint8_t> drawable(N, 0);
+  for (std::size_t i = 0; i < N; ++i) drawable[i] = out.visible[i] && out.v[i] > spec.minVisibility;
+  out.runs = lines::visibleRuns(smp, drawable, 2);
+  out.densityMs = msSince(t);
+
+  // --- 4. strokes ---
+  std::vector<lines::StrokePoint> points;
+  std::vector<std::uint32_t> start;
+  strokePoints(smp, st, scale, spec.wantStrokes, out, points, start);
+  out.strokePoints = points.size();
+  Strokes s;
+  s.points = points;
+  s.start = start;
+  s.strongTexture = std::max(style::lineTextureIndex(st.lineTextureStrong), 0);
+  s.weakTexture = std::max(style::lineTextureIndex(st.lineTextureWeak), 0);
+  s.periodPx = style::kLineTexturePeriodPx * scale;
+  out.coverage = b.drawStrokes(s);
+  out.strokeMs = msSince(t);
+}
+
+}  // namespace sf::frame::detail
