@@ -48,12 +48,12 @@ Result<cv::Mat> makeGradient(const GradientSpec& g, const cv::Size& size) {
   return I;
 }
 
-Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size) {
+Result<GradientText> parseGradientText(const std::string& text) {
   auto colon = text.find(':');
   if (colon == std::string::npos)
     return Error{"expected radial:X0,Y0,X1,Y1 (or linear:, symmetric:)"};
   std::string kind = toLower(text.substr(0, colon));
-  GradientSpec g;
+  GradientText g;
   if (kind == "radial") g.kind = GradientKind::Radial;
   else if (kind == "linear") g.kind = GradientKind::Linear;
   else if (kind == "symmetric" || kind == "symmetrical") g.kind = GradientKind::Symmetric;
@@ -64,15 +64,29 @@ Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size
   if (!allFinite(v)) return Error{"the coordinates must be finite numbers"};
   if (std::any_of(v.begin(), v.end(), [](double a) { return std::fabs(a) > kMaxGradientCoordinate; }))
     return Error{"the coordinates must lie within +-1e7 pixels"};
-  const bool fractions = std::all_of(v.begin(), v.end(), [](double a) { return a >= 0 && a <= 1; });
-  // Fractions of the image's extent; a one-pixel-wide image still spans one pixel, so that the
-  // two points stay apart on it.
-  const float sx = fractions ? static_cast<float>(std::max(1, size.width - 1)) : 1.f;
-  const float sy = fractions ? static_cast<float>(std::max(1, size.height - 1)) : 1.f;
-  g.begin = {static_cast<float>(v[0]) * sx, static_cast<float>(v[1]) * sy};
-  g.end = {static_cast<float>(v[2]) * sx, static_cast<float>(v[3]) * sy};
+  g.fractions = std::all_of(v.begin(), v.end(), [](double a) { return a >= 0 && a <= 1; });
+  g.begin = {static_cast<float>(v[0]), static_cast<float>(v[1])};
+  g.end = {static_cast<float>(v[2]), static_cast<float>(v[3])};
   if (g.begin == g.end) return Error{"the two points coincide"};
   return g;
+}
+
+Result<GradientSpec> placeGradient(const GradientText& t, const cv::Size& size) {
+  // Fractions of the image's extent; a one-pixel-wide image still spans one pixel, so that the
+  // two points stay apart on it.
+  const float sx = t.fractions ? static_cast<float>(std::max(1, size.width - 1)) : 1.f;
+  const float sy = t.fractions ? static_cast<float>(std::max(1, size.height - 1)) : 1.f;
+  GradientSpec g;
+  g.kind = t.kind;
+  g.begin = {t.begin.x * sx, t.begin.y * sy};
+  g.end = {t.end.x * sx, t.end.y * sy};
+  if (g.begin == g.end) return Error{"the two points coincide"};
+  return g;
+}
+
+Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size) {
+  SF_ASSIGN(GradientText t, parseGradientText(text));
+  return placeGradient(t, size);
 }
 
 Result<cv::Mat> makeStrokeMap(const std::vector<Stroke>& strokes, const std::vector<float>& levels,

@@ -54,6 +54,29 @@ TEST(ImportanceGradients, ParsesPixelsAndFractions) {
   EXPECT_FALSE(parseGradient("radial:5,5,5,5", {10, 10}).ok()) << "coincident points";
 }
 
+TEST(ImportanceGradients, TextParsedOnceIsPlacedOnEachSize) {
+  auto t = parseGradientText("RADIAL:0.5,0.5,1,1");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_TRUE(t->fractions);
+  auto small = placeGradient(*t, {11, 21});
+  auto large = placeGradient(*t, {101, 61});
+  ASSERT_TRUE(small.ok() && large.ok());
+  EXPECT_FLOAT_EQ(small->begin.x, 5.f);
+  EXPECT_FLOAT_EQ(small->end.y, 20.f);
+  EXPECT_FLOAT_EQ(large->begin.x, 50.f);
+  EXPECT_FLOAT_EQ(large->end.y, 60.f);
+  auto px = parseGradientText("symmetrical:0,0,2,1");
+  ASSERT_TRUE(px.ok());
+  EXPECT_FALSE(px->fractions) << "2 is not a fraction: all four are pixels";
+  EXPECT_EQ(px->kind, GradientKind::Symmetric);
+  EXPECT_FLOAT_EQ(placeGradient(*px, {11, 21})->end.x, 2.f);
+  // Everything that does not depend on the image is refused before there is one.
+  EXPECT_EQ(parseGradientText("radial").error().message, "expected radial:X0,Y0,X1,Y1 (or linear:, symmetric:)");
+  EXPECT_EQ(parseGradientText("radial:1,2").error().message, "expected four numbers X0,Y0,X1,Y1");
+  EXPECT_EQ(parseGradientText("radial:5,5,5,5").error().message, "the two points coincide");
+  EXPECT_EQ(parseGradientText("linear:0,0,2e7,1").error().message, "the coordinates must lie within +-1e7 pixels");
+}
+
 TEST(ImportanceStrokes, InsideAStrokeTakesItsStylesLevel) {
   const std::vector<float> E{1.f, 0.5f, 0.f};
   std::vector<Stroke> strokes{{0, {{{20, 20}, 6}, {{26, 20}, 6}}}, {2, {{{80, 40}, 8}}}, {1, {{{50, 50}, 5}}}};

@@ -25,8 +25,18 @@ struct GradientSpec {
 // t = (x - x_B).(x_E - x_B) / |x_E - x_B|^2 and c clamping to [0, 1]. CV_32F, `size`.
 Result<cv::Mat> makeGradient(const GradientSpec& spec, const cv::Size& size);
 
-// "radial:X0,Y0,X1,Y1" (also linear:, symmetric:). Coordinates are pixels, or fractions of the
-// width and height when all four lie in [0, 1] (so "radial:0.5,0.5,1,1" is centred).
+// "radial:X0,Y0,X1,Y1" (also linear:, symmetric:) as written, before it meets an image: the two
+// points are pixels, or fractions of the width and height when all four numbers lie in [0, 1].
+struct GradientText {
+  GradientKind kind = GradientKind::Radial;
+  cv::Point2f begin, end;  // as written
+  bool fractions = false;  // all four in [0, 1]
+};
+// Checks the kind, the count, finiteness and range of the numbers and that the points differ.
+Result<GradientText> parseGradientText(const std::string& text);
+// The points in pixels on an image of `size` (so "radial:0.5,0.5,1,1" is centred).
+Result<GradientSpec> placeGradient(const GradientText& g, const cv::Size& size);
+// parseGradientText, then placeGradient.
 Result<GradientSpec> parseGradient(const std::string& text, const cv::Size& size);
 
 // Strokes (eq. 7): each circle belongs to a style; D(x, j) is the distance from x to the nearest
