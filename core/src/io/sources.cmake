@@ -1,5 +1,6 @@
 list(APPEND SF_CORE_SOURCES
   io/image_io.cpp
+  io/image_convert.cpp
   io/image_read.cpp
   io/output_set.cpp
   io/view_text.cpp

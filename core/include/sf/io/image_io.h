@@ -20,6 +20,18 @@ Result<cv::Mat> readImage(const std::filesystem::path& path, int cvFlags, std::s
 // The width and height a file's header declares, or nullopt for formats it does not know.
 std::optional<cv::Size> declaredImageSize(const std::filesystem::path& path);
 
+// An image as the styles read it, 8-bit BGR: 16-bit is scaled by 1/257, float and other depths by
+// 255 (so [0, 1] spans 0..255, saturating); grey is repeated, alpha dropped. Other channel counts
+// are an error.
+Result<cv::Mat> toBgr8(const cv::Mat& image);
+// A render's normal layer as compose reads it: 3 channels (alpha dropped), 16-bit scaled to
+// 8-bit, float kept (normals in [-1, 1]; other depths become float). Other channel counts are an
+// error.
+Result<cv::Mat> toNormalLayer(const cv::Mat& normals);
+// readImage (unchanged) then toBgr8 / toNormalLayer; errors name the file and `what` it is.
+Result<cv::Mat> readBgr8(const std::filesystem::path& path, std::string_view what);
+Result<cv::Mat> readNormalLayer(const std::filesystem::path& path, std::string_view what);
+
 // 8-bit BGR/BGRA/gray images; the format follows the extension (.png, .jpg, .bmp, .tif).
 Status writeImage(const std::filesystem::path& path, const cv::Mat& image);
 // A single-channel CV_32F map as PFM (.pfm) or EXR (.exr).
