@@ -295,13 +295,17 @@ cv::Mat weightMap(const cv::Mat& importance, const std::vector<float>& levels, s
   return w;
 }
 
+std::vector<float> levelsOf(const ComposeOptions& options) {
+  return options.levels.empty() ? evenLevels(static_cast<int>(options.styles.size())) : options.levels;
+}
+
 Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
                         const ComposeOptions& options, ComposeReport* report) {
   SF_ASSIGN(cv::Mat image, toBgr8(input.image, "the image"));
   SF_TRY(checkMap(importance, image.size(), "the importance map"));
   const std::size_t n = options.styles.size();
   if (n == 0) return Error{"no styles given"};
-  std::vector<float> E = options.levels.empty() ? evenLevels(static_cast<int>(n)) : options.levels;
+  std::vector<float> E = levelsOf(options);
   SF_TRY(checkLevels(E, n));
   if (options.tileSizePx < 8) return Error{"tile size must be at least 8 px"};
   if (options.kernelSteps < 1 || options.kernelSteps > 16)

@@ -58,6 +58,17 @@ std::vector<std::string> styleNames() {
   return v;
 }
 
+std::vector<std::string> styleNames(const std::vector<StyleKind>& kinds) {
+  std::vector<std::string> v;
+  for (auto k : kinds) v.emplace_back(styleName(k));
+  return v;
+}
+
+void preferGeometryLines(StyleSettings& settings, const StyleInput& input) {
+  if ((!input.normals.empty() || !input.depth.empty()) && settings.lines.source == "image")
+    settings.lines.source = "both";
+}
+
 Result<StyleKind> parseStyle(const std::string& name) {
   std::string s = toLower(trim(name));
   for (const auto& n : kNames)

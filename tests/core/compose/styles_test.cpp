@@ -203,3 +203,35 @@ TEST(ComposeStyles, OnePassBilateralIsPerPixel) {
       EXPECT_EQ(maxAbsDiff(ramp.col(x), u.col(x)), 0) << "column " << x;
   }
 }
+
+TEST(StyleNames, OfAListInItsOrder) {
+  EXPECT_EQ(styleNames({StyleKind::Lines, StyleKind::Original, StyleKind::Lines}),
+            (std::vector<std::string>{"lines", "original", "lines"}));
+  EXPECT_TRUE(styleNames(std::vector<StyleKind>{}).empty());
+}
+
+TEST(ComposeLevels, GivenOrEvenlySpaced) {
+  ComposeOptions o;
+  o.styles = {StyleKind::Original, StyleKind::Desaturate, StyleKind::Lines};
+  EXPECT_EQ(levelsOf(o), (std::vector<float>{1.f, 0.5f, 0.f}));
+  o.levels = {0.9f, 0.6f, 0.1f};
+  EXPECT_EQ(levelsOf(o), o.levels);
+}
+
+TEST(PreferGeometryLines, ARendersLayersFeedTheLines) {
+  StyleInput photo;
+  photo.image = cv::Mat(4, 4, CV_8UC3, cv::Scalar(0));
+  StyleSettings s;
+  ASSERT_EQ(s.lines.source, "image");
+  preferGeometryLines(s, photo);
+  EXPECT_EQ(s.lines.source, "image") << "a photo has no layers";
+  StyleInput withDepth = photo;
+  withDepth.depth = cv::Mat(4, 4, CV_32F, cv::Scalar(1));
+  preferGeometryLines(s, withDepth);
+  EXPECT_EQ(s.lines.source, "both");
+  StyleInput withNormals = photo;
+  withNormals.normals = cv::Mat(4, 4, CV_8UC3, cv::Scalar(128));
+  s.lines.source = "geometry";
+  preferGeometryLines(s, withNormals);
+  EXPECT_EQ(s.lines.source, "geometry") << "a source set explicitly to geometry stays";
+}

@@ -28,6 +28,9 @@ struct ComposeOptions {
   int kernelSteps = 3;
 };
 
+// The levels a composition uses: options.levels, or evenly spaced ones when that is empty.
+std::vector<float> levelsOf(const ComposeOptions& options);
+
 // What the lazy evaluation did (for tests and benchmarks).
 struct ComposeReport {
   int tiles = 0;

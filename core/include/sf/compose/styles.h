@@ -22,6 +22,8 @@ enum class StyleKind { Original, Desaturate, Enhance, Smooth, Bilateral, Lines, 
 // "original", "desaturate", ... (the names the CLI takes).
 const char* styleName(StyleKind k);
 std::vector<std::string> styleNames();
+// The names of `kinds`, in their order (what a strokes file may call them).
+std::vector<std::string> styleNames(const std::vector<StyleKind>& kinds);
 // Parses one name (a few aliases: "gaussian", "blur" -> smooth; "dog", "xdog" -> lines;
 // "toon" -> quantize); the error lists the valid names and the nearest one.
 Result<StyleKind> parseStyle(const std::string& name);
@@ -111,5 +113,9 @@ struct StyleInput {
   cv::Mat normals;
   cv::Mat depth;
 };
+
+// A render's normal or depth layer, when the input has one, feeds the lines too: the source
+// "image" becomes "both" ("geometry" stays).
+void preferGeometryLines(StyleSettings& settings, const StyleInput& input);
 
 }  // namespace sf::compose
