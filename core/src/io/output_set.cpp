@@ -106,7 +106,11 @@ Status OutputSet::stage(const fs::path& path, const std::function<Status(const f
   if (!st.ok()) {
     fs::remove(tmp, ec);
     staged_.pop_back();
-    return st;
+    // The writer's message names the temporary file; the user knows the path they typed.
+    std::string m = st.error().message;
+    const std::string t = tmp.string(), p = path.string();
+    for (auto at = m.find(t); at != std::string::npos; at = m.find(t, at + p.size())) m.replace(at, t.size(), p);
+    return Error{m};
   }
   if (!fs::is_regular_file(tmp, ec)) {
     staged_.pop_back();

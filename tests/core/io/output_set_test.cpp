@@ -116,3 +116,17 @@ TEST(OutputSet, StagingAnUndeclaredOutputIsRefused) {
   EXPECT_FALSE(out.stageText(d / "x.txt", "x").ok());
   EXPECT_TRUE(listing(d).empty());
 }
+
+TEST(OutputSet, AFailedWritersMessageNamesTheTargetNotItsTemporaryFile) {
+  const fs::path d = freshDir("named");
+  OutputSet out;
+  ASSERT_TRUE(out.declare("-o", d / "clip.mp4", {}).ok());
+  auto st = out.stage(d / "clip.mp4", [](const fs::path& tmp) -> sf::Status {
+    return sf::Error{tmp.string() + ": cannot open the muxer (" + tmp.filename().string() + " aside, " + tmp.string() + ")"};
+  });
+  ASSERT_FALSE(st.ok());
+  const std::string target = (d / "clip.mp4").string();
+  EXPECT_EQ(st.error().message.rfind(target + ": cannot open the muxer (", 0), 0u) << st.error().message;
+  EXPECT_NE(st.error().message.find(", " + target + ")"), std::string::npos) << "every mention: " << st.error().message;
+  EXPECT_TRUE(listing(d).empty());
+}

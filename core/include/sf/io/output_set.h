@@ -45,6 +45,7 @@ class OutputSet {
 
   // Writes a declared output to a temporary file of its own, through `produce` (which gets the
   // temporary path; it keeps the target's extension, for writers that choose the format by it).
+  // A failure's message names the target where the writer's named the temporary file.
   Status stage(const std::filesystem::path& path,
                const std::function<Status(const std::filesystem::path& tmp)>& produce);
   Status stageBytes(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
