@@ -1,22 +1,15 @@
 // `stylefocus compose`: importance-driven composition of styles (Chen et al.) for a photo, a
 // video (audio kept) or a render's colour / normal / depth layers.
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <cmath>
 
 #include "cli_util.h"
 #include "commands.h"
-#include <cmath>
-
 #include "sf/base/input_file.h"
+#include "sf/compose/compose.h"
+#include "sf/frame/memory_estimate.h"
+#include "sf/importance/importance_spec.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
-#include "sf/frame/memory_estimate.h"
-#include "sf/base/strings.h"
-#include "sf/compose/compose.h"
-#include "sf/importance/gradients.h"
-#include "sf/importance/map_io.h"
-#include "sf/importance/refine.h"
-#include "sf/importance/saliency.h"
 #include "sf/video/video_compose.h"
 
 namespace sf::cli {
@@ -36,73 +29,6 @@ struct ComposeArgs {
   float centrePrior = 0.3f;
   float temporalAlpha = 0.3f;
 };
-
-Result<cv::Mat> readImage(const std::string& path, int flags, const char* what) {
-  return io::readImage(path, flags, what);
-}
-
-cv::Mat to8Bit(const cv::Mat& m) {
-  if (m.depth() == CV_8U) return m;
-  cv::Mat o;
-  if (m.depth() == CV_16U) m.convertTo(o, CV_8U, 1.0 / 257);
-  else m.convertTo(o, CV_8U, 255.0);
-  return o;
-}
-
-// One --importance spec for a frame.
-struct ImportanceSpec {
-  std::string text;
-  std::string kind;  // saliency, radial/linear/symmetric, strokes, map
-  std::string arg;
-};
-
-Result<cv::Mat> importanceOf(const ImportanceSpec& s, const cv::Mat& image, const ComposeArgs& a,
-                             const std::vector<std::string>& styleNames,
-                             const std::vector<float>& levels) {
-  const std::string where = "--importance " + s.text;
-  if (s.kind == "saliency") {
-    importance::SaliencyOptions o;
-    auto model = importance::parseSaliencyModel(s.arg);
-    if (!model) return Error::at(where, model.error().message);
-    o.model = *model;
-    o.centrePrior = a.centrePrior;
-    auto r = importance::computeSaliency(image, o);
-    if (!r) return Error::at(where, r.error().message);
-    return r;
-  }
-  if (s.kind == "radial" || s.kind == "linear" || s.kind == "symmetric" || s.kind == "symmetrical") {
-    auto g = importance::parseGradient(s.text, image.size());
-    if (!g) return Error::at(where, g.error().message);
-    return importance::makeGradient(*g, image.size());
-  }
-  if (s.kind == "strokes") {
-    SF_ASSIGN(auto strokes, importance::loadStrokes(s.arg, styleNames, image.size()));
-    return importance::makeStrokeMap(strokes, levels, image.size());
-  }
-  if (s.kind == "map") return importance::loadImportanceMap(s.arg, image.size());
-  return Error::at(where, "unknown importance \"" + s.kind +
-                              "\" (saliency, radial:, linear:, symmetric:, strokes:FILE, map:FILE)");
-}
-
-Result<cv::Mat> frameImportance(const std::vector<ImportanceSpec>& specs, const cv::Mat& image,
-                                const ComposeArgs& a, const std::vector<std::string>& names,
-                                const std::vector<float>& levels, importance::CombineOp op,
-                                importance::RefineKind refine) {
-  cv::Mat I;
-  for (const auto& s : specs) {
-    SF_ASSIGN(cv::Mat m, importanceOf(s, image, a, names, levels));
-    if (I.empty()) I = m;
-    else {
-      SF_ASSIGN(I, importance::combineMaps(I, m, op));
-    }
-  }
-  if (refine != importance::RefineKind::None) {
-    auto r = importance::refine(refine, I, image);
-    if (!r) return Error::at("--refine", r.error().message);
-    I = *r;
-  }
-  return I;
-}
 
 // Every output, declared before any work (a video goes to a video container only).
 Status declareOutputs(const ComposeArgs& a, bool isVideo, io::OutputSet& out) {
@@ -141,23 +67,22 @@ int run(const ComposeArgs& a) {
     if (!lv) return fail(lv.error());
     opt.levels = *lv;
   }
-  const std::vector<float> levels = opt.levels.empty() ? compose::evenLevels(static_cast<int>(opt.styles.size())) : opt.levels;
   for (const auto& s : a.sets) {
     auto st = compose::setStyleParam(opt.settings, s);
     if (!st) return fail("--set " + s + ": " + st.error().message);
   }
-  std::vector<std::string> names;
-  for (auto k : opt.styles) names.emplace_back(compose::styleName(k));
+  importance::ImportanceContext ic;
+  ic.styleNames = compose::styleNames(opt.styles);
+  ic.levels = compose::levelsOf(opt);
+  ic.centrePrior = a.centrePrior;
   auto op = importance::parseCombineOp(a.combine);
   if (!op) return fail(Error::at("--combine", op.error().message));
+  ic.combine = *op;
   auto refine = importance::parseRefine(a.refine);
   if (!refine) return fail(Error::at("--refine", refine.error().message));
-  std::vector<ImportanceSpec> specs;
-  for (const auto& t : a.importance) {
-    ImportanceSpec s{t, toLower(t.substr(0, t.find(':'))), ""};
-    if (t.find(':') != std::string::npos) s.arg = t.substr(t.find(':') + 1);
-    specs.push_back(s);
-  }
+  ic.refine = *refine;
+  auto specs = importance::parseImportanceSpecs(a.importance);
+  if (!specs) return fail(specs.error());
 
   // Video.
   if (isVideo) {
@@ -165,9 +90,7 @@ int run(const ComposeArgs& a) {
     video::VideoComposeOptions vo;
     vo.compose = opt;
     vo.temporalAlpha = a.temporalAlpha;
-    vo.importance = [&](const cv::Mat& frame, int) {
-      return frameImportance(specs, frame, a, names, levels, *op, *refine);
-    };
+    vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(*specs, frame, ic); };
     std::unique_ptr<Progress> progress;
     vo.progress = [&](long done, long total) {
       if (!progress) progress = std::make_unique<Progress>("compose", total);
@@ -176,12 +99,7 @@ int run(const ComposeArgs& a) {
     Result<video::VideoReport> rep = Error{""};
     Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) -> Status {
       rep = video::composeVideo(a.input, tmp, vo);
-      if (rep) return okStatus();
-      // Name the path the user typed, not the temporary file's.
-      std::string m = rep.error().message;
-      for (auto p = m.find(tmp.string()); p != std::string::npos; p = m.find(tmp.string()))
-        m.replace(p, tmp.string().size(), a.output);
-      return Error{m};
+      return rep ? okStatus() : Status(rep.error());
     });
     if (progress) progress->finish();
     if (st.ok()) st = outputs.commit();
@@ -195,32 +113,27 @@ int run(const ComposeArgs& a) {
   }
 
   // Image (or a render's layers).
-  auto img = readImage(a.input, cv::IMREAD_UNCHANGED, "input");
-  if (!img) return fail(img.error());
   compose::StyleInput in;
-  in.image = to8Bit(*img);
-  if (in.image.channels() == 4) cv::cvtColor(in.image, in.image, cv::COLOR_BGRA2BGR);
-  if (in.image.channels() == 1) cv::cvtColor(in.image, in.image, cv::COLOR_GRAY2BGR);
+  auto img = io::readBgr8(a.input, "input");
+  if (!img) return fail(img.error());
+  in.image = *img;
   if (!a.normals.empty()) {
-    auto n = readImage(a.normals, cv::IMREAD_UNCHANGED, "--normals");
+    auto n = io::readNormalLayer(a.normals, "--normals");
     if (!n) return fail(n.error());
-    in.normals = n->channels() == 4 ? cv::Mat() : *n;
-    if (n->channels() == 4) cv::cvtColor(*n, in.normals, cv::COLOR_BGRA2BGR);
-    if (in.normals.depth() == CV_16U) in.normals.convertTo(in.normals, CV_8U, 1.0 / 257);
+    in.normals = *n;
   }
   if (!a.depth.empty()) {
     auto d = importance::loadImportanceMap(a.depth, in.image.size());  // any range -> [0, 1]
     if (!d) return fail(Error::at("--depth", d.error().message));
     in.depth = *d;
   }
-  if ((!in.normals.empty() || !in.depth.empty()) && opt.settings.lines.source == "image")
-    opt.settings.lines.source = "both";
+  compose::preferGeometryLines(opt.settings, in);
   if (Status st = checkMemoryEstimate(frame::estimateComposeBytes(in.image.cols, in.image.rows,
                                                                    static_cast<int>(opt.styles.size())),
                                       "composing " + std::to_string(in.image.cols) + "x" + std::to_string(in.image.rows));
       !st.ok())
     return fail(st.error());
-  auto I = frameImportance(specs, in.image, a, names, levels, *op, *refine);
+  auto I = importance::frameImportance(*specs, in.image, ic);
   if (!I) return fail(I.error());
   auto out = compose::compose(in, *I, opt);
   if (!out) return fail(out.error());
@@ -230,7 +143,7 @@ int run(const ComposeArgs& a) {
     st = outputs.stage(a.importanceOut, [&](const std::filesystem::path& tmp) { return importance::saveImportanceMap(tmp, *I); });
   if (st.ok() && !a.levelsOut.empty())
     st = outputs.stage(a.levelsOut, [&](const std::filesystem::path& tmp) {
-      return io::writeImage(tmp, compose::visualizeLevels(*I, levels));
+      return io::writeImage(tmp, compose::visualizeLevels(*I, ic.levels));
     });
   if (st.ok()) st = outputs.commit();
   if (!st.ok()) return fail(st.error());
