@@ -52,4 +52,15 @@ Result<scene::Camera> parseCamera(const std::string& text) {
   return c;
 }
 
+Result<Pixel> parsePixel(const std::string& text, int width, int height) {
+  auto xy = parseNumberList(text, 2);
+  if (!xy || !allFinite(*xy) || std::fabs((*xy)[0]) > 1e6 || std::fabs((*xy)[1]) > 1e6)
+    return Error{"--focus-at-pixel \"" + text + "\": expected X,Y in pixels"};
+  const double x = (*xy)[0], y = (*xy)[1];
+  if (x < 0 || y < 0 || x >= width || y >= height)
+    return Error{"--focus-at-pixel " + text + ": outside the " + std::to_string(width) + "x" +
+                 std::to_string(height) + " image"};
+  return Pixel{static_cast<int>(x), static_cast<int>(y)};
+}
+
 }  // namespace sf::io

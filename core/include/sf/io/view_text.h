@@ -1,6 +1,7 @@
-// The view as a user writes it: an image size ("1280x720") and an explicit camera
-// ("EX,EY,EZ,TX,TY,TZ[,FOV]"), parsed and checked with errors that name what was given. Used by
-// the scene file's reader and by the command line's --size and --camera.
+// The view as a user writes it: an image size ("1280x720"), an explicit camera
+// ("EX,EY,EZ,TX,TY,TZ[,FOV]") and a pixel ("X,Y"), parsed and checked with errors that name what
+// was given. Used by the scene file's reader and by the command line's --size, --camera and
+// --focus-at-pixel.
 #pragma once
 
 #include <string>
@@ -24,5 +25,14 @@ Status checkCamera(const scene::Camera& c, const std::string& where);
 Result<std::pair<int, int>> parseSize(const std::string& text);
 // "EX,EY,EZ,TX,TY,TZ[,FOV]" -> an explicit camera (up = +Y).
 Result<scene::Camera> parseCamera(const std::string& text);
+
+// A pixel of an image, from its top-left corner.
+struct Pixel {
+  int x = 0, y = 0;
+  bool operator==(const Pixel&) const = default;
+};
+// "X,Y" (--focus-at-pixel) -> the pixel holding that point of a width x height image (fractions
+// are cut to the pixel); errors name the flag and say the image's size when it lies outside.
+Result<Pixel> parsePixel(const std::string& text, int width, int height);
 
 }  // namespace sf::io
