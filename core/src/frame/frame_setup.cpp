@@ -7,15 +7,30 @@
 #include "sf/style/palette.h"
 
 namespace sf::frame {
+namespace fs = std::filesystem;
+
+namespace {
+bool looksLikeStylePath(const std::string& name) {
+  return name.find('/') != std::string::npos || name.find(".json") != std::string::npos;
+}
+
+// The style's name, or its file: a style path in a scene file is relative to the scene file (one
+// on the command line, to the working folder).
+std::string styleReference(const io::SceneFile& sfile, const Overrides& o) {
+  const std::string name = o.style.value_or(sfile.style);
+  if (looksLikeStylePath(name) && !o.style && !fs::path(name).is_absolute()) return (sfile.baseDir / name).string();
+  return name;
+}
+
+fs::path absoluteOr(const fs::path& p) {
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  return ec ? p : a;
+}
+}  // namespace
 
 Result<style::Style> resolveStyle(const io::SceneFile& sfile, const Overrides& o) {
-  const std::string name = o.style.value_or(sfile.style);
-  std::string ref = name;
-  // A style path in a scene file is relative to the scene file.
-  if ((name.find('/') != std::string::npos || name.find(".json") != std::string::npos) && !o.style &&
-      !std::filesystem::path(name).is_absolute())
-    ref = (sfile.baseDir / name).string();
-  SF_ASSIGN(style::Style st, style::resolveStyle(ref));
+  SF_ASSIGN(style::Style st, style::resolveStyle(styleReference(sfile, o)));
   const auto& table = style::styleParams();
   for (auto it = sfile.styleOverrides.begin(); it != sfile.styleOverrides.end(); ++it) {
     const auto* e = table.find(it.key());
@@ -82,6 +97,34 @@ Result<RenderSetup> resolveSetup(const io::SceneFile& sfile, const scene::Scene&
   SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, s, r.camera, r.width, r.height));
   r.componentColours = style::componentColours(s, r.style, sfile.colourRules);
   return r;
+}
+
+io::SceneFile resolvedSceneFile(const io::SceneFile& loaded, const RenderSetup& setup, const Overrides& o) {
+  io::SceneFile out = loaded;
+  out.model = absoluteOr(loaded.modelPath()).string();
+  const std::string style = styleReference(loaded, o);
+  out.style = looksLikeStylePath(style) ? absoluteOr(style).string() : style;
+  // Each value the command line changed, as the resolved style ends up holding it.
+  const auto& table = style::styleParams();
+  auto keep = [&](const std::string& key) {
+    if (const auto* e = table.find(key)) out.styleOverrides[key] = table.get(setup.style, *e);
+  };
+  for (const auto& kv : o.set) keep(kv.first);
+  if (o.d0) keep("focus.d0");
+  if (o.d1) keep("focus.d1");
+  if (o.e0) keep("focus.e0");
+  if (o.e1) keep("focus.e1");
+  if (o.camera) {
+    out.camera.automatic = false;
+    out.camera.camera = *o.camera;
+  } else if (o.framing) {
+    out.camera.automatic = true;
+    out.camera.framing = *o.framing;
+  }
+  out.focus = setup.focus;
+  out.width = setup.width;
+  out.height = setup.height;
+  return out;
 }
 
 }  // namespace sf::frame

@@ -1,2 +1,3 @@
 sf_add_test(NAME test_core_frame LABELS cpu SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/frame_setup_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/frame_setup_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/resolved_scene_test.cpp)

@@ -37,4 +37,11 @@ Result<style::Style> resolveStyle(const io::SceneFile& sf, const Overrides& o);
 
 Result<RenderSetup> resolveSetup(const io::SceneFile& sf, const scene::Scene& s, const Overrides& o);
 
+// The scene a render resolved, to save as a scene file (--save-scene): `loaded` with the setup's
+// focus and size, the overrides' style, their --set and --d0/--d1/--e0/--e1 values (as the
+// resolved style holds them) and their explicit camera or framing. The model and a style file
+// become absolute paths, so the saved file may live in any folder; loaded back and resolved
+// against the same model it gives the same camera, focus, size and style.
+io::SceneFile resolvedSceneFile(const io::SceneFile& loaded, const RenderSetup& setup, const Overrides& o);
+
 }  // namespace sf::frame
