@@ -26,9 +26,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
       return;
     }
     scene::LoadOptions opt;
-    if (*up == "z") opt.upAxis = scene::UpAxis::Z;
-    if (*up == "x") opt.upAxis = scene::UpAxis::X;
-    if (*up == "y") opt.upAxis = scene::UpAxis::Y;
+    opt.upAxis = scene::parseUpAxis(*up);
     auto s = scene::loadModel(*path, opt);
     if (!s) {
       exitCode = fail(s.error());

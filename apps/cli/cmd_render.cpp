@@ -47,18 +47,6 @@ struct RenderArgs {
   std::optional<float> d0, d1, e0, e1;
 };
 
-// Everything that can fail on input is checked here, before the GL context is made.
-Result<io::SceneFile> sceneFileFor(const RenderArgs& a) {
-  fs::path in = a.input.empty() ? assetDir() / "scenes" / "default.json" : fs::path(a.input);
-  SF_TRY(checkInputFile(in));
-  if (io::isSceneFile(in)) return io::loadSceneFile(in);
-  io::SceneFile s;
-  std::error_code ec;
-  s.model = fs::absolute(in, ec).string();
-  s.baseDir = in.parent_path();
-  return s;
-}
-
 Result<frame::Overrides> overridesFor(const RenderArgs& a) {
   frame::Overrides o;
   if (!a.style.empty()) o.style = a.style;
@@ -107,9 +95,8 @@ int runRender(const RenderArgs& a) {
   io::OutputSet outputs;
   if (Status st = declareOutputs(a, outputs); !st.ok()) return fail(st.error());
   if (a.msaa < 1 || a.msaa > 16) return fail("--msaa " + std::to_string(a.msaa) + ": must lie in 1..16");
-  auto sceneFile = sceneFileFor(a);
+  auto sceneFile = io::sceneOrModel(a.input, scene::parseUpAxis(a.up));
   if (!sceneFile) return fail(sceneFile.error());
-  if (!a.up.empty()) sceneFile->up = a.up == "z" ? scene::UpAxis::Z : a.up == "x" ? scene::UpAxis::X : scene::UpAxis::Y;
   auto over = overridesFor(a);
   if (!over) return fail(over.error());
   // Validate the style before the (slow) model import.
@@ -147,13 +134,9 @@ int runRender(const RenderArgs& a) {
   };
 
   if (!a.focusAtPixel.empty()) {
-    auto xy = parseNumberList(a.focusAtPixel, 2);
-    if (!xy || !std::isfinite((*xy)[0]) || !std::isfinite((*xy)[1]) || std::abs((*xy)[0]) > 1e6 || std::abs((*xy)[1]) > 1e6) return fail("--focus-at-pixel \"" + a.focusAtPixel + "\": expected X,Y in pixels");
-    int px = static_cast<int>((*xy)[0]), py = static_cast<int>((*xy)[1]);
-    if (px < 0 || py < 0 || px >= setup->width || py >= setup->height)
-      return fail("--focus-at-pixel " + a.focusAtPixel + ": outside the " + std::to_string(setup->width) + "x" +
-                  std::to_string(setup->height) + " image");
-    auto picked = renderer.pick(specFor(*setup), px, py);
+    auto px = io::parsePixel(a.focusAtPixel, setup->width, setup->height);
+    if (!px) return fail(px.error());
+    auto picked = renderer.pick(specFor(*setup), px->x, px->y);
     if (!picked) return fail(picked.error());
     if (!*picked) return fail("--focus-at-pixel " + a.focusAtPixel + ": no model under that pixel (background)");
     focus::Focus f;
@@ -162,7 +145,7 @@ int runRender(const RenderArgs& a) {
     over->focus = f;
     setup = frame::resolveSetup(*sceneFile, *model, *over);
     if (!setup) return fail(setup.error());
-    if (!commonOptions().quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px, py, focus::focusToString(f).c_str());
+    if (!commonOptions().quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px->x, px->y, focus::focusToString(f).c_str());
   }
 
   auto spec = specFor(*setup);
@@ -198,22 +181,8 @@ int runRender(const RenderArgs& a) {
     st = outputs.stage(a.linesSvg, [&](const fs::path& tmp) { return io::writeLinesSvg(tmp, frame->lines.strokes, so); });
   }
   if (st.ok() && !a.saveScene.empty()) {
-    io::SceneFile out = *sceneFile;
-    out.focus = setup->focus;
-    out.width = setup->width;
-    out.height = setup->height;
-    if (over->style) out.style = *over->style;
-    for (const auto& [k, v] : over->set) {
-      const auto* e = style::styleParams().find(k);
-      if (e) out.styleOverrides[k] = style::styleParams().get(setup->style, *e);
-    }
-    if (over->camera) {
-      out.camera.automatic = false;
-      out.camera.camera = *over->camera;
-    }
-    std::error_code ec;
-    out.model = fs::absolute(sceneFile->modelPath(), ec).string();
-    st = outputs.stage(a.saveScene, [&](const fs::path& tmp) { return io::saveSceneFile(tmp, out); });
+    const io::SceneFile resolved = frame::resolvedSceneFile(*sceneFile, *setup, *over);
+    st = outputs.stage(a.saveScene, [&](const fs::path& tmp) { return io::saveSceneFile(tmp, resolved); });
   }
   if (st.ok()) st = outputs.commit();
   if (!st.ok()) return fail(st.error());

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/input_file.h"
+#include "sf/base/paths.h"
 #include "sf/base/json_input.h"
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
@@ -144,11 +146,9 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
   SF_ASSIGN(s.model, stringAt(c, j["model"], "model", "the model file's path (a string)"));
   if (s.model.empty()) return Error::at(c.loc("model"), "\"model\" is empty");
   if (j.contains("up")) {
-    std::string u = j["up"].is_string() ? toLower(j["up"].get<std::string>()) : "";
-    if (u == "y") s.up = scene::UpAxis::Y;
-    else if (u == "z") s.up = scene::UpAxis::Z;
-    else if (u == "x") s.up = scene::UpAxis::X;
-    else return Error::at(c.loc("up"), "\"up\" must be \"x\", \"y\" or \"z\"");
+    const auto axis = scene::parseUpAxis(j["up"].is_string() ? j["up"].get<std::string>() : "");
+    if (!axis) return Error::at(c.loc("up"), "\"up\" must be \"x\", \"y\" or \"z\"");
+    s.up = *axis;
   }
   if (j.contains("camera")) {
     const json& cj = j["camera"];
@@ -327,6 +327,25 @@ bool isSceneFile(const fs::path& path) {
   if (toLower(path.extension().string()) != ".json") return false;
   auto t = readFileText(path);
   return t.ok() && t->find("stylefocus-scene") != std::string::npos;
+}
+
+}  // namespace sf::io
+
+namespace sf::io {
+
+Result<SceneFile> sceneOrModel(const fs::path& path, std::optional<scene::UpAxis> up) {
+  const fs::path in = path.empty() ? assetDir() / "scenes" / "default.json" : path;
+  SF_TRY(checkInputFile(in));
+  SceneFile s;
+  if (isSceneFile(in)) {
+    SF_ASSIGN(s, loadSceneFile(in));
+  } else {
+    std::error_code ec;
+    s.model = fs::absolute(in, ec).string();
+    s.baseDir = in.parent_path();
+  }
+  if (up) s.up = up;
+  return s;
 }
 
 }  // namespace sf::io

@@ -11,4 +11,14 @@ const char* upAxisName(UpAxis a) {
   return "?";
 }
 
+std::optional<UpAxis> parseUpAxis(std::string_view text) {
+  if (text.size() != 1) return std::nullopt;
+  switch (text[0]) {
+    case 'x': case 'X': return UpAxis::X;
+    case 'y': case 'Y': return UpAxis::Y;
+    case 'z': case 'Z': return UpAxis::Z;
+  }
+  return std::nullopt;
+}
+
 }  // namespace sf::scene

@@ -40,3 +40,24 @@ TEST(ParseFocus, RefusesSegmentNaN) {
   EXPECT_NE(errorOf("segment:door=1,*=nan").find("finite"), std::string::npos);
   EXPECT_NE(errorOf("segment:door=2").find("[0, 1]"), std::string::npos);
 }
+
+TEST(Focus, EmphasisIsE0AtTheFocusAndE1Beyond) {
+  // The paper's printed formula swaps e0 and e1; we implement the intent.
+  focus::EmphasisParams e{0.1f, 0.5f, 0.9f, 0.2f};
+  EXPECT_FLOAT_EQ(focus::emphasis(0.f, e), 0.9f);
+  EXPECT_FLOAT_EQ(focus::emphasis(0.1f, e), 0.9f);
+  EXPECT_FLOAT_EQ(focus::emphasis(0.3f, e), 0.55f);
+  EXPECT_FLOAT_EQ(focus::emphasis(0.9f, e), 0.2f);
+}
+
+TEST(Focus, ParsesEveryModelAndRejectsJunk) {
+  EXPECT_EQ(focus::parseFocus("3d:1,2,3")->model, focus::FocusModel::Point3D);
+  EXPECT_EQ(focus::parseFocus("plane:1,2,3")->model, focus::FocusModel::FocalPlane);
+  EXPECT_EQ(focus::parseFocus("2d:0.2,0.8")->point2d, glm::vec2(0.2f, 0.8f));
+  auto seg = focus::parseFocus("segment:IfcDoor*=1,*=0.2");
+  ASSERT_TRUE(seg.ok());
+  EXPECT_FLOAT_EQ(seg->segmentDefault, 0.2f);
+  EXPECT_FALSE(focus::parseFocus("2d:1.5,0.5").ok());
+  EXPECT_FALSE(focus::parseFocus("3d:1,2").ok());
+  EXPECT_FALSE(focus::parseFocus("sphere:1,2,3").ok());
+}

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sf/focus/focus.h"
+#include "test_support.h"
 
 using namespace sf;
 
@@ -43,23 +44,27 @@ TEST(SceneFile, ErrorsNameTheLineAndKey) {
   EXPECT_NE(s.error().message.find("camera"), std::string::npos) << s.error().message;
 }
 
-TEST(Focus, EmphasisIsE0AtTheFocusAndE1Beyond) {
-  // The paper's printed formula swaps e0 and e1; we implement the intent.
-  focus::EmphasisParams e{0.1f, 0.5f, 0.9f, 0.2f};
-  EXPECT_FLOAT_EQ(focus::emphasis(0.f, e), 0.9f);
-  EXPECT_FLOAT_EQ(focus::emphasis(0.1f, e), 0.9f);
-  EXPECT_FLOAT_EQ(focus::emphasis(0.3f, e), 0.55f);
-  EXPECT_FLOAT_EQ(focus::emphasis(0.9f, e), 0.2f);
+TEST(SceneFile, ARenderInputIsASceneFileAModelOrTheDefaultScene) {
+  auto def = io::sceneOrModel("");
+  ASSERT_TRUE(def.ok()) << def.error().message;
+  EXPECT_NE(def->model.find("fzk_haus.obj"), std::string::npos) << "the embedded default scene";
+  const auto model = test::testData("two_triangles.obj");
+  auto m = io::sceneOrModel(model, scene::UpAxis::Z);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_EQ(std::filesystem::path(m->model), std::filesystem::absolute(model));
+  EXPECT_TRUE(m->camera.automatic);
+  ASSERT_TRUE(m->up.has_value());
+  EXPECT_EQ(*m->up, scene::UpAxis::Z) << "--up overrides";
+  auto missing = io::sceneOrModel(test::testData("no_such_model.obj"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("no_such_model.obj"), std::string::npos);
 }
 
-TEST(Focus, ParsesEveryModelAndRejectsJunk) {
-  EXPECT_EQ(focus::parseFocus("3d:1,2,3")->model, focus::FocusModel::Point3D);
-  EXPECT_EQ(focus::parseFocus("plane:1,2,3")->model, focus::FocusModel::FocalPlane);
-  EXPECT_EQ(focus::parseFocus("2d:0.2,0.8")->point2d, glm::vec2(0.2f, 0.8f));
-  auto seg = focus::parseFocus("segment:IfcDoor*=1,*=0.2");
-  ASSERT_TRUE(seg.ok());
-  EXPECT_FLOAT_EQ(seg->segmentDefault, 0.2f);
-  EXPECT_FALSE(focus::parseFocus("2d:1.5,0.5").ok());
-  EXPECT_FALSE(focus::parseFocus("3d:1,2").ok());
-  EXPECT_FALSE(focus::parseFocus("sphere:1,2,3").ok());
+TEST(SceneFile, UpAxesReadInAnyCaseAndNothingElse) {
+  EXPECT_EQ(scene::parseUpAxis("z"), scene::UpAxis::Z);
+  EXPECT_EQ(scene::parseUpAxis("Y"), scene::UpAxis::Y);
+  EXPECT_EQ(scene::parseUpAxis("x"), scene::UpAxis::X);
+  EXPECT_FALSE(scene::parseUpAxis("").has_value());
+  EXPECT_FALSE(scene::parseUpAxis("zz").has_value());
+  EXPECT_FALSE(scene::parseUpAxis("w").has_value());
 }

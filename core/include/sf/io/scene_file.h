@@ -63,4 +63,8 @@ Status saveSceneFile(const std::filesystem::path& path, const SceneFile& s);
 // True when the path looks like a scene file rather than a model (by extension and content).
 bool isSceneFile(const std::filesystem::path& path);
 
+// What `stylefocus render PATH` draws: the scene file at PATH, or a scene of the model at PATH
+// with everything else automatic; an empty path is the embedded default scene.
+Result<SceneFile> sceneOrModel(const std::filesystem::path& path, std::optional<scene::UpAxis> up = std::nullopt);
+
 }  // namespace sf::io

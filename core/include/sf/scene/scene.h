@@ -2,6 +2,9 @@
 // components (node / mesh / material) that a segmentation focus addresses. Plain data: no GL.
 #pragma once
 
+#include <optional>
+#include <string_view>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,5 +84,7 @@ struct Scene {
 };
 
 const char* upAxisName(UpAxis a);
+// "x", "y" or "z" (any case) -> the axis; nothing for anything else.
+std::optional<UpAxis> parseUpAxis(std::string_view text);
 
 }  // namespace sf::scene
