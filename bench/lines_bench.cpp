@@ -8,9 +8,11 @@
 
 #include "bench_support.h"
 #include "sf/lines/feature_edges.h"
+#include "sf/lines/id_image.h"
 #include "sf/lines/line_cache.h"
-#include "sf/lines/line_frame.h"
+#include "sf/lines/priority.h"
 #include "sf/lines/silhouettes.h"
+#include "sf/lines/visibility.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/load_model.h"
 #include "sf/scene/primitives.h"

@@ -1,25 +1,32 @@
-// Scene load and colour pass for the 247K-triangle city at 1280×720 (issue: foundation).
+// Scene load and colour pass for the 247K-triangle city at 1280×720 (issue: foundation): the
+// colour pass alone (lines off) through frame::Renderer, on the backend backends::openBackend(Auto)
+// picks; each frame a new view (bench::newView), so that nothing is kept from the last.
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "bench_support.h"
-#include "sf/base/paths.h"
+#include "frame_bench.h"
 #include "sf/colour/colour_composite.h"
 #include "sf/focus/focus.h"
-#include "sf/gl/colour_renderer.h"
-#include "sf/gl/context.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/load_model.h"
-#include "sf/style/palette.h"
 #include "sf/style/style.h"
 
 using namespace sf;
 
+namespace {
+// Median wall time of `runs` colour-only frames (after `warmup`), each from a view of its own.
+double colourPassMs(frame::Renderer& r, const frame::FrameSpec& spec, int runs, int warmup) {
+  int k = 0;
+  return bench::medianMs([&] { (void)r.render(bench::newView(spec, k++)); }, runs, warmup);
+}
+}  // namespace
+
 SF_BENCH("city") {
   auto path = bench::sharedAsset("models/architecture/0ad_napata_city_247k.obj");
   if (path.empty()) {
-    r.skip("city.*", "../shared/assets absent");
+    r.skip("city.*", "../shared/assets/models/architecture/0ad_napata_city_247k.obj absent");
     return;
   }
   bench::resetPeakMemory();
@@ -27,8 +34,7 @@ SF_BENCH("city") {
   scene::LoadOptions cold;
   cold.useCache = false;
   double coldMs = bench::medianMs([&] { (void)scene::loadModel(path, cold); }, 1, 0);
-  std::filesystem::path cache = std::filesystem::temp_directory_path() / "stylefocus-bench-cache";
-  ::setenv("STYLEFOCUS_CACHE", cache.c_str(), 1);
+  bench::useBenchCache();
   (void)scene::loadModel(path);  // fills the cache
   Result<scene::Scene> s = Error{""};
   double warmMs = bench::medianMs([&] { s = scene::loadModel(path); }, 5, 0);
@@ -36,74 +42,60 @@ SF_BENCH("city") {
   r.report("city.load_uncached", coldMs, "ms", "Assimp import, first run only");
   if (!s.ok()) return;
 
-  auto ctx = gl::createHeadlessContext();
-  if (!ctx) {
-    r.skip("city.colour_pass", ctx.error().message);
-    return;
-  }
-  auto ren = gl::ColourRenderer::create();
+  auto ren = bench::openRenderer(backends::Choice::Auto, *s);
   if (!ren) {
     r.skip("city.colour_pass", ren.error().message);
     return;
   }
-  (*ren)->setScene(*s);
-  const int W = 1280, H = 720;
-  gl::ColourFrameSpec spec;
-  spec.camera = scene::frameBounds(s->bounds, static_cast<float>(W) / H);
+  frame::Renderer& fr = **ren;
+  const bool onCpu = std::string(fr.backend().name()) == "cpu";
+  const std::string backend = std::string(" [") + fr.backend().name() + " backend]";
   auto st = style::resolveStyle("watercolor");
-  spec.style = st.ok() ? *st : style::Style{};
-  spec.width = W;
-  spec.height = H;
-  spec.componentColours = style::componentColours(*s, spec.style, {});
   focus::Focus f;
   f.model = focus::FocusModel::Point2D;
   f.point2d = {0.3f, 0.5f};
-  spec.focus = *focus::makeFocusFrame(f, *s, spec.camera, W, H);
+  frame::FrameSpec spec = bench::frameSpec(*s, st.ok() ? *st : style::Style{}, f);
+  spec.lines = false;
   spec.msaa = 1;  // the interactive setting: FXAA
-  double ms = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
-  r.report("city.colour_pass", ms, "ms", "target <= 60 (FXAA, blur on, incl. read-back)");
-  spec.msaa = 1;
-  spec.timeStages = true;
-  // Stages: glFinish after each, medians of 7 frames.
-  std::vector<double> stage[6];
-  bool stagedOk = true, cpuGeometry = false;
+  double ms = colourPassMs(fr, spec, 7, 2);
+  r.report("city.colour_pass", ms, "ms", "target <= 60 (a new view, FXAA, blur on, incl. read-back)" + backend);
+  // Stages, medians of 7 frames: the frame's own times (on GL not glFinish'ed: the draws' GPU time
+  // shows in the composite's read-back).
+  std::vector<double> stage[4];
   for (int i = 0; i < 7; ++i) {
-    auto frame = (*ren)->render(spec);
-    if (!frame.ok()) {
-      stagedOk = false;
-      break;
-    }
-    const double v[6] = {frame->geometryMs, frame->blurMs, frame->compositeMs, frame->readbackMs, frame->rasterMs, frame->shadeMs};
-    for (int k = 0; k < 6; ++k) stage[k].push_back(v[k]);
-    cpuGeometry = frame->cpuRaster;
+    auto frame = fr.render(bench::newView(spec, i));
+    if (!frame.ok()) break;
+    const double v[4] = {frame->visibilityMs + frame->shadeMs, frame->colourCompositeMs, frame->visibilityMs, frame->shadeMs};
+    for (int k = 0; k < 4; ++k) stage[k].push_back(v[k]);
   }
   auto med = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  spec.timeStages = false;
-  if (stagedOk) {
-    const char* where = cpuGeometry ? " (CPU: software GL)" : " (GL)";
-    r.report("city.colour_pass.geometry", med(stage[0]), "ms", std::string("stage: geometry") + where);
-    r.report("city.colour_pass.blur", med(stage[1]), "ms", std::string("stage: blur pyramid") + where);
-    r.report("city.colour_pass.composite", med(stage[2]), "ms", std::string("stage: effects + paper") + where);
-    if (!cpuGeometry) r.report("city.colour_pass.readback", med(stage[3]), "ms", "stage: glReadPixels + RGBA->BGR");
-    if (cpuGeometry) {
-      r.report("city.colour_pass.raster", med(stage[4]), "ms", "of the geometry: CPU triangles -> visibility buffer");
-      r.report("city.colour_pass.shade", med(stage[5]), "ms", "of the geometry: CPU per-pixel colour and E");
+  if (!stage[0].empty()) {
+    r.report("city.colour_pass.geometry", med(stage[0]), "ms", "stages 1-2: visibility + shading" + backend);
+    r.report("city.colour_pass.composite", med(stage[1]), "ms", "stage 3: blur pyramid + effects + paper (+ read-back)" + backend);
+    if (onCpu) {
+      r.report("city.colour_pass.raster", med(stage[2]), "ms", "of the geometry: CPU triangles -> visibility buffer");
+      r.report("city.colour_pass.shade", med(stage[3]), "ms", "of the geometry: CPU per-pixel colour and E");
     }
   }
   spec.msaa = 4;
-  double ms4 = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);
+  double ms4 = colourPassMs(fr, spec, 5, 1);
   r.report("city.colour_pass_msaa4", ms4, "ms", "the same with 4x MSAA (the CLI's still default)");
   spec.msaa = 1;
-  // The same frame with the GL geometry pass (what a software GL costs without the CPU twin).
-  spec.raster = gl::Raster::Gl;
-  double msGl = bench::medianMs([&] { (void)(*ren)->render(spec); }, 5, 1);
-  r.report("city.colour_pass_gl_raster", msGl, "ms", "the colour pass with GL's geometry, blur and composite");
-  spec.raster = gl::Raster::Auto;
+  // The same frame on the GL backend (what a software GL costs without the CPU backend).
+  if (onCpu && backends::haveGl()) {
+    auto gl = bench::openRenderer(backends::Choice::Gl, *s);
+    if (gl) {
+      double msGl = colourPassMs(**gl, spec, 5, 1);
+      r.report("city.colour_pass_gl_raster", msGl, "ms", "the colour pass on the GL backend: " + (*gl)->backend().description());
+    } else {
+      r.skip("city.colour_pass_gl_raster", gl.error().message);
+    }
+  }
   spec.style.blur = Transfer(0, 1, 0, 0);
-  double msNoBlur = bench::medianMs([&] { (void)(*ren)->render(spec); }, 7, 2);
+  double msNoBlur = colourPassMs(fr, spec, 7, 2);
   r.report("city.colour_pass_noblur", msNoBlur, "ms", "FXAA, blur off (no pyramid)");
 }
 

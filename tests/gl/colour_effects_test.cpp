@@ -30,29 +30,22 @@ ThirdStats statsOf(const cv::Mat& bgr, const cv::Mat& mask) {
   return s;
 }
 
-// Every property holds for both geometry passes: GL's and the CPU's (ColourFrameSpec::raster).
-class ColourEffects : public test::GlTest, public ::testing::WithParamInterface<gl::Raster> {
+// Every property holds on both backends: GL's passes and the CPU's.
+class ColourEffects : public test::GlTest, public ::testing::WithParamInterface<test::Backend> {
  protected:
-  gl::ColourFrame renderWith(const scene::Scene& s, const scene::Camera& cam, const std::string& focusText,
-                             const style::Style& st, int W, int H, std::vector<glm::vec3> colours = {}) {
-    auto f = focus::parseFocus(focusText);
-    EXPECT_TRUE(f.ok());
-    auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
-    EXPECT_TRUE(ff.ok()) << ff.error().message;
-    renderer().setScene(s);
-    auto spec = specFor(s, cam, W, H);
-    spec.focus = *ff;
+  test::AuxFrame renderWith(const scene::Scene& s, const scene::Camera& cam, const std::string& focusText,
+                            const style::Style& st, int W, int H, std::vector<glm::vec3> colours = {}) {
+    frame::Renderer& r = renderer(GetParam(), s);
+    EXPECT_STREQ(r.backend().name(), test::backendName(GetParam())) << "the frame ran elsewhere than asked";
+    auto spec = specFor(s, cam, W, H, focusText);
     spec.style = st;
     spec.style.paperTexture = "none";
     if (!colours.empty()) spec.componentColours = colours;
     else for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
-    spec.readAux = true;
     spec.readEmphasis = true;
-    spec.raster = GetParam();
-    auto fr = renderer().render(spec);
+    auto fr = test::renderWithAux(r, spec);
     EXPECT_TRUE(fr.ok()) << fr.error().message;
-    EXPECT_EQ(fr->cpuRaster, GetParam() == gl::Raster::Cpu) << "the geometry pass ran elsewhere than asked";
-    return std::move(fr.value());
+    return fr.ok() ? std::move(fr.value()) : test::AuxFrame{};
   }
 };
 
@@ -64,16 +57,16 @@ TEST_P(ColourEffects, FocusOnLeftThirdRaisesSaturationAndContrastThereAndSwapsWh
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st;  // defaults: desaturation, fade and blur all on
   for (const char* focusText : {"2d:0.1667,0.5", "2d:0.8333,0.5"}) {
-    gl::ColourFrame f = renderWith(s, cam, focusText, st, W, H);
-    cv::Mat model = f.ids > 0;
+    test::AuxFrame f = renderWith(s, cam, focusText, st, W, H);
+    cv::Mat model = f.aux.ids > 0;
     cv::Rect left(0, 0, W / 3, H), right(2 * W / 3, 0, W / 3, H);
-    ThirdStats l = statsOf(f.image(left), model(left)), r = statsOf(f.image(right), model(right));
+    ThirdStats l = statsOf(f.frame.image(left), model(left)), r = statsOf(f.frame.image(right), model(right));
     bool focusLeft = std::string(focusText) == "2d:0.1667,0.5";
     const ThirdStats& nearS = focusLeft ? l : r;
     const ThirdStats& farS = focusLeft ? r : l;
     EXPECT_GT(nearS.saturation, farS.saturation * 1.5) << focusText;
     EXPECT_GT(nearS.contrast, farS.contrast * 1.2) << focusText;
-    if (HasFailure()) test::dumpImages(std::string("focus_") + (focusLeft ? "left" : "right"), f.image);
+    if (HasFailure()) test::dumpImages(std::string("focus_") + (focusLeft ? "left" : "right"), f.frame.image);
   }
 }
 
@@ -98,14 +91,14 @@ TEST_P(ColourEffects, BlurGrowsMonotonicallyWithDistanceFromA3DFocus) {
   st.d1 = 1.f;
   st.ambient = 1.f;
   st.keyIntensity = 0.f;
-  gl::ColourFrame f = renderWith(s, cam, "3d:0,0,5", st, W, H, colours);
+  test::AuxFrame f = renderWith(s, cam, "3d:0,0,5", st, W, H, colours);
   cv::Mat grey, lap;
-  cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(f.frame.image, grey, cv::COLOR_BGR2GRAY);
   cv::Laplacian(grey, lap, CV_32F);
   lap = cv::abs(lap);
   // Sharpness per vertical band, left (near the focus) to right.
   std::vector<double> sharp;
-  const cv::Mat model = f.ids > 0;
+  const cv::Mat model = f.aux.ids > 0;
   for (int b = 0; b < 6; ++b) {
     cv::Rect band(W / 8 + b * (W * 3 / 4) / 6, H / 8, (W * 3 / 4) / 6, H * 3 / 4);
     sharp.push_back(cv::mean(lap(band), model(band))[0]);
@@ -113,7 +106,7 @@ TEST_P(ColourEffects, BlurGrowsMonotonicallyWithDistanceFromA3DFocus) {
   for (std::size_t b = 1; b < sharp.size(); ++b)
     EXPECT_LT(sharp[b], sharp[b - 1]) << "band " << b << " should be blurrier than band " << b - 1;
   EXPECT_GT(sharp.front(), 2.0 * sharp.back());
-  if (HasFailure()) test::dumpImages("blur", f.image);
+  if (HasFailure()) test::dumpImages("blur", f.frame.image);
 }
 
 TEST_P(ColourEffects, SegmentationFocusEmphasisesExactlyTheNamedComponents) {
@@ -121,7 +114,7 @@ TEST_P(ColourEffects, SegmentationFocusEmphasisesExactlyTheNamedComponents) {
   const int W = 400, H = 200;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st;
-  gl::ColourFrame f = renderWith(s, cam, "segment:box_b=1,box_d=1,*=0", st, W, H);
+  const frame::AuxLayers f = renderWith(s, cam, "segment:box_b=1,box_d=1,*=0", st, W, H).aux;
   int named = 0, others = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -158,16 +151,16 @@ TEST_P(ColourEffects, UniformStyleRendersNoEmphasisVariation) {
   auto uniform = style::resolveStyle("uniform");
   ASSERT_TRUE(uniform.ok()) << uniform.error().message;
   ASSERT_TRUE(style::isUniform(*uniform));
-  gl::ColourFrame a = renderWith(s, cam, "2d:0.1,0.5", *uniform, W, H);
-  gl::ColourFrame b = renderWith(s, cam, "2d:0.9,0.5", *uniform, W, H);
+  test::AuxFrame a = renderWith(s, cam, "2d:0.1,0.5", *uniform, W, H);
+  test::AuxFrame b = renderWith(s, cam, "2d:0.9,0.5", *uniform, W, H);
   double mn, mx;
-  cv::minMaxLoc(a.exactEmphasis, &mn, &mx, nullptr, nullptr, a.ids > 0);
+  cv::minMaxLoc(a.aux.exactEmphasis, &mn, &mx, nullptr, nullptr, a.aux.ids > 0);
   EXPECT_NEAR(mn, mx, 1e-6) << "E must be constant under the uniform style";
   EXPECT_NEAR(mn, uniform->e0, 1e-6);
   cv::Mat diff;
-  cv::absdiff(a.image, b.image, diff);
+  cv::absdiff(a.frame.image, b.frame.image, diff);
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "moving the focus must change nothing";
 }
 
-INSTANTIATE_TEST_SUITE_P(GeometryPass, ColourEffects, ::testing::Values(gl::Raster::Gl, gl::Raster::Cpu),
-                         [](const auto& param) { return std::string(param.param == gl::Raster::Gl ? "Gl" : "Cpu"); });
+INSTANTIATE_TEST_SUITE_P(Backend, ColourEffects, ::testing::Values(test::Backend::Gl, test::Backend::Cpu),
+                         test::backendParamName);

@@ -1,10 +1,10 @@
-// The GPU composite (gl/shaders/composite.frag) against its CPU reference
-// (core/src/filters/colour_effects.cpp), given the same input layers.
+// The GL backend's composite (gl/shaders/composite.frag) against its CPU reference
+// (core/src/colour/colour_effects.cpp), given the same input layers (the GL sharp layers read
+// back: Backend::readSharpLayers).
 #include <opencv2/imgproc.hpp>
 
 #include "gl_fixture.h"
 #include "sf/colour/colour_effects.h"
-#include "sf/focus/focus.h"
 #include "sf/scene/camera.h"
 #include "test_support.h"
 
@@ -20,20 +20,19 @@ class CompositeReference : public test::GlTest {
     scene::Scene s = test::rowOfBoxes();
     const int W = 360, H = 180;
     scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-    auto f = focus::parseFocus("2d:0.25,0.5");
-    auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
-    renderer().setScene(s);
-    auto spec = specFor(s, cam, W, H);
+    auto spec = specFor(s, cam, W, H, "2d:0.25,0.5");
     for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
-    spec.focus = *ff;
     spec.style = st;
     spec.style.paperTexture = "none";
     spec.msaa = 4;  // real coverage at silhouettes
-    spec.raster = gl::Raster::Gl;  // the GL composite (the CPU one has its own agreement test)
     spec.readLayers = true;
-    auto fr = renderer().render(spec);
+    // The GL composite (the CPU one has its own agreement test).
+    auto fr = renderer(test::Backend::Gl, s).render(spec);
     EXPECT_TRUE(fr.ok());
-    colour::ColourLayers layers{fr->sharpPremultiplied, fr->emphasisTimesCoverage};
+    if (!fr.ok()) return {};
+    colour::ColourLayers layers;
+    fr->sharp.colour.convertTo(layers.premultiplied, CV_32FC4, 1.0 / 255.0);
+    cv::extractChannel(fr->sharp.emphasis, layers.emphasisTimesCoverage, 0);
     return {fr->image, colour::applyColourEffects(layers, spec.style)};
   }
 };

@@ -1,8 +1,7 @@
-// The CPU blur pyramid + composite (core/src/filters/colour_composite.cpp) against the GL passes
-// it replaces on software GL (gl/src/colour_renderer.cpp stages 2-3), given the same layers: the
-// two run one algorithm (down to llvmpipe's 8-bit texture filtering), so they agree to within
-// one step of 8 bits, and mostly exactly. The GL passes run throughout (Raster::Gl): on a
-// software GL the renderer's CPU path would use the very code under test.
+// The CPU backend's blur pyramid + composite (core/src/colour/colour_composite.cpp) against the
+// GL backend's (gl/src/backend_gl.cpp stage 3), given the same layers — the GL backend's sharp
+// layers read back (Backend::readSharpLayers): the two run one algorithm (down to llvmpipe's
+// 8-bit texture filtering), so they agree to within one step of 8 bits, and mostly exactly.
 #include <algorithm>
 #include <cstdio>
 
@@ -11,7 +10,6 @@
 
 #include "gl_fixture.h"
 #include "sf/colour/colour_composite.h"
-#include "sf/focus/focus.h"
 #include "sf/gl/framebuffer.h"
 #include "sf/gl/shader.h"
 #include "sf/scene/camera.h"
@@ -59,29 +57,20 @@ class CpuComposite : public test::GlTest {
   Layers render(const style::Style& st, int W, int H, int msaa, bool fxaa, const char* focusText) {
     scene::Scene s = test::rowOfBoxes();
     scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / static_cast<float>(H));
-    auto f = focus::parseFocus(focusText);
-    EXPECT_TRUE(f.ok());
-    auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
-    EXPECT_TRUE(ff.ok());
-    renderer().setScene(s);
-    auto spec = specFor(s, cam, W, H);
+    auto spec = specFor(s, cam, W, H, focusText);
     for (std::size_t i = 0; i < s.components.size(); ++i)
       spec.componentColours[i] = s.components[i].materialColour;
-    spec.focus = *ff;
     spec.style = st;
     spec.msaa = msaa;
     spec.fxaa = fxaa;
-    spec.raster =
-        gl::Raster::Gl;  // the GL passes throughout (a software GL would take the CPU path)
-    spec.readLayers = true;
-    spec.readEmphasis = true;  // for the coverage channel of the emphasis target
-    auto fr = renderer().render(spec);
+    spec.readLayers = true;  // the GL sharp layers: RGBA8, and the RG16F emphasis target as floats
+    auto fr = renderer(test::Backend::Gl, s).render(spec);
     EXPECT_TRUE(fr.ok());
     Layers L;
+    if (!fr.ok()) return L;
     L.glImage = fr->image;
-    fr->sharpPremultiplied.convertTo(L.sharp, CV_8UC4, 255.0);  // from an RGBA8 texture: exact
-    cv::Mat ch[2] = {fr->emphasisTimesCoverage, fr->coverage};
-    cv::merge(ch, 2, L.emphasis);
+    L.sharp = fr->sharp.colour;
+    L.emphasis = fr->sharp.emphasis;
     return L;
   }
 

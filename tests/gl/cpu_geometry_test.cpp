@@ -1,12 +1,11 @@
-// The colour pass's geometry on the CPU (core/render: visibility buffer, then per-pixel shading)
-// against the GL pass (scene.vert + scene_colour.frag) for the same frame: the images, the
-// auxiliary layers (component, world position, exact E) and the depth the line renderer reuses.
+// The CPU backend's colour pass (core/colour: visibility buffer, then per-pixel shading, blur
+// pyramid and composite) against the GL backend's (scene.vert + scene_colour.frag, then the GL
+// pyramid and composite) for the same frame: the images, the auxiliary layers (component, world
+// position, exact E) and the depth the item buffer reuses (Backend::depth).
 // They differ only where a pixel centre lies within rounding of an edge (fill-rule ties, 8 vs
 // GL's sub-pixel snapping) and by float rounding elsewhere.
 #include <cmath>
 #include <utility>
-
-#include <epoxy/gl.h>
 
 #include "gl_fixture.h"
 #include "sf/focus/focus.h"
@@ -24,21 +23,30 @@ struct Case {
   bool fxaa;
 };
 
-class CpuGeometry : public test::GlTest, public ::testing::WithParamInterface<Case> {};
-
-// The same frame through GL's geometry pass and the CPU's: {GL, CPU}.
-std::pair<gl::ColourFrame, gl::ColourFrame> glAndCpu(gl::ColourRenderer& r, gl::ColourFrameSpec spec) {
-  gl::ColourFrame out[2];
-  for (int k = 0; k < 2; ++k) {
-    spec.raster = k ? gl::Raster::Cpu : gl::Raster::Gl;
-    auto fr = r.render(spec);
-    EXPECT_TRUE(fr.ok()) << fr.error().message;
-    if (!fr.ok()) return {};
-    EXPECT_EQ(fr->cpuRaster, k == 1) << "the geometry pass ran elsewhere than asked";
-    out[k] = std::move(*fr);
+class GlAndCpu : public test::GlTest {
+ protected:
+  // The same frame on the GL backend and on the CPU one, each with its auxiliary layers: {GL, CPU}.
+  // The CPU is asked for the samples GL gives this msaa (llvmpipe has 4 only, the CPU 1, 2 and 4).
+  std::pair<test::AuxFrame, test::AuxFrame> glAndCpu(const scene::Scene& s, const frame::FrameSpec& spec) {
+    test::AuxFrame out[2];
+    frame::FrameSpec cpuSpec = spec;
+    cpuSpec.msaa = renderer(test::Backend::Gl, s).backend().samplesFor(spec.msaa);
+    for (int k = 0; k < 2; ++k) {
+      frame::Renderer& r = renderer(k ? test::Backend::Cpu : test::Backend::Gl, s);
+      EXPECT_STREQ(r.backend().name(), k ? "cpu" : "gl");
+      if (k) {
+        EXPECT_EQ(r.backend().samplesFor(cpuSpec.msaa), cpuSpec.msaa) << "the CPU has no " << cpuSpec.msaa << "x";
+      }
+      auto fr = test::renderWithAux(r, k ? cpuSpec : spec);
+      EXPECT_TRUE(fr.ok()) << fr.error().message;
+      if (!fr.ok()) return {};
+      out[k] = std::move(*fr);
+    }
+    return {std::move(out[0]), std::move(out[1])};
   }
-  return {std::move(out[0]), std::move(out[1])};
-}
+};
+
+class CpuGeometry : public GlAndCpu, public ::testing::WithParamInterface<Case> {};
 
 double fractionAbove(const cv::Mat& a, const cv::Mat& b, int threshold) {
   cv::Mat d;
@@ -54,28 +62,22 @@ TEST_P(CpuGeometry, MatchesTheGlPass) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 400, H = 220;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-  auto f = focus::parseFocus(c.focus);
-  ASSERT_TRUE(f.ok());
-  auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
-  ASSERT_TRUE(ff.ok()) << ff.error().message;
-  renderer().setScene(s);
-  auto spec = specFor(s, cam, W, H);
+  auto spec = specFor(s, cam, W, H, c.focus);
   for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
-  spec.focus = *ff;
   spec.style.flatShading = c.flat;
   spec.style.quantize = 0;
   spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.9f);
   spec.style.blur = Transfer(0.f, 1.f, 0.f, 6.f);
   spec.fxaa = c.fxaa;
-  spec.readAux = true;
   spec.readEmphasis = true;
-  const auto [g, p] = glAndCpu(renderer(), spec);
+  const auto [gf, pf] = glAndCpu(s, spec);
+  const frame::AuxLayers &g = gf.aux, &p = pf.aux;
 
   // Images: the blur spreads a differing edge pixel over its neighbourhood, hence the 8-step slack.
   cv::Mat d;
-  cv::absdiff(g.image, p.image, d);
+  cv::absdiff(gf.frame.image, pf.frame.image, d);
   const double mean = cv::mean(d.reshape(1))[0];
-  const double off8 = fractionAbove(g.image, p.image, 8);
+  const double off8 = fractionAbove(gf.frame.image, pf.frame.image, 8);
   EXPECT_LT(mean, 0.5) << c.focus;
   EXPECT_LT(off8, 0.005) << c.focus;
   std::printf("%s %s fxaa=%d: mean |d| %.3f, %.3f%% of values off by > 8\n", c.focus, c.flat ? "flat" : "smooth", c.fxaa, mean, 100 * off8);
@@ -110,32 +112,28 @@ INSTANTIATE_TEST_SUITE_P(FocusModelsAndShading, CpuGeometry,
                            return f.substr(0, f.find(':')) + (param.param.flat ? "Flat" : "Smooth") + (param.param.fxaa ? "Fxaa" : "");
                          });
 
-class CpuDepth : public test::GlTest {};
+class CpuDepth : public GlAndCpu {};
 
-TEST_F(CpuDepth, IsTheGlPassDepthTheLineRendererReuses) {
+TEST_F(CpuDepth, IsTheGlPassDepthTheItemBufferReuses) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 320, H = 180;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-  renderer().setScene(s);
   auto spec = specFor(s, cam, W, H);
-  spec.raster = gl::Raster::Gl;
-  ASSERT_TRUE(renderer().render(spec).ok());
-  ASSERT_NE(renderer().sceneDepthFramebuffer(), 0u);
-  ASSERT_EQ(renderer().cpuVisibility(), nullptr);
-  std::vector<float> glDepth(static_cast<std::size_t>(W * H));
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, renderer().sceneDepthFramebuffer());
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, glDepth.data());
-  spec.raster = gl::Raster::Cpu;
-  ASSERT_TRUE(renderer().render(spec).ok());
-  const colour::VisibilityBuffer* vis = renderer().cpuVisibility();
-  ASSERT_NE(vis, nullptr);
-  EXPECT_EQ(renderer().sceneDepthFramebuffer(), 0u) << "a CPU frame leaves no GL depth to copy";
+  // The polygons' window depth each backend hands the item buffer after a one-sample frame: GL's
+  // colour pass depth (copied), and the CPU's visibility buffer.
+  cv::Mat depth[2];
+  for (int k = 0; k < 2; ++k) {
+    frame::Renderer& r = renderer(k ? test::Backend::Cpu : test::Backend::Gl, s);
+    ASSERT_TRUE(r.render(spec).ok());
+    depth[k] = r.backend().depth().clone();
+    ASSERT_EQ(depth[k].type(), CV_32F);
+    ASSERT_EQ(depth[k].size(), cv::Size(W, H));
+  }
   int compared = 0, off = 0;
   double worst = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const float zg = glDepth[static_cast<std::size_t>((H - 1 - y) * W + x)], zc = vis->depth[vis->at(x, y)];
+      const float zg = depth[0].at<float>(y, x), zc = depth[1].at<float>(y, x);
       if (zg >= 1.f || zc >= 1.f) {
         off += (zg >= 1.f) != (zc >= 1.f);
         continue;
@@ -145,7 +143,7 @@ TEST_F(CpuDepth, IsTheGlPassDepthTheLineRendererReuses) {
     }
   EXPECT_GT(compared, W * H / 4);
   EXPECT_LT(off, W * H / 200) << "coverage differs beyond edge pixels";
-  // The line renderer's depth tolerances are relative (1e-3 of view depth, far above this).
+  // The line passes' depth tolerances are relative (1e-3 of view depth, far above this).
   std::printf("CPU vs GL window depth: worst %.2e over %d pixels\n", worst, compared);
   EXPECT_LT(worst, 1e-4);
 }
@@ -181,7 +179,7 @@ scene::Scene texturedScene() {
 }
 }  // namespace
 
-class CpuTextures : public test::GlTest {};
+class CpuTextures : public GlAndCpu {};
 
 TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   scene::Scene s = texturedScene();
@@ -189,16 +187,16 @@ TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   scene::FramingOptions fo;
   fo.elevationDeg = 18.f;  // grazing: the far ground samples coarse mip levels
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H, fo);
-  renderer().setScene(s);
   auto spec = specFor(s, cam, W, H);
   spec.fxaa = false;
   spec.style.blur = Transfer(0.f, 1.f, 0.f, 0.f);
   spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.f);
   spec.style.fade = Transfer(0.f, 1.f, 0.f, 0.f);
-  const auto [g, p] = glAndCpu(renderer(), spec);
-  ASSERT_FALSE(p.image.empty());
-  const test::ImageDiff d = test::imageDiff(g.image, p.image);
-  const double off8 = fractionAbove(g.image, p.image, 8);
+  const auto [gf, pf] = glAndCpu(s, spec);
+  const cv::Mat &g = gf.frame.image, &p = pf.frame.image;
+  ASSERT_FALSE(p.empty());
+  const test::ImageDiff d = test::imageDiff(g, p);
+  const double off8 = fractionAbove(g, p, 8);
   std::printf("textured: mean |d| %.3f, p99 %.0f, max %.0f, %.3f%% of values off by > 8\n", d.mean, d.p99, d.max, 100 * off8);
   // Mip selection differs slightly (GL takes derivatives per 2x2 quad; measured mean 0.10, p99 2,
   // max 4 steps).
@@ -206,42 +204,37 @@ TEST_F(CpuTextures, MatchTheGlPassThroughTheMipLevels) {
   EXPECT_LE(d.p99, 3.0);
   EXPECT_LE(d.max, 12.0);
   EXPECT_LT(off8, 0.001);
-  if (HasFailure()) test::dumpImages("textured", p.image, g.image);
+  if (HasFailure()) test::dumpImages("textured", p, g);
   // The texture is really applied: without it the image is far from GL's.
   scene::Scene plain = s;
   for (auto& c : plain.components) c.textureIndex = -1;
-  renderer().setScene(plain);
-  spec.raster = gl::Raster::Cpu;
-  auto u = renderer().render(spec);
+  auto u = renderer(test::Backend::Cpu, plain).render(spec);
   ASSERT_TRUE(u.ok());
-  EXPECT_GT(test::imageDiff(g.image, u->image).mean, 5.0) << "the texture should change the image";
+  EXPECT_GT(test::imageDiff(g, u->image).mean, 5.0) << "the texture should change the image";
 }
 
-class CpuMultisample : public test::GlTest {};
+class CpuMultisample : public GlAndCpu {};
 
 TEST_F(CpuMultisample, FramesMatchGlsMsaaResolve) {
   scene::Scene s = test::rowOfBoxes();
   const int W = 400, H = 220;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-  auto ff = focus::makeFocusFrame(*focus::parseFocus("3d:4,0.5,0"), s, cam, W, H);
-  ASSERT_TRUE(ff.ok());
-  renderer().setScene(s);
-  auto spec = specFor(s, cam, W, H);
+  auto spec = specFor(s, cam, W, H, "3d:4,0.5,0");
   for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
-  spec.focus = *ff;
   spec.style.blur = Transfer(0.f, 1.f, 0.f, 6.f);
   spec.readEmphasis = true;
   for (int msaa : {2, 4}) {
     spec.msaa = msaa;
-    const auto [g, p] = glAndCpu(renderer(), spec);
+    const auto [gf, pf] = glAndCpu(s, spec);
+    const frame::Frame &g = gf.frame, &p = pf.frame;
     ASSERT_FALSE(p.image.empty());
     spec.msaa = 1;
-    spec.raster = gl::Raster::Cpu;
-    auto one = renderer().render(spec);
+    auto one = renderer(test::Backend::Cpu, s).render(spec);
     ASSERT_TRUE(one.ok());
     const test::ImageDiff d = test::imageDiff(g.image, p.image), d1 = test::imageDiff(g.image, one->image);
     std::printf("%dx: CPU vs GL MSAA mean %.3f p99 %.0f max %.0f; one sample vs GL MSAA mean %.3f\n", msaa, d.mean, d.p99, d.max, d1.mean);
-    // The same sample positions as GL's (llvmpipe gives 4 samples for a request of 2): measured
+    // The same sample positions as GL's (llvmpipe gives 4 samples for a request of 2, and the CPU
+    // is asked for what GL gives): measured
     // mean 0.014, p99 0; a few pixels where an edge passes within rounding of a sample differ more.
     EXPECT_LT(d.mean, 0.1);
     EXPECT_LE(d.p99, 1.0);

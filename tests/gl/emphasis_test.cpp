@@ -17,7 +17,7 @@ struct Agreement {
   int pixels = 0;
 };
 
-Agreement compare(const gl::ColourFrame& f, const focus::FocusFrame& ff, const focus::EmphasisParams& ep) {
+Agreement compare(const frame::AuxLayers& f, const focus::FocusFrame& ff, const focus::EmphasisParams& ep) {
   Agreement a;
   double sum = 0;
   for (int y = 0; y < f.ids.rows; ++y)
@@ -48,25 +48,25 @@ TEST_P(EmphasisAgreement, GlslMatchesCpuReferencePerPixel) {
   ASSERT_TRUE(focusSpec.ok()) << focusSpec.error().message;
   auto ff = focus::makeFocusFrame(*focusSpec, s, cam, W, H);
   ASSERT_TRUE(ff.ok()) << ff.error().message;
-  renderer().setScene(s);
+  // The GLSL side: the GL backend's auxiliary pass (the CPU backend's has its own agreement test).
+  frame::Renderer& r = renderer(test::Backend::Gl, s);
   auto spec = specFor(s, cam, W, H);
   spec.focus = *ff;
   spec.style.d0 = 0.05f;
   spec.style.d1 = 0.35f;
   spec.style.e0 = 0.9f;
   spec.style.e1 = 0.1f;
-  spec.readAux = true;
-  spec.raster = gl::Raster::Gl;  // the GLSL side (the CPU geometry pass has its own agreement test)
-  auto frame = renderer().render(spec);
+  auto frame = test::renderWithAux(r, spec);
   ASSERT_TRUE(frame.ok()) << frame.error().message;
+  const frame::AuxLayers& aux = frame->aux;
   focus::EmphasisParams ep{spec.style.d0, spec.style.d1, spec.style.e0, spec.style.e1};
-  Agreement a = compare(*frame, *ff, ep);
+  Agreement a = compare(aux, *ff, ep);
   EXPECT_GT(a.pixels, W * H / 10) << "the model should cover a good part of the frame";
   EXPECT_LT(a.maxErr, 1e-4) << "max |E_gl - E_cpu| for " << GetParam();
   EXPECT_LT(a.meanErr, 1e-5) << "mean |E_gl - E_cpu| for " << GetParam();
   // And the field is not trivially constant: the test would pass for any shader otherwise.
   double mn, mx;
-  cv::minMaxLoc(frame->exactEmphasis, &mn, &mx, nullptr, nullptr, frame->ids > 0);
+  cv::minMaxLoc(aux.exactEmphasis, &mn, &mx, nullptr, nullptr, aux.ids > 0);
   EXPECT_GT(mx - mn, 0.5) << "emphasis should vary across the model for " << GetParam();
 }
 

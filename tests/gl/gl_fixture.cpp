@@ -1,34 +1,79 @@
 #include "gl_fixture.h"
 
+#include <cmath>
+#include <stdexcept>
+
+#include "sf/focus/focus.h"
+#include "sf/gl/backend_gl.h"
 #include "sf/scene/primitives.h"
+#include "sf/style/palette.h"
 
 namespace sf::test {
 
+// The context first: the renderers' GL objects go before it at exit.
 std::unique_ptr<gl::Context> GlTest::context_;
-std::unique_ptr<gl::ColourRenderer> GlTest::renderer_;
+std::unique_ptr<frame::Renderer> GlTest::renderers_[2];
+
+const char* backendName(Backend b) { return b == Backend::Gl ? "gl" : "cpu"; }
+
+std::string backendParamName(const ::testing::TestParamInfo<Backend>& p) {
+  return p.param == Backend::Gl ? "Gl" : "Cpu";
+}
 
 void GlTest::SetUp() {
   if (!context_) {
     auto c = gl::createHeadlessContext();
     ASSERT_TRUE(c.ok()) << c.error().message;
     context_ = std::move(c.value());
-    auto r = gl::ColourRenderer::create();
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    renderer_ = std::move(r.value());
   }
+  context_->makeCurrent();
 }
 
-gl::ColourFrameSpec GlTest::specFor(const scene::Scene& s, const scene::Camera& cam, int w, int h) {
-  gl::ColourFrameSpec spec;
+std::unique_ptr<frame::Renderer> GlTest::makeRenderer(Backend b) {
+  if (b == Backend::Cpu) return std::make_unique<frame::Renderer>(frame::makeCpuBackend());
+  auto backend = gl::makeBackendGL();  // draws with the shared context, current
+  EXPECT_TRUE(backend.ok()) << backend.error().message;
+  return backend.ok() ? std::make_unique<frame::Renderer>(std::move(*backend)) : nullptr;
+}
+
+frame::Renderer& GlTest::renderer(Backend b, const scene::Scene& s, frame::SceneOptions o) {
+  auto& r = renderers_[b == Backend::Gl ? 0 : 1];
+  if (!r) r = makeRenderer(b);
+  if (!r) throw std::runtime_error("no GL backend");  // makeRenderer said why
+  r->setScene(s, std::move(o));
+  return *r;
+}
+
+frame::FrameSpec GlTest::specFor(const scene::Scene& s, const scene::Camera& cam, int w, int h,
+                                 const std::string& focusText) {
+  frame::FrameSpec spec;
   spec.camera = cam;
   spec.width = w;
   spec.height = h;
+  spec.lines = false;
   spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
   spec.style.paperTexture = "none";
   spec.focus.modelDiameter = s.diameter();
   spec.focus.imageDiameterPx = std::sqrt(static_cast<float>(w * w + h * h));
   spec.focus.viewDir = cam.viewDir();
+  if (!focusText.empty()) {
+    auto f = focus::parseFocus(focusText);
+    EXPECT_TRUE(f.ok()) << focusText;
+    if (!f.ok()) return spec;
+    auto ff = focus::makeFocusFrame(*f, s, cam, w, h);
+    EXPECT_TRUE(ff.ok()) << focusText << ": " << (ff.ok() ? "" : ff.error().message);
+    if (ff.ok()) spec.focus = *ff;
+  }
   return spec;
+}
+
+Result<AuxFrame> renderWithAux(frame::Renderer& r, const frame::FrameSpec& spec) {
+  SF_ASSIGN(frame::Frame f, r.render(spec));
+  const std::vector<glm::vec3> colours = spec.componentColours.empty()
+                                             ? style::componentColours(r.scene(), spec.style, {})
+                                             : spec.componentColours;
+  SF_ASSIGN(frame::AuxLayers aux, r.backend().readAux({&spec.focus, &spec.style, colours}));
+  return AuxFrame{std::move(f), std::move(aux)};
 }
 
 scene::Scene rowOfBoxes() {

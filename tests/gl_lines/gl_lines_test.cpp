@@ -1,7 +1,9 @@
-// Issue 3 on the GL path (Cole et al. 2006, §3.2–3.3): the real item buffer hides lines behind
+// Issue 3 on both backends (Cole et al. 2006, §3.2–3.3): the real item buffer hides lines behind
 // walls, the priority buffer makes density follow emphasis and keeps the longer paths, each of
-// the five line effects changes what it should and nothing else, and the GL priority buffer and v
-// agree with the CPU reference (evaluateLineFrame).
+// the five line effects changes what it should and nothing else, the priority buffer and v agree
+// with a CPU reference drawn from the frame's own item buffer, and the GL backend's line passes
+// agree with the CPU backend's. Every frame is frame::Renderer's, the lines given
+// (Renderer::setFeatureLines) or extracted from the scene.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -11,15 +13,13 @@
 
 #include "../gl/gl_fixture.h"
 #include "sf/base/paths.h"
-#include "sf/gl/frame_renderer.h"
-#include "sf/gl/line_renderer.h"
-#include "sf/frame/frame_setup.h"
+#include "sf/base/pixel_scale.h"
 #include "sf/io/svg_lines.h"
-#include "sf/lines/line_frame.h"
+#include "sf/lines/id_image.h"
+#include "sf/lines/priority.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/load_model.h"
 #include "sf/scene/primitives.h"
-#include "sf/style/palette.h"
 #include "sf/style/style.h"
 #include "test_support.h"
 
@@ -30,20 +30,22 @@ namespace {
 // 720 lines: the scale at which pixel-sized style parameters are defined.
 constexpr int W = 480, H = 720;
 
-class GlLines : public test::GlTest {
+// Every property on both backends.
+class GlLines : public test::GlTest, public ::testing::WithParamInterface<test::Backend> {
  protected:
-  void SetUp() override {
-    test::GlTest::SetUp();
-    if (!lines_) {
-      auto r = gl::LineRenderer::create();
-      ASSERT_TRUE(r.ok()) << r.error().message;
-      lines_ = std::move(r.value());
-    }
+  // The renderer of this backend with scene s, its feature lines extracted by the first frame.
+  frame::Renderer& lr(const scene::Scene& s, frame::SceneOptions o = {}) {
+    frame::Renderer& r = renderer(GetParam(), s, std::move(o));
+    EXPECT_STREQ(r.backend().name(), test::backendName(GetParam()));
+    return r;
   }
-  gl::LineRenderer& lr() { return *lines_; }
-  static std::unique_ptr<gl::LineRenderer> lines_;
+  // The same with feature lines given (synthetic paths over the scene's polygons).
+  frame::Renderer& lr(const scene::Scene& s, lines::FeatureLines fl) {
+    frame::Renderer& r = lr(s);
+    r.setFeatureLines(std::move(fl));
+    return r;
+  }
 };
-std::unique_ptr<gl::LineRenderer> GlLines::lines_;
 
 // A camera looking down -z at the plane z = 0, `unitsPerPx` world units per pixel at that plane,
 // the image centre at (cx, cy).
@@ -94,14 +96,14 @@ style::Style plainStyle() {
   return st;
 }
 
-gl::LineFrameSpec specOf(const scene::Camera& cam, const style::Style& st, const std::string& focusText,
-                         const scene::Scene& s) {
-  gl::LineFrameSpec spec;
+// A W x H frame (no LineHistory passed: no hysteresis from frame to frame).
+frame::FrameSpec specOf(const scene::Camera& cam, const style::Style& st, const std::string& focusText,
+                        const scene::Scene& s) {
+  frame::FrameSpec spec;
   spec.camera = cam;
   spec.style = st;
   spec.width = W;
   spec.height = H;
-  spec.temporal = false;
   auto f = focus::parseFocus(focusText);
   EXPECT_TRUE(f.ok());
   auto ff = focus::makeFocusFrame(*f, s, cam, W, H);
@@ -110,7 +112,15 @@ gl::LineFrameSpec specOf(const scene::Camera& cam, const style::Style& st, const
   return spec;
 }
 
-double visibleFraction(const gl::LineFrameResult& r, std::uint32_t id) {
+// The line passes' result of one frame.
+frame::LineResult linesOf(frame::Renderer& r, const frame::FrameSpec& spec) {
+  auto f = r.render(spec);
+  EXPECT_TRUE(f.ok()) << f.error().message;
+  EXPECT_TRUE(!f.ok() || f->drewLines);
+  return f.ok() ? std::move(f->lines) : frame::LineResult{};
+}
+
+double visibleFraction(const frame::LineResult& r, std::uint32_t id) {
   std::size_t n = 0, v = 0;
   for (std::uint32_t i = r.samples.begin(id); i < r.samples.end(id); ++i, ++n) v += r.visible[i];
   return n ? static_cast<double>(v) / static_cast<double>(n) : 0.0;
@@ -122,56 +132,50 @@ double inkIn(const cv::Mat& coverage, const cv::Rect& r) { return cv::sum(covera
 
 // --- 1. item buffer -------------------------------------------------------------------------
 
-TEST_F(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
+TEST_P(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
   // A wall covering the right half of the image at z = 0.5, in front of lines at z = 0.
   scene::Scene s;
   const glm::vec3 a = at(200, -50, 0.5f), b = at(500, 800, 0.6f);
   scene::addBox(s, glm::min(a, b), glm::max(a, b), "wall");
   scene::finalizeScene(s);
-  lr().setScene(s, pathsOf({{at(260, 60), at(380, 60)},     // 1: entirely behind the wall
-                            {at(100, 150), at(300, 150)},    // 2: half behind (x = 200 is the edge)
-                            {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
-                            {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
-  // Both ID rasterisers (GL passes, and the CPU's used on software GL) must give these results.
-  for (gl::Raster backend : {gl::Raster::Gl, gl::Raster::Cpu}) {
-    SCOPED_TRACE(backend == gl::Raster::Gl ? "GL rasteriser" : "CPU rasteriser");
-    gl::LineFrameSpec spec = specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s);
-    spec.idRaster = backend;
-    auto r = lr().render(spec);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    EXPECT_EQ(visibleFraction(*r, 1), 0.0);
-    EXPECT_NEAR(visibleFraction(*r, 2), 0.5, 0.03);
-    EXPECT_EQ(visibleFraction(*r, 3), 1.0);
-    EXPECT_GE(visibleFraction(*r, 4), 0.97) << "a line on its own face must survive the depth offset";
-    // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
-    for (std::uint32_t i = r->samples.begin(2); i < r->samples.end(2); ++i) {
-      const float x = r->samples.pixel[i].x;
-      if (x < 198.f) {
-        EXPECT_TRUE(r->visible[i]) << x;
-      } else if (x > 202.f) {
-        EXPECT_FALSE(r->visible[i]) << x;
-      }
+  frame::Renderer& fr = lr(s, pathsOf({{at(260, 60), at(380, 60)},     // 1: entirely behind the wall
+                                       {at(100, 150), at(300, 150)},    // 2: half behind (x = 200 is the edge)
+                                       {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
+                                       {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
+  // Both backends' item buffers (GL's passes, the CPU's rasterisers) must give these results.
+  const frame::LineResult r = linesOf(fr, specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
+  EXPECT_EQ(visibleFraction(r, 1), 0.0);
+  EXPECT_NEAR(visibleFraction(r, 2), 0.5, 0.03);
+  EXPECT_EQ(visibleFraction(r, 3), 1.0);
+  EXPECT_GE(visibleFraction(r, 4), 0.97) << "a line on its own face must survive the depth offset";
+  // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
+  for (std::uint32_t i = r.samples.begin(2); i < r.samples.end(2); ++i) {
+    const float x = r.samples.pixel[i].x;
+    if (x < 198.f) {
+      EXPECT_TRUE(r.visible[i]) << x;
+    } else if (x > 202.f) {
+      EXPECT_FALSE(r.visible[i]) << x;
     }
-    // Nothing drawn where the hidden line lies; the visible one is drawn.
-    EXPECT_EQ(cv::countNonZero(r->coverage(cv::Rect(255, 50, 130, 20))), 0);
-    EXPECT_GT(cv::countNonZero(r->coverage(cv::Rect(30, 235, 140, 10))), 200);
   }
+  // Nothing drawn where the hidden line lies; the visible one is drawn.
+  EXPECT_EQ(cv::countNonZero(r.coverage(cv::Rect(255, 50, 130, 20))), 0);
+  EXPECT_GT(cv::countNonZero(r.coverage(cv::Rect(30, 235, 140, 10))), 200);
 }
 
-TEST_F(GlLines, BoxCreasesBehindTheBoxAreHidden) {
+TEST_P(GlLines, BoxCreasesBehindTheBoxAreHidden) {
   scene::Scene s;
   scene::addBox(s, {-1, -1, -1}, {1, 1, 1}, "box");
   scene::finalizeScene(s);
-  lr().setScene(s, 35.f, {});
-  EXPECT_EQ(lr().featureLines().paths.pathCount(), 12u);
+  frame::Renderer& fr = lr(s);
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st = plainStyle();
-  auto r = lr().render(specOf(cam, st, "2d:0.5,0.5", s));
-  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(st.creaseAngleDeg, 35.f);
+  const frame::LineResult r = linesOf(fr, specOf(cam, st, "2d:0.5,0.5", s));
+  EXPECT_EQ(fr.featureLines().paths.pathCount(), 12u);
   // From a 3/4 view above: 9 edges visible, 3 hidden (those meeting at the far bottom corner).
   int visiblePaths = 0, hiddenPaths = 0;
   for (std::uint32_t id = 1; id <= 12; ++id) {
-    const double f = visibleFraction(*r, id);
+    const double f = visibleFraction(r, id);
     if (f > 0.9) ++visiblePaths;
     if (f < 0.1) ++hiddenPaths;
   }
@@ -179,13 +183,12 @@ TEST_F(GlLines, BoxCreasesBehindTheBoxAreHidden) {
   EXPECT_EQ(hiddenPaths, 3);
 }
 
-TEST_F(GlLines, ModelWithoutLinesRendersNothing) {
+TEST_P(GlLines, ModelWithoutLinesRendersNothing) {
   scene::Scene s = slab();
-  lr().setScene(s, lines::FeatureLines{});
-  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(r->samples.size(), 0u);
-  EXPECT_EQ(cv::countNonZero(r->coverage), 0);
+  const frame::LineResult r = linesOf(lr(s, lines::FeatureLines{}), specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
+  EXPECT_EQ(r.samples.size(), 0u);
+  ASSERT_EQ(r.coverage.size(), cv::Size(W, H));
+  EXPECT_EQ(cv::countNonZero(r.coverage), 0);
 }
 
 // --- 2. density follows emphasis ------------------------------------------------------------
@@ -199,31 +202,29 @@ lines::FeatureLines parallelField(float spacing = 3.f, float top = 20.f, float b
 }
 }  // namespace
 
-TEST_F(GlLines, DensityFollowsEmphasisOnAFieldOfParallelLinesAndFlipsWithTheFocus) {
+TEST_P(GlLines, DensityFollowsEmphasisOnAFieldOfParallelLinesAndFlipsWithTheFocus) {
   scene::Scene s = slab();
-  lr().setScene(s, parallelField());
+  frame::Renderer& fr = lr(s, parallelField());
   style::Style st = plainStyle();
   st.lineWidth = Transfer(0, 1, 1.5f, 1.5f);
   st.lineDensity = Transfer(0, 1, 9.f, 1.f);  // wide (thinning) where E is weak
   const cv::Rect left(10, 20, W / 4, 260), right(W - 10 - W / 4, 20, W / 4, 260);
   for (bool focusLeft : {true, false}) {
-    auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, focusLeft ? "2d:0.1,0.5" : "2d:0.9,0.5", s));
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    const double l = inkIn(r->coverage, left), rr = inkIn(r->coverage, right);
+    const frame::LineResult r = linesOf(fr, specOf(planeCamera(0, 0, kUpp), st, focusLeft ? "2d:0.1,0.5" : "2d:0.9,0.5", s));
+    const double l = inkIn(r.coverage, left), rr = inkIn(r.coverage, right);
     const double nearInk = focusLeft ? l : rr, farInk = focusLeft ? rr : l;
     EXPECT_GE(nearInk, 2.0 * farInk) << "near " << nearInk << " far " << farInk;
-    if (HasFailure()) test::dumpImages(focusLeft ? "field_left" : "field_right", r->coverage);
+    if (HasFailure()) test::dumpImages(focusLeft ? "field_left" : "field_right", r.coverage);
   }
   // The uniform control: E constant, no difference.
   style::Style u = st;
   u.e0 = u.e1 = 0.6f;
-  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), u, "2d:0.1,0.5", s));
-  ASSERT_TRUE(r.ok());
-  const double l = inkIn(r->coverage, left), rr = inkIn(r->coverage, right);
+  const frame::LineResult r = linesOf(fr, specOf(planeCamera(0, 0, kUpp), u, "2d:0.1,0.5", s));
+  const double l = inkIn(r.coverage, left), rr = inkIn(r.coverage, right);
   EXPECT_NEAR(l / rr, 1.0, 0.1) << l << " " << rr;
 }
 
-TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
+TEST_P(GlLines, DensityFollowsEmphasisOnTheCity) {
   SF_REQUIRE_SHARED_ASSET(path, "models/architecture/0ad_napata_city_247k.obj");
   auto s = scene::loadModel(path);
   ASSERT_TRUE(s.ok()) << s.error().message;
@@ -231,16 +232,15 @@ TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
   ASSERT_TRUE(styleR.ok()) << styleR.error().message;
   style::Style st = *styleR;
   st.lineHysteresis = false;
-  lr().setScene(*s, st.creaseAngleDeg, cacheDir());
+  frame::Renderer& fr = lr(*s, frame::SceneOptions{{}, cacheDir()});
   const int w3 = W / 3;
   const cv::Rect left(0, 0, w3, H), right(W - w3, 0, w3, H);
   scene::Camera cam = scene::frameBounds(s->bounds, static_cast<float>(W) / H);
   double ratio[2];
   for (int k = 0; k < 2; ++k) {
-    auto r = lr().render(specOf(cam, st, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    ratio[k] = inkIn(r->coverage, left) / inkIn(r->coverage, right);
-    if (k == 0) test::dumpImages("city_lines_focus_left", r->coverage);
+    const frame::LineResult r = linesOf(fr, specOf(cam, st, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
+    ratio[k] = inkIn(r.coverage, left) / inkIn(r.coverage, right);
+    if (k == 0) test::dumpImages("city_lines_focus_left", r.coverage);
   }
   EXPECT_GE(ratio[0], 2.0) << "left / right ink with the focus on the left";
   EXPECT_LE(ratio[1], 0.5) << "left / right ink with the focus on the right";
@@ -248,9 +248,8 @@ TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
   u.e0 = u.e1 = 0.6f;
   double ur[2];
   for (int k = 0; k < 2; ++k) {
-    auto r = lr().render(specOf(cam, u, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
-    ASSERT_TRUE(r.ok());
-    ur[k] = inkIn(r->coverage, left) / inkIn(r->coverage, right);
+    const frame::LineResult r = linesOf(fr, specOf(cam, u, k == 0 ? "2d:0.15,0.5" : "2d:0.85,0.5", *s));
+    ur[k] = inkIn(r.coverage, left) / inkIn(r.coverage, right);
   }
   EXPECT_NEAR(ur[0], ur[1], 1e-3 * ur[0]) << "uniform: the focus changes nothing";
   EXPECT_GT(ur[0], 0.5);
@@ -259,7 +258,7 @@ TEST_F(GlLines, DensityFollowsEmphasisOnTheCity) {
 
 // --- 3. longer paths survive ----------------------------------------------------------------
 
-TEST_F(GlLines, LongerPathsSurviveWhereShorterOnesAreThinned) {
+TEST_P(GlLines, LongerPathsSurviveWhereShorterOnesAreThinned) {
   scene::Scene s = slab();
   // Alternating long (260 px) and short (200 px) vertical lines 4 px apart, overlapping in y.
   std::vector<std::vector<glm::vec3>> p;
@@ -268,17 +267,16 @@ TEST_F(GlLines, LongerPathsSurviveWhereShorterOnesAreThinned) {
     if (i % 2 == 0) p.push_back({at(x, 20), at(x, 280)});
     else p.push_back({at(x, 50), at(x, 250)});
   }
-  lr().setScene(s, pathsOf(p));
+  frame::Renderer& fr = lr(s, pathsOf(p));
   style::Style st = plainStyle();
   st.lineDensity = Transfer(0, 1, 8.f, 8.f);
-  auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
-  ASSERT_TRUE(r.ok()) << r.error().message;
+  const frame::LineResult r = linesOf(fr, specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
   double vLong = 0, vShort = 0;
   std::size_t nLong = 0, nShort = 0;
   for (std::uint32_t id = 2; id < 60; ++id) {  // skip the outermost lines
-    for (std::uint32_t i = r->samples.begin(id); i < r->samples.end(id); ++i) {
-      if (r->samples.pixel[i].y < 60 || r->samples.pixel[i].y > 240) continue;
-      ((id - 1) % 2 == 0 ? vLong : vShort) += r->v[i];
+    for (std::uint32_t i = r.samples.begin(id); i < r.samples.end(id); ++i) {
+      if (r.samples.pixel[i].y < 60 || r.samples.pixel[i].y > 240) continue;
+      ((id - 1) % 2 == 0 ? vLong : vShort) += r.v[i];
       ++((id - 1) % 2 == 0 ? nLong : nShort);
     }
   }
@@ -300,7 +298,7 @@ struct Measures {
 // exactly half coverage, where float noise in the strip decides the width measure.
 constexpr float kIsoY = 250.3f, kIsoX0 = 60.f, kIsoX1 = 300.f;
 
-Measures measure(const gl::LineFrameResult& r, std::uint32_t isolatedId) {
+Measures measure(const frame::LineResult& r, std::uint32_t isolatedId) {
   Measures m;
   const cv::Mat& c = r.coverage;
   const int y = static_cast<int>(kIsoY);
@@ -336,19 +334,15 @@ Measures measure(const gl::LineFrameResult& r, std::uint32_t isolatedId) {
 }
 }  // namespace
 
-TEST_F(GlLines, EachOfTheFiveEffectsChangesItsMeasureAndOnlyItsOwn) {
+TEST_P(GlLines, EachOfTheFiveEffectsChangesItsMeasureAndOnlyItsOwn) {
   scene::Scene s = slab();
   // A field of parallel lines in the upper part, an isolated horizontal line below.
   lines::FeatureLines fl = parallelField(3.f, 20.f, 200.f);
   fl.paths.addPath(std::vector<glm::vec3>{at(kIsoX0, kIsoY), at(kIsoX1, kIsoY)}, lines::kAuthored, lines::kNoComponent, false);
   const auto isoId = static_cast<std::uint32_t>(fl.paths.pathCount());
-  lr().setScene(s, std::move(fl));
+  frame::Renderer& fr = lr(s, std::move(fl));
   const style::Style base = plainStyle();
-  auto run = [&](const style::Style& st) {
-    auto r = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
-    EXPECT_TRUE(r.ok());
-    return measure(*r, isoId);
-  };
+  auto run = [&](const style::Style& st) { return measure(linesOf(fr, specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s)), isoId); };
   const Measures m0 = run(base);
   EXPECT_NEAR(m0.opacity, 1.0, 0.02);
   EXPECT_LT(m0.gaps, 0.02);
@@ -385,53 +379,76 @@ TEST_F(GlLines, EachOfTheFiveEffectsChangesItsMeasureAndOnlyItsOwn) {
   }
 }
 
-TEST_F(GlLines, TextureFollowsArcLengthSoAStillLineDoesNotChange) {
+TEST_P(GlLines, TextureFollowsArcLengthSoAStillLineDoesNotChange) {
   scene::Scene s = slab();
-  lr().setScene(s, pathsOf({{at(40, 150), at(360, 150)}}));
+  frame::Renderer& fr = lr(s, pathsOf({{at(40, 150), at(360, 150)}}));
   style::Style st = plainStyle();
   st.lineTexture = Transfer(0, 1, 1.f, 1.f);
   st.lineTextureWeak = "dashed";
-  auto a = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
+  const frame::LineResult a = linesOf(fr, specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
   // Moving the camera along the line by 10 px: the dash pattern moves with the line.
-  auto b = lr().render(specOf(planeCamera(10 * kUpp, 0, kUpp), st, "2d:0.5,0.5", s));
-  ASSERT_TRUE(a.ok() && b.ok());
-  cv::Mat ra = a->coverage(cv::Rect(100, 145, 200, 11)), rb = b->coverage(cv::Rect(90, 145, 200, 11));
+  const frame::LineResult b = linesOf(fr, specOf(planeCamera(10 * kUpp, 0, kUpp), st, "2d:0.5,0.5", s));
+  ASSERT_FALSE(a.coverage.empty() || b.coverage.empty());
+  cv::Mat ra = a.coverage(cv::Rect(100, 145, 200, 11)), rb = b.coverage(cv::Rect(90, 145, 200, 11));
   cv::Mat diff;
   cv::absdiff(ra, rb, diff);
   EXPECT_LT(cv::mean(diff)[0], 3.0);
   EXPECT_GT(cv::countNonZero(ra < 40), 300) << "the dashes have gaps";
 }
 
-// --- 5. the GL priority buffer agrees with the CPU reference --------------------------------
+// --- 5. the priority buffer agrees with the CPU reference -----------------------------------
 
-TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
+namespace {
+// The CPU reference of the priority pass (Cole et al. 2006, §3.3) on a frame's own item buffer:
+// the item test (3x3), E per sample from the focus, the priority buffer drawn by the reference
+// rasteriser (lines::drawPathsIntoIdImage: capsules between samples, lowest priority first, the
+// visible segments only) and v in the w x w window.
+struct PriorityReference {
+  std::vector<std::uint8_t> visible;
+  std::vector<float> v;
+  cv::Mat priorityIds;  // CV_32S, top row first
+};
+PriorityReference priorityReference(const frame::LineResult& r, const frame::FrameSpec& spec) {
+  const style::Style& st = spec.style;
+  const lines::ScreenSamples& smp = r.samples;
+  PriorityReference ref;
+  lines::ItemBufferOptions io;
+  io.neighbourhoodRadius = 1;
+  ref.visible = lines::testItemBuffer(smp, lines::viewOf(r.itemIds), io);
+  const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+  std::vector<float> widths(smp.size());
+  for (std::size_t i = 0; i < smp.size(); ++i)
+    widths[i] = st.lineDensity(focus::emphasis(focus::focusValue(spec.focus, smp.world[i], smp.pixel[i], 0), ep)) *
+                pixelScale(spec.height);
+  lines::DensityOptions density;
+  density.windowPx = st.densityWindowPx;
+  lines::RasterOptions raster;
+  raster.minWidthPx = density.minWidthPx;
+  ref.priorityIds = cv::Mat(spec.height, spec.width, CV_32SC1, cv::Scalar(0));
+  lines::drawPathsIntoIdImage(ref.priorityIds, smp, widths, lines::drawOrderLowToHigh(r.priority), ref.visible,
+                              nullptr, raster);
+  ref.v = lines::degreeOfVisibility(smp, ref.visible, widths, lines::viewOf(ref.priorityIds), density);
+  return ref;
+}
+}  // namespace
+
+TEST_P(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
   scene::Scene s = test::rowOfBoxes();
-  lr().setScene(s, 35.f, {});
+  frame::Renderer& fr = lr(s);
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   style::Style st;  // default density transfer: 9 px far from the focus, 1.5 px at it
   st.lineHysteresis = false;
-  for (gl::Raster backend : {gl::Raster::Gl, gl::Raster::Cpu})
   for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
-    SCOPED_TRACE(backend == gl::Raster::Gl ? "GL rasteriser" : "CPU rasteriser");
-    gl::LineFrameSpec spec = specOf(cam, st, f, s);
-    spec.keepBuffers = true;
-    spec.idRaster = backend;
-    auto r = lr().render(spec);
-    ASSERT_TRUE(r.ok()) << r.error().message;
-    ASSERT_GT(r->prioritySegments, 50u);
-    lines::LineFrameOptions opt;
-    opt.item.neighbourhoodRadius = 1;
-    opt.density.windowPx = st.densityWindowPx;
-    const focus::FocusFrame ff = spec.focus;
-    const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
-    cv::Mat cpuPri;
-    lines::LineFrame ref = lines::evaluateLineFrame(
-        r->samples, r->priority, lines::viewOf(r->itemIds),
-        [&](const glm::vec2& px, const glm::vec3& w) { return focus::emphasis(focus::focusValue(ff, w, px, 0), ep); },
-        [&](float E) { return st.lineDensity(E) * gl::lineScale(H); }, opt, &cpuPri);
-    ASSERT_EQ(ref.v.size(), r->v.size());
-    EXPECT_EQ(ref.visible, r->visible);
-    const double differing = cv::countNonZero(cpuPri != r->priorityIds) / static_cast<double>(W * H);
+    frame::FrameSpec spec = specOf(cam, st, f, s);
+    spec.keepLineBuffers = true;
+    const frame::LineResult r = linesOf(fr, spec);
+    ASSERT_GT(r.prioritySegments, 50u);
+    ASSERT_EQ(r.itemIds.size(), cv::Size(W, H));
+    ASSERT_EQ(r.priorityIds.size(), cv::Size(W, H));
+    const PriorityReference ref = priorityReference(r, spec);
+    ASSERT_EQ(ref.v.size(), r.v.size());
+    EXPECT_EQ(ref.visible, r.visible);
+    const double differing = cv::countNonZero(ref.priorityIds != r.priorityIds) / static_cast<double>(W * H);
     // Merged capsules (collinear runs, linear widths within 0.05 px) flip a few edge pixels.
     EXPECT_LE(differing, 0.001) << f << ": priority buffer pixels differing";
     double maxD = 0, sumD = 0;
@@ -439,7 +456,7 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     std::vector<double> ds;
     for (std::size_t i = 0; i < ref.v.size(); ++i) {
       if (!ref.visible[i]) continue;
-      const double d = std::abs(ref.v[i] - r->v[i]);
+      const double d = std::abs(ref.v[i] - r.v[i]);
       maxD = std::max(maxD, d);
       sumD += d;
       ds.push_back(d);
@@ -448,61 +465,14 @@ TEST_F(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     std::sort(ds.begin(), ds.end());
     const double p99 = ds.empty() ? 0.0 : ds[ds.size() * 99 / 100];
     ASSERT_GT(n, 100u);
-    std::printf("%s: %.4f %% priority pixels differ, |v_gl - v_cpu| max %.3f p99 %.3f mean %.5f over %zu samples\n", f,
+    std::printf("%s: %.4f %% priority pixels differ, |v - v_ref| max %.3f p99 %.3f mean %.5f over %zu samples\n", f,
                 differing * 100, maxD, p99, sumD / static_cast<double>(n), n);
     // v counts a sample's own id in a 5x5 window over what a full line gives (>= 6 px for the
     // narrowest lines), so each window pixel that a merged capsule flips moves v by up to ~1/6:
     // allow two such pixels at the worst sample, and require nearly all samples to agree.
-    EXPECT_LE(maxD, 0.34) << f << ": max |v_gl - v_cpu|";
-    EXPECT_LE(p99, 0.07) << f << ": 99th percentile of |v_gl - v_cpu|";
-    EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v_gl - v_cpu|";
-  }
-}
-
-TEST_F(GlLines, GlAndCpuIdRasterisersAgree) {
-  // The CPU rasteriser replaces the item and priority passes on software GL; it must not change
-  // what is drawn. Both draw 1-px item lines one pixel per major-axis step; where two paths meet
-  // (a shared pixel holds one id) the depth tie is interpolated differently (GL: window depth of
-  // the biased point, CPU: view depth), so a sample may flip there — none does here.
-  scene::Scene s = test::rowOfBoxes();
-  lr().setScene(s, 35.f, {});
-  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
-  style::Style st;
-  st.lineHysteresis = false;
-  for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
-    gl::LineFrameSpec spec = specOf(cam, st, f, s);
-    spec.idRaster = gl::Raster::Gl;
-    auto g = lr().render(spec);
-    spec.idRaster = gl::Raster::Cpu;
-    auto c = lr().render(spec);
-    ASSERT_TRUE(g.ok() && c.ok());
-    EXPECT_FALSE(g->cpuRaster);
-    EXPECT_TRUE(c->cpuRaster);
-    ASSERT_EQ(g->visible.size(), c->visible.size());
-    std::size_t visible = 0, flipped = 0;
-    double dv = 0;
-    for (std::size_t i = 0; i < g->visible.size(); ++i) {
-      visible += g->visible[i];
-      flipped += g->visible[i] != c->visible[i];
-      dv += std::abs(g->v[i] - c->v[i]);
-    }
-    ASSERT_GT(visible, 500u) << f;
-    EXPECT_LE(static_cast<double>(flipped) / static_cast<double>(visible), 0.005) << f << ": visibility flipped";
-    EXPECT_LE(dv / static_cast<double>(visible), 0.01) << f << ": mean |v_gl - v_cpu|";
-    cv::Mat diff;
-    cv::absdiff(g->coverage, c->coverage, diff);
-    const double inked = cv::countNonZero(g->coverage > 32);
-    ASSERT_GT(inked, 1000.0);
-    EXPECT_LE(cv::countNonZero(diff > 64) / inked, 0.01) << f << ": stroke pixels differing";
-    // The strokes themselves (GL strips with mitred joins, CPU capsules with round ones): the
-    // same coverage up to a few levels, the joins aside.
-    const cv::Mat inkedEither = (g->coverage > 0) | (c->coverage > 0);
-    const double meanDiff = cv::mean(diff, inkedEither)[0];
-    const double over16 = cv::countNonZero(diff > 16) / static_cast<double>(cv::countNonZero(inkedEither));
-    EXPECT_LE(meanDiff, 1.5) << f << ": mean |coverage_gl - coverage_cpu| (of 255) where inked";
-    EXPECT_LE(over16, 0.01) << f << ": pixels whose coverage differs by more than 16 of 255";
-    std::printf("%s: %zu of %zu visible samples flip, %.2f %% of inked pixels differ by > 64, %.2f %% by > 16, mean %.2f\n", f,
-                flipped, visible, 100.0 * cv::countNonZero(diff > 64) / inked, 100.0 * over16, meanDiff);
+    EXPECT_LE(maxD, 0.34) << f << ": max |v - v_ref|";
+    EXPECT_LE(p99, 0.07) << f << ": 99th percentile of |v - v_ref|";
+    EXPECT_LE(sumD / static_cast<double>(n), 0.005) << f << ": mean |v - v_ref|";
   }
 }
 
@@ -510,8 +480,8 @@ TEST_F(GlLines, GlAndCpuIdRasterisersAgree) {
 
 namespace {
 // A frame of the row of boxes, white components, with the default (emphasised) style.
-gl::FrameSpec boxFrameSpec(const scene::Scene& s) {
-  gl::FrameSpec spec;
+frame::FrameSpec boxFrameSpec(const scene::Scene& s) {
+  frame::FrameSpec spec;
   spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   spec.width = W;
   spec.height = H;
@@ -522,19 +492,17 @@ gl::FrameSpec boxFrameSpec(const scene::Scene& s) {
 }
 }  // namespace
 
-TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
-  auto fr = gl::FrameRenderer::create();
-  ASSERT_TRUE(fr.ok()) << fr.error().message;
+TEST_P(GlLines, FrameCompositesLinesOverColourAndExportsLayersAndSvg) {
   scene::Scene s = test::rowOfBoxes();
-  (*fr)->setScene(s, 35.f, {});
-  gl::FrameSpec spec = boxFrameSpec(s);
+  frame::Renderer& fr = lr(s);
+  frame::FrameSpec spec = boxFrameSpec(s);
   spec.style.paperTexture = "none";
   spec.style.lineTextureStrong = spec.style.lineTextureWeak = "solid";
   spec.style.lineOpacity = Transfer(0, 1, 1.f, 1.f);
   spec.style.lineWidth = Transfer(0, 1, 3.f, 3.f);
   spec.wantLayers = true;
   spec.wantStrokes = true;
-  auto f = (*fr)->render(spec);
+  auto f = fr.render(spec);
   ASSERT_TRUE(f.ok()) << f.error().message;
   ASSERT_EQ(f->image.type(), CV_8UC3);
   ASSERT_EQ(f->linesRgba.type(), CV_8UC4);
@@ -563,64 +531,108 @@ TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
   EXPECT_NE(svg.find("stroke-width"), std::string::npos);
   // Lines off: the frame is the colour pass.
   spec.lines = false;
-  auto g = (*fr)->render(spec);
+  auto g = fr.render(spec);
   ASSERT_TRUE(g.ok());
+  EXPECT_FALSE(g->drewLines);
   EXPECT_EQ(cv::norm(g->image, f->colourOnly, cv::NORM_INF), 0.0);
 }
 
-TEST_F(GlLines, LineSamplingBesideTheColourPassGivesTheSameFrame) {
-  auto fr = gl::FrameRenderer::create();
-  ASSERT_TRUE(fr.ok()) << fr.error().message;
+TEST_P(GlLines, LineSamplingBesideTheColourPassGivesTheSameFrame) {
   scene::Scene s = test::rowOfBoxes();
-  (*fr)->setScene(s, 35.f, {});
-  gl::FrameSpec spec = boxFrameSpec(s);
-  spec.temporal = false;
+  frame::FrameSpec spec = boxFrameSpec(s);
   spec.overlapLineSampling = true;
-  auto beside = (*fr)->render(spec);
+  auto beside = lr(s).render(spec);
+  // The scene set again: nothing kept, the samples taken anew, now after the colour pass.
+  frame::Renderer& fr = lr(s);
+  const long samplings = fr.work().lineSamplings;
   spec.overlapLineSampling = false;
-  auto after = (*fr)->render(spec);
+  auto after = fr.render(spec);
   ASSERT_TRUE(beside.ok() && after.ok());
+  EXPECT_EQ(fr.work().lineSamplings, samplings + 1);
+  EXPECT_FALSE(after->lines.reusedView);
   EXPECT_GT(cv::countNonZero(after->lines.coverage), 1000);
   cv::Mat diff;
   cv::absdiff(beside->image, after->image, diff);
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "the overlapped frame must equal the sequential one";
 }
 
-TEST_F(GlLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
-  // The frame renderer hands the colour pass's depth to the item buffer — GL's depth framebuffer
-  // (blitted) or the CPU pass's visibility buffer — instead of drawing the polygons a second
-  // time; the visibility must not change either way.
-  auto fr = gl::FrameRenderer::create();
-  ASSERT_TRUE(fr.ok()) << fr.error().message;
+INSTANTIATE_TEST_SUITE_P(Backend, GlLines, ::testing::Values(test::Backend::Gl, test::Backend::Cpu),
+                         test::backendParamName);
+
+// --- the GL backend against the CPU backend -------------------------------------------------
+
+class GlAndCpuLines : public test::GlTest {};
+
+TEST_F(GlAndCpuLines, LinePassesAgree) {
+  // The CPU backend's item buffer, priority buffer and strokes stand in for GL's wherever the GL
+  // backend is not used; they must not change what is drawn. Both draw 1-px item lines one pixel
+  // per major-axis step; where two paths meet (a shared pixel holds one id) the depth tie is
+  // interpolated differently (GL: window depth of the biased point, CPU: view depth), so a sample
+  // may flip there — none does here.
   scene::Scene s = test::rowOfBoxes();
-  (*fr)->setScene(s, 35.f, {});
-  gl::FrameSpec spec = boxFrameSpec(s);
-  spec.temporal = false;
-  auto lr = gl::LineRenderer::create();
-  ASSERT_TRUE(lr.ok()) << lr.error().message;
-  (*lr)->setScene(s, 35.f, {});
-  gl::LineFrameSpec ls;
-  ls.camera = spec.camera;
-  ls.focus = spec.focus;
-  ls.style = spec.style;
-  ls.width = W;
-  ls.height = H;
-  ls.temporal = false;
-  auto own = (*lr)->render(ls);
+  frame::Renderer& gr = renderer(test::Backend::Gl, s);
+  frame::Renderer& cr = renderer(test::Backend::Cpu, s);
+  ASSERT_STREQ(gr.backend().name(), "gl");
+  ASSERT_STREQ(cr.backend().name(), "cpu");
+  scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  style::Style st;
+  st.lineHysteresis = false;
+  for (const char* f : {"2d:0.2,0.5", "3d:5,0.5,0"}) {
+    const frame::FrameSpec spec = specOf(cam, st, f, s);
+    const frame::LineResult g = linesOf(gr, spec), c = linesOf(cr, spec);
+    ASSERT_EQ(g.visible.size(), c.visible.size());
+    std::size_t visible = 0, flipped = 0;
+    double dv = 0;
+    for (std::size_t i = 0; i < g.visible.size(); ++i) {
+      visible += g.visible[i];
+      flipped += g.visible[i] != c.visible[i];
+      dv += std::abs(g.v[i] - c.v[i]);
+    }
+    ASSERT_GT(visible, 500u) << f;
+    EXPECT_LE(static_cast<double>(flipped) / static_cast<double>(visible), 0.005) << f << ": visibility flipped";
+    EXPECT_LE(dv / static_cast<double>(visible), 0.01) << f << ": mean |v_gl - v_cpu|";
+    cv::Mat diff;
+    cv::absdiff(g.coverage, c.coverage, diff);
+    const double inked = cv::countNonZero(g.coverage > 32);
+    ASSERT_GT(inked, 1000.0);
+    EXPECT_LE(cv::countNonZero(diff > 64) / inked, 0.01) << f << ": stroke pixels differing";
+    // The strokes themselves (GL strips with mitred joins, CPU capsules with round ones): the
+    // same coverage up to a few levels, the joins aside.
+    const cv::Mat inkedEither = (g.coverage > 0) | (c.coverage > 0);
+    const double meanDiff = cv::mean(diff, inkedEither)[0];
+    const double over16 = cv::countNonZero(diff > 16) / static_cast<double>(cv::countNonZero(inkedEither));
+    EXPECT_LE(meanDiff, 1.5) << f << ": mean |coverage_gl - coverage_cpu| (of 255) where inked";
+    EXPECT_LE(over16, 0.01) << f << ": pixels whose coverage differs by more than 16 of 255";
+    std::printf("%s: %zu of %zu visible samples flip, %.2f %% of inked pixels differ by > 64, %.2f %% by > 16, mean %.2f\n", f,
+                flipped, visible, 100.0 * cv::countNonZero(diff > 64) / inked, 100.0 * over16, meanDiff);
+  }
+}
+
+TEST_F(GlAndCpuLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
+  // The item buffer takes the polygons' depth from the colour pass — GL's one-sample depth
+  // (blitted), or the CPU backend's visibility buffer — instead of drawing the polygons a second
+  // time; the visibility must be what drawing them gives. The reference draws them: the GL
+  // backend after a multisampled colour pass, whose depth it cannot share.
+  scene::Scene s = test::rowOfBoxes();
+  frame::FrameSpec spec = boxFrameSpec(s);
+  frame::Renderer& gr = renderer(test::Backend::Gl, s);
+  spec.msaa = 4;
+  ASSERT_GT(gr.backend().samplesFor(spec.msaa), 1);
+  auto own = gr.render(spec);
   ASSERT_TRUE(own.ok()) << own.error().message;
-  for (gl::Raster colour : {gl::Raster::Gl, gl::Raster::Cpu}) {
-    spec.colourRaster = colour;
-    auto shared = (*fr)->render(spec);
+  spec.msaa = 1;
+  for (test::Backend b : {test::Backend::Gl, test::Backend::Cpu}) {
+    auto shared = renderer(b, s).render(spec);
     ASSERT_TRUE(shared.ok()) << shared.error().message;
-    EXPECT_EQ(shared->colour.cpuRaster, colour == gl::Raster::Cpu);
-    ASSERT_EQ(own->visible.size(), shared->lines.visible.size());
+    const std::vector<std::uint8_t>& ownVisible = own->lines.visible;
+    ASSERT_EQ(ownVisible.size(), shared->lines.visible.size());
     std::size_t differ = 0, visible = 0;
-    for (std::size_t i = 0; i < own->visible.size(); ++i) {
-      differ += own->visible[i] != shared->lines.visible[i];
-      visible += own->visible[i];
+    for (std::size_t i = 0; i < ownVisible.size(); ++i) {
+      differ += ownVisible[i] != shared->lines.visible[i];
+      visible += ownVisible[i];
     }
     EXPECT_GT(visible, 100u);
-    EXPECT_EQ(differ, 0u) << "of " << own->visible.size() << " samples, colour pass on "
-                          << (colour == gl::Raster::Cpu ? "the CPU" : "GL");
+    EXPECT_EQ(differ, 0u) << "of " << ownVisible.size() << " samples, the colour pass's depth from "
+                          << test::backendName(b);
   }
 }

@@ -97,7 +97,7 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
   // The per-component colours: given, or the style's (palette, source, variation).
   bool coloursChanged = false;
   if (!spec.componentColours.empty()) {
-    coloursChanged = !c.coloursValid || c.colours != spec.componentColours;
+    coloursChanged = !c.haveFrame || c.colours != spec.componentColours;
     if (coloursChanged) c.colours = spec.componentColours;
     c.coloursValid = false;  // next frame without given colours recomputes
   } else if (!c.coloursValid || (changed & bit(Invalidates::SceneColours))) {

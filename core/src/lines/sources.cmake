@@ -3,7 +3,6 @@ list(APPEND SF_CORE_SOURCES
   lines/feature_edges.cpp
   lines/id_raster.cpp
   lines/line_cache.cpp
-  lines/line_frame.cpp
   lines/line_paths.cpp
   lines/priority.cpp
   lines/screen_samples.cpp
