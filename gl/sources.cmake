@@ -1,5 +1,7 @@
 set(SF_GL_SHADERS
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
+  # The composite maths, shared with the CPU composites (common.glsl includes it).
+  ${CMAKE_CURRENT_SOURCE_DIR}/../core/include/sf/colour/composite_math.h
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/emphasis.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/lighting.glsl
   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene.vert

@@ -13,7 +13,7 @@ layout(binding = 4) uniform sampler2D uEmph0;    // E * coverage, full res
 layout(binding = 5) uniform sampler2D uEmph3;    // E * coverage, most blurred
 layout(binding = 6) uniform sampler2D uPaper;
 
-uniform vec4 uDesaturation;  // transfer functions: lo, hi, atLo, atHi
+uniform vec4 uDesaturation;  // transferFn coefficients: scale, offset, atLo, atHi
 uniform vec4 uFade;
 uniform vec4 uBlurLevel;     // blur radius / the radius step between levels (0 sharp .. 3)
 uniform vec3 uBackground;
@@ -93,6 +93,8 @@ vec4 fxaa(vec2 uv) {
   return (lB < lMin || lB > lMax) ? a : b;
 }
 
+// The maths per pixel is sf/colour/composite_math.h's (through common.glsl), as the CPU
+// composite's and the CPU reference's.
 void main() {
 #ifdef SF_FXAA
   vec4 c0 = fxaa(vUv);
@@ -101,26 +103,22 @@ void main() {
 #endif
   float e0 = texelFetch(uEmph0, ivec2(gl_FragCoord.xy), 0).r;
   vec4 e3 = texture(uEmph3, vUv);
-  float Ebg = e3.g > 0.01 ? e3.r / e3.g : uWeakestE;  // near a blurred edge: its emphasis
-  float E = c0.a > 0.002 ? mix(Ebg, e0 / c0.a, c0.a) : Ebg;
+  // E: the pixel's own over the emphasis around it (near a blurred edge: the edge's).
+  float E = pixelEmphasis(e0, c0.a, emphasisAround(e3.rg, uWeakestE));
 
-  float t = clamp(transferFn(uBlurLevel, E), 0.0, 3.0);
+#ifdef SF_BLUR
   // Blend the two nearest levels with hat weights. Each level is fetched once, unconditionally:
   // software rasterisers run both sides of a divergent branch, so indexing levels dynamically
   // costs more than reading all three.
-  vec4 w = clamp(1.0 - abs(vec4(t) - vec4(0.0, 1.0, 2.0, 3.0)), 0.0, 1.0);
-  vec4 c = w.x * c0;
-#ifdef SF_BLUR
-  c += w.y * SF_LEVEL1 + w.z * SF_LEVEL2 + w.w * SF_LEVEL3;
+  vec4 c = blendLevels(levelWeights(blurLevel(uBlurLevel, E)), c0, SF_LEVEL1, SF_LEVEL2, SF_LEVEL3);
+#else
+  vec4 c = c0;  // B(E) = 0 everywhere: the sharp level's weight is 1
 #endif
 
-  vec3 rgb = c.a > 1e-4 ? c.rgb / c.a : uBackground;
-  rgb = mix(rgb, vec3(luminance(rgb)), transferFn(uDesaturation, E));
-  rgb = mix(rgb, uBackground, transferFn(uFade, E));
-  vec3 outRgb = mix(uBackground, rgb, clamp(c.a, 0.0, 1.0));
+  vec3 outRgb = compositeColour(c, E, uDesaturation, uFade, uBackground);
 #ifdef SF_PAPER
   float g = texture(uPaper, gl_FragCoord.xy * uPaperScale).r;  // mean ~0.5
-  outRgb *= mix(1.0, 0.82 + 0.36 * g, uPaperOpacity);
+  outRgb *= paperFactor(g, uPaperOpacity);
 #endif
   oColour = vec4(clamp(outRgb, 0.0, 1.0), 1.0);
 }

@@ -51,9 +51,8 @@ BlurLevelPlan planBlurLevels(int imageHeight) {
 }
 
 TransferCoeffs transferCoeffs(const Transfer& t, float outScale) {
-  const float scale = t.hi > t.lo ? 1.f / (t.hi - t.lo) : 1e5f;
-  const float offset = t.hi > t.lo ? -t.lo * scale : 1.f - t.hi * scale;
-  return {scale, offset, t.atLo * outScale, t.atHi * outScale};
+  const glm::vec4 c = glsl::transferCoeffs(t.lo, t.hi, t.atLo, t.atHi, outScale);
+  return {c.x, c.y, c.z, c.w};
 }
 
 }  // namespace sf::colour

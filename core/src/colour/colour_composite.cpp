@@ -232,12 +232,10 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
 
   const cv::Mat* paper = I.paperFor(st, W, H);
   ShadeParams P;
-  P.blur = blurLevelCoeffs(st.blur);
-  P.desat = transferCoeffs(st.desaturation);
-  P.fade = transferCoeffs(st.fade);
-  P.bg[0] = st.background.r;
-  P.bg[1] = st.background.g;
-  P.bg[2] = st.background.b;
+  P.blur = blurLevelCoeffs(st.blur).vec();
+  P.desat = transferCoeffs(st.desaturation).vec();
+  P.fade = transferCoeffs(st.fade).vec();
+  P.background = st.background;
   P.weakest = std::min(st.e0, st.e1);
   P.paperOpacity = st.paperOpacity;
   out.create(H, W, CV_8UC3);

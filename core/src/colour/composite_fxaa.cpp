@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "composite_kernels.h"
+#include "sf/colour/composite_math.h"
 
 namespace sf::colour::kernels {
 
@@ -13,9 +14,9 @@ namespace {
 
 SF_SIMD_CLONES void lumaRow(const u8* __restrict p, int W, float* __restrict l) {
   for (int x = 0; x < W; ++x)
-    l[x] = luminance(static_cast<float>(p[4 * x]) * kU8ToFloat,
-                     static_cast<float>(p[4 * x + 1]) * kU8ToFloat,
-                     static_cast<float>(p[4 * x + 2]) * kU8ToFloat);
+    l[x] = glsl::luminance(glm::vec3(static_cast<float>(p[4 * x]) * kU8ToFloat,
+                                     static_cast<float>(p[4 * x + 1]) * kU8ToFloat,
+                                     static_cast<float>(p[4 * x + 2]) * kU8ToFloat));
 }
 
 // FXAA's early exit per pixel: 1 where it filters. Ln / Ls: the rows above / below (GL's +y is
@@ -73,7 +74,7 @@ void fxaaFlagged(const cv::Mat& sharp, int y, const float* Ln, const float* Lc, 
       a[ch] = 0.5f * (s1[ch] + s2[ch]);
       b[ch] = a[ch] * 0.5f + 0.25f * (s3[ch] + s4[ch]);
     }
-    const float lB = luminance(b[0], b[1], b[2]);
+    const float lB = glsl::luminance(glm::vec3(b[0], b[1], b[2]));
     const float* pick = (lB < lMin || lB > lMax) ? a : b;
     for (int ch = 0; ch < 4; ++ch) c0[x + ch * W] = pick[ch];
   }

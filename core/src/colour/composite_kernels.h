@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 #include <tbb/enumerable_thread_specific.h>
 
@@ -68,10 +69,6 @@ template <class T>
 T* grow(std::vector<T>& v, std::size_t n) {
   if (v.size() < n) v.resize(n);
   return v.data();
-}
-
-inline float luminance(float r, float g, float b) {
-  return r * 0.2126f + g * 0.7152f + b * 0.0722f;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -234,8 +231,8 @@ class PaperGrain {
 // composite_pixel.cpp: composite.frag's main() after the level fetches.
 
 struct ShadeParams {
-  TransferCoeffs blur, desat, fade;
-  float bg[3] = {0, 0, 0};
+  glm::vec4 blur{0.f}, desat{0.f}, fade{0.f};  // composite_math.h's transferFn coefficients
+  glm::vec3 background{0.f};
   float weakest = 0.f;
   float paperOpacity = 0.f;
 };

@@ -8,6 +8,7 @@
 #include <opencv2/core/hal/intrin.hpp>
 
 #include "composite_kernels.h"
+#include "sf/colour/composite_math.h"
 
 namespace sf::colour::kernels {
 
@@ -23,14 +24,18 @@ SF_SIMD_CLONES void sharpPlanes(const u8* __restrict p, int W, float* __restrict
   }
 }
 
-// composite.frag's main() after the level fetches, for one row of planes: E, the level blend,
-// un-premultiply, desaturation, fade, background, paper, 8 bits.
+// composite.frag's main() after the level fetches, for one row of planes: the maths of
+// sf/colour/composite_math.h per pixel (E, the level blend, un-premultiply, desaturation, fade,
+// background, paper), then 8 bits. Its functions inline into the loop, which vectorises as the
+// hand-written loop did.
 template <bool Blurs, bool Paper>
 SF_KERNEL void shadeRow(int W, const ShadeParams& P, const float* __restrict c0,
                         const float* __restrict L1, const float* __restrict L2,
                         const float* __restrict L3, const float* __restrict e3,
                         const float* __restrict e0, const float* __restrict paper,
                         u8* __restrict outB, u8* __restrict outG, u8* __restrict outR) {
+  using glm::vec2;
+  using glm::vec4;
   const std::size_t n = sz(W);
   const float* c0r = c0;
   const float* c0g = c0 + n;
@@ -38,54 +43,24 @@ SF_KERNEL void shadeRow(int W, const ShadeParams& P, const float* __restrict c0,
   const float* c0a = c0 + 3 * n;
   const float* e3r = e3;
   const float* e3g = e3 + n;
-  const float bgR = P.bg[0], bgG = P.bg[1], bgB = P.bg[2], weakest = P.weakest,
-              opacity = P.paperOpacity;
-  const TransferCoeffs tb = P.blur, td = P.desat, tf = P.fade;
+  const glm::vec3 bg = P.background;
+  const float weakest = P.weakest, opacity = P.paperOpacity;
+  const vec4 tb = P.blur, td = P.desat, tf = P.fade;
   for (int x = 0; x < W; ++x) {
     const float a0 = c0a[x];
-    const float er = e3r[x], eg = e3g[x];
-    const float Ebg = eg > 0.01f ? er / std::max(eg, 0.01f) : weakest;
-    const float own = e0[x] / std::max(a0, 0.002f);
-    const float E = a0 > 0.002f ? Ebg + (own - Ebg) * a0 : Ebg;
-    float cr = c0r[x], cg = c0g[x], cb = c0b[x], ca = a0;
-    if constexpr (Blurs) {
-      const float t = std::min(std::max(evalTransfer(tb, E), 0.f), 3.f);
-      const float w0 = std::max(1.f - std::abs(t), 0.f);
-      const float w1 = std::max(1.f - std::abs(t - 1.f), 0.f);
-      const float w2 = std::max(1.f - std::abs(t - 2.f), 0.f);
-      const float w3 = std::max(1.f - std::abs(t - 3.f), 0.f);
-      cr = w0 * cr + w1 * L1[x] + w2 * L2[x] + w3 * L3[x];
-      cg = w0 * cg + w1 * L1[x + n] + w2 * L2[x + n] + w3 * L3[x + n];
-      cb = w0 * cb + w1 * L1[x + 2 * n] + w2 * L2[x + 2 * n] + w3 * L3[x + 2 * n];
-      ca = w0 * ca + w1 * L1[x + 3 * n] + w2 * L2[x + 3 * n] + w3 * L3[x + 3 * n];
-    }
-    const bool covered = ca > 1e-4f;
-    const float inv = 1.f / std::max(ca, 1e-4f);
-    float r = covered ? cr * inv : bgR;
-    float g = covered ? cg * inv : bgG;
-    float b = covered ? cb * inv : bgB;
-    const float l = luminance(r, g, b);
-    const float d = evalTransfer(td, E);
-    r += (l - r) * d;
-    g += (l - g) * d;
-    b += (l - b) * d;
-    const float f = evalTransfer(tf, E);
-    r += (bgR - r) * f;
-    g += (bgG - g) * f;
-    b += (bgB - b) * f;
-    const float a = std::min(std::max(ca, 0.f), 1.f);
-    r = bgR + (r - bgR) * a;
-    g = bgG + (g - bgG) * a;
-    b = bgB + (b - bgB) * a;
-    if constexpr (Paper) {
-      const float k = 1.f + opacity * ((0.82f + 0.36f * paper[x]) - 1.f);
-      r *= k;
-      g *= k;
-      b *= k;
-    }
-    outR[x] = toU8(std::min(std::max(r, 0.f), 1.f) * 255.f);
-    outG[x] = toU8(std::min(std::max(g, 0.f), 1.f) * 255.f);
-    outB[x] = toU8(std::min(std::max(b, 0.f), 1.f) * 255.f);
+    const float E =
+        glsl::pixelEmphasis(e0[x], a0, glsl::emphasisAround(vec2(e3r[x], e3g[x]), weakest));
+    vec4 c(c0r[x], c0g[x], c0b[x], a0);
+    if constexpr (Blurs)
+      c = glsl::blendLevels(glsl::levelWeights(glsl::blurLevel(tb, E)), c,
+                            vec4(L1[x], L1[x + n], L1[x + 2 * n], L1[x + 3 * n]),
+                            vec4(L2[x], L2[x + n], L2[x + 2 * n], L2[x + 3 * n]),
+                            vec4(L3[x], L3[x + n], L3[x + 2 * n], L3[x + 3 * n]));
+    glm::vec3 rgb = glsl::compositeColour(c, E, td, tf, bg);
+    if constexpr (Paper) rgb *= glsl::paperFactor(paper[x], opacity);
+    outR[x] = toU8(std::min(std::max(rgb.x, 0.f), 1.f) * 255.f);
+    outG[x] = toU8(std::min(std::max(rgb.y, 0.f), 1.f) * 255.f);
+    outB[x] = toU8(std::min(std::max(rgb.z, 0.f), 1.f) * 255.f);
   }
 }
 

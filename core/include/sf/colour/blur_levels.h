@@ -13,11 +13,16 @@
 // All of it depends only on the image height.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include "sf/base/params.h"
 #include "sf/base/pixel_scale.h"
 #include "sf/colour/colour_effects.h"  // kMaxBlurRadiusPx, kBlurLevels
+#include "sf/colour/composite_math.h"
 
 namespace sf::colour {
+
+static_assert(kBlurLevels == 3, "composite_math.h's blurLevel and levelWeights hold 3 blurred levels");
 
 // Pixel-sized style parameters (blur radius, paper grain) are defined at this many image lines.
 
@@ -44,18 +49,16 @@ BlurLevelPlan planBlurLevels(int imageHeight);
 // The style blurs at all (else the composite reads only the sharp level).
 inline bool styleBlurs(const Transfer& blur) { return blur.atLo > 0.f || blur.atHi > 0.f; }
 
-// A transfer function as common.glsl's transferFn takes it: t = (scale, offset, atLo, atHi),
-// value = mix(atLo, atHi, clamp(E * scale + offset, 0, 1)), the outputs multiplied by outScale.
-// lo >= hi is a step at hi (Transfer's rule); the ramp below hi is 1e-5 wide.
+// A transfer function as sf/colour/composite_math.h's transferFn takes it (the GL composite's
+// uniforms): t = (scale, offset, atLo, atHi), value = atLo + clamp(E * scale + offset, 0, 1) *
+// (atHi - atLo), the outputs multiplied by outScale. lo >= hi is a step at hi (Transfer's rule);
+// the ramp below hi is 1e-5 wide.
 struct TransferCoeffs {
   float scale = 0.f, offset = 0.f, atLo = 0.f, atHi = 0.f;
+  glm::vec4 vec() const { return {scale, offset, atLo, atHi}; }
 };
 TransferCoeffs transferCoeffs(const Transfer& t, float outScale = 1.f);
-inline float evalTransfer(const TransferCoeffs& c, float E) {
-  float s = E * c.scale + c.offset;
-  s = s < 0.f ? 0.f : (s > 1.f ? 1.f : s);
-  return c.atLo + s * (c.atHi - c.atLo);
-}
+inline float evalTransfer(const TransferCoeffs& c, float E) { return glsl::transferFn(c.vec(), E); }
 // B(E) as a position in the pyramid (0 sharp .. kBlurLevels): radius / the radius step.
 inline TransferCoeffs blurLevelCoeffs(const Transfer& blur) {
   return transferCoeffs(blur, static_cast<float>(kBlurLevels) / kMaxBlurRadiusPx);

@@ -10,7 +10,8 @@
 //     most blurred level's emphasis, the hat-weighted blend of the levels (composite.frag's
 //     B-spline as written, half a texel off the textbook one, for the level flagged cubic;
 //     bilinear otherwise), un-premultiply, desaturation D(E), fade F(E), background, paper
-//     (GL's tile, repeat and filtering), 8-bit output with GL's rounding;
+//     (GL's tile, repeat and filtering), 8-bit output with GL's rounding — the per-pixel maths
+//     in composite.frag's own words (sf/colour/composite_math.h, which both compile);
 //   - GL is bottom-up, the images here top-first: every position is computed in GL's
 //     orientation, so FXAA's diagonals and direction and the paper grain are GL's exactly;
 //   - fetches from 8-bit textures are Mesa llvmpipe's unorm8 bilinear (8.8 fixed-point

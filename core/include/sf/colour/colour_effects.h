@@ -1,6 +1,7 @@
 // Cole et al. 2006, §3.2: the colour effects — blur B(E), desaturation D(E), fade F(E) toward the
 // background, then paper — as a CPU reference of gl/shaders/composite.frag. It takes the layers
-// the GPU pass reads (premultiplied sharp colour, E and coverage) and returns the final image.
+// the GPU pass reads (premultiplied sharp colour, E and coverage) and returns the final image;
+// per pixel it computes what both composites do, in their words (sf/colour/composite_math.h).
 // The GPU builds its blur levels at half and quarter resolution; this reference blurs at full
 // resolution with the same sigmas, so the two agree exactly without blur and closely with it
 // (tests/gl/composite_reference_test.cpp states the thresholds).
