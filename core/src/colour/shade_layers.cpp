@@ -27,14 +27,17 @@ SceneShading::SceneShading(const scene::Scene& s) {
   for (const auto& t : s.textures) textures_.emplace_back(t);
 }
 
-void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out) const {
+void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out,
+                         ShadeParts parts) const {
   const int W = vis.width, H = vis.height;
   const scene::Mesh& m = s.mesh;
   const style::Style& st = spec.style;
-  out.sharp.create(H, W, CV_8UC4);
-  out.emphasisTimesCoverage.create(H, W, CV_32F);
-  if (spec.aux) {
-    out.exactEmphasis.create(H, W, CV_32F);
+  const bool colour = hasPart(parts, ShadeParts::Colour), emphasis = hasPart(parts, ShadeParts::Emphasis);
+  const bool auxColour = spec.aux && colour, auxEmphasis = spec.aux && emphasis;
+  if (colour) out.sharp.create(H, W, CV_8UC4);
+  if (emphasis) out.emphasisTimesCoverage.create(H, W, CV_32F);
+  if (auxEmphasis) out.exactEmphasis.create(H, W, CV_32F);
+  if (auxColour) {
     out.positions.create(H, W, CV_32FC3);
     out.ids.create(H, W, CV_32S);
   }
@@ -54,25 +57,28 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
   const glm::vec3 d00 = fwd - right * tanX + up * tanY;  // the ray at pixel coordinates (0, 0)
   const bool flat = st.flatShading;
   const bool hasUvs = m.uvs.size() == m.positions.size();
-  const bool needPoint = !flat || spec.aux || textured_ || ff.model == focus::FocusModel::FocalPlane || ff.model == focus::FocusModel::Point3D;
+  // The pixel's world point: for smooth light, the aux positions and textures, and the focus models
+  // measured in the world.
+  const bool needPoint = (colour && (!flat || spec.aux || textured_)) ||
+                         (emphasis && (ff.model == focus::FocusModel::FocalPlane || ff.model == focus::FocusModel::Point3D));
   const std::size_t ncomp = spec.componentColours.size();
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y) {
-      auto* rgba = out.sharp.ptr<cv::Vec4b>(y);
-      float* eTc = out.emphasisTimesCoverage.ptr<float>(y);
-      float* exact = spec.aux ? out.exactEmphasis.ptr<float>(y) : nullptr;
-      auto* pos = spec.aux ? out.positions.ptr<cv::Vec3f>(y) : nullptr;
-      std::int32_t* ids = spec.aux ? out.ids.ptr<std::int32_t>(y) : nullptr;
+      auto* rgba = colour ? out.sharp.ptr<cv::Vec4b>(y) : nullptr;
+      float* eTc = emphasis ? out.emphasisTimesCoverage.ptr<float>(y) : nullptr;
+      float* exact = auxEmphasis ? out.exactEmphasis.ptr<float>(y) : nullptr;
+      auto* pos = auxColour ? out.positions.ptr<cv::Vec3f>(y) : nullptr;
+      std::int32_t* ids = auxColour ? out.ids.ptr<std::int32_t>(y) : nullptr;
       const std::uint32_t* tri = vis.triangle.data() + vis.at(0, y);
       const float cy = static_cast<float>(y) + spec.samplePosition.y;
       for (int x = 0; x < W; ++x) {
         if (tri[x] == 0) {
-          rgba[x] = cv::Vec4b(0, 0, 0, 0);
-          eTc[x] = 0.f;
-          if (spec.aux) {
-            exact[x] = nan;
+          if (colour) rgba[x] = cv::Vec4b(0, 0, 0, 0);
+          if (emphasis) eTc[x] = 0.f;
+          if (auxEmphasis) exact[x] = nan;
+          if (auxColour) {
             pos[x] = cv::Vec3f(0, 0, 0);
             ids[x] = 0;
           }
@@ -90,50 +96,54 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
           const float denom = glm::dot(d, n);
           return std::abs(denom) > 1e-12f ? cam.eye + d * (glm::dot(a - cam.eye, n) / denom) : fallback;
         };
-        // Barycentric weights of a point of the plane (GL's perspective-correct interpolation).
-        const float area = glm::dot(glm::cross(b - a, c - a), n);
-        auto weightsAt = [&](const glm::vec3& q) {
-          if (!(std::abs(area) > 0.f)) return glm::vec3(1.f / 3.f);
-          const float wa = glm::dot(glm::cross(b - q, c - q), n) / area, wb = glm::dot(glm::cross(c - q, a - q), n) / area;
-          return glm::vec3(wa, wb, 1.f - wa - wb);
-        };
         const glm::vec3 p = needPoint ? pointAt(cx, cy, c) : c;
-        const glm::vec3 base = comp < ncomp ? spec.componentColours[comp] : glm::vec3(0.8f);
-        float light;
-        if (flat) {
-          light = lightOf(L, n, c);  // the face lit once, at its provoking vertex
-        } else {
-          const glm::vec3 w = weightsAt(p);
-          const glm::vec3 ns = w.x * m.normals[i0] + w.y * m.normals[i1] + w.z * m.normals[i2];
-          const float len = glm::length(ns);
-          light = lightOf(L, len > 0.f ? ns / len : n, p);
-        }
-        glm::vec3 texel(1.f);
-        const int texture = comp < s.components.size() ? s.components[comp].textureIndex : -1;
-        if (texture >= 0 && static_cast<std::size_t>(texture) < textures_.size()) {
-          // uv at the pixel and one pixel right and down on the same plane: the derivatives GL
-          // takes across its 2x2 quads, for the level of detail.
-          const TexturePyramid& tex = textures_[static_cast<std::size_t>(texture)];
-          auto uvAt = [&](const glm::vec3& q) {
-            if (!hasUvs) return glm::vec2(0.f);
-            const glm::vec3 w = weightsAt(q);
-            return w.x * m.uvs[i0] + w.y * m.uvs[i1] + w.z * m.uvs[i2];
+        if (colour) {
+          // Barycentric weights of a point of the plane (GL's perspective-correct interpolation).
+          const float area = glm::dot(glm::cross(b - a, c - a), n);
+          auto weightsAt = [&](const glm::vec3& q) {
+            if (!(std::abs(area) > 0.f)) return glm::vec3(1.f / 3.f);
+            const float wa = glm::dot(glm::cross(b - q, c - q), n) / area, wb = glm::dot(glm::cross(c - q, a - q), n) / area;
+            return glm::vec3(wa, wb, 1.f - wa - wb);
           };
-          const glm::vec2 uv = uvAt(p);
-          const glm::vec2 size(static_cast<float>(tex.width()), static_cast<float>(tex.height()));
-          const glm::vec2 ddx = (uvAt(pointAt(cx + 1.f, cy, p)) - uv) * size, ddy = (uvAt(pointAt(cx, cy + 1.f, p)) - uv) * size;
-          const float rho = std::max(glm::length(ddx), glm::length(ddy));
-          texel = tex.sample(uv, rho > 0.f ? std::log2(rho) : 0.f);
+          const glm::vec3 base = comp < ncomp ? spec.componentColours[comp] : glm::vec3(0.8f);
+          float light;
+          if (flat) {
+            light = lightOf(L, n, c);  // the face lit once, at its provoking vertex
+          } else {
+            const glm::vec3 w = weightsAt(p);
+            const glm::vec3 ns = w.x * m.normals[i0] + w.y * m.normals[i1] + w.z * m.normals[i2];
+            const float len = glm::length(ns);
+            light = lightOf(L, len > 0.f ? ns / len : n, p);
+          }
+          glm::vec3 texel(1.f);
+          const int texture = comp < s.components.size() ? s.components[comp].textureIndex : -1;
+          if (texture >= 0 && static_cast<std::size_t>(texture) < textures_.size()) {
+            // uv at the pixel and one pixel right and down on the same plane: the derivatives GL
+            // takes across its 2x2 quads, for the level of detail.
+            const TexturePyramid& tex = textures_[static_cast<std::size_t>(texture)];
+            auto uvAt = [&](const glm::vec3& q) {
+              if (!hasUvs) return glm::vec2(0.f);
+              const glm::vec3 w = weightsAt(q);
+              return w.x * m.uvs[i0] + w.y * m.uvs[i1] + w.z * m.uvs[i2];
+            };
+            const glm::vec2 uv = uvAt(p);
+            const glm::vec2 size(static_cast<float>(tex.width()), static_cast<float>(tex.height()));
+            const glm::vec2 ddx = (uvAt(pointAt(cx + 1.f, cy, p)) - uv) * size, ddy = (uvAt(pointAt(cx, cy + 1.f, p)) - uv) * size;
+            const float rho = std::max(glm::length(ddx), glm::length(ddy));
+            texel = tex.sample(uv, rho > 0.f ? std::log2(rho) : 0.f);
+          }
+          const glm::vec3 lit = glm::clamp(base * light * texel, 0.f, 1.f);
+          rgba[x] = cv::Vec4b(static_cast<uchar>(lit.r * 255.f + 0.5f), static_cast<uchar>(lit.g * 255.f + 0.5f),
+                              static_cast<uchar>(lit.b * 255.f + 0.5f), 255);
+          if (auxColour) {
+            pos[x] = cv::Vec3f(p.x, p.y, p.z);
+            ids[x] = static_cast<std::int32_t>(comp) + 1;
+          }
         }
-        const glm::vec3 lit = glm::clamp(base * light * texel, 0.f, 1.f);
-        rgba[x] = cv::Vec4b(static_cast<uchar>(lit.r * 255.f + 0.5f), static_cast<uchar>(lit.g * 255.f + 0.5f),
-                            static_cast<uchar>(lit.b * 255.f + 0.5f), 255);
-        const float E = focus::emphasis(focus::focusValue(ff, p, glm::vec2(cx, cy), comp), ep);
-        eTc[x] = E;
-        if (spec.aux) {
-          exact[x] = E;
-          pos[x] = cv::Vec3f(p.x, p.y, p.z);
-          ids[x] = static_cast<std::int32_t>(comp) + 1;
+        if (emphasis) {
+          const float E = focus::emphasis(focus::focusValue(ff, p, glm::vec2(cx, cy), comp), ep);
+          eTc[x] = E;
+          if (auxEmphasis) exact[x] = E;
         }
       }
     }

@@ -41,12 +41,28 @@ struct ShadedLayers {
   cv::Mat ids;                    // aux, CV_32S: component + 1, 0 on the background
 };
 
+// The parts of ShadedLayers that SceneShading::shade computes. Colour: sharp (the lit colour and
+// coverage) and the aux positions and ids, which depend on the camera, the lighting and the
+// colours; Emphasis: emphasisTimesCoverage and the aux exactEmphasis, which depend on the focus
+// and the emphasis parameters too. A focus change with the camera fixed recomputes Emphasis
+// alone into the layers of the last full shade, from the same visibility buffer.
+enum class ShadeParts : unsigned { Colour = 1, Emphasis = 2, All = 3 };
+constexpr ShadeParts operator|(ShadeParts a, ShadeParts b) {
+  return static_cast<ShadeParts>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+}
+constexpr bool hasPart(ShadeParts set, ShadeParts part) {
+  return (static_cast<unsigned>(set) & static_cast<unsigned>(part)) != 0;
+}
+
 // What shading needs of a scene besides the scene itself, prepared once.
 class SceneShading {
  public:
   explicit SceneShading(const scene::Scene& s);
-  // vis must come from rasterising s's mesh with spec.camera at the image size of vis.
-  void shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out) const;
+  // vis must come from rasterising s's mesh with spec.camera at the image size of vis. Computes
+  // `parts` of out (allocating them for the size of vis) and leaves the others as they are: what
+  // a shade of the same vis and spec with ShadeParts::All would give, when they come from one.
+  void shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out,
+             ShadeParts parts = ShadeParts::All) const;
 
  private:
   std::vector<glm::vec3> faceNormal_;  // per triangle: unit normal (the vertex normal if degenerate)

@@ -1,0 +1,128 @@
+// The CPU shading of a visibility buffer (sf/colour/shade_layers.h) in parts: the emphasis alone
+// recomputed into the layers of another focus, or the colour alone, equals a full shade byte for
+// byte, and leaves the other parts as they were (what a live renderer relies on when only the
+// focus moves).
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "sf/colour/shade_layers.h"
+#include "sf/colour/triangle_raster.h"
+#include "sf/focus/focus.h"
+#include "sf/scene/camera.h"
+#include "sf/scene/primitives.h"
+
+using namespace sf;
+
+namespace {
+
+// Boxes on a ground grid; the ground carries a texture (so shading needs each pixel's world
+// point and uv for the colour).
+scene::Scene texturedBoxes() {
+  scene::Scene s;
+  scene::addGrid(s, {-1.f, 0.f, -1.5f}, {11.f, 0.f, 1.5f}, 4, 2, "ground");
+  for (int i = 0; i < 5; ++i) {
+    const float x = static_cast<float>(i) * 2.2f;
+    scene::addBox(s, {x, 0.f, -0.8f}, {x + 1.6f, 1.2f + 0.3f * static_cast<float>(i % 2), 0.8f},
+                  "box_" + std::string(1, static_cast<char>('a' + i)),
+                  glm::vec3(0.2f + 0.15f * static_cast<float>(i), 0.6f, 0.9f - 0.1f * static_cast<float>(i)));
+  }
+  scene::finalizeScene(s);
+  scene::Texture t;
+  t.width = t.height = 16;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 4; ++c)
+        t.rgba.push_back(static_cast<std::uint8_t>(c == 3 ? 255 : ((x / 4 + y / 4) % 2 ? 220 : 60) + 10 * c));
+  s.textures.push_back(t);
+  s.components[0].textureIndex = 0;
+  s.mesh.uvs.resize(s.mesh.positions.size());
+  for (std::size_t i = 0; i < s.mesh.positions.size(); ++i)
+    s.mesh.uvs[i] = glm::vec2(s.mesh.positions[i].x, s.mesh.positions[i].z) * 0.4f;
+  return s;
+}
+
+bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  for (int y = 0; y < a.rows; ++y)
+    if (std::memcmp(a.ptr(y), b.ptr(y), a.cols * a.elemSize()) != 0) return false;
+  return true;
+}
+
+void expectSameLayers(const colour::ShadedLayers& a, const colour::ShadedLayers& b, bool aux,
+                      const std::string& what) {
+  EXPECT_TRUE(sameBytes(a.sharp, b.sharp)) << what << ": sharp";
+  EXPECT_TRUE(sameBytes(a.emphasisTimesCoverage, b.emphasisTimesCoverage)) << what << ": E";
+  if (!aux) return;
+  EXPECT_TRUE(sameBytes(a.exactEmphasis, b.exactEmphasis)) << what << ": exact E";
+  EXPECT_TRUE(sameBytes(a.positions, b.positions)) << what << ": positions";
+  EXPECT_TRUE(sameBytes(a.ids, b.ids)) << what << ": ids";
+}
+
+colour::ShadedLayers copyOf(const colour::ShadedLayers& l) {
+  return {l.sharp.clone(), l.emphasisTimesCoverage.clone(), l.exactEmphasis.clone(),
+          l.positions.clone(), l.ids.clone()};
+}
+
+}  // namespace
+
+TEST(SceneShading, EmphasisAloneOrColourAloneEqualsAFullShade) {
+  const scene::Scene s = texturedBoxes();
+  const int W = 320, H = 180;
+  colour::ShadeSpec spec;
+  spec.camera = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
+  colour::TriangleRasteriser r;
+  colour::VisibilityBuffer vis;
+  r.draw(s.mesh, spec.camera.projection(static_cast<float>(W) / H) * spec.camera.view(), W, H, vis);
+  for (std::size_t i = 0; i < s.components.size(); ++i)
+    spec.componentColours.push_back(s.components[i].materialColour);
+  const colour::SceneShading shading(s);
+  // Two foci of each model (the second one where the first was not).
+  auto frame = [&](focus::FocusModel model, int which) {
+    focus::Focus f;
+    f.model = model;
+    f.point = which ? glm::vec3(8.f, 0.5f, 0.f) : glm::vec3(1.f, 0.5f, 0.f);
+    f.point2d = which ? glm::vec2(0.8f, 0.4f) : glm::vec2(0.2f, 0.6f);
+    f.segments.push_back({which ? "box_d" : "box_a", 1.f});
+    f.segmentDefault = which ? 0.2f : 0.5f;
+    auto ff = focus::makeFocusFrame(f, s, spec.camera, W, H);
+    EXPECT_TRUE(ff.ok());
+    return *ff;
+  };
+  for (focus::FocusModel model : {focus::FocusModel::Segmentation, focus::FocusModel::FocalPlane,
+                                  focus::FocusModel::Point2D, focus::FocusModel::Point3D})
+    for (bool flat : {true, false})
+      for (bool aux : {false, true}) {
+        const std::string what = std::string(focus::focusModelName(model)) +
+                                 (flat ? " flat" : " smooth") + (aux ? " aux" : "");
+        spec.style.flatShading = flat;
+        spec.aux = aux;
+        spec.focus = frame(model, 0);
+        colour::ShadedLayers before;
+        shading.shade(s, vis, spec, before);
+        spec.focus = frame(model, 1);
+        colour::ShadedLayers full;
+        shading.shade(s, vis, spec, full);
+        ASSERT_FALSE(sameBytes(before.emphasisTimesCoverage, full.emphasisTimesCoverage)) << what;
+        // The new focus's emphasis into the old focus's layers.
+        colour::ShadedLayers refocused = copyOf(before);
+        shading.shade(s, vis, spec, refocused, colour::ShadeParts::Emphasis);
+        expectSameLayers(refocused, full, aux, what + ", emphasis alone");
+        // The colour alone into layers of other colours: the emphasis stays as it was.
+        colour::ShadedLayers recoloured = copyOf(before);
+        recoloured.sharp.setTo(cv::Scalar::all(7));
+        if (aux) {
+          recoloured.positions.setTo(cv::Scalar::all(-1));
+          recoloured.ids.setTo(cv::Scalar::all(99));
+        }
+        shading.shade(s, vis, spec, recoloured, colour::ShadeParts::Colour);
+        EXPECT_TRUE(sameBytes(recoloured.sharp, full.sharp)) << what << ", colour alone";
+        EXPECT_TRUE(sameBytes(recoloured.emphasisTimesCoverage, before.emphasisTimesCoverage)) << what;
+        if (aux) {
+          EXPECT_TRUE(sameBytes(recoloured.positions, full.positions)) << what;
+          EXPECT_TRUE(sameBytes(recoloured.ids, full.ids)) << what;
+          EXPECT_TRUE(sameBytes(recoloured.exactEmphasis, before.exactEmphasis)) << what;
+        }
+      }
+}
