@@ -48,6 +48,8 @@ struct ColourComposite::Impl {
   // Pyramid targets, as the GL pass's: downsample and scratch per factor 2^i, one per level.
   cv::Mat downC[3], downE[3], scratchC[3], scratchE[3], levelC[kBlurLevels + 1],
       levelE[kBlurLevels + 1];
+  // downC, scratchC and levelC hold the colour levels of the last run's sharp image, this size.
+  bool colourLevels = false;
   // Frame geometry, for one size.
   int W = 0, H = 0;
   BlurLevelPlan plan;
@@ -64,7 +66,7 @@ struct ColourComposite::Impl {
 
   void prepareGeometry(int w, int h);
   const cv::Mat* paperFor(const style::Style& st, int w, int h);
-  void buildLevels(const cv::Mat& sharp, const cv::Mat& emphasis);
+  void buildLevels(const cv::Mat& sharp, const cv::Mat& emphasis, bool colour);
   void compositeBand(int y0, int y1, const cv::Mat& sharp, const cv::Mat& emphasis, bool blurs,
                      bool fxaa, const ShadeParams& P, const cv::Mat* paper, cv::Mat& out);
 };
@@ -73,6 +75,7 @@ void ColourComposite::Impl::prepareGeometry(int w, int h) {
   if (w == W && h == H) return;
   W = w;
   H = h;
+  colourLevels = false;
   plan = planBlurLevels(h);
   for (int k = 1; k <= kBlurLevels; ++k)
     kernels::prepareLevelSampler(sampler[k], plan.level[k], k == kBlurLevels, w, h);
@@ -104,8 +107,10 @@ const cv::Mat* ColourComposite::Impl::paperFor(const style::Style& st, int w, in
 }
 
 // GL's stage 2, pass for pass: the running source is downsampled and blurred into the targets of
-// the plan; each level reads the running source as it stands after its passes.
-void ColourComposite::Impl::buildLevels(const cv::Mat& sharp, const cv::Mat& emphasis) {
+// the plan; each level reads the running source as it stands after its passes. colour = false:
+// the emphasis passes alone (the colour targets hold the same sharp image's levels).
+void ColourComposite::Impl::buildLevels(const cv::Mat& sharp, const cv::Mat& emphasis,
+                                        bool colour) {
   auto log2i = [](int factor) { return factor == 4 ? 2 : factor == 2 ? 1 : 0; };
   const cv::Mat* srcC = &sharp;
   const cv::Mat* srcE = &emphasis;
@@ -114,15 +119,16 @@ void ColourComposite::Impl::buildLevels(const cv::Mat& sharp, const cv::Mat& emp
     const BlurLevel& L = plan.level[k];
     for (int d = 0; d < L.downsamples; ++d) {
       const int i = log2i(srcFactor * 2);
-      kernels::downsamplePass(*srcC, *srcE, downC[i], downE[i]);
+      kernels::downsamplePass(*srcC, *srcE, downC[i], downE[i], colour);
       srcC = &downC[i];
       srcE = &downE[i];
       srcFactor *= 2;
     }
     if (L.sigmaTexels > 0.f) {
       const int i = log2i(L.factor);
-      kernels::blurPass(*srcC, *srcE, L.sigmaTexels, true, scratchC[i], scratchE[i]);
-      kernels::blurPass(scratchC[i], scratchE[i], L.sigmaTexels, false, levelC[k], levelE[k]);
+      kernels::blurPass(*srcC, *srcE, L.sigmaTexels, true, scratchC[i], scratchE[i], colour);
+      kernels::blurPass(scratchC[i], scratchE[i], L.sigmaTexels, false, levelC[k], levelE[k],
+                        colour);
       srcC = &levelC[k];
       srcE = &levelE[k];
     }
@@ -225,9 +231,14 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
   const auto t0 = std::chrono::steady_clock::now();
   Impl& I = *impl_;
   const int W = sharp.cols, H = sharp.rows;
-  I.prepareGeometry(W, H);
+  if (!o.sameColour) I.colourLevels = false;  // levels of another sharp image
+  I.prepareGeometry(W, H);                    // (a new size drops them too)
   const bool blurs = styleBlurs(st.blur);
-  if (blurs) I.buildLevels(sharp, emphasis);
+  const bool keepColour = blurs && I.colourLevels;
+  if (blurs) {
+    I.buildLevels(sharp, emphasis, !keepColour);
+    I.colourLevels = true;
+  }
   const auto t1 = std::chrono::steady_clock::now();
 
   const cv::Mat* paper = I.paperFor(st, W, H);
@@ -253,6 +264,7 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
   timings_.levelsMs = msBetween(t0, t1);
   timings_.compositeMs = msBetween(t1, t2);
   timings_.totalMs = msBetween(t0, t2);
+  timings_.colourLevelsKept = keepColour;
 }
 
 namespace detail {

@@ -194,9 +194,9 @@ void blurRowH(const float* P, int w, int C, bool eightBit, const BlurKernel& ker
 }  // namespace
 
 void blurPass(const cv::Mat& c, const cv::Mat& e, float sigma, bool horizontal, cv::Mat& cOut,
-              cv::Mat& eOut) {
+              cv::Mat& eOut, bool colour) {
   const int w = c.cols, h = c.rows;
-  cOut.create(h, w, CV_8UC4);
+  if (colour) cOut.create(h, w, CV_8UC4);
   eOut.create(h, w, CV_8UC2);
   const BlurKernel kern = blurKernel(sigma);
   const float invSum = 1.f / kern.wsum;
@@ -210,10 +210,12 @@ void blurPass(const cv::Mat& c, const cv::Mat& e, float sigma, bool horizontal, 
       float* A = grow(rb.a, sz(w + 2 * pad) * 4);
       float* V = grow(rb.v, sz(w) * 4);
       for (int y = r.begin(); y < r.end(); ++y) {
-        loadColourRow(c, y, A + pad * 4);
-        padRow(A, w, 4, pad);
-        blurRowH(A + pad * 4, w, 4, true, kern, hp, V);
-        storeScaled(V, w * 4, invSum, cOut.ptr<u8>(y));
+        if (colour) {
+          loadColourRow(c, y, A + pad * 4);
+          padRow(A, w, 4, pad);
+          blurRowH(A + pad * 4, w, 4, true, kern, hp, V);
+          storeScaled(V, w * 4, invSum, cOut.ptr<u8>(y));
+        }
         loadEmphasisRow(c, e, y, A + pad * 2);
         padRow(A, w, 2, pad);
         blurRowH(A + pad * 2, w, 2, !floatE, kern, hp, V);
@@ -232,7 +234,7 @@ void blurPass(const cv::Mat& c, const cv::Mat& e, float sigma, bool horizontal, 
     float* V = grow(rb.v, sz(w) * 4);
     for (int y = r.begin(); y < r.end(); ++y) {
       const AxisFetch* f = rows.data() + sz(y) * S;
-      for (int pass = 0; pass < 2; ++pass) {  // colour, emphasis
+      for (int pass = colour ? 0 : 1; pass < 2; ++pass) {  // colour, emphasis
         const bool eightBit = pass == 0 || !floatE;
         const int n = pass == 0 ? w * 4 : w * 2;
         for (std::size_t s = 0; s < S; ++s) {

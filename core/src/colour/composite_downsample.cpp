@@ -85,10 +85,11 @@ SF_SIMD_CLONES void downsampleFloatBox(const float* __restrict A, const float* _
 
 }  // namespace
 
-void downsamplePass(const cv::Mat& c, const cv::Mat& e, cv::Mat& cOut, cv::Mat& eOut) {
+void downsamplePass(const cv::Mat& c, const cv::Mat& e, cv::Mat& cOut, cv::Mat& eOut,
+                    bool colour) {
   const int sw = c.cols, sh = c.rows;
   const int dw = std::max(1, (sw + 1) / 2), dh = std::max(1, (sh + 1) / 2);
-  cOut.create(dh, dw, CV_8UC4);
+  if (colour) cOut.create(dh, dw, CV_8UC4);
   eOut.create(dh, dw, CV_8UC2);
   std::vector<Fixed8Tap> tx(sz(dw));
   std::vector<FloatTap> txf(sz(dw));
@@ -106,7 +107,8 @@ void downsamplePass(const cv::Mat& c, const cv::Mat& e, cv::Mat& cOut, cv::Mat& 
     for (int y = r.begin(); y < r.end(); ++y) {
       const Fixed8Tap ty = fixed8TapMirrored(y, dh, sh);
       const bool box = boxX && ty.f == 128 && ty.i0 == ty.i1 + 1;
-      downsampleRowU8<4>(c.ptr<u8>(ty.i0), c.ptr<u8>(ty.i1), dw, tx, ty.f, box, cOut.ptr<u8>(y));
+      if (colour)
+        downsampleRowU8<4>(c.ptr<u8>(ty.i0), c.ptr<u8>(ty.i1), dw, tx, ty.f, box, cOut.ptr<u8>(y));
       if (!floatE) {
         downsampleRowU8<2>(e.ptr<u8>(ty.i0), e.ptr<u8>(ty.i1), dw, tx, ty.f, box, eOut.ptr<u8>(y));
         continue;

@@ -147,13 +147,18 @@ inline tbb::enumerable_thread_specific<RowBuffers>& rowBuffers() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The pyramid's passes: colour c (CV_8UC4) and emphasis e (CV_8UC2, CV_32FC2, or CV_32F with
+// coverage from c's alpha) into cOut (CV_8UC4) and eOut (CV_8UC2). colour = false: the emphasis
+// alone (cOut is left as it is; c is read for its alpha when e is CV_32F).
+
 // composite_downsample.cpp: downsample.frag, a bilinear fetch at each coarse texel's centre (a
 // 2x2 box for even sizes); size ceil(w / 2) x ceil(h / 2).
-void downsamplePass(const cv::Mat& c, const cv::Mat& e, cv::Mat& cOut, cv::Mat& eOut);
+void downsamplePass(const cv::Mat& c, const cv::Mat& e, cv::Mat& cOut, cv::Mat& eOut,
+                    bool colour = true);
 
 // composite_blur.cpp: blur.frag, one direction of the separable Gaussian (sigma in texels).
 void blurPass(const cv::Mat& c, const cv::Mat& e, float sigma, bool horizontal, cv::Mat& cOut,
-              cv::Mat& eOut);
+              cv::Mat& eOut, bool colour = true);
 
 // ---------------------------------------------------------------------------------------------
 // composite_levels.cpp: how the composite reads the blur levels.

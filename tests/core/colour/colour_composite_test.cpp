@@ -1,6 +1,7 @@
 // The CPU blur pyramid + composite (sf/colour/colour_composite.h) without GL: its level plan
-// is GL's, flat images stay flat, odd sizes work (the agreement with the GL passes is
-// tests/gl/cpu_composite_test.cpp; its speed is sf_bench's colour_composite_720p).
+// is GL's, flat images stay flat, odd sizes work, a refocused run that keeps the colour levels
+// equals a full one (the agreement with the GL passes is tests/gl/cpu_composite_test.cpp; its
+// speed is sf_bench's colour_composite_720p).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -213,4 +214,72 @@ TEST(ColourComposite, EmphasisWithCoverageChannelEqualsCoverageFromAlpha) {
   colour::ColourComposite cc;
   cv::Mat a = cc.run(sharp, ec, st), b = cc.run(sharp, e2, st);
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST(ColourComposite, SameColourKeepsTheColourLevelsAndGivesAFullRunsOutput) {
+  // A focus change: one sharp image, the emphasis of another focus (E falls off from focusX).
+  auto refocus = [](const cv::Mat& sharp, float focusX, bool coverageChannel) {
+    cv::Mat ec(sharp.size(), CV_32F), cov(sharp.size(), CV_32F);
+    for (int y = 0; y < sharp.rows; ++y)
+      for (int x = 0; x < sharp.cols; ++x) {
+        const float a = sharp.at<cv::Vec4b>(y, x)[3] / 255.f;
+        const float u = static_cast<float>(x) / static_cast<float>(sharp.cols);
+        ec.at<float>(y, x) = std::clamp(1.f - 2.f * std::abs(u - focusX), 0.f, 1.f) * a;
+        cov.at<float>(y, x) = a;
+      }
+    if (!coverageChannel) return ec;
+    cv::Mat ch[2] = {ec, cov}, e2;
+    cv::merge(ch, 2, e2);
+    return e2;
+  };
+  auto layers = [](int W, int H, bool flipped) {
+    cv::Mat sharp, ec;
+    syntheticLayers(W, H, sharp, ec);
+    if (flipped) cv::flip(sharp, sharp, 1);
+    return sharp;
+  };
+  struct Step {
+    int W, H;
+    bool flipped;  // another sharp image
+    float focusX;
+    bool blur, fxaa, sameColour;
+    bool kept;  // the colour levels are expected to be kept
+  };
+  const Step steps[] = {
+      {1280, 720, false, 0.2f, true, true, true, false},   // the first run: nothing to keep
+      {1280, 720, false, 0.5f, true, true, true, true},    // refocused
+      {1280, 720, false, 0.8f, true, false, true, true},   // without FXAA
+      {640, 360, false, 0.1f, true, true, true, false},    // a new size
+      {640, 360, false, 0.3f, true, true, true, true},
+      {640, 360, false, 0.9f, false, true, true, false},   // no blur: no levels
+      {640, 360, false, 0.4f, true, true, true, true},     // the same colour since the levels
+      {640, 360, true, 0.4f, false, true, false, false},   // another image, without blur
+      {640, 360, true, 0.6f, true, false, true, false},    // the levels are the first image's
+      {640, 360, true, 0.7f, true, false, true, true},
+      {1280, 720, false, 0.5f, true, true, true, false},   // the 720p levels were replaced
+      {1283, 723, false, 0.3f, true, false, false, false}, // odd sizes: no 2x2 boxes
+      {1283, 723, false, 0.6f, true, true, true, true},
+      {360, 180, true, 0.2f, true, true, false, false},    // every level at full resolution
+      {360, 180, true, 0.7f, true, true, true, true},
+  };
+  colour::ColourComposite live;
+  int i = 0;
+  for (const Step& s : steps) {
+    const cv::Mat sharp = layers(s.W, s.H, s.flipped);
+    const cv::Mat emphasis = refocus(sharp, s.focusX, i % 2 == 1);
+    style::Style st;
+    st.paperTexture = i % 3 == 0 ? "none" : "cold-press";
+    st.blur = s.blur ? Transfer(0.f, 1.f, 8.f, 0.f) : Transfer(0, 1, 0, 0);
+    st.desaturation = Transfer(0.f, 1.f, 0.6f, 0.f);
+    colour::CompositeOptions o;
+    o.fxaa = s.fxaa;
+    o.sameColour = s.sameColour;
+    cv::Mat out;
+    live.run(sharp, emphasis, st, o, out);
+    EXPECT_EQ(live.timings().colourLevelsKept, s.kept) << "step " << i;
+    o.sameColour = false;
+    const cv::Mat full = colour::ColourComposite().run(sharp, emphasis, st, o);
+    EXPECT_EQ(cv::norm(out, full, cv::NORM_INF), 0.0) << "step " << i;
+    ++i;
+  }
 }

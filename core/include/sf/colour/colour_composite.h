@@ -34,12 +34,19 @@ namespace sf::colour {
 
 struct CompositeOptions {
   bool fxaa = true;  // FXAA on the sharp level (the GL pass does it when msaa == 1)
+  // The caller promises that `sharp` equals the last run()'s (a focus change with the camera
+  // fixed changes the emphasis alone): the colour levels of the blur pyramid are kept and only its
+  // emphasis levels and the composite are computed. The output is the full run's, byte for byte.
+  // Without colour levels of this size from before (the first run, a change of size, a run
+  // without blur since a run that did not promise it), the run is a full one.
+  bool sameColour = false;
 };
 
 struct CompositeTimings {
   double levelsMs = 0;     // the blur pyramid (GL's stage 2)
   double compositeMs = 0;  // the composite, paper included (GL's stage 3)
   double totalMs = 0;
+  bool colourLevelsKept = false;  // the pyramid's colour levels were the last run's
 };
 
 // Reusable: keeps its level buffers, per-size tables, row scratch and the paper texture (and its
