@@ -6,6 +6,8 @@
 #include "bench_support.h"
 #include "sf/base/paths.h"
 #include "sf/colour/colour_composite.h"
+#include "sf/colour/shade_layers.h"
+#include "sf/colour/triangle_raster.h"
 #include "sf/focus/focus.h"
 #include "sf/gl/colour_renderer.h"
 #include "sf/gl/context.h"
@@ -123,4 +125,101 @@ SF_BENCH("colour_composite") {
   cv::Mat out;
   double ms = bench::medianMs([&] { cc.run(sharp, ec, st, {}, out); }, 7, 2);
   r.report("colour_composite_720p", ms, "ms", "CPU blur pyramid + composite (blur, FXAA, paper), synthetic layers");
+}
+
+// A focus change with the camera fixed, as a live renderer meets it: the CPU colour pass's
+// shading and composite for the city at 1280x720 in full, and what depends on the emphasis alone
+// (ShadeParts::Emphasis into the last layers; CompositeOptions::sameColour keeps the pyramid's
+// colour levels). The visibility buffer is the camera's, drawn once. Watercolor: blur, FXAA,
+// paper. Each run moves the focus between two places.
+SF_BENCH("city_refocus") {
+  auto path = bench::sharedAsset("models/architecture/0ad_napata_city_247k.obj");
+  if (path.empty()) {
+    r.skip("city_refocus.*", "../shared/assets absent");
+    return;
+  }
+  std::filesystem::path cache = std::filesystem::temp_directory_path() / "stylefocus-bench-cache";
+  ::setenv("STYLEFOCUS_CACHE", cache.c_str(), 1);
+  auto s = scene::loadModel(path);
+  if (!s.ok()) {
+    r.skip("city_refocus.*", s.error().message);
+    return;
+  }
+  const int W = 1280, H = 720;
+  const float aspect = static_cast<float>(W) / H;
+  colour::ShadeSpec spec;
+  spec.camera = scene::frameBounds(s->bounds, aspect);
+  auto st = style::resolveStyle("watercolor");
+  spec.style = st.ok() ? *st : style::Style{};
+  spec.componentColours = style::componentColours(*s, spec.style, {});
+  colour::TriangleRasteriser raster;
+  colour::VisibilityBuffer vis;
+  const glm::mat4 viewProj = spec.camera.projection(aspect) * spec.camera.view();
+  const double rasterMs = bench::medianMs([&] { raster.draw(s->mesh, viewProj, W, H, vis); }, 5, 1);
+  r.report("city_refocus.raster", rasterMs, "ms", "CPU triangles -> visibility buffer (the camera's; kept on a refocus)");
+  const colour::SceneShading shading(*s);
+  // Two foci of a model, taken in turn.
+  auto foci = [&](focus::FocusModel model) {
+    std::vector<focus::FocusFrame> v;
+    for (int i = 0; i < 2; ++i) {
+      focus::Focus f;
+      f.model = model;
+      f.point2d = {i ? 0.7f : 0.3f, 0.5f};
+      f.point = glm::mix(s->bounds.lo, s->bounds.hi, i ? 0.7f : 0.3f);
+      v.push_back(*focus::makeFocusFrame(f, *s, spec.camera, W, H));
+    }
+    return v;
+  };
+  colour::ShadedLayers layers;
+  int turn = 0;
+  auto shadeMs = [&](const std::vector<focus::FocusFrame>& f, colour::ShadeParts parts) {
+    shading.shade(*s, vis, spec, layers);
+    return bench::medianMs([&] {
+      spec.focus = f[static_cast<std::size_t>(++turn % 2)];
+      shading.shade(*s, vis, spec, layers, parts);
+    }, 9, 2);
+  };
+  const auto f2d = foci(focus::FocusModel::Point2D), f3d = foci(focus::FocusModel::Point3D);
+  const double shade2d = shadeMs(f2d, colour::ShadeParts::All);
+  const double shade2dE = shadeMs(f2d, colour::ShadeParts::Emphasis);
+  const double shade3d = shadeMs(f3d, colour::ShadeParts::All);
+  const double shade3dE = shadeMs(f3d, colour::ShadeParts::Emphasis);
+  r.report("city_refocus.shade", shade2d, "ms", "CPU shading, colour and E (2D focus)");
+  r.report("city_refocus.shade_emphasis", shade2dE, "ms", "the same, E alone (ShadeParts::Emphasis)");
+  r.report("city_refocus.shade_3d", shade3d, "ms", "CPU shading, colour and E (3D focus)");
+  r.report("city_refocus.shade_emphasis_3d", shade3dE, "ms", "the same, E alone");
+  // The composite of one sharp image under the two foci's emphasis.
+  cv::Mat emphasis[2];
+  for (int i = 0; i < 2; ++i) {
+    spec.focus = f2d[static_cast<std::size_t>(i)];
+    shading.shade(*s, vis, spec, layers);
+    emphasis[i] = layers.emphasisTimesCoverage.clone();
+  }
+  colour::ColourComposite cc;
+  cv::Mat out;
+  bool kept = true;
+  std::vector<double> levels;
+  auto compositeMs = [&](bool sameColour) {
+    colour::CompositeOptions o;
+    o.sameColour = sameColour;
+    cc.run(layers.sharp, emphasis[0], spec.style, {}, out);
+    levels.clear();
+    const double ms = bench::medianMs([&] {
+      cc.run(layers.sharp, emphasis[++turn % 2], spec.style, o, out);
+      kept = kept && cc.timings().colourLevelsKept == sameColour;
+      levels.push_back(cc.timings().levelsMs);
+    }, 9, 2);
+    std::sort(levels.begin(), levels.end());
+    return ms;
+  };
+  const double composite = compositeMs(false), compositeLevels = levels[levels.size() / 2];
+  const double compositeSame = compositeMs(true), compositeSameLevels = levels[levels.size() / 2];
+  r.report("city_refocus.composite", composite, "ms", "CPU blur pyramid + composite");
+  r.report("city_refocus.composite_same_colour", compositeSame, "ms",
+           kept ? "the same, the colour levels kept (CompositeOptions::sameColour)"
+                : "the same with sameColour (colour levels NOT kept: no blur?)");
+  r.report("city_refocus.pyramid", compositeLevels, "ms", "of the composite: the blur pyramid");
+  r.report("city_refocus.pyramid_same_colour", compositeSameLevels, "ms", "of it: the emphasis levels alone");
+  r.report("city_refocus.frame", shade2d + composite, "ms", "shade + composite, 2D focus (raster aside)");
+  r.report("city_refocus.frame_refocus", shade2dE + compositeSame, "ms", "E-only shade + composite keeping the colour levels");
 }
