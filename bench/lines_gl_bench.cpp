@@ -39,7 +39,7 @@ Medians measureFrames(frame::Renderer& r, const frame::FrameSpec& spec, int runs
     const double v[13] = {f->milliseconds, f->linesMs, f->colourMs, l.silhouetteMs, l.sampleMs, l.itemMs, l.itemTestMs,
                           l.priorityMs, l.densityMs, l.strokeMs, f->compositeMs, l.itemCullMs, l.itemLinesMs};
     for (int i = 0; i < 13; ++i) t[i].push_back(v[i]);
-    m.samples = l.samples.size();
+    m.samples = l.samples().size();
     m.visible = static_cast<std::size_t>(std::count(l.visible.begin(), l.visible.end(), 1));
     m.segments = l.prioritySegments;
     m.runs = l.runs.size();

@@ -194,7 +194,7 @@ int runRender(const RenderArgs& a) {
     std::fprintf(stderr, "load %.0f ms, frame %.0f ms (colour pass %.1f ms", loadMs, frameMs, frame->colourMs);
     if (frame->drewLines)
       std::fprintf(stderr, ", lines %.1f ms: %zu + %zu paths, %zu samples, %zu strokes", frame->linesMs,
-                   frame->lines.staticPaths, frame->lines.silhouettePaths, frame->lines.samples.size(),
+                   frame->lines.staticPaths, frame->lines.silhouettePaths, frame->lines.samples().size(),
                    frame->lines.runs.size());
     std::fprintf(stderr, ")");
     std::fprintf(stderr, "\n");

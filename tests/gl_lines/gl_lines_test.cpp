@@ -122,7 +122,7 @@ frame::LineResult linesOf(frame::Renderer& r, const frame::FrameSpec& spec) {
 
 double visibleFraction(const frame::LineResult& r, std::uint32_t id) {
   std::size_t n = 0, v = 0;
-  for (std::uint32_t i = r.samples.begin(id); i < r.samples.end(id); ++i, ++n) v += r.visible[i];
+  for (std::uint32_t i = r.samples().begin(id); i < r.samples().end(id); ++i, ++n) v += r.visible[i];
   return n ? static_cast<double>(v) / static_cast<double>(n) : 0.0;
 }
 
@@ -149,8 +149,8 @@ TEST_P(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
   EXPECT_EQ(visibleFraction(r, 3), 1.0);
   EXPECT_GE(visibleFraction(r, 4), 0.97) << "a line on its own face must survive the depth offset";
   // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
-  for (std::uint32_t i = r.samples.begin(2); i < r.samples.end(2); ++i) {
-    const float x = r.samples.pixel[i].x;
+  for (std::uint32_t i = r.samples().begin(2); i < r.samples().end(2); ++i) {
+    const float x = r.samples().pixel[i].x;
     if (x < 198.f) {
       EXPECT_TRUE(r.visible[i]) << x;
     } else if (x > 202.f) {
@@ -186,7 +186,7 @@ TEST_P(GlLines, BoxCreasesBehindTheBoxAreHidden) {
 TEST_P(GlLines, ModelWithoutLinesRendersNothing) {
   scene::Scene s = slab();
   const frame::LineResult r = linesOf(lr(s, lines::FeatureLines{}), specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
-  EXPECT_EQ(r.samples.size(), 0u);
+  EXPECT_EQ(r.samples().size(), 0u);
   ASSERT_EQ(r.coverage.size(), cv::Size(W, H));
   EXPECT_EQ(cv::countNonZero(r.coverage), 0);
 }
@@ -274,8 +274,8 @@ TEST_P(GlLines, LongerPathsSurviveWhereShorterOnesAreThinned) {
   double vLong = 0, vShort = 0;
   std::size_t nLong = 0, nShort = 0;
   for (std::uint32_t id = 2; id < 60; ++id) {  // skip the outermost lines
-    for (std::uint32_t i = r.samples.begin(id); i < r.samples.end(id); ++i) {
-      if (r.samples.pixel[i].y < 60 || r.samples.pixel[i].y > 240) continue;
+    for (std::uint32_t i = r.samples().begin(id); i < r.samples().end(id); ++i) {
+      if (r.samples().pixel[i].y < 60 || r.samples().pixel[i].y > 240) continue;
       ((id - 1) % 2 == 0 ? vLong : vShort) += r.v[i];
       ++((id - 1) % 2 == 0 ? nLong : nShort);
     }
@@ -324,8 +324,8 @@ Measures measure(const frame::LineResult& r, std::uint32_t isolatedId) {
   m.overshootPx = reach - kIsoX1;
   double sv = 0;
   std::size_t nv = 0;
-  for (std::uint32_t i = 0; i < r.samples.size(); ++i) {
-    if (r.samples.pathId[i] == isolatedId) continue;
+  for (std::uint32_t i = 0; i < r.samples().size(); ++i) {
+    if (r.samples().pathId[i] == isolatedId) continue;
     sv += r.v[i];
     nv += r.visible[i];
   }
@@ -410,7 +410,7 @@ struct PriorityReference {
 };
 PriorityReference priorityReference(const frame::LineResult& r, const frame::FrameSpec& spec) {
   const style::Style& st = spec.style;
-  const lines::ScreenSamples& smp = r.samples;
+  const lines::ScreenSamples& smp = r.samples();
   PriorityReference ref;
   lines::ItemBufferOptions io;
   io.neighbourhoodRadius = 1;

@@ -1,5 +1,6 @@
 // The parts of sf/frame/backend.h that are the same on every backend.
 #include "sf/frame/backend.h"
+#include "sf/frame/frame_spec.h"
 
 namespace sf::frame {
 
@@ -11,6 +12,11 @@ bool View::operator==(const View& o) const {
   const scene::Camera &a = camera, &b = o.camera;
   return width == o.width && height == o.height && samples == o.samples && a.eye == b.eye && a.target == b.target &&
          a.up == b.up && a.fovYDeg == b.fovYDeg && a.nearPlane == b.nearPlane && a.farPlane == b.farPlane;
+}
+
+const lines::ScreenSamples& LineResult::samples() const {
+  static const lines::ScreenSamples none;
+  return samplesShared ? *samplesShared : none;
 }
 
 lines::IdImageView IdBuffer::view() const {

@@ -74,52 +74,63 @@ class CpuBackend final : public Backend {
     if (!haveVisibility_) return Error{"render: shading before the visibility pass"};
     colour::ShadeSpec ss{view_.camera, *in.focus, *in.style,
                          std::vector<glm::vec3>(in.componentColours.begin(), in.componentColours.end()), false};
-    if (parts & kShadeColour) ++counts_.colourShades;
-    if (parts & kShadeEmphasis) ++counts_.emphasisShades;
+    const bool colourToo = parts & kShadeColour, emphasisToo = parts & kShadeEmphasis;
+    const colour::ShadeParts what = colourToo && emphasisToo ? colour::ShadeParts::All
+                                    : colourToo              ? colour::ShadeParts::Colour
+                                                             : colour::ShadeParts::Emphasis;
+    if (colourToo) ++counts_.colourShades;
+    if (emphasisToo) ++counts_.emphasisShades;
     const auto& pattern = samplePattern(view_.samples);
     const int W = view_.width, H = view_.height;
     if (pattern.empty()) {
-      shading_->shade(*scene_, centre_, ss, centreLayers_);
+      shading_->shade(*scene_, centre_, ss, centreLayers_, what);
       sharp_ = centreLayers_.sharp;
       emphasis_ = centreLayers_.emphasisTimesCoverage;
       return okStatus();
     }
     // One pass per sample position (the view rays through it), the premultiplied layers averaged:
-    // what GL's multisample resolve does, shaded per sample.
-    cv::Mat sumColour(H, W, CV_32SC4, cv::Scalar::all(0)), sumE(H, W, CV_32FC2, cv::Scalar::all(0));
+    // what GL's multisample resolve does, shaded per sample. Only the parts asked for.
+    cv::Mat sumColour, sumE;
+    if (colourToo) sumColour = cv::Mat(H, W, CV_32SC4, cv::Scalar::all(0));
+    if (emphasisToo) sumE = cv::Mat(H, W, CV_32FC2, cv::Scalar::all(0));
     for (std::size_t k = 0; k < pattern.size(); ++k) {
       ss.samplePosition = pattern[k];
-      shading_->shade(*scene_, sampleVis_[k], ss, sampleLayers_[k]);
+      shading_->shade(*scene_, sampleVis_[k], ss, sampleLayers_[k], what);
       const colour::ShadedLayers& L = sampleLayers_[k];
       tbb::parallel_for(0, H, [&](int y) {
         const cv::Vec4b* c = L.sharp.ptr<cv::Vec4b>(y);
-        const float* e = L.emphasisTimesCoverage.ptr<float>(y);
-        cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
-        cv::Vec2f* se = sumE.ptr<cv::Vec2f>(y);
-        for (int x = 0; x < W; ++x) {
-          sc[x] += cv::Vec4i(c[x][0], c[x][1], c[x][2], c[x][3]);
-          se[x] += cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
+        if (colourToo) {
+          cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
+          for (int x = 0; x < W; ++x) sc[x] += cv::Vec4i(c[x][0], c[x][1], c[x][2], c[x][3]);
+        }
+        if (emphasisToo) {
+          const float* e = L.emphasisTimesCoverage.ptr<float>(y);
+          cv::Vec2f* se = sumE.ptr<cv::Vec2f>(y);
+          for (int x = 0; x < W; ++x) se[x] += cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
         }
       });
     }
     const int n = static_cast<int>(pattern.size());
-    sharp_.create(H, W, CV_8UC4);
-    emphasis_ = sumE * (1.0 / n);
-    tbb::parallel_for(0, H, [&](int y) {
-      const cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
-      cv::Vec4b* d = sharp_.ptr<cv::Vec4b>(y);
-      for (int x = 0; x < W; ++x)
-        for (int c = 0; c < 4; ++c) d[x][c] = static_cast<uchar>((sc[x][c] + n / 2) / n);
-    });
+    if (emphasisToo) emphasis_ = sumE * (1.0 / n);
+    if (colourToo) {
+      sharp_.create(H, W, CV_8UC4);
+      tbb::parallel_for(0, H, [&](int y) {
+        const cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
+        cv::Vec4b* d = sharp_.ptr<cv::Vec4b>(y);
+        for (int x = 0; x < W; ++x)
+          for (int c = 0; c < 4; ++c) d[x][c] = static_cast<uchar>((sc[x][c] + n / 2) / n);
+      });
+    }
     return okStatus();
   }
 
-  Status composite(const style::Style& st, bool fxaa, bool /*colourUnchanged*/, cv::Mat& bgr) override {
+  Status composite(const style::Style& st, bool fxaa, bool colourUnchanged, cv::Mat& bgr) override {
     if (sharp_.empty()) return Error{"render: composite before shading"};
     colour::CompositeOptions co;
     co.fxaa = fxaa && view_.samples <= 1;
+    co.sameColour = colourUnchanged;  // the pyramid's colour levels are kept
     composite_.run(sharp_, emphasis_, st, co, bgr);
-    ++counts_.colourLevelBuilds;
+    if (!composite_.timings().colourLevelsKept) ++counts_.colourLevelBuilds;
     ++counts_.composites;
     return okStatus();
   }

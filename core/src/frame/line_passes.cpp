@@ -102,15 +102,16 @@ void sampleView(const lines::FeatureLines& fl, const ActivePaths& active, const 
   lines::SampleOptions so;
   so.spacingPx = std::max(0.5f, st.sampleSpacingPx) * scale;
   so.marginPx = 8.f * scale;
-  out.samples = lines::sampleScreenPaths(active.paths, v.camera, v.width, v.height, so, 1);
+  lines::ScreenSamples s = lines::sampleScreenPaths(active.paths, v.camera, v.width, v.height, so, 1);
   if (out.silhouettes.paths.pathCount() > 0)
-    lines::appendSamples(out.samples, lines::sampleScreenPaths(out.silhouettes.paths, v.camera, v.width, v.height, so,
-                                                               out.staticPaths + 1));
+    lines::appendSamples(s, lines::sampleScreenPaths(out.silhouettes.paths, v.camera, v.width, v.height, so,
+                                                     out.staticPaths + 1));
+  out.samples = std::make_shared<const lines::ScreenSamples>(std::move(s));
   out.sampleMs = msSince(t);
 }
 
 void testVisibility(Backend& b, const View& v, bool keepBuffer, LineView& lv) {
-  const lines::ScreenSamples& smp = lv.samples;
+  const lines::ScreenSamples& smp = *lv.samples;
   auto t = Clock::now();
   // Cull before drawing lines. A sample none of whose 3x3 neighbourhood lies behind it in the
   // polygons' depth (with the lines' own bias as tolerance) is hidden; a segment between two
@@ -275,7 +276,7 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
                LineHistory* history, LineResult& out) {
   const style::Style& st = spec.style;
   const float scale = pixelScale(spec.height);
-  const lines::ScreenSamples& smp = out.samples;
+  const lines::ScreenSamples& smp = out.samples();
   const std::size_t N = smp.size();
   const std::uint32_t Ns = lv.staticPaths;
   const lines::SilhouetteLines& sil = lv.silhouettes;

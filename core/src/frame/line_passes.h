@@ -28,7 +28,7 @@ void selectPaths(const lines::LinePaths& all, std::uint8_t mask, ActivePaths& ou
 // item buffer's verdict on them.
 struct LineView {
   lines::SilhouetteLines silhouettes;
-  lines::ScreenSamples samples;  // static paths (ids 1..staticPaths), then silhouettes
+  std::shared_ptr<const lines::ScreenSamples> samples;  // static paths (ids 1..staticPaths), then silhouettes
   std::uint32_t staticPaths = 0;
   std::vector<std::uint8_t> visible;  // item-buffer test
   std::size_t itemPaths = 0, itemSegments = 0, itemCandidates = 0;

@@ -197,7 +197,7 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
     }
     const detail::LineView& lv = c.lineView;
     const auto tl = Clock::now();
-    L.samples = lv.samples;
+    L.samplesShared = lv.samples;
     L.staticPaths = lv.staticPaths;
     L.silhouettePaths = lv.silhouettes.paths.pathCount();
     L.visible = lv.visible;

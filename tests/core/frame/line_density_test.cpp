@@ -94,15 +94,15 @@ LinePaths field(float spacing, float x0 = 0.5f, float x1 = static_cast<float>(kW
 // Sum of v over the samples in [x0, x1): drawn line pixels (opacity-weighted) per strip.
 double densityIn(const frame::LineResult& fr, float x0, float x1) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < fr.samples.size(); ++i)
-    if (fr.samples.pixel[i].x >= x0 && fr.samples.pixel[i].x < x1) sum += fr.v[i];
+  for (std::size_t i = 0; i < fr.samples().size(); ++i)
+    if (fr.samples().pixel[i].x >= x0 && fr.samples().pixel[i].x < x1) sum += fr.v[i];
   return sum;
 }
 
 // Every sample passed the item buffer: the slab hides none.
 void expectAllVisible(const frame::LineResult& fr) {
-  ASSERT_GT(fr.samples.size(), 0u);
-  EXPECT_EQ(static_cast<std::size_t>(std::count(fr.visible.begin(), fr.visible.end(), 1)), fr.samples.size());
+  ASSERT_GT(fr.samples().size(), 0u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(fr.visible.begin(), fr.visible.end(), 1)), fr.samples().size());
 }
 
 // The strip of 100 px at the focus's side holds at least twice the ink of the far one.
@@ -133,7 +133,7 @@ TEST(PriorityBuffer, PathsAreDrawnLowestPriorityFirst) {
   EXPECT_EQ(fr.drawOrder, expected);
   // Where two paths' swaths overlap the higher priority prevails: the last drawn keeps v = 1.
   const std::uint32_t top = expected.back();
-  for (std::uint32_t i = fr.samples.begin(top + 1); i < fr.samples.end(top + 1); ++i) EXPECT_EQ(fr.v[i], 1.f) << i;
+  for (std::uint32_t i = fr.samples().begin(top + 1); i < fr.samples().end(top + 1); ++i) EXPECT_EQ(fr.v[i], 1.f) << i;
 }
 
 TEST(PriorityBuffer, UniformWidthShowsNoDensityDifference) {
@@ -148,13 +148,13 @@ TEST(PriorityBuffer, FullyVisibleIsolatedLineHasVOne) {
   Frames f(field(20.f));  // far apart: no line overwrites another, even at 9 px
   const frame::LineResult constant = f.render(constantWidth(5.f));
   expectAllVisible(constant);
-  for (std::size_t i = 0; i < constant.samples.size(); ++i) ASSERT_EQ(constant.v[i], 1.f) << "sample " << i;
+  for (std::size_t i = 0; i < constant.samples().size(); ++i) ASSERT_EQ(constant.v[i], 1.f) << "sample " << i;
   // Widths varying along the line: the expected count assumes the sample's own width across the
   // window, so a pixel row at the swath's edge may come and go.
   const frame::LineResult varying = f.render(kWidthOfE);
-  for (std::size_t i = 0; i < varying.samples.size(); ++i)
-    ASSERT_GE(varying.v[i], 0.9f) << "sample " << i << " at " << varying.samples.pixel[i].x << ","
-                                  << varying.samples.pixel[i].y << " w " << varying.priorityWidthPx[i];
+  for (std::size_t i = 0; i < varying.samples().size(); ++i)
+    ASSERT_GE(varying.v[i], 0.9f) << "sample " << i << " at " << varying.samples().pixel[i].x << ","
+                                  << varying.samples().pixel[i].y << " w " << varying.priorityWidthPx[i];
 }
 
 TEST(PriorityBuffer, WiderLinesThinOutNeighbours) {
@@ -164,7 +164,7 @@ TEST(PriorityBuffer, WiderLinesThinOutNeighbours) {
   expectAllVisible(narrow);
   const double vn = std::accumulate(narrow.v.begin(), narrow.v.end(), 0.0);
   const double vw = std::accumulate(wide.v.begin(), wide.v.end(), 0.0);
-  EXPECT_NEAR(vn / static_cast<double>(narrow.samples.size()), 1.0, 1e-6);
+  EXPECT_NEAR(vn / static_cast<double>(narrow.samples().size()), 1.0, 1e-6);
   EXPECT_LT(vw, 0.6 * vn);
 }
 
@@ -181,7 +181,7 @@ TEST(PriorityBuffer, LongerPathsSurviveWhereShorterOnesAreThinned) {
   Frames f(paths);
   const frame::LineResult fr = f.render(constantWidth(8.f));
   expectAllVisible(fr);
-  const ScreenSamples& s = fr.samples;
+  const ScreenSamples& s = fr.samples();
   double vLong = 0, vShort = 0;
   std::size_t nLong = 0, nShort = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -208,17 +208,17 @@ TEST(PriorityBuffer, ExpectedCountFollowsTheWindowAtRunEnds) {
   Frames f(paths);
   const frame::LineResult fr = f.render(constantWidth(3.f));
   expectAllVisible(fr);
-  for (std::size_t i = 0; i < fr.samples.size(); ++i)
-    EXPECT_GE(fr.v[i], 0.85f) << "sample " << i << " of path " << fr.samples.pathId[i];
+  for (std::size_t i = 0; i < fr.samples().size(); ++i)
+    EXPECT_GE(fr.v[i], 0.85f) << "sample " << i << " of path " << fr.samples().pathId[i];
 }
 
 TEST(PriorityBuffer, FilterAlongRunsSmoothsButKeepsTheMean) {
   Frames f(field(3.f));
   const frame::LineResult fr = f.render(kWidthOfE);
-  const auto smooth = filterAlongRuns(fr.samples, fr.v, fr.visible, 4);
+  const auto smooth = filterAlongRuns(fr.samples(), fr.v, fr.visible, 4);
   double rough = 0, flat = 0;
   for (std::size_t i = 1; i < fr.v.size(); ++i) {
-    if (fr.samples.pathId[i] != fr.samples.pathId[i - 1]) continue;
+    if (fr.samples().pathId[i] != fr.samples().pathId[i - 1]) continue;
     rough += (fr.v[i] - fr.v[i - 1]) * (fr.v[i] - fr.v[i - 1]);
     flat += (smooth[i] - smooth[i - 1]) * (smooth[i] - smooth[i - 1]);
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -46,7 +47,10 @@ struct FrameSpec {
 // The line passes' result: the ink coverage plus every per-sample array (tests, SVG, statistics).
 struct LineResult {
   cv::Mat coverage;  // CV_8UC1, top row first: ink coverage in [0, 255] (alpha of the line colour)
-  lines::ScreenSamples samples;          // static paths (ids 1..staticPaths), then silhouettes
+  // Static paths (ids 1..staticPaths), then silhouettes; shared with the renderer, which keeps
+  // them while the view holds (never changed once a frame has them).
+  std::shared_ptr<const lines::ScreenSamples> samplesShared;
+  const lines::ScreenSamples& samples() const;
   std::size_t staticPaths = 0, silhouettePaths = 0;
   std::vector<std::uint8_t> visible;     // item-buffer test
   std::vector<float> emphasis;           // E at visible samples (0 elsewhere)
