@@ -57,7 +57,7 @@ TEST(BlurLevels, PlanMatchesTheGlPyramidAt720Lines) {
 }
 
 TEST(BlurLevels, PlanEqualsTheGlRenderersOwnRulesAtEveryHeight) {
-  // gl/src/colour_renderer.cpp's targetsFor and stage 2 as they were written before they called
+  // the GL backend's targetsFor (gl/src/backend_gl.cpp) and stage 2 as they were written before they called
   // planBlurLevels (a transcription): the shared plan must not change what GL renders.
   for (int h = 1; h <= 2200; ++h) {
     const float scale = static_cast<float>(h) / 720.f;

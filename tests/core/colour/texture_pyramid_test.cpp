@@ -1,4 +1,4 @@
-// The CPU twin of GL's mipmapped sRGB texture look-up (core/render/texture_pyramid.h).
+// The CPU twin of GL's mipmapped sRGB texture look-up (core/colour/texture_pyramid.h).
 #include <cmath>
 
 #include <gtest/gtest.h>

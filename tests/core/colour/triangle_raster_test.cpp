@@ -1,4 +1,4 @@
-// The CPU geometry pass's rasteriser (core/render/triangle_raster.h): GL's rules — pixel centres,
+// The CPU geometry pass's rasteriser (core/colour/triangle_raster.h): GL's rules — pixel centres,
 // each pixel of a shared edge drawn once, the nearest surface kept (the first on a tie), GL's
 // window depth with the polygon offset, near clipping — independent of the thread count.
 #include <cmath>

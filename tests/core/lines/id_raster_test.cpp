@@ -1,4 +1,4 @@
-// The banded, multi-threaded ID rasterisers of gl::LineRenderer's CPU path: lines::drawCapsules
+// The banded, multi-threaded ID rasterisers of the CPU backend: lines::drawCapsules
 // against the plain definition (capsules drawn one after another, a pixel taken when its centre
 // lies inside), and lines::drawDepthTestedLines for what a 1-px line must be — gap-free, one pixel
 // per major-axis step, on the line, hidden behind nearer depth, nearest wins.

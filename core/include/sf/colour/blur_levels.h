@@ -1,6 +1,6 @@
 // Cole et al. 2006, §3.2: the blur pyramid of the colour pass — three Gaussian-blurred copies of
 // the premultiplied sharp image (and of its E * coverage), blended per pixel by B(E). This is the
-// one plan of that pyramid, shared by the GL pass (gl/src/colour_renderer.cpp) and its CPU twin
+// one plan of that pyramid, shared by the GL pass (gl/src/backend_gl.cpp) and its CPU twin
 // (sf/colour/colour_composite.h), so that both build the same levels:
 //   - level k (1..3) has sigma k * 8/3 / 2 px at 720 lines (radius k * 8/3, sigma = radius / 2);
 //   - it is stored at the coarsest resolution factor f in {1, 2, 4} whose upsampling blur (a cubic
@@ -24,8 +24,8 @@ namespace sf::colour {
 
 static_assert(kBlurLevels == 3, "composite_math.h's blurLevel and levelWeights hold 3 blurred levels");
 
-// Pixel-sized style parameters (blur radius, paper grain) are defined at this many image lines.
-
+// Pixel-sized style parameters (blur radius, paper grain) are defined at kReferenceHeightPx lines
+// (sf/base/pixel_scale.h).
 
 struct BlurLevel {
   int factor = 1;      // stored at ceil(W / factor) x ceil(H / factor); 1, 2 or 4

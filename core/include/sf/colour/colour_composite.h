@@ -1,6 +1,6 @@
 // Cole et al. 2006, §3.2: the colour pass's blur pyramid and composite on the CPU — the
 // production twin of the GL passes "2. blur pyramid" and "3. composite" of
-// gl/src/colour_renderer.cpp (gl/shaders/downsample.frag, blur.frag, composite.frag), for
+// gl/src/backend_gl.cpp (gl/shaders/downsample.frag, blur.frag, composite.frag), for
 // software GL, where those passes cost several times more. The same algorithm, fetch for fetch:
 //   - the pyramid of sf/colour/blur_levels.h: 2x downsamples (a bilinear fetch at the coarse
 //     texel's centre: a 2x2 box for even sizes), separable Gaussians (blur.frag's pairs of taps

@@ -1,10 +1,10 @@
 // Cole et al. 2006, §3.2: the colour pass's per-pixel layers — the model's lit colour and the
-// emphasis E (§3.1) — shaded once per pixel from a visibility buffer (render/triangle_raster.h).
+// emphasis E (§3.1) — shaded once per pixel from a visibility buffer (colour/triangle_raster.h).
 // The CPU twin of gl/shaders/scene.vert + scene_colour.frag: flat faces lit from their face normal
 // at the provoking (last) vertex, smooth ones from the interpolated normal; E from the focus
 // model at the pixel's world point (the view ray met with the triangle's plane, which is what
 // GL's perspective-correct interpolation gives at the pixel centre); diffuse textures sampled as
-// GL does (render/texture_pyramid.h), the level of detail from the uv one pixel right and down.
+// GL does (colour/texture_pyramid.h), the level of detail from the uv one pixel right and down.
 #pragma once
 
 #include <vector>

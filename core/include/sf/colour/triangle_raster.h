@@ -1,14 +1,14 @@
 // The colour pass's polygons rasterised on the CPU into a visibility buffer (Burns & Hunt 2013):
 // per pixel, the nearest triangle and its window depth. Everything the colour pass needs (lit
 // colour, emphasis E, world position, component) is then shaded once per pixel from the triangle
-// (render/shade_layers.h) instead of once per fragment of every overlapping triangle.
+// (colour/shade_layers.h) instead of once per fragment of every overlapping triangle.
 //
 // It rasterises as GL does for gl/shaders/scene.vert with GL_LESS, no culling and
 // glPolygonOffset(1, 1) on a 32-bit float depth buffer: pixel centres, a consistent fill rule
 // (each pixel of a shared edge belongs to exactly one of its triangles), 8 sub-pixel bits, near
 // clipping in clip space, far clipping per pixel. On a software GL (llvmpipe) this is 3-5x faster
 // than the GL pass, which shades and bins every 4x4 block each tiny triangle touches; on a GPU the
-// GL pass is used (gl/ColourRenderer, ColourRaster).
+// GL pass is used (the GL backend, gl/src/backend_gl.cpp).
 #pragma once
 
 #include <cstdint>

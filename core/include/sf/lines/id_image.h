@@ -61,7 +61,7 @@ struct IdCapsule {
 // Draws `capsules` in order (later ones overwrite) into `ids` (CV_32SC1, top row first). The rows
 // are split among threads, each drawing every capsule that reaches its rows in order, so the
 // result is the same as drawing them one after another: the priority buffer of
-// gl::LineRenderer's CPU rasterizer, pixel for pixel the GL pass's capsule test.
+// the CPU backend's priority buffer, pixel for pixel the GL backend's capsule test.
 void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules);
 
 // A 1-px line with a view depth at each end (linear along it).
@@ -74,7 +74,7 @@ struct DepthLine {
 // pixels whose major-axis centre lies in [a, b), in the row or column the line crosses there — the
 // diamond-exit rule up to ties), depth-tested: a pixel is written where the line's depth there is
 // <= `depth` (CV_32FC1 view depths, top row first, +inf = empty), which then takes it. The item
-// buffer's lines over the polygons' depth (gl::LineRenderer's CPU rasteriser); callers apply any
+// buffer's lines over the polygons' depth (the CPU backend's); callers apply any
 // depth bias. Rows are split among threads as in drawCapsules.
 void drawDepthTestedLines(cv::Mat& ids, cv::Mat& depth, std::span<const DepthLine> lines);
 
