@@ -8,8 +8,14 @@ set_tests_properties(cli.ParamsListsEveryKey PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "desaturation.at_lo.*paper.scale")
 # docs/params.md is generated: fail when it drifts from the one declaration table.
 add_test(NAME cli.ParamsDocIsCurrent
-  COMMAND bash -c "diff <($<TARGET_FILE:stylefocus> params --markdown) ${PROJECT_SOURCE_DIR}/docs/params.md && echo 'docs/params.md is current' || { echo 'docs/params.md is stale: run build/bin/stylefocus params --markdown > docs/params.md'; exit 1; }")
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-params-doc.sh $<TARGET_FILE:stylefocus>
+          ${PROJECT_SOURCE_DIR}/docs/params.md)
 set_tests_properties(cli.ParamsDocIsCurrent PROPERTIES LABELS "cpu;cli")
+# ... and that check can fail: a copy with one line edited by hand is refused.
+add_test(NAME cli.ParamsDocCheckCatchesHandEdits
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/params_doc_edit.sh $<TARGET_FILE:stylefocus>
+          ${PROJECT_SOURCE_DIR}/docs/params.md ${CMAKE_BINARY_DIR}/test-output/cli_params_doc)
+set_tests_properties(cli.ParamsDocCheckCatchesHandEdits PROPERTIES LABELS "cpu;cli")
 add_test(NAME cli.LayersSvgAndEmphasisOutputs
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layers_svg.sh $<TARGET_FILE:stylefocus>
           ${CMAKE_BINARY_DIR}/test-output/cli_layers)
