@@ -185,7 +185,7 @@ Result<const Program*> ColourRenderer::compositeFor(bool fxaa, bool blur, bool p
   return cachedProgram(composites_, "fullscreen.vert", "composite.frag", defines);
 }
 
-unsigned ColourRenderer::paperTexture(const std::string& kind) {
+unsigned ColourRenderer::paperTexture(style::PaperTexture kind) {
   if (auto it = paper_.find(kind); it != paper_.end()) return it->second;
   cv::Mat p = colour::makePaperTexture(kind, 512);
   GLuint tex = 0;

@@ -168,8 +168,8 @@ Result<std::unique_ptr<LineRenderer>> LineRenderer::create() {
 
 const std::vector<lines::StrokeTexture>& LineRenderer::cpuTextures() {
   if (cpuTextures_.empty())
-    for (const auto& name : style::lineTextureNames())
-      cpuTextures_.push_back(lines::makeStrokeTexture(style::makeLineTexture(name, kTextureLength, kTextureAcross)));
+    for (std::size_t l = 0; l < style::lineTextureNames().size(); ++l)
+      cpuTextures_.push_back(lines::makeStrokeTexture(style::makeLineTexture(static_cast<style::LineTexture>(l), kTextureLength, kTextureAcross)));
   return cpuTextures_;
 }
 
@@ -183,7 +183,7 @@ unsigned LineRenderer::textureArray() {
   glTextureStorage3D(texArray_, levels, GL_R8, kTextureLength, kTextureAcross, layers);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (int l = 0; l < layers; ++l) {
-    cv::Mat t = style::makeLineTexture(names[static_cast<std::size_t>(l)], kTextureLength, kTextureAcross);
+    cv::Mat t = style::makeLineTexture(static_cast<style::LineTexture>(l), kTextureLength, kTextureAcross);
     glTextureSubImage3D(texArray_, 0, 0, 0, l, kTextureLength, kTextureAcross, 1, GL_RED, GL_UNSIGNED_BYTE, t.data);
   }
   glGenerateTextureMipmap(texArray_);
@@ -470,7 +470,7 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
     for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < activeOfAll_.size(); ++p)
       if (activeOfAll_[p] != ~0u) frameKinds[activeOfAll_[p]] = sil.staticOnSilhouette[p];
     lines::PriorityOptions po;
-    po.rule = st.linePriority == "silhouettes-first" ? lines::PriorityRule::SilhouettesBoundariesFirst
+    po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
     out.priority = lines::computePriority(meta, po, frameKinds);
   }
@@ -631,8 +631,8 @@ Result<LineFrameResult> LineRenderer::render(const LineFrameSpec& spec, LineSamp
       pcount[k] = static_cast<std::uint32_t>(pts.size());
     }
   });
-  const int strong = std::max(style::lineTextureIndex(st.lineTextureStrong), 0);
-  const int weak = std::max(style::lineTextureIndex(st.lineTextureWeak), 0);
+  const int strong = static_cast<int>(st.lineTextureStrong);
+  const int weak = static_cast<int>(st.lineTextureWeak);
   const float periodPx = style::kLineTexturePeriodPx * scale;
   if (cpuRaster) {
     // The strokes' points, packed (runs of fewer than two points dropped).

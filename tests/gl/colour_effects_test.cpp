@@ -43,7 +43,7 @@ class ColourEffects : public test::GlTest, public ::testing::WithParamInterface<
     auto spec = specFor(s, cam, W, H);
     spec.focus = *ff;
     spec.style = st;
-    spec.style.paperTexture = "none";
+    spec.style.paperTexture = style::PaperTexture::None;
     if (!colours.empty()) spec.componentColours = colours;
     else for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
     spec.readAux = true;

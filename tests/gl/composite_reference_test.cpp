@@ -27,7 +27,7 @@ class CompositeReference : public test::GlTest {
     for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
     spec.focus = *ff;
     spec.style = st;
-    spec.style.paperTexture = "none";
+    spec.style.paperTexture = style::PaperTexture::None;
     spec.msaa = 4;  // real coverage at silhouettes
     spec.raster = gl::Raster::Gl;  // the GL composite (the CPU one has its own agreement test)
     spec.readLayers = true;

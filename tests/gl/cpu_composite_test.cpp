@@ -94,7 +94,7 @@ class CpuComposite : public test::GlTest {
     Diff d = diffOf(L.glImage, cpu);
     std::printf(
         "%-28s %4dx%-4d msaa %d fxaa %d paper %-10s: mean %.3f p99 %.0f p99.9 %.0f max %.0f\n",
-        name.c_str(), W, H, msaa, o.fxaa ? 1 : 0, st.paperTexture.c_str(), d.mean, d.p99, d.p999,
+        name.c_str(), W, H, msaa, o.fxaa ? 1 : 0, enumName(st.paperTexture).c_str(), d.mean, d.p99, d.p999,
         d.max);
     if (d.max > 2) {
       test::dumpImages("cpu_composite_" + name + "_" + std::to_string(W) + "x" + std::to_string(H),
@@ -108,7 +108,7 @@ class CpuComposite : public test::GlTest {
 };
 
 style::Style noPaper(style::Style st) {
-  st.paperTexture = "none";
+  st.paperTexture = style::PaperTexture::None;
   return st;
 }
 

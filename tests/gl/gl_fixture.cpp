@@ -24,7 +24,7 @@ gl::ColourFrameSpec GlTest::specFor(const scene::Scene& s, const scene::Camera& 
   spec.width = w;
   spec.height = h;
   spec.componentColours.assign(s.components.size(), glm::vec3(0.9f));
-  spec.style.paperTexture = "none";
+  spec.style.paperTexture = style::PaperTexture::None;
   spec.focus.modelDiameter = s.diameter();
   spec.focus.imageDiameterPx = std::sqrt(static_cast<float>(w * w + h * h));
   spec.focus.viewDir = cam.viewDir();

@@ -85,8 +85,8 @@ style::Style plainStyle() {
   st.lineWidth = Transfer(0, 1, 2.f, 2.f);
   st.lineOpacity = Transfer(0, 1, 1.f, 1.f);
   st.lineTexture = Transfer(0, 1, 0.f, 0.f);
-  st.lineTextureStrong = "solid";
-  st.lineTextureWeak = "dashed";
+  st.lineTextureStrong = style::LineTexture::Solid;
+  st.lineTextureWeak = style::LineTexture::Dashed;
   st.lineDensity = Transfer(0, 1, 1.f, 1.f);
   st.lineOvershoot = Transfer(0, 1, 0.f, 0.f);
   st.lineHysteresis = false;
@@ -390,7 +390,7 @@ TEST_F(GlLines, TextureFollowsArcLengthSoAStillLineDoesNotChange) {
   lr().setScene(s, pathsOf({{at(40, 150), at(360, 150)}}));
   style::Style st = plainStyle();
   st.lineTexture = Transfer(0, 1, 1.f, 1.f);
-  st.lineTextureWeak = "dashed";
+  st.lineTextureWeak = style::LineTexture::Dashed;
   auto a = lr().render(specOf(planeCamera(0, 0, kUpp), st, "2d:0.5,0.5", s));
   // Moving the camera along the line by 10 px: the dash pattern moves with the line.
   auto b = lr().render(specOf(planeCamera(10 * kUpp, 0, kUpp), st, "2d:0.5,0.5", s));
@@ -528,8 +528,8 @@ TEST_F(GlLines, FrameRendererCompositesLinesOverColourAndExportsLayersAndSvg) {
   scene::Scene s = test::rowOfBoxes();
   (*fr)->setScene(s, 35.f, {});
   gl::FrameSpec spec = boxFrameSpec(s);
-  spec.style.paperTexture = "none";
-  spec.style.lineTextureStrong = spec.style.lineTextureWeak = "solid";
+  spec.style.paperTexture = style::PaperTexture::None;
+  spec.style.lineTextureStrong = spec.style.lineTextureWeak = style::LineTexture::Solid;
   spec.style.lineOpacity = Transfer(0, 1, 1.f, 1.f);
   spec.style.lineWidth = Transfer(0, 1, 3.f, 3.f);
   spec.wantLayers = true;

@@ -17,6 +17,18 @@ const char* paramTypeName(ParamType t) {
     case ParamType::Bool: return "bool";
     case ParamType::Colour: return "colour";
     case ParamType::String: return "string";
+    case ParamType::Enum: return "enum";
+  }
+  return "?";
+}
+
+const char* invalidatesName(Invalidates i) {
+  switch (i) {
+    case Invalidates::Emphasis: return "emphasis";
+    case Invalidates::Shading: return "shading";
+    case Invalidates::LineSelection: return "line selection";
+    case Invalidates::SceneColours: return "scene colours";
+    case Invalidates::FeatureLines: return "feature lines";
   }
   return "?";
 }
@@ -81,7 +93,8 @@ Status checkAndConvert(const ParamInfo& info, const nlohmann::json& in, nlohmann
       out = nlohmann::json::array({in[0].get<float>(), in[1].get<float>(), in[2].get<float>()});
       return okStatus();
     }
-    case ParamType::String: {
+    case ParamType::String:
+    case ParamType::Enum: {
       if (!in.is_string()) return Error{"expected a string, got " + shortDump(in)};
       std::string s = in.get<std::string>();
       if (!isValidUtf8(s)) return Error{"the value is not valid UTF-8"};
@@ -106,7 +119,7 @@ Status checkAndConvert(const ParamInfo& info, const nlohmann::json& in, nlohmann
 Result<nlohmann::json> parseSetValue(const ParamInfo& info, const std::string& value) {
   if (!isValidUtf8(value)) return Error{"the value is not valid UTF-8"};
   std::string v = trim(value);
-  if (info.type == ParamType::String) return nlohmann::json(v);
+  if (info.type == ParamType::String || info.type == ParamType::Enum) return nlohmann::json(v);
   if (info.type == ParamType::Colour) {
     if (v.size() == 7 && v[0] == '#') {
       auto hexDigit = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
@@ -136,6 +149,11 @@ Result<nlohmann::json> parseSetValue(const ParamInfo& info, const std::string& v
   }
   if (j.is_discarded()) return nlohmann::json(v);
   return j;
+}
+
+std::vector<std::string> splitChoices(const char* choices) {
+  if (!choices || !*choices) return {};
+  return split(choices, '|');
 }
 
 std::string unknownKeyMessage(const std::string& key, const std::vector<std::string>& keys) {
@@ -187,4 +205,30 @@ Status flattenJson(const nlohmann::json& j, const std::string& prefix,
 }
 
 }  // namespace detail
+
+Result<nlohmann::json> interpolateParam(const ParamInfo& info, const nlohmann::json& a,
+                                        const nlohmann::json& b, float t) {
+  nlohmann::json va, vb;
+  if (Status st = detail::checkAndConvert(info, a, va); !st.ok()) return Error{"from-value: " + st.error().message};
+  if (Status st = detail::checkAndConvert(info, b, vb); !st.ok()) return Error{"to-value: " + st.error().message};
+  if (!std::isfinite(t)) t = 0.f;
+  auto lerp = [&](const nlohmann::json& x, const nlohmann::json& y, double lo, double hi) {
+    return static_cast<float>(detail::lerpInRange(x.get<double>(), y.get<double>(), t, lo, hi));
+  };
+  switch (info.type) {
+    case ParamType::Float: return nlohmann::json(lerp(va, vb, info.lo, info.hi));
+    case ParamType::Int:
+      return nlohmann::json(detail::lerpIntInRange(va.get<double>(), vb.get<double>(), t, info.lo, info.hi));
+    case ParamType::Colour: {
+      nlohmann::json c = nlohmann::json::array();
+      for (std::size_t k = 0; k < 3; ++k) c.push_back(lerp(va[k], vb[k], 0, 1));
+      return c;
+    }
+    case ParamType::Bool:
+    case ParamType::String:
+    case ParamType::Enum: return detail::stepsToB(t) ? vb : va;
+  }
+  return Error{"unsupported parameter type"};
+}
+
 }  // namespace sf

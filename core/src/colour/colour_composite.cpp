@@ -934,10 +934,10 @@ struct ColourComposite::Impl {
   BlurLevelPlan plan;
   LevelSampler sampler[kBlurLevels + 1];
   // Paper: the texture of one kind, and its filtered value per pixel for one (size, kind, scale).
-  std::string texKind;
+  style::PaperTexture texKind{};
   bool texValid = false;
   cv::Mat paperTex;
-  std::string gKind;
+  std::optional<style::PaperTexture> gKind;
   float gScale = 0.f;
   int gW = 0, gH = 0;
   cv::Mat paperG;  // CV_32F in [0, 1]
@@ -986,7 +986,7 @@ const cv::Mat* ColourComposite::Impl::paperFor(const style::Style& st, int w, in
     paperTex = colour::makePaperTexture(st.paperTexture, 512);
     texKind = st.paperTexture;
     texValid = true;
-    gKind.clear();
+    gKind.reset();
   }
   if (paperTex.empty()) return nullptr;
   if (gKind == st.paperTexture && gScale == st.paperScale && gW == w && gH == h) return &paperG;

@@ -25,18 +25,19 @@ cv::Mat tileNoise(int size, int cells, std::mt19937& rng) {
 }
 }  // namespace
 
-cv::Mat makePaperTexture(const std::string& kind, int size, unsigned seed) {
-  if (kind == "none") return {};
+cv::Mat makePaperTexture(style::PaperTexture kind, int size, unsigned seed) {
+  using style::PaperTexture;
+  if (kind == PaperTexture::None) return {};
   std::mt19937 rng(seed);
   cv::Mat acc = cv::Mat::zeros(size, size, CV_32F);
   // Octave weights per paper kind: fine tooth for smooth, coarse for rough.
   struct Oct { int cells; float w; };
   std::vector<Oct> oct;
-  if (kind == "smooth") oct = {{256, 0.6f}, {128, 0.3f}, {32, 0.1f}};
-  else if (kind == "rough") oct = {{128, 0.35f}, {64, 0.35f}, {16, 0.3f}};
+  if (kind == PaperTexture::Smooth) oct = {{256, 0.6f}, {128, 0.3f}, {32, 0.1f}};
+  else if (kind == PaperTexture::Rough) oct = {{128, 0.35f}, {64, 0.35f}, {16, 0.3f}};
   else oct = {{256, 0.45f}, {128, 0.3f}, {64, 0.15f}, {16, 0.1f}};  // cold-press
   for (const auto& o : oct) acc += o.w * tileNoise(size, std::min(o.cells, size), rng);
-  if (kind == "cold-press") {
+  if (kind == PaperTexture::ColdPress) {
     // Faint horizontal fibres.
     cv::Mat fib = tileNoise(size, 64, rng);
     cv::Mat k = cv::getGaussianKernel(31, 8.0, CV_32F).t();

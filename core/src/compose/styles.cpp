@@ -24,7 +24,8 @@ constexpr NameOf kAliases[] = {
     {StyleKind::Enhance, "unsharp"},        {StyleKind::Original, "colour"},
 };
 
-#define SF_PARAM_ADD_(type, name, key, def, lo, hi, unit, help) t.add(&Self::name, key, def, lo, hi, unit, help);
+#define SF_PARAM_ADD_(type, name, key, def, lo, hi, unit, meta, help) \
+  t.add(&Self::name, key, def, lo, hi, unit, meta, help);
 #define SF_DEFINE_TABLE_(fn, Opts, LIST) \
   const ParamTable<Opts>& fn() {         \
     static const ParamTable<Opts> table = [] { \

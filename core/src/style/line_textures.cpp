@@ -44,20 +44,11 @@ float clamp01(float x) { return std::clamp(x, 0.f, 1.f); }
 
 }  // namespace
 
-const std::vector<std::string>& lineTextureNames() {
-  static const std::vector<std::string> names{"solid", "ink", "pencil", "chalk", "charcoal", "dashed"};
-  return names;
-}
+const std::vector<std::string>& lineTextureNames() { return enumNames<LineTexture>(); }
 
-int lineTextureIndex(const std::string& name) {
-  const auto& n = lineTextureNames();
-  auto it = std::find(n.begin(), n.end(), name);
-  return it == n.end() ? -1 : static_cast<int>(it - n.begin());
-}
-
-cv::Mat makeLineTexture(const std::string& name, int length, int across) {
-  const int kind = lineTextureIndex(name);
-  if (kind < 0 || length < 4 || across < 2) return {};
+cv::Mat makeLineTexture(LineTexture texture, int length, int across) {
+  const auto kind = static_cast<std::size_t>(texture);
+  if (kind >= lineTextureNames().size() || length < 4 || across < 2) return {};
   cv::Mat m(across, length, CV_8UC1);
   for (int y = 0; y < across; ++y) {
     const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(across);
@@ -65,35 +56,35 @@ cv::Mat makeLineTexture(const std::string& name, int length, int across) {
     for (int x = 0; x < length; ++x) {
       const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(length);
       float c = 1.f;
-      switch (kind) {
-        case 0: c = 1.f; break;  // solid
-        case 1: {                // ink: nearly solid, slow variation of density, slightly ragged edge
+      switch (texture) {
+        case LineTexture::Solid: c = 1.f; break;
+        case LineTexture::Ink: {  // nearly solid, slow variation of density, slightly ragged edge
           const float slow = noise(u, 0.5f, 3, 1, 11);
           const float rag = fbm(u, v, 24, 2, 13);
           c = 0.86f + 0.14f * slow;
           if (edge > 0.78f + 0.2f * rag) c *= 0.35f;
           break;
         }
-        case 2: {  // pencil: graphite grain streaked along the stroke, lighter toward the edges
+        case LineTexture::Pencil: {  // graphite grain streaked along the stroke, lighter toward the edges
           const float grain = fbm(u, v, 96, 10, 21);
           const float streak = noise(u, v, 6, 12, 23);
           c = clamp01(0.25f + 0.95f * grain * (0.7f + 0.5f * streak)) * (1.f - 0.45f * edge * edge);
           break;
         }
-        case 3: {  // chalk: broken, with gaps where the paper's tooth is not touched
+        case LineTexture::Chalk: {  // broken, with gaps where the paper's tooth is not touched
           const float tooth = fbm(u, v, 72, 12, 31);
           const float erode = noise(u, 0.5f, 10, 1, 37);
           const float t = tooth - 0.22f * edge - 0.1f * erode;
           c = clamp01((t - 0.25f) * 3.5f);
           break;
         }
-        case 4: {  // charcoal: dark, streaky, soft edges
+        case LineTexture::Charcoal: {  // dark, streaky, soft edges
           const float streak = fbm(u, v, 8, 16, 41);
           const float grain = noise(u, v, 128, 16, 43);
           c = clamp01(0.55f + 0.55f * streak - 0.25f * grain) * (1.f - 0.3f * edge);
           break;
         }
-        case 5: {  // dashed: 4 dashes per tile, 65 % on, soft ends
+        case LineTexture::Dashed: {  // 4 dashes per tile, 65 % on, soft ends
           const float p = std::fmod(u * 4.f, 1.f);
           c = clamp01(std::min(p, 0.65f - p) * 40.f);
           break;

@@ -42,12 +42,12 @@ std::string familyOf(const std::string& name) {
 
 }  // namespace
 
-glm::vec3 paletteColour(const std::string& name, const std::string& palette, float variation) {
+glm::vec3 paletteColour(const std::string& name, Palette palette, float variation) {
   std::uint32_t h = hashName(familyOf(name));
   float u = static_cast<float>(h & 0xffff) / 65535.f;
   float w = static_cast<float>((h >> 16) & 0xff) / 255.f;
-  if (palette == "pastel") return hsv(u, 0.08f + 0.25f * variation, 0.92f + 0.05f * w);
-  if (palette == "earth") {
+  if (palette == Palette::Pastel) return hsv(u, 0.08f + 0.25f * variation, 0.92f + 0.05f * w);
+  if (palette == Palette::Earth) {
     float hue = 0.05f + 0.09f * u;  // ochres, terracottas, sand
     return hsv(hue, 0.15f + 0.4f * variation * w, 0.78f + 0.15f * (1 - w));
   }
@@ -83,9 +83,9 @@ std::vector<glm::vec3> componentColours(const scene::Scene& s, const Style& st,
       }
     }
     glm::vec3 col;
-    if (st.colourSource == "white") col = glm::vec3(0.92f);
+    if (st.colourSource == ColourSource::White) col = glm::vec3(0.92f);
     else if (rule) col = rule->colour;
-    else if (st.colourSource == "material" || (st.colourSource == "auto" && c.hasMaterialColour))
+    else if (st.colourSource == ColourSource::Material || (st.colourSource == ColourSource::Auto && c.hasMaterialColour))
       col = c.hasMaterialColour ? c.materialColour : glm::vec3(0.8f);
     else {
       col = paletteColour(c.name, st.palette, st.paletteVariation);

@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 const ParamTable<Style>& styleParams() {
   static const ParamTable<Style> table = [] {
     ParamTable<Style> t;
-#define SF_STYLE_ENTRY_(type, member, key, def, lo, hi, unit, help) \
-  t.add(&Style::member, key, def, lo, hi, unit, help);
+#define SF_STYLE_ENTRY_(type, member, key, def, lo, hi, unit, meta, help) \
+  t.add(&Style::member, key, def, lo, hi, unit, meta, help);
     SF_STYLE_PARAMS(SF_STYLE_ENTRY_)
 #undef SF_STYLE_ENTRY_
     return t;
@@ -108,6 +108,7 @@ std::string rangeOf(const ParamInfo& i) {
     case ParamType::Bool: o << "true / false"; break;
     case ParamType::Colour: o << "[r, g, b] in 0 … 1"; break;
     case ParamType::String:
+    case ParamType::Enum:
       for (std::size_t k = 0; k < i.choices.size(); ++k) o << (k ? " / " : "") << i.choices[k];
       break;
   }

@@ -14,13 +14,14 @@ struct HOpts {
   std::string mode = "a";
   glm::vec3 colour{0.5f};
 };
+constexpr ParamMeta kG{"Test"};
 const ParamTable<HOpts>& htable() {
   static ParamTable<HOpts> t = [] {
     ParamTable<HOpts> tab;
-    tab.add(&HOpts::radius, "blur.radius_px", 2.f, 0, 8, "px", "radius");
-    tab.add(&HOpts::levels, "quant.levels", 4, 0, 16, "", "levels");
-    tab.add(&HOpts::mode, "mode", "a", "", 0, "", "mode");
-    tab.add(&HOpts::colour, "background", glm::vec3(0.5f), 0, 0, "", "bg");
+    tab.add(&HOpts::radius, "blur.radius_px", 2.f, 0, 8, "px", kG, "radius");
+    tab.add(&HOpts::levels, "quant.levels", 4, 0, 16, "", kG, "levels");
+    tab.add(&HOpts::mode, "mode", "a", "", 0, "", kG, "mode");
+    tab.add(&HOpts::colour, "background", glm::vec3(0.5f), 0, 0, "", kG, "bg");
     return tab;
   }();
   return t;

@@ -128,7 +128,7 @@ TEST(ColourComposite, FlatImageStaysFlatUnderEveryEffect) {
     const int W = H * 16 / 9;
     cv::Mat sharp(H, W, CV_8UC4, cv::Scalar(200, 120, 40, 255)), ec(H, W, CV_32F, cv::Scalar(0.3f));
     style::Style st;
-    st.paperTexture = "none";
+    st.paperTexture = style::PaperTexture::None;
     st.blur = Transfer(0.f, 1.f, 8.f, 0.f);
     colour::ColourComposite cc;
     for (bool fxaa : {false, true}) {
@@ -156,7 +156,7 @@ TEST(ColourComposite, TinyAndOddSizesWork) {
        std::vector<std::pair<int, int>>{{1, 1}, {3, 2}, {5, 7}, {17, 701}, {701, 3}, {1283, 723}}) {
     cv::Mat sharp(s.second, s.first, CV_8UC4, cv::Scalar(90, 160, 30, 255)),
         ec(s.second, s.first, CV_32F, cv::Scalar(0.5f));
-    st.paperTexture = "none";
+    st.paperTexture = style::PaperTexture::None;
     cv::Mat out = cc.run(sharp, ec, st);
     ASSERT_EQ(out.size(), sharp.size());
     std::vector<cv::Mat> ch;
@@ -166,7 +166,7 @@ TEST(ColourComposite, TinyAndOddSizesWork) {
       cv::minMaxLoc(c, &lo, &hi);
       EXPECT_EQ(lo, hi) << s.first << "x" << s.second;
     }
-    st.paperTexture = "cold-press";
+    st.paperTexture = style::PaperTexture::ColdPress;
     cc.run(sharp, ec, st, {}, out);
     EXPECT_EQ(out.size(), sharp.size());
   }
@@ -178,7 +178,7 @@ TEST(ColourComposite, SharpOnlyStyleReturnsTheSharpColour) {
   cv::Mat sharp, ec;
   syntheticLayers(320, 180, sharp, ec);
   style::Style st;
-  st.paperTexture = "none";
+  st.paperTexture = style::PaperTexture::None;
   st.blur = Transfer(0, 1, 0, 0);
   st.desaturation = Transfer(0, 1, 0, 0);
   st.fade = Transfer(0, 1, 0, 0);

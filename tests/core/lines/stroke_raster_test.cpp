@@ -8,8 +8,8 @@ using namespace sf;
 
 namespace {
 struct Fixture {
-  lines::StrokeTexture solid = lines::makeStrokeTexture(style::makeLineTexture("solid"));
-  lines::StrokeTexture dashed = lines::makeStrokeTexture(style::makeLineTexture("dashed"));
+  lines::StrokeTexture solid = lines::makeStrokeTexture(style::makeLineTexture(style::LineTexture::Solid));
+  lines::StrokeTexture dashed = lines::makeStrokeTexture(style::makeLineTexture(style::LineTexture::Dashed));
 };
 
 cv::Mat draw(const std::vector<std::vector<lines::StrokePoint>>& strokes, const lines::StrokeTexture& tex,

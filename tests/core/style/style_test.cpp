@@ -17,7 +17,8 @@ TEST(Style, JsonRoundTripsEveryParameter) {
       case ParamType::Int: v = static_cast<int>(e.info.lo + 1); break;
       case ParamType::Bool: v = !e.info.defaultValue.get<bool>(); break;
       case ParamType::Colour: v = nlohmann::json::array({0.25, 0.5, 0.75}); break;
-      case ParamType::String: v = e.info.choices.back(); break;
+      case ParamType::String:
+      case ParamType::Enum: v = e.info.choices.back(); break;
     }
     ASSERT_TRUE(table.set(s, e, v).ok()) << e.info.key;
   }
@@ -63,7 +64,7 @@ TEST(Style, UnknownBuiltinSuggestsNearest) {
 }
 
 TEST(Paper, TextureIsTileableAndMidGrey) {
-  cv::Mat p = colour::makePaperTexture("cold-press", 128);
+  cv::Mat p = colour::makePaperTexture(style::PaperTexture::ColdPress, 128);
   ASSERT_EQ(p.rows, 128);
   double m = cv::mean(p)[0];
   EXPECT_GT(m, 80);

@@ -9,18 +9,18 @@
 
 #include <opencv2/core.hpp>
 
+#include "sf/style/style.h"
+
 namespace sf::style {
 
-// The texture names in layer order (the choices of lines.texture_strong / lines.texture_weak):
-// solid, ink, pencil, chalk, charcoal, dashed.
+// The texture names in layer order, one per LineTexture (whose value is its layer): solid, ink,
+// pencil, chalk, charcoal, dashed (the choices of lines.texture_strong / lines.texture_weak).
 const std::vector<std::string>& lineTextureNames();
-// Index into lineTextureNames(), or -1 for an unknown name.
-int lineTextureIndex(const std::string& name);
 
 // One tile: CV_8UC1, `length` texels along the stroke (tileable in that direction), `across`
-// texels across it; 255 = full ink. Deterministic (the same bytes on every machine). An unknown
-// name gives an empty Mat.
-cv::Mat makeLineTexture(const std::string& name, int length = 256, int across = 32);
+// texels across it; 255 = full ink. Deterministic (the same bytes on every machine). A value
+// outside the enum gives an empty Mat.
+cv::Mat makeLineTexture(LineTexture kind, int length = 256, int across = 32);
 
 // Length of one tile along a stroke, in px at 720 lines (scale with the image height).
 inline constexpr float kLineTexturePeriodPx = 128.f;

@@ -26,6 +26,6 @@ std::vector<glm::vec3> componentColours(const scene::Scene& s, const Style& st,
                                         const std::vector<ColourRule>& rules);
 
 // A palette colour for a name: stable across runs and platforms (hash of the name).
-glm::vec3 paletteColour(const std::string& name, const std::string& palette, float variation);
+glm::vec3 paletteColour(const std::string& name, Palette palette, float variation);
 
 }  // namespace sf::style

@@ -97,7 +97,7 @@ class ColourRenderer {
   ColourRenderer();
   struct Targets;
   Targets& targetsFor(int w, int h, int msaa);
-  unsigned paperTexture(const std::string& kind);
+  unsigned paperTexture(style::PaperTexture kind);
   // The composite program for one combination of compile-time features (built on first use).
   Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int cubic[4]);
   // scene.vert + scene_colour.frag with these #defines (compiled once, then cached).
@@ -125,7 +125,7 @@ class ColourRenderer {
   std::unique_ptr<Program> down_, blur_;
   std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
   std::unique_ptr<Targets> targets_;
-  std::map<std::string, unsigned> paper_;
+  std::map<style::PaperTexture, unsigned> paper_;
   unsigned colourSsbo_ = 0, focusSsbo_ = 0, emptyVao_ = 0;
 };
 
