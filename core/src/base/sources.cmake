@@ -5,6 +5,7 @@ list(APPEND SF_CORE_SOURCES
   base/json_input.cpp
   base/library_quiet.cpp
   base/params.cpp
+  base/params_doc.cpp
   base/paths.cpp
   base/srgb.cpp
   base/strings.cpp

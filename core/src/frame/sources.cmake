@@ -2,4 +2,5 @@
 list(APPEND SF_CORE_SOURCES
   frame/frame_setup.cpp
   frame/memory_estimate.cpp
+  frame/params_reference.cpp
 )

@@ -1,7 +1,6 @@
 #include "sf/style/style.h"
 
 #include <algorithm>
-#include <sstream>
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/json_input.h"
@@ -97,43 +96,6 @@ Result<Style> resolveStyle(const std::string& nameOrPath) {
                  "; or give a .json file"};
   }
   return loadStyleFile(nameOrPath);
-}
-
-namespace {
-std::string rangeOf(const ParamInfo& i) {
-  std::ostringstream o;
-  switch (i.type) {
-    case ParamType::Float:
-    case ParamType::Int: o << i.lo << " … " << i.hi; break;
-    case ParamType::Bool: o << "true / false"; break;
-    case ParamType::Colour: o << "[r, g, b] in 0 … 1"; break;
-    case ParamType::String:
-    case ParamType::Enum:
-      for (std::size_t k = 0; k < i.choices.size(); ++k) o << (k ? " / " : "") << i.choices[k];
-      break;
-  }
-  return o.str();
-}
-}  // namespace
-
-std::string paramsMarkdown() {
-  std::ostringstream o;
-  o << "| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n";
-  for (const auto& e : styleParams().entries()) {
-    o << "| `" << e.info.key << "` | " << paramTypeName(e.info.type) << " | `" << e.info.defaultValue.dump()
-      << "` | " << rangeOf(e.info) << " | " << e.info.unit << " | " << e.info.help << " |\n";
-  }
-  return o.str();
-}
-
-std::string paramsText() {
-  std::ostringstream o;
-  for (const auto& e : styleParams().entries()) {
-    o << e.info.key << "  (" << paramTypeName(e.info.type) << ", default " << e.info.defaultValue.dump()
-      << ", " << rangeOf(e.info) << (e.info.unit.empty() ? "" : " " + e.info.unit) << ")\n    "
-      << e.info.help << "\n";
-  }
-  return o.str();
 }
 
 }  // namespace sf::style

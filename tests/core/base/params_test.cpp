@@ -1,7 +1,10 @@
 #include "sf/base/params.h"
 
+#include <cstdlib>
 
 #include <gtest/gtest.h>
+
+#include "sf/base/params_doc.h"
 
 using namespace sf;
 
@@ -204,4 +207,48 @@ TEST(Params, InterpolationOfJsonValuesChecksThem) {
   EXPECT_NE(bad.error().message.find("to-value"), std::string::npos) << bad.error().message;
   EXPECT_NE(bad.error().message.find("fast, exact, careful"), std::string::npos) << bad.error().message;
   EXPECT_FALSE(interpolateParam(info("blur.radius_px"), 9, 1, 0.5f).ok()) << "out of range";
+}
+
+TEST(ParamsDoc, ShortestFloatReadsBackTheSame) {
+  EXPECT_EQ(shortestFloat(0.05f), "0.05");
+  EXPECT_EQ(shortestFloat(1.f), "1");
+  EXPECT_EQ(shortestFloat(0.f), "0");
+  EXPECT_EQ(shortestFloat(-0.008f), "-0.008");
+  EXPECT_EQ(shortestFloat(0.45f), "0.45");
+  for (float v : {0.1f + 0.2f, 1.f / 3.f, 0.97f, 1e-7f, 3.4e38f, -35.f, 0.35f}) {
+    const std::string s = shortestFloat(v);
+    EXPECT_EQ(std::strtof(s.c_str(), nullptr), v) << s;
+    EXPECT_LE(s.size(), 14u) << s;
+  }
+}
+
+TEST(ParamsDoc, MarkdownIsGroupedWithRangesSlidersAndInvalidation) {
+  const std::string md = paramsMarkdown(table().infos());
+  EXPECT_EQ(md.rfind("### Look\n\n| key | type | default | range | slider | unit | redoes | meaning |\n", 0), 0u) << md;
+  const auto shape = md.find("### Shape");
+  ASSERT_NE(shape, std::string::npos) << md;
+  EXPECT_EQ(md.find("### Look", 1), std::string::npos) << "one heading per group";
+  // Each key under its group, in table order within it.
+  EXPECT_LT(md.find("`blur.at_hi`"), shape);
+  EXPECT_GT(md.find("`quant.levels`"), shape);
+  EXPECT_NE(md.find("| `blur.radius_px` | float | `2` | 0 … 8 | 0.5 … 4 (log) | px | emphasis | radius |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| `shading.flat` | bool | `true` | true / false |  |  | shading | flat |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `background` | colour | `[0.5, 0.5, 0.5]` | [r, g, b] in 0 … 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `mode` | string | `\"a\"` | a / b |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `kind` | enum | `\"exact\"` | fast / exact / careful |  |  | shading | which \\| way |"),
+            std::string::npos) << "a '|' in the help is escaped\n" << md;
+  EXPECT_NE(md.find("| `blur.lo` | float | `0.2` | 0 … 1 | 0 … 1 | E | feature lines |"), std::string::npos) << md;
+  // Without the invalidation column.
+  ParamDocOptions o;
+  o.invalidates = false;
+  o.headingLevel = 2;
+  const std::string plain = paramsMarkdown(table().infos(), o);
+  EXPECT_EQ(plain.rfind("## Look\n\n| key | type | default | range | slider | unit | meaning |\n|---|---|---|---|---|---|---|\n", 0), 0u) << plain;
+  EXPECT_EQ(plain.find("| emphasis |"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("| feature lines |"), std::string::npos) << plain;
+  // Plain text carries the same facts.
+  const std::string text = paramsText(table().infos());
+  EXPECT_NE(text.find("blur.radius_px  (float, default 2, 0 … 8 px, slider 0.5 … 4 (log), redoes emphasis)"),
+            std::string::npos) << text;
 }

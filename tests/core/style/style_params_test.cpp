@@ -1,10 +1,11 @@
-// The style table's metadata (groups, sliders, what a change redoes), its enum parameters and a
-// focus pull's interpolation.
+// The style table's metadata (groups, sliders, what a change redoes), its enum parameters, a
+// focus pull's interpolation and the parameter reference printed from both tables.
 #include <map>
 
 #include <gtest/gtest.h>
 
 #include "sf/compose/styles.h"
+#include "sf/frame/params_reference.h"
 #include "sf/style/line_textures.h"
 #include "sf/style/style.h"
 
@@ -151,4 +152,35 @@ TEST(StyleParams, AFocusPullInterpolatesBetweenTwoStyles) {
   for (const auto& e : t.entries()) EXPECT_EQ(t.get(end, e), t.get(*b, e)) << e.info.key;
   const style::Style start = t.interpolate(*a, *b, 0.f);
   for (const auto& e : t.entries()) EXPECT_EQ(t.get(start, e), t.get(*a, e)) << e.info.key;
+}
+
+TEST(StyleParams, ReferenceDocumentsBothTables) {
+  const std::string md = frame::paramsReferenceMarkdown();
+  EXPECT_EQ(md.rfind("# Style parameters\n", 0), 0u);
+  for (const char* g : {"### Focus", "### Colour effects", "### Model colours", "### Lighting", "### Paper",
+                        "### Lines", "### Line effects", "### desaturate", "### bilateral", "### quantize"})
+    EXPECT_NE(md.find(std::string("\n") + g + "\n"), std::string::npos) << g;
+  // The shortest defaults, ranges, sliders and what a change redoes.
+  EXPECT_NE(md.find("| `focus.d0` | float | `0.05` | 0 … 2 | 0 … 1 |  | emphasis | "), std::string::npos);
+  EXPECT_NE(md.find("| `lines.crease_angle_deg` | float | `35` | 1 … 179 | 10 … 90 | deg | feature lines | "),
+            std::string::npos);
+  EXPECT_NE(md.find("| `paper.texture` | enum | `\"cold-press\"` | none / cold-press / rough / smooth |  |  | "
+                    "emphasis | "),
+            std::string::npos);
+  EXPECT_NE(md.find("| `shading.flat` | bool | `true` | true / false |  |  | shading | "), std::string::npos);
+  EXPECT_NE(md.find("| `background` | colour | `[0.97, 0.96, 0.93]` | "), std::string::npos);
+  EXPECT_EQ(md.find("0000000"), std::string::npos) << "no float printed as its double";
+  // The composition styles: the same columns but "redoes".
+  const auto compose = md.find("## Composition styles");
+  ASSERT_NE(compose, std::string::npos);
+  EXPECT_NE(md.find("| key | type | default | range | slider | unit | meaning |", compose), std::string::npos);
+  EXPECT_EQ(md.find("| redoes |", compose), std::string::npos);
+  EXPECT_NE(md.find("| `bilateral.sigma_color` | float | `35` | 1 … 255 | 5 … 120 (log) | 8-bit levels | ", compose),
+            std::string::npos);
+  EXPECT_NE(md.find("| `lines.source` | string | `\"image\"` | image / geometry / both |", compose),
+            std::string::npos);
+  EXPECT_NE(md.find("Built-in styles: `blueprint`"), std::string::npos);
+  const std::string text = frame::paramsReferenceText();
+  EXPECT_NE(text.find("focus.d0  (float, default 0.05, 0 … 2, slider 0 … 1, redoes emphasis)"), std::string::npos);
+  EXPECT_NE(text.find("lines.k  (float, default 1.6, 1.1 … 5, slider 1.1 … 3)"), std::string::npos) << text;
 }

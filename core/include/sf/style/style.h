@@ -147,8 +147,4 @@ std::vector<std::string> builtinStyleNames();
 // A built-in name or a file path.
 Result<Style> resolveStyle(const std::string& nameOrPath);
 
-// Markdown table of every parameter (for docs/params.md and `stylefocus params --markdown`).
-std::string paramsMarkdown();
-std::string paramsText();
-
 }  // namespace sf::style
