@@ -177,7 +177,7 @@ Result<const Program*> BackendGL::compositeFor(bool fxaa, bool blur, bool paper,
   return cachedProgram(composites_, "fullscreen.vert", "composite.frag", defines);
 }
 
-unsigned BackendGL::paperTexture(const std::string& kind) {
+unsigned BackendGL::paperTexture(style::PaperTexture kind) {
   if (auto it = paper_.find(kind); it != paper_.end()) return it->second;
   cv::Mat p = colour::makePaperTexture(kind, 512);
   GLuint tex = 0;

@@ -43,7 +43,7 @@ class BackendGL final : public frame::Backend {
   BackendGL() = default;
   struct Targets;
   Targets& targetsFor(int w, int h, int samples);
-  unsigned paperTexture(const std::string& kind);
+  unsigned paperTexture(style::PaperTexture kind);
   Result<const Program*> compositeFor(bool fxaa, bool blur, bool paper, const int cubic[4]);
   Result<const Program*> sceneProgram(const std::string& defines);
   // Uniforms and buffers of the scene programs for this view and these inputs.
@@ -66,7 +66,7 @@ class BackendGL final : public frame::Backend {
   std::unique_ptr<Program> down_, blur_;
   std::map<std::string, std::unique_ptr<Program>> composites_, scenePrograms_;
   std::unique_ptr<Targets> targets_;
-  std::map<std::string, unsigned> paper_;
+  std::map<style::PaperTexture, unsigned> paper_;
   unsigned colourSsbo_ = 0, focusSsbo_ = 0, emptyVao_ = 0;
   // Lines.
   std::unique_ptr<Program> itemFill_, itemLine_, priority_, stroke_;

@@ -99,7 +99,7 @@ unsigned BackendGL::textureArray() {
   glTextureStorage3D(texArray_, levels, GL_R8, kTextureLength, kTextureAcross, layers);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (int l = 0; l < layers; ++l) {
-    cv::Mat t = style::makeLineTexture(names[static_cast<std::size_t>(l)], kTextureLength, kTextureAcross);
+    cv::Mat t = style::makeLineTexture(static_cast<style::LineTexture>(l), kTextureLength, kTextureAcross);
     glTextureSubImage3D(texArray_, 0, 0, 0, l, kTextureLength, kTextureAcross, 1, GL_RED, GL_UNSIGNED_BYTE, t.data);
   }
   glGenerateTextureMipmap(texArray_);

@@ -39,7 +39,7 @@ class ColourEffects : public test::GlTest, public ::testing::WithParamInterface<
     EXPECT_STREQ(r.backend().name(), test::backendName(GetParam())) << "the frame ran elsewhere than asked";
     auto spec = specFor(s, cam, W, H, focusText);
     spec.style = st;
-    spec.style.paperTexture = "none";
+    spec.style.paperTexture = style::PaperTexture::None;
     if (!colours.empty()) spec.componentColours = colours;
     else for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
     spec.readEmphasis = true;

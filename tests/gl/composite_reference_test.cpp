@@ -23,7 +23,7 @@ class CompositeReference : public test::GlTest {
     auto spec = specFor(s, cam, W, H, "2d:0.25,0.5");
     for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
     spec.style = st;
-    spec.style.paperTexture = "none";
+    spec.style.paperTexture = style::PaperTexture::None;
     spec.msaa = 4;  // real coverage at silhouettes
     spec.readLayers = true;
     // The GL composite (the CPU one has its own agreement test).

@@ -200,8 +200,9 @@ class CpuBackend final : public Backend {
 
   cv::Mat drawStrokes(const Strokes& s) override {
     if (textures_.empty())
-      for (const auto& name : style::lineTextureNames())
-        textures_.push_back(lines::makeStrokeTexture(style::makeLineTexture(name, kTextureLength, kTextureAcross)));
+      for (std::size_t k = 0; k < style::lineTextureNames().size(); ++k)
+        textures_.push_back(lines::makeStrokeTexture(
+            style::makeLineTexture(static_cast<style::LineTexture>(k), kTextureLength, kTextureAcross)));
     const lines::StrokeLook look{&textures_[static_cast<std::size_t>(s.strongTexture)],
                                  &textures_[static_cast<std::size_t>(s.weakTexture)], s.periodPx};
     cv::Mat coverage = cv::Mat::zeros(view_.height, view_.width, CV_8UC1);

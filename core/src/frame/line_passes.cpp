@@ -308,7 +308,7 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
     for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
       if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
     lines::PriorityOptions po;
-    po.rule = st.linePriority == "silhouettes-first" ? lines::PriorityRule::SilhouettesBoundariesFirst
+    po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
     out.priority = lines::computePriority(meta, po, frameKinds);
   }
@@ -352,8 +352,8 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   Strokes s;
   s.points = points;
   s.start = start;
-  s.strongTexture = std::max(style::lineTextureIndex(st.lineTextureStrong), 0);
-  s.weakTexture = std::max(style::lineTextureIndex(st.lineTextureWeak), 0);
+  s.strongTexture = static_cast<int>(st.lineTextureStrong);  // the order of style::lineTextureNames()
+  s.weakTexture = static_cast<int>(st.lineTextureWeak);
   s.periodPx = style::kLineTexturePeriodPx * scale;
   out.coverage = b.drawStrokes(s);
   out.strokeMs = msSince(t);

@@ -7,5 +7,6 @@ list(APPEND SF_CORE_SOURCES
   frame/line_passes.cpp
   frame/lines_over_colour.cpp
   frame/memory_estimate.cpp
+  frame/params_reference.cpp
   frame/renderer.cpp
 )

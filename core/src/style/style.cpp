@@ -1,7 +1,6 @@
 #include "sf/style/style.h"
 
 #include <algorithm>
-#include <sstream>
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/json_input.h"
@@ -14,8 +13,8 @@ namespace fs = std::filesystem;
 const ParamTable<Style>& styleParams() {
   static const ParamTable<Style> table = [] {
     ParamTable<Style> t;
-#define SF_STYLE_ENTRY_(type, member, key, def, lo, hi, unit, help) \
-  t.add(&Style::member, key, def, lo, hi, unit, help);
+#define SF_STYLE_ENTRY_(type, member, key, def, lo, hi, unit, meta, help) \
+  t.add(&Style::member, key, def, lo, hi, unit, meta, help);
     SF_STYLE_PARAMS(SF_STYLE_ENTRY_)
 #undef SF_STYLE_ENTRY_
     return t;
@@ -97,42 +96,6 @@ Result<Style> resolveStyle(const std::string& nameOrPath) {
                  "; or give a .json file"};
   }
   return loadStyleFile(nameOrPath);
-}
-
-namespace {
-std::string rangeOf(const ParamInfo& i) {
-  std::ostringstream o;
-  switch (i.type) {
-    case ParamType::Float:
-    case ParamType::Int: o << i.lo << " … " << i.hi; break;
-    case ParamType::Bool: o << "true / false"; break;
-    case ParamType::Colour: o << "[r, g, b] in 0 … 1"; break;
-    case ParamType::String:
-      for (std::size_t k = 0; k < i.choices.size(); ++k) o << (k ? " / " : "") << i.choices[k];
-      break;
-  }
-  return o.str();
-}
-}  // namespace
-
-std::string paramsMarkdown() {
-  std::ostringstream o;
-  o << "| key | type | default | range | unit | meaning |\n|---|---|---|---|---|---|\n";
-  for (const auto& e : styleParams().entries()) {
-    o << "| `" << e.info.key << "` | " << paramTypeName(e.info.type) << " | `" << e.info.defaultValue.dump()
-      << "` | " << rangeOf(e.info) << " | " << e.info.unit << " | " << e.info.help << " |\n";
-  }
-  return o.str();
-}
-
-std::string paramsText() {
-  std::ostringstream o;
-  for (const auto& e : styleParams().entries()) {
-    o << e.info.key << "  (" << paramTypeName(e.info.type) << ", default " << e.info.defaultValue.dump()
-      << ", " << rangeOf(e.info) << (e.info.unit.empty() ? "" : " " + e.info.unit) << ")\n    "
-      << e.info.help << "\n";
-  }
-  return o.str();
 }
 
 }  // namespace sf::style
