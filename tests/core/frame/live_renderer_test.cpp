@@ -80,6 +80,7 @@ nlohmann::json otherValue(const ParamInfo& p, const nlohmann::json& now) {
     case ParamType::Colour: return nlohmann::json::array({0.2, 0.5, 0.8}) == now ? nlohmann::json::array({0.9, 0.1, 0.3})
                                                                                  : nlohmann::json::array({0.2, 0.5, 0.8});
     case ParamType::String:
+    case ParamType::Enum:
       for (const auto& c : p.choices)
         if (c != now.get<std::string>()) return c;
       return now;
@@ -126,15 +127,15 @@ TEST(LiveRenderer, AFocusMovedWithTheCameraFixedRedoesOnlyEmphasisAndWhatFollows
   }
 }
 
-// Every parameter the table marks "emphasis only", changed on a live renderer: no new samples,
-// item buffer, visibility pass or colour shading, and the frame a fresh render would give.
-TEST(LiveRenderer, EveryEmphasisOnlyParameterRedrawsWithoutTheViewWork) {
+// Every parameter of the table, changed on a live renderer, redoes what its entry says it
+// invalidates and nothing before it — "emphasis only" ones no new samples, item buffer,
+// visibility pass or colour shading — and gives the frame a fresh render would.
+TEST(LiveRenderer, EveryParameterRedoesWhatItsTableEntrySaysAndNoMore) {
   const style::Style base = inkWash();
   const auto& table = style::styleParams();
   Live live(specFor(base, pointFocus(0.3f)));
-  int tried = 0;
+  int tried[5] = {};
   for (const auto& e : table.entries()) {
-    if (e.info.invalidates != Invalidates::Emphasis) continue;
     style::Style st = base;
     const nlohmann::json v = otherValue(e.info, table.get(st, e));
     ASSERT_TRUE(table.set(st, e, v).ok()) << e.info.key << " = " << v.dump();
@@ -142,18 +143,57 @@ TEST(LiveRenderer, EveryEmphasisOnlyParameterRedrawsWithoutTheViewWork) {
     // From the base frame to this parameter's change.
     ASSERT_TRUE(live.r.render(specFor(base, pointFocus(0.3f))).ok());
     const Counts before = Counts::of(live.r);
+    const long recolours = live.r.work().colourRecomputes;
     auto f = live.r.render(spec);
     ASSERT_TRUE(f.ok()) << e.info.key;
     const Counts after = Counts::of(live.r);
-    EXPECT_EQ(after.samplings, before.samplings) << e.info.key << ": the line samples were taken again";
-    EXPECT_EQ(after.itemBuffers, before.itemBuffers) << e.info.key << ": the item buffer was drawn again";
-    EXPECT_EQ(after.visibility, before.visibility) << e.info.key << ": the visibility buffer was rasterised again";
-    EXPECT_EQ(after.colourShades, before.colourShades) << e.info.key << ": the lit colour was shaded again";
-    EXPECT_TRUE(sameImage(f->image, freshImage(live.r, spec))) << e.info.key << " = " << v.dump()
-                                                               << ": the live frame differs from a fresh render";
-    ++tried;
+    const std::string what = e.info.key + " = " + v.dump() + " (" + invalidatesName(e.info.invalidates) + ")";
+    const bool lines = st.linesEnabled;  // lines.enabled = false draws none: nothing to count there
+    switch (e.info.invalidates) {
+      case Invalidates::Emphasis:
+        EXPECT_EQ(after.samplings, before.samplings) << what << ": the line samples were taken again";
+        EXPECT_EQ(after.itemBuffers, before.itemBuffers) << what << ": the item buffer was drawn again";
+        EXPECT_EQ(after.colourShades, before.colourShades) << what << ": the lit colour was shaded again";
+        break;
+      case Invalidates::Shading:
+        EXPECT_EQ(after.samplings, before.samplings) << what << ": the line samples were taken again";
+        EXPECT_EQ(after.colourShades, before.colourShades + 1) << what << ": the lit colour was not shaded again";
+        break;
+      case Invalidates::LineSelection:
+        if (lines) {
+          EXPECT_EQ(after.samplings, before.samplings + 1) << what << ": the lines were not sampled again";
+        }
+        EXPECT_EQ(after.colourShades, before.colourShades) << what << ": the lit colour was shaded again";
+        break;
+      case Invalidates::SceneColours:
+        EXPECT_EQ(live.r.work().colourRecomputes, recolours + 1) << what << ": the colours were not derived again";
+        EXPECT_EQ(after.samplings, before.samplings) << what << ": the line samples were taken again";
+        break;
+      case Invalidates::FeatureLines:
+        EXPECT_EQ(after.extractions, before.extractions + 1) << what << ": the feature lines were not extracted again";
+        EXPECT_EQ(after.colourShades, before.colourShades) << what << ": the lit colour was shaded again";
+        break;
+    }
+    EXPECT_EQ(after.visibility, before.visibility) << what << ": the visibility buffer was rasterised again";
+    if (e.info.invalidates != Invalidates::FeatureLines) {
+      EXPECT_EQ(after.extractions, before.extractions) << what << ": the feature lines were extracted again";
+    }
+    // The frame a fresh renderer draws (its own feature lines where this parameter changes them).
+    cv::Mat expect;
+    if (e.info.invalidates == Invalidates::FeatureLines) {
+      frame::Renderer fresh(frame::makeCpuBackend());
+      fresh.setScene(house());
+      auto ff = fresh.render(spec);
+      ASSERT_TRUE(ff.ok());
+      expect = ff->image;
+    } else {
+      expect = freshImage(live.r, spec);
+    }
+    EXPECT_TRUE(sameImage(f->image, expect)) << what << ": the live frame differs from a fresh render";
+    ++tried[static_cast<int>(e.info.invalidates)];
   }
-  EXPECT_GE(tried, 30) << "the table marks too few parameters as emphasis only";
+  EXPECT_GE(tried[static_cast<int>(Invalidates::Emphasis)], 30) << "the table marks too few parameters as emphasis only";
+  for (int k = 0; k < 5; ++k) EXPECT_GT(tried[k], 0) << "no parameter of class " << invalidatesName(static_cast<Invalidates>(k));
 }
 
 TEST(LiveRenderer, ACameraChangeRedoesTheView) {
@@ -188,7 +228,7 @@ TEST(LiveRenderer, CreaseAnglePaletteAndFlatShadingTakeEffect) {
     auto first = live.r.render(baseSpec);
     ASSERT_TRUE(first.ok());
     style::Style st = base;
-    ASSERT_TRUE(style::styleParams().setFromString(st, c.key, c.value.dump()).ok());
+    ASSERT_TRUE(style::styleParams().setFromString(st, c.key, c.value.is_string() ? c.value.get<std::string>() : c.value.dump()).ok());
     const frame::FrameSpec spec = specFor(st, pointFocus(0.3f));
     const Counts before = Counts::of(live.r);
     const long recolours = live.r.work().colourRecomputes;
