@@ -12,15 +12,15 @@
 namespace sf {
 namespace fs = std::filesystem;
 
-namespace {
-fs::path tempPathFor(const fs::path& path) {
+fs::path sideFileFor(const fs::path& target, const char* tag) {
   static std::atomic<unsigned> counter{0};
-  fs::path tmp = path;
-  // Keep the extension last: some writers pick the format from it.
-  tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
-                       std::to_string(counter++) + path.extension().string());
-  return tmp;
+  fs::path p = target;
+  p.replace_filename("." + target.stem().string() + "." + tag + std::to_string(::getpid()) + "_" +
+                     std::to_string(counter++) + target.extension().string());
+  return p;
 }
+
+namespace {
 
 Status ensureParent(const fs::path& path) {
   fs::path parent = path.parent_path();
@@ -35,7 +35,7 @@ Status ensureParent(const fs::path& path) {
 Status produceFileAtomic(const fs::path& path,
                          const std::function<Status(const fs::path& tmp)>& produce) {
   SF_TRY(ensureParent(path));
-  fs::path tmp = tempPathFor(path);
+  fs::path tmp = sideFileFor(path, "tmp");
   Status st = produce(tmp);
   std::error_code ec;
   if (!st.ok()) {

@@ -1,10 +1,8 @@
 #include "sf/io/output_set.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -16,15 +14,6 @@ namespace sf::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path sideFile(const fs::path& target, const char* tag) {
-  static std::atomic<unsigned> counter{0};
-  fs::path p = target;
-  // The extension stays last: writers such as OpenCV's pick the format from it.
-  p.replace_filename("." + target.stem().string() + "." + tag + std::to_string(::getpid()) + "_" +
-                     std::to_string(counter++) + target.extension().string());
-  return p;
-}
 
 // The nearest folder of `p` that exists (p's parent, or an ancestor of it).
 fs::path nearestExisting(fs::path folder) {
@@ -99,7 +88,7 @@ Status OutputSet::ensureFolder(const fs::path& folder) {
 Status OutputSet::stage(const fs::path& path, const std::function<Status(const fs::path& tmp)>& produce) {
   if (!find(path)) return Error::at(path.string(), "internal: an output staged without being declared");
   SF_TRY(ensureFolder(path.parent_path()));
-  const fs::path tmp = sideFile(path, "tmp");
+  const fs::path tmp = sideFileFor(path, "tmp");
   staged_.push_back({path, tmp});
   Status st = produce(tmp);
   std::error_code ec;
@@ -143,7 +132,7 @@ Status OutputSet::commit() {
     Done d{s.target, {}};
     if (fs::exists(s.target, ec)) {
       // A hard link keeps the previous contents under a side name until every rename is done.
-      d.backup = sideFile(s.target, "old");
+      d.backup = sideFileFor(s.target, "old");
       fs::create_hard_link(s.target, d.backup, ec);
       if (ec) {
         undo();

@@ -21,6 +21,10 @@ Status writeFileAtomic(const std::filesystem::path& path, const std::string& tex
 Status produceFileAtomic(const std::filesystem::path& path,
                          const std::function<Status(const std::filesystem::path& tmp)>& produce);
 
+// A file name beside `target` that no other write uses: ".STEM.TAGPID_N.EXT" (hidden; the
+// extension kept last, since writers such as OpenCV's pick the format from it).
+std::filesystem::path sideFileFor(const std::filesystem::path& target, const char* tag);
+
 // Reads a whole file; the error names the file.
 Result<std::string> readFileText(const std::filesystem::path& path);
 
