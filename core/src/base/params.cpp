@@ -1,6 +1,8 @@
 #include "sf/base/params.h"
 
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
 #include <cctype>
 #include <cmath>
 #include <sstream>
@@ -32,6 +34,16 @@ const char* invalidatesName(Invalidates i) {
   }
   return "?";
 }
+
+namespace detail {
+nlohmann::json floatJson(float v) {
+  if (!std::isfinite(v)) return v;
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // the shortest text that round-trips
+  if (r.ec != std::errc()) return v;
+  return std::strtod(std::string(buf, r.ptr).c_str(), nullptr);
+}
+}  // namespace detail
 
 namespace detail {
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sf/base/params_doc.h"
 #include "sf/base/strings.h"
 #include "sf/style/palette.h"
 
@@ -70,11 +71,20 @@ Result<style::Style> resolveStyle(const io::SceneFile& sfile, const Overrides& o
     }
     return okStatus();
   };
-  if (o.d0) { SF_TRY(inRange("--d0", *o.d0, 0.f, 2.f)); st.d0 = *o.d0; }
-  if (o.d1) { SF_TRY(inRange("--d1", *o.d1, 0.f, 2.f)); st.d1 = *o.d1; }
-  if (o.e0) { SF_TRY(inRange("--e0", *o.e0, 0.f, 1.f)); st.e0 = *o.e0; }
-  if (o.e1) { SF_TRY(inRange("--e1", *o.e1, 0.f, 1.f)); st.e1 = *o.e1; }
-  if (st.d1 < st.d0) return Error{"focus.d1 must be >= focus.d0 (got d0 = " + std::to_string(st.d0) + ", d1 = " + std::to_string(st.d1) + ")"};
+  // --d0 .. --e1 set focus.d0 .. focus.e1, within the table's range for them.
+  auto emphasisFlag = [&](const char* flag, const char* key, const std::optional<float>& v, float& dst) -> Status {
+    if (!v) return okStatus();
+    const ParamInfo& info = style::styleParams().find(key)->info;
+    SF_TRY(inRange(flag, *v, static_cast<float>(info.lo), static_cast<float>(info.hi)));
+    dst = *v;
+    return okStatus();
+  };
+  SF_TRY(emphasisFlag("--d0", "focus.d0", o.d0, st.d0));
+  SF_TRY(emphasisFlag("--d1", "focus.d1", o.d1, st.d1));
+  SF_TRY(emphasisFlag("--e0", "focus.e0", o.e0, st.e0));
+  SF_TRY(emphasisFlag("--e1", "focus.e1", o.e1, st.e1));
+  if (st.d1 < st.d0)
+    return Error{"focus.d1 must be >= focus.d0 (got d0 = " + shortestFloat(st.d0) + ", d1 = " + shortestFloat(st.d1) + ")"};
   return st;
 }
 

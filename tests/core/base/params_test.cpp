@@ -252,3 +252,12 @@ TEST(ParamsDoc, MarkdownIsGroupedWithRangesSlidersAndInvalidation) {
   EXPECT_NE(text.find("blur.radius_px  (float, default 2, 0 … 8 px, slider 0.5 … 4 (log), redoes emphasis)"),
             std::string::npos) << text;
 }
+
+TEST(ParamTable, FloatsAreWrittenInTheShortestFormThatReadsBackTheSame) {
+  for (float v : {0.05f, 0.1f, 0.35f, 1.f / 3.f, 1e-7f, 12345.678f, -0.8f}) {
+    const nlohmann::json j = detail::floatJson(v);
+    EXPECT_EQ(static_cast<float>(j.get<double>()), v) << j.dump();
+    EXPECT_LE(j.dump().size(), 12u) << "not the shortest form: " << j.dump();
+  }
+  EXPECT_EQ(detail::floatJson(0.05f).dump(), "0.05");
+}

@@ -84,8 +84,9 @@ TEST(ResolvedSceneFile, CommandLineOverridesAreSavedAsResolved) {
   EXPECT_EQ(setup.camera.eye, glm::vec3(4, 3, 6));
   EXPECT_EQ(back.style, "uniform");
   EXPECT_FALSE(back.camera.automatic);
-  EXPECT_EQ(back.styleOverrides.value("focus.d0", -1.0), 0.1f);
-  EXPECT_EQ(back.styleOverrides.value("focus.d1", -1.0), 0.8f);
+  // Saved in the shortest form that reads back as the same float (0.1, not 0.10000000149011612).
+  EXPECT_EQ(back.styleOverrides.value("focus.d0", -1.0), 0.1);
+  EXPECT_EQ(static_cast<float>(back.styleOverrides.value("focus.d1", -1.0)), 0.8f);
   EXPECT_EQ(back.styleOverrides.value("fade.at_lo", -1.0), 0.3) << "the scene file's own \"set\" is kept";
   EXPECT_EQ(fs::path(back.model), fs::absolute(dir / "scenes" / ".." / "models" / "house.obj"))
       << "the model is named absolutely: the saved file lives elsewhere";

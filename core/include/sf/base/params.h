@@ -182,6 +182,12 @@ std::optional<E> enumFromName(std::string_view name) {
 Result<nlohmann::json> interpolateParam(const ParamInfo& info, const nlohmann::json& a,
                                         const nlohmann::json& b, float t);
 
+namespace detail {
+// A float as JSON in the shortest decimal that reads back as the same float (0.05, not the
+// double 0.05000000074505806 it widens to): what saved styles and scenes write.
+nlohmann::json floatJson(float v);
+}  // namespace detail
+
 template <class T>
 class ParamTable {
  public:
@@ -274,7 +280,9 @@ class ParamTable {
           } else {
             const auto& v = acc(const_cast<T&>(t));  // accessors are shared by get and set
             using V = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<V, glm::vec3>) return nlohmann::json::array({v.r, v.g, v.b});
+            if constexpr (std::is_same_v<V, glm::vec3>)
+              return nlohmann::json::array({detail::floatJson(v.r), detail::floatJson(v.g), detail::floatJson(v.b)});
+            else if constexpr (std::is_same_v<V, float>) return detail::floatJson(v);
             else return v;
           }
         },
