@@ -1,4 +1,6 @@
-// The stylized-focus frame over a backend, and what a change invalidates (sf/frame/renderer.h).
+// The stylized-focus frame (Cole et al. 2006, §3.1–3.3) over a backend, and what a change redoes
+// (§4: "when only parameters such as the degree of focus are adjusted, the application refreshes
+// at video rates"). See sf/frame/renderer.h.
 #include "sf/frame/renderer.h"
 
 #include <chrono>
