@@ -3,6 +3,8 @@
 #include "sf/video/video_compose.h"
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 
 #include <opencv2/videoio.hpp>
 
@@ -14,6 +16,7 @@ extern "C" {
 #include "sf/base/input_file.h"
 #include "sf/base/library_quiet.h"
 #include "sf/base/strings.h"
+#include "encoder.h"
 
 namespace sf::video {
 
@@ -31,8 +34,8 @@ std::string videoExtensionList() { return ".mp4, .m4v, .mov, .avi, .mkv, .webm, 
 Status checkVideoOutput(const fs::path& output) {
   if (!looksLikeVideo(output))
     return Error::at(output.string(), "the input is a video: give a video output (" + videoExtensionList() + ")");
-  if (!av_guess_format(nullptr, output.filename().c_str(), nullptr))
-    return Error::at(output.string(), "FFmpeg has no muxer for \"" + output.extension().string() + "\"");
+  auto enc = videoEncoderFor(output);  // the muxer and an encoder for it, or an error
+  if (!enc) return enc.error();
   return okStatus();
 }
 
@@ -59,6 +62,12 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     return Error{"video: temporal smoothing alpha must lie in (0, 1]"};
   SF_TRY(checkInputFile(input));
   SF_TRY(checkVideoOutput(output));
+  Result<InputTiming> timing = Error{""};
+  {
+    LibraryQuiet quiet;
+    timing = probeInputTiming(input);
+  }
+  if (!timing) return timing.error();
   cv::VideoCapture cap;
   {
     // FFmpeg only (GStreamer would print its own warnings and may wait on odd files).
@@ -66,24 +75,10 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     cap.open(input.string(), cv::CAP_FFMPEG);
   }
   if (!cap.isOpened()) return Error::at(input.string(), "cannot open as a video");
-  const double fps = cap.get(cv::CAP_PROP_FPS) > 0 ? cap.get(cv::CAP_PROP_FPS) : 25.0;
   const long total = static_cast<long>(cap.get(cv::CAP_PROP_FRAME_COUNT));
 
   VideoReport rep;
-  rep.fps = fps;
-  // The composed frames go to a video-only temp file; the audio is added by remuxing into the
-  // final (atomic) output.
-  fs::path silent = output;
-  silent.replace_filename("." + output.stem().string() + ".video-only.mp4");
-  struct Cleanup {
-    fs::path p;
-    ~Cleanup() {
-      std::error_code e;
-      fs::remove(p, e);
-    }
-  } cleanup{silent};
-
-  cv::VideoWriter writer;
+  rep.fps = av_q2d(timing->frameRate);
   TemporalSmoother smoother(o.temporalAlpha);
   cv::Mat prevRaw, prevSmooth;
   double sumRaw = 0, sumSmooth = 0;
@@ -92,51 +87,58 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     LibraryQuiet quiet;  // a damaged stream makes FFmpeg print a line per bad packet
     return cap.read(frame);
   };
-  while (readFrame()) {
-    if (frame.empty()) break;
-    const int index = rep.frames;
-    auto raw = o.importance(frame, index);
-    if (!raw) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + raw.error().message);
-    const cv::Mat& I = smoother.push(*raw);
-    if (index > 0) {
-      sumRaw += meanAbsChange(*raw, prevRaw);
-      sumSmooth += meanAbsChange(I, prevSmooth);
-    }
-    prevRaw = raw->clone();
-    prevSmooth = I.clone();
-    auto c = compose::compose(frame, I, o.compose);
-    if (!c) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + c.error().message);
-    if (!writer.isOpened()) {
-      const auto bytes = static_cast<std::uint64_t>(c->total()) * 3 * 24;  // frame, map, style layers
-      SF_TRY(checkMemoryEstimate(bytes, "composing frames of " + std::to_string(c->cols) + "x" + std::to_string(c->rows)));
-      const std::string& f = o.fourcc;
-      if (f.size() != 4) return Error{"video: the codec must be a four-character code"};
-      bool opened = false;
+  const double tb = av_q2d(timing->timeBase);
+  bool audio = false;
+  // The frames are encoded straight into the (atomic) output, with the input's audio copied.
+  auto encodeAll = [&](const fs::path& tmp) -> Status {
+    // libx264 prints its statistics when closed: that too happens in a quiet scope.
+    auto closeQuietly = [](VideoEncoder* e) {
+      LibraryQuiet quiet;
+      delete e;
+    };
+    std::unique_ptr<VideoEncoder, decltype(closeQuietly)> enc(new VideoEncoder, closeQuietly);
+    while (readFrame()) {
+      if (frame.empty()) break;
+      const int index = rep.frames;
+      // The frame's time in the input (OpenCV's position is its pts, from the stream's start).
+      const double ms = cap.get(cv::CAP_PROP_POS_MSEC);
+      const int64_t pts = index > 0 && ms <= 0 ? -1 : std::llround(ms / 1000.0 / tb);
+      auto raw = o.importance(frame, index);
+      if (!raw) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + raw.error().message);
+      const cv::Mat& I = smoother.push(*raw);
+      if (index > 0) {
+        sumRaw += meanAbsChange(*raw, prevRaw);
+        sumSmooth += meanAbsChange(I, prevSmooth);
+      }
+      prevRaw = raw->clone();
+      prevSmooth = I.clone();
+      auto c = compose::compose(frame, I, o.compose);
+      if (!c) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + c.error().message);
+      if (index == 0) {
+        const auto bytes = static_cast<std::uint64_t>(c->total()) * 3 * 24;  // frame, map, style layers
+        SF_TRY(checkMemoryEstimate(bytes, "composing frames of " + std::to_string(c->cols) + "x" + std::to_string(c->rows)));
+        LibraryQuiet quiet;
+        SF_TRY(enc->open(tmp, c->size(), *timing, input, o.encoder));
+      }
       {
         LibraryQuiet quiet;
-        opened = writer.open(silent.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]), fps, c->size());
+        SF_TRY(enc->write(*c, pts));  // a pts not after the last one becomes last + 1
       }
-      if (!opened)
-        return Error::at(output.string(), "cannot open a video writer (" + f + ")");
+      ++rep.frames;
+      if (o.progress) o.progress(rep.frames, std::max(total, static_cast<long>(rep.frames)));
     }
-    writer.write(*c);
-    ++rep.frames;
-    if (o.progress) o.progress(rep.frames, std::max(total, static_cast<long>(rep.frames)));
-  }
-  if (rep.frames == 0) return Error::at(input.string(), "the video has no frames");
-  {
+    if (rep.frames == 0) return Error::at(input.string(), "the video has no frames");
     LibraryQuiet quiet;
-    writer.release();
-  }
+    SF_TRY(enc->finish());
+    audio = enc->audioKept();
+    rep.codec = enc->codecName();
+    return okStatus();
+  };
+  SF_TRY(produceFileAtomic(output, encodeAll));
   if (rep.frames > 1) {
     rep.flickerRaw = sumRaw / (rep.frames - 1);
     rep.flickerSmoothed = sumSmooth / (rep.frames - 1);
   }
-  bool audio = false;
-  SF_TRY(produceFileAtomic(output, [&](const fs::path& tmp) {
-    LibraryQuiet quiet;
-    return remuxWithAudio(silent, input, tmp, &audio);
-  }));
   rep.audioKept = audio;
   return rep;
 }

@@ -1,7 +1,10 @@
 // Video composition: temporal smoothing of the importance map, audio kept, clear errors.
 #include "sf/video/video_compose.h"
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -24,6 +27,26 @@ fs::path silentClip(const fs::path& dir, int frames) {
     w.write(f);
   }
   return p;
+}
+bool haveFfmpeg() { return std::system("ffmpeg -version > /dev/null 2>&1 && ffprobe -version > /dev/null 2>&1") == 0; }
+// ffprobe's view of the first video stream: codec_name, pix_fmt, width, height, avg_frame_rate,
+// r_frame_rate, nb_read_frames (decoded frames, counted), duration (N/A in Matroska).
+std::map<std::string, std::string> probeVideo(const fs::path& p) {
+  std::map<std::string, std::string> kv;
+  const std::string cmd = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                          "stream=codec_name,pix_fmt,width,height,avg_frame_rate,r_frame_rate,nb_read_frames,duration "
+                          "-of default=nw=1 '" + p.string() + "'";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return kv;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    std::string l(line);
+    while (!l.empty() && (l.back() == '\n' || l.back() == '\r')) l.pop_back();
+    const auto eq = l.find('=');
+    if (eq != std::string::npos) kv[l.substr(0, eq)] = l.substr(eq + 1);
+  }
+  pclose(f);
+  return kv;
 }
 video::VideoComposeOptions options(float alpha) {
   video::VideoComposeOptions o;
@@ -100,4 +123,72 @@ TEST(Video, OutputKeepsTheAudioStream) {
   EXPECT_EQ(info->videoStreams, 1);
   EXPECT_EQ(info->audioStreams, 1);
   EXPECT_GT(rep->frames, 5);
+}
+
+// Issue 12 (6): H.264 in yuv420p that browsers play, with the input's frame rate and frame count
+// (an odd size gets one replicated column and row).
+TEST(Video, WritesH264Yuv420pWithTheInputsRateAndFrameCount) {
+  if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe are not installed";
+  const fs::path dir = test::outputDir();
+  const fs::path in = dir / "odd_12fps.mp4";
+  const std::string cmd = "ffmpeg -y -v error -f lavfi -i testsrc=size=65x49:rate=12 -f lavfi -i "
+                          "sine=frequency=440:sample_rate=22050 -t 2 -c:v mpeg4 -c:a aac -shortest '" +
+                          in.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto src = probeVideo(in);
+  ASSERT_EQ(src.at("nb_read_frames"), "24");
+  for (const char* ext : {".mp4", ".mkv", ".avi"}) {
+    SCOPED_TRACE(ext);
+    const fs::path out = dir / (std::string("h264") + ext);
+    fs::remove(out);
+    auto rep = video::composeVideo(in, out, options(0.5f));
+    ASSERT_TRUE(rep.ok()) << rep.error().message;
+    EXPECT_EQ(rep->frames, 24);
+    EXPECT_EQ(rep->codec, "libx264");
+    EXPECT_TRUE(rep->audioKept);
+    const auto v = probeVideo(out);
+    EXPECT_EQ(v.count("codec_name") ? v.at("codec_name") : "", "h264");
+    EXPECT_EQ(v.count("pix_fmt") ? v.at("pix_fmt") : "", "yuv420p");
+    EXPECT_EQ(v.count("width") ? v.at("width") : "", "66") << "odd width padded by one column";
+    EXPECT_EQ(v.count("height") ? v.at("height") : "", "50") << "odd height padded by one row";
+    EXPECT_EQ(v.count("nb_read_frames") ? v.at("nb_read_frames") : "", src.at("nb_read_frames"));
+    EXPECT_EQ(v.count("avg_frame_rate") ? v.at("avg_frame_rate") : "", "12/1");
+    EXPECT_EQ(v.count("r_frame_rate") ? v.at("r_frame_rate") : "", "12/1");
+    auto info = video::probeStreams(out);
+    ASSERT_TRUE(info.ok()) << info.error().message;
+    EXPECT_EQ(info->audioStreams, 1);
+    // The video stream's own duration where the container states one (AVI's file duration is
+    // its demuxer's estimate of the copied AAC's, 2.23 s here, as with `ffmpeg -c copy`).
+    const std::string d = v.count("duration") ? v.at("duration") : "N/A";
+    EXPECT_NEAR(d != "N/A" ? std::stod(d) : info->durationSec, 2.0, 0.05);
+  }
+}
+
+// A container that cannot hold video, or no container at all: an error before any frame is
+// read, naming the output, and no file.
+TEST(Video, AnOutputThatCannotHoldVideoFailsBeforeAnyFrame) {
+  const fs::path dir = test::outputDir();
+  const fs::path in = silentClip(dir, 6);
+  for (const char* name : {"frames.png", "a.xyz", "a.gif"}) {
+    SCOPED_TRACE(name);
+    const fs::path out = dir / name;
+    fs::remove(out);
+    int framesAsked = 0;
+    auto o = options(1.f);
+    o.importance = [&](const cv::Mat& f, int) -> Result<cv::Mat> {
+      ++framesAsked;
+      return cv::Mat(f.size(), CV_32F, cv::Scalar(0.5f));
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    auto rep = video::composeVideo(in, out, o);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_FALSE(rep.ok());
+    EXPECT_NE(rep.error().message.find(name), std::string::npos) << rep.error().message;
+    EXPECT_EQ(framesAsked, 0);
+    EXPECT_LT(sec, 1.0);
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(video::checkVideoOutput(out).ok());
+  }
+  EXPECT_TRUE(video::checkVideoOutput(dir / "a.mp4").ok());
+  EXPECT_TRUE(video::checkVideoOutput(dir / "a.mkv").ok());
 }

@@ -1,7 +1,8 @@
 // Chen et al., §VI (video): the composition applied frame by frame, with what the paper leaves
 // open — temporal coherence. The importance map of each frame is smoothed over time (an
 // exponential moving average), and the flicker of the map is measured with and without it.
-// The output keeps the input's audio stream (remuxed with FFmpeg's libavformat, not re-encoded).
+// The frames are encoded as H.264 (libx264, yuv420p) with FFmpeg's libavcodec, keeping the
+// input's time base and pts; the input's audio streams are copied (libavformat, not re-encoded).
 #pragma once
 
 #include <filesystem>
@@ -20,7 +21,8 @@ bool looksLikeVideo(const std::filesystem::path& path);
 
 // The extensions looksLikeVideo accepts, as a list for messages.
 std::string videoExtensionList();
-// A video output path FFmpeg can mux, by extension; checked before any frame is composed.
+// A video output path FFmpeg can mux and encode video for, by extension; checked before any
+// frame is composed.
 Status checkVideoOutput(const std::filesystem::path& output);
 
 // Flicker of a map sequence: the mean absolute change per pixel between consecutive frames.
@@ -38,10 +40,17 @@ class TemporalSmoother {
   cv::Mat state_;
 };
 
+// How the composed frames are encoded: H.264 (libx264), yuv420p, wherever the container can
+// hold it (.mp4 .m4v .mov .mkv .avi .flv .ts .mpg ...); .webm gets VP9 and .ogv Theora.
+struct EncoderSettings {
+  int crf = 21;                  // libx264's constant rate factor (18 near lossless, 28 small)
+  std::string preset = "medium"; // libx264's preset
+};
+
 struct VideoComposeOptions {
   compose::ComposeOptions compose;
   float temporalAlpha = 0.3f;  // weight of the current frame's map (1 = no smoothing)
-  std::string fourcc = "mp4v"; // the video codec OpenCV's writer uses
+  EncoderSettings encoder;
   // The importance map of one frame (CV_32F in [0, 1], the frame's size). Required.
   std::function<Result<cv::Mat>(const cv::Mat& frame, int index)> importance;
   std::function<void(long done, long total)> progress;  // optional
@@ -49,7 +58,8 @@ struct VideoComposeOptions {
 
 struct VideoReport {
   int frames = 0;
-  double fps = 0;
+  double fps = 0;         // the input's (nominal) rate; each frame keeps its input pts
+  std::string codec;      // the encoder used, e.g. "libx264"
   bool audioKept = false;
   double flickerRaw = 0;       // mean |I(t) - I(t-1)| of the per-frame maps
   double flickerSmoothed = 0;  // the same for the smoothed maps the composition used
