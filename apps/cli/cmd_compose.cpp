@@ -28,6 +28,7 @@ struct ComposeArgs {
   std::string normals, depth;
   float centrePrior = 0.3f;
   float temporalAlpha = 0.3f;
+  int crf = 21;
 };
 
 // Every output, declared before any work (a video goes to a video container only).
@@ -57,6 +58,7 @@ int run(const ComposeArgs& a) {
     return fail("--centre-prior " + std::to_string(a.centrePrior) + ": must lie in [0, 1]");
   if (!std::isfinite(a.temporalAlpha) || a.temporalAlpha <= 0.f || a.temporalAlpha > 1.f)
     return fail("--temporal-alpha: must lie in (0, 1]");
+  if (a.crf < 0 || a.crf > 51) return fail("--crf " + std::to_string(a.crf) + ": must lie in [0, 51]");
   // Styles, levels, parameters.
   auto kinds = compose::parseStyleList(a.styles);
   if (!kinds) return fail(kinds.error());
@@ -90,6 +92,7 @@ int run(const ComposeArgs& a) {
     video::VideoComposeOptions vo;
     vo.compose = opt;
     vo.temporalAlpha = a.temporalAlpha;
+    vo.encoder.crf = a.crf;
     vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(*specs, frame, ic); };
     std::unique_ptr<Progress> progress;
     vo.progress = [&](long done, long total) {
@@ -105,8 +108,8 @@ int run(const ComposeArgs& a) {
     if (st.ok()) st = outputs.commit();
     if (!st.ok()) return fail(st.error());
     if (quiet) return 0;
-    std::fprintf(stderr, "%d frames at %.2f fps, audio %s; importance flicker %.4f raw, %.4f smoothed (alpha %.2f)\n",
-                 rep->frames, rep->fps, rep->audioKept ? "kept" : "none in the input", rep->flickerRaw,
+    std::fprintf(stderr, "%d frames at %.2f fps (%s), audio %s; importance flicker %.4f raw, %.4f smoothed (alpha %.2f)\n",
+                 rep->frames, rep->fps, rep->codec.c_str(), rep->audioKept ? "kept" : "none in the input", rep->flickerRaw,
                  rep->flickerSmoothed, a.temporalAlpha);
     std::printf("%s\n", a.output.c_str());
     return 0;
@@ -194,6 +197,9 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--centre-prior", args->centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
   cmd->add_option("--temporal-alpha", args->temporalAlpha,
                   "video: weight of the current frame's map in its moving average (1 = no smoothing)")->capture_default_str();
+  cmd->add_option("--crf", args->crf,
+                  "video: H.264 quality, libx264's constant rate factor (0 lossless, 18 near transparent, 28 small)")
+      ->capture_default_str();
   cmd->callback([args, &exitCode] { exitCode = run(*args); });
 }
 
