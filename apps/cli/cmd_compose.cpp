@@ -102,7 +102,12 @@ int run(const ComposeArgs& a) {
     Result<video::VideoReport> rep = Error{""};
     Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) -> Status {
       rep = video::composeVideo(a.input, tmp, vo);
-      return rep ? okStatus() : Status(rep.error());
+      if (rep) return okStatus();
+      // An error about the staged file names the user's -o.
+      std::string msg = rep.error().message;
+      if (const auto at = msg.find(tmp.string()); at != std::string::npos)
+        msg.replace(at, tmp.string().size(), "-o " + a.output);
+      return Status(Error{msg});
     });
     if (progress) progress->finish();
     if (st.ok()) st = outputs.commit();

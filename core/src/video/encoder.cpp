@@ -49,8 +49,11 @@ Result<InputTiming> probeInputTiming(const fs::path& input) {
 Result<std::string> videoEncoderFor(const fs::path& output) {
   const AVOutputFormat* f = av_guess_format(nullptr, output.filename().string().c_str(), nullptr);
   if (!f) return Error::at(output.string(), "FFmpeg has no muxer for \"" + output.extension().string() + "\"");
-  // 1: the container can hold H.264; 0: it cannot; negative: it does not say (mpeg, mpegts: they can).
-  if (avformat_query_codec(f, AV_CODEC_ID_H264, FF_COMPLIANCE_NORMAL) != 0) {
+  // 1: the container can hold H.264; 0: it cannot; negative: it does not say (MPEG program and
+  // transport streams can; Ogg cannot).
+  const int q = avformat_query_codec(f, AV_CODEC_ID_H264, FF_COMPLIANCE_NORMAL);
+  const std::string fmt = f->name;
+  if (q == 1 || (q < 0 && (fmt == "mpeg" || fmt == "mpegts" || fmt == "vob"))) {
     if (const AVCodec* c = avcodec_find_encoder_by_name("libx264")) return std::string(c->name);
     if (const AVCodec* c = avcodec_find_encoder(AV_CODEC_ID_H264)) return std::string(c->name);
   }

@@ -90,7 +90,9 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
   const double tb = av_q2d(timing->timeBase);
   bool audio = false;
   // The frames are encoded straight into the (atomic) output, with the input's audio copied.
+  fs::path staged;  // errors name `output`, not the temporary file written
   auto encodeAll = [&](const fs::path& tmp) -> Status {
+    staged = tmp;
     // libx264 prints its statistics when closed: that too happens in a quiet scope.
     auto closeQuietly = [](VideoEncoder* e) {
       LibraryQuiet quiet;
@@ -134,7 +136,13 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     rep.codec = enc->codecName();
     return okStatus();
   };
-  SF_TRY(produceFileAtomic(output, encodeAll));
+  if (Status st = produceFileAtomic(output, encodeAll); !st.ok()) {
+    std::string msg = st.error().message;
+    if (const std::string t = staged.string(); !t.empty())
+      for (auto at = msg.find(t); at != std::string::npos; at = msg.find(t, at + output.string().size()))
+        msg.replace(at, t.size(), output.string());
+    return Error{msg};
+  }
   if (rep.frames > 1) {
     rep.flickerRaw = sumRaw / (rep.frames - 1);
     rep.flickerSmoothed = sumSmooth / (rep.frames - 1);

@@ -192,3 +192,20 @@ TEST(Video, AnOutputThatCannotHoldVideoFailsBeforeAnyFrame) {
   EXPECT_TRUE(video::checkVideoOutput(dir / "a.mp4").ok());
   EXPECT_TRUE(video::checkVideoOutput(dir / "a.mkv").ok());
 }
+
+// Containers that cannot hold H.264 get their own codec rather than an error at the header.
+TEST(Video, WebmGetsVp9AndOggTheora) {
+  const fs::path dir = test::outputDir();
+  const fs::path in = silentClip(dir, 6);
+  for (auto [name, codec] : {std::pair{"a.webm", "libvpx-vp9"}, std::pair{"a.ogv", "libtheora"}}) {
+    SCOPED_TRACE(name);
+    auto rep = video::composeVideo(in, dir / name, options(1.f));
+    ASSERT_TRUE(rep.ok()) << rep.error().message;
+    EXPECT_EQ(rep->codec, codec);
+    EXPECT_EQ(rep->frames, 6);
+    if (haveFfmpeg()) {
+      EXPECT_EQ(probeVideo(dir / name)["nb_read_frames"], "6");
+      EXPECT_EQ(probeVideo(dir / name)["pix_fmt"], "yuv420p");
+    }
+  }
+}
