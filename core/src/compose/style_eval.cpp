@@ -67,6 +67,93 @@ cv::Mat desaturate(const cv::Mat& bgr, const DesaturateOptions& o) {
   return out;
 }
 
+// Enhance: the unsharp mask on CIE L* alone, L' = L + amount (L - G_sigma * L), so edges gain
+// lightness contrast without colour fringes (sharpening R, G and B apart turns a gold edge
+// cyan). The new L* is reached by scaling the pixel's linear RGB, which scales X, Y and Z alike:
+// a* and b* scale together and the hue is kept exactly (the saturation C*/L* nearly so). Below
+// Y = 0.01 (L* ~ 9) the change fades to adding grey, which can lighten black. A pixel is never
+// pushed out of gamut: the change stops where the first channel reaches 0 or 1, so the hue
+// stays and only the overshoot is cut.
+struct LightnessTables {
+  static constexpr int kEnc = 16384;  // linear -> sRGB steps
+  static constexpr int kL = 4096;     // Y -> L* steps (interpolated)
+  float lin[256];
+  uchar enc[kEnc + 1];
+  float lstar[kL + 2];
+};
+const LightnessTables& lightnessTables() {
+  static const LightnessTables tables = [] {
+    LightnessTables t{};
+    LightnessTables* p = &t;
+    for (int i = 0; i < 256; ++i) p->lin[i] = srgbToLinear(static_cast<std::uint8_t>(i));
+    for (int i = 0; i <= LightnessTables::kEnc; ++i)
+      p->enc[i] = linearToSrgb(static_cast<float>(i) / static_cast<float>(LightnessTables::kEnc));
+    for (int i = 0; i <= LightnessTables::kL + 1; ++i) {
+      const double Y = std::min(1.0, static_cast<double>(i) / LightnessTables::kL);
+      const double f = Y > 216.0 / 24389.0 ? std::cbrt(Y) : (24389.0 / 27.0 * Y + 16.0) / 116.0;
+      p->lstar[i] = static_cast<float>(116.0 * f - 16.0);
+    }
+    return t;
+  }();
+  return tables;
+}
+inline float lstarOfY(const LightnessTables& t, float Y) {
+  const float u = std::clamp(Y, 0.f, 1.f) * static_cast<float>(LightnessTables::kL);
+  const int i = static_cast<int>(u);
+  const float f = u - static_cast<float>(i);
+  return t.lstar[i] + f * (t.lstar[i + 1] - t.lstar[i]);
+}
+inline float yOfLstar(float L) {
+  const float fy = (L + 16.f) / 116.f;
+  return fy > 6.f / 29.f ? fy * fy * fy : 3.f * (6.f / 29.f) * (6.f / 29.f) * (fy - 4.f / 29.f);
+}
+inline float luminanceOf(const LightnessTables& t, const cv::Vec3b& p) {
+  return 0.072169f * t.lin[p[0]] + 0.715160f * t.lin[p[1]] + 0.212671f * t.lin[p[2]];
+}
+
+cv::Mat enhanceLightness(const cv::Mat& bgrPadded, const cv::Rect& ir, float sigma, float amount) {
+  const LightnessTables& t = lightnessTables();
+  cv::Mat L(bgrPadded.size(), CV_32F), blur;
+  for (int y = 0; y < bgrPadded.rows; ++y) {
+    const auto* p = bgrPadded.ptr<cv::Vec3b>(y);
+    float* l = L.ptr<float>(y);
+    for (int x = 0; x < bgrPadded.cols; ++x) l[x] = lstarOfY(t, luminanceOf(t, p[x]));
+  }
+  cv::GaussianBlur(L, blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+  constexpr float kFade = 0.01f;  // below this Y the change fades to adding grey
+  cv::Mat out(ir.size(), CV_8UC3);
+  for (int y = 0; y < ir.height; ++y) {
+    const auto* p = bgrPadded.ptr<cv::Vec3b>(ir.y + y) + ir.x;
+    const float* l = L.ptr<float>(ir.y + y) + ir.x;
+    const float* b = blur.ptr<float>(ir.y + y) + ir.x;
+    auto* o = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < ir.width; ++x) {
+      const float Lt = std::clamp(l[x] + amount * (l[x] - b[x]), 0.f, 100.f);
+      const float lin[3] = {t.lin[p[x][0]], t.lin[p[x][1]], t.lin[p[x][2]]};
+      const float Y = 0.072169f * lin[0] + 0.715160f * lin[1] + 0.212671f * lin[2];
+      float dY = yOfLstar(Lt) - Y;
+      if (dY == 0.f) {
+        o[x] = p[x];
+        continue;
+      }
+      // lin_c += dY w_c: w_c = lin_c / Y scales the colour (hue kept), w_c = 1 adds grey.
+      const float alpha = Y >= kFade ? 1.f : Y / kFade;
+      const float invY = Y > 0.f ? alpha / Y : 0.f;
+      float w[3];
+      for (int c = 0; c < 3; ++c) {
+        w[c] = lin[c] * invY + (1.f - alpha);
+        if (w[c] <= 0.f) continue;
+        dY = dY > 0.f ? std::min(dY, (1.f - lin[c]) / w[c]) : std::max(dY, -lin[c] / w[c]);
+      }
+      for (int c = 0; c < 3; ++c) {
+        const float v = std::clamp(lin[c] + dY * w[c], 0.f, 1.f);
+        o[x][c] = t.enc[static_cast<int>(v * static_cast<float>(LightnessTables::kEnc) + 0.5f)];
+      }
+    }
+  }
+  return out;
+}
+
 // Lines: D = G_s * g - tau G_ks * g (DoG); T = 1 where D >= epsilon, else 0 (hard) or
 // 1 + tanh(phi (D - epsilon)) (XDoG). Returns T (CV_32F) over the padded rect.
 // Returns T (CV_32F) over `inner` (a rect within the padded guide).
@@ -241,10 +328,7 @@ cv::Mat evalStyle(StyleKind k, const StyleInput& in, const Guides& g, const Styl
     case StyleKind::Enhance: {
       const float sigma = scale * s.enhance.sigmaPx;
       if (sigma < 0.25f || s.enhance.amount == 0.f) return img(rect).clone();
-      cv::Mat blur, out;
-      cv::GaussianBlur(img(pr).clone(), blur, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
-      cv::addWeighted(img(rect), 1.0 + s.enhance.amount, blur(ir), -s.enhance.amount, 0.0, out);
-      return out;
+      return enhanceLightness(img(pr), ir, sigma, s.enhance.amount);
     }
     case StyleKind::Smooth: {
       const float sigma = scale * s.smooth.sigmaPx;
