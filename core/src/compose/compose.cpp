@@ -265,6 +265,23 @@ void classifyRow(const float* I, int w, const float* E, const float* invGap, int
   mixed |= mb;
 }
 
+// compose.monotonic: the chroma factor each style's layer gets on top of its own, so that the
+// chroma kept never rises again along the order (most important first): a style after a
+// desaturating one inherits the least chroma kept so far (1 = the layer as it is). Lines on
+// plain paper take no colour from the image and are left alone.
+std::vector<float> inheritedChroma(const std::vector<StyleKind>& styles, const StyleSettings& s) {
+  std::vector<float> extra(styles.size(), 1.f);
+  if (!s.compose.monotonic) return extra;
+  float least = 1.f;
+  for (std::size_t i = 0; i < styles.size(); ++i) {
+    if (!detail::takesImageColour(styles[i], s)) continue;
+    const float own = detail::chromaKept(styles[i], s);
+    if (own > least) extra[i] = least / own;
+    least = std::min(least, own);
+  }
+  return extra;
+}
+
 // The composite's buffer: the previous call's on this thread when its result has been
 // released (only this cache still refers to it), else a fresh one. A 1080p frame's fresh pages
 // cost several ms on a VM; a result the caller keeps is never overwritten.
@@ -324,6 +341,7 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
   if (n > 31) return Error{"at most 31 styles"};
   std::vector<float> invGap(n, 0.f);
   for (std::size_t i = 0; i + 1 < n; ++i) invGap[i] = 1.f / (E[i] - E[i + 1]);
+  const std::vector<float> chromaExtra = inheritedChroma(options.styles, options.settings);
 
   tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t ti) {
     const cv::Rect& r = tiles[ti];
@@ -341,7 +359,9 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
     // A tile that is one style at full weight is that style's full-kernel image.
     if (mixed == 0 && (onlyFull & (onlyFull - 1)) == 0) {
       const auto i = static_cast<std::size_t>(std::countr_zero(onlyFull));
-      detail::evalStyle(options.styles[i], in, guides, options.settings, r, 1.f).copyTo(out(r));
+      detail::scaleChroma(detail::evalStyle(options.styles[i], in, guides, options.settings, r, 1.f),
+                          chromaExtra[i])
+          .copyTo(out(r));
       perStyle[i]++;
       evals[i]++;
       return;
@@ -369,6 +389,7 @@ Result<cv::Mat> compose(const StyleInput& input, const cv::Mat& importance,
       flattenLevels(levels[i], r.size(), K, weightOf);
       if (levels[i].L.empty() || levels[i].L[0].empty())  // no weight anywhere: any layer will do
         levels[i].L.assign(1, detail::evalStyle(options.styles[i], in, guides, options.settings, r, 0.f));
+      if (chromaExtra[i] < 1.f) levels[i].L[0] = detail::scaleChroma(levels[i].L[0], chromaExtra[i]);
       perStyle[i]++;
       evals[i] += levels[i].evals;
     }

@@ -299,6 +299,21 @@ Result<Guides> makeGuides(const StyleInput& in, const StyleSettings& s, bool nee
   return g;
 }
 
+float chromaKept(StyleKind k, const StyleSettings& s) {
+  return k == StyleKind::Desaturate ? std::clamp(1.f - s.desaturate.amount, 0.f, 1.f) : 1.f;
+}
+
+bool takesImageColour(StyleKind k, const StyleSettings& s) {
+  return k != StyleKind::Lines || s.lines.paperMix > 0.f;
+}
+
+cv::Mat scaleChroma(const cv::Mat& bgr, float keep) {
+  if (keep >= 1.f) return bgr;
+  DesaturateOptions o;
+  o.amount = 1.f - std::max(keep, 0.f);
+  return desaturate(bgr, o);
+}
+
 bool hasKernel(StyleKind k) { return k != StyleKind::Original && k != StyleKind::Desaturate; }
 
 int paddingPx(StyleKind k, const StyleSettings& s) {

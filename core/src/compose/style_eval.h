@@ -14,6 +14,16 @@ struct Guides {
 };
 Result<Guides> makeGuides(const StyleInput& in, const StyleSettings& s, bool needLines);
 
+// The fraction of the image's CIE Lab chroma the style keeps: 1 - amount for desaturate, 1 for
+// the others (enhance sharpens L* only, quantize bands L*, the smoothing styles average colours).
+float chromaKept(StyleKind k, const StyleSettings& s);
+// Does the style's colour come from the image? Lines on plain paper (paper_mix 0) draw the
+// user's ink and paper colours only.
+bool takesImageColour(StyleKind k, const StyleSettings& s);
+// An 8-bit BGR image with its CIE Lab chroma scaled by `keep` (L* kept; `bgr` itself when
+// keep >= 1, the grey of equal luminance when keep <= 0).
+cv::Mat scaleChroma(const cv::Mat& bgr, float keep);
+
 // Does the style have a kernel that scales with the weight? (Desaturation and the original
 // are per pixel; §V.B: "it's a pixel-wise conversion".)
 bool hasKernel(StyleKind k);

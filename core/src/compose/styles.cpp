@@ -44,6 +44,7 @@ SF_DEFINE_TABLE_(smoothParams, SmoothOptions, SF_SMOOTH_PARAMS)
 SF_DEFINE_TABLE_(bilateralParams, BilateralOptions, SF_BILATERAL_PARAMS)
 SF_DEFINE_TABLE_(linesParams, LinesOptions, SF_LINES_PARAMS)
 SF_DEFINE_TABLE_(quantizeParams, QuantizeOptions, SF_QUANTIZE_PARAMS)
+SF_DEFINE_TABLE_(compositionParams, CompositionOptions, SF_COMPOSITION_PARAMS)
 #undef SF_DEFINE_TABLE_
 #undef SF_PARAM_ADD_
 
@@ -108,6 +109,7 @@ std::vector<std::string> allKeys() {
   collectKeys(bilateralParams(), k);
   collectKeys(linesParams(), k);
   collectKeys(quantizeParams(), k);
+  collectKeys(compositionParams(), k);
   return k;
 }
 }  // namespace
@@ -124,6 +126,7 @@ Status setStyleParam(StyleSettings& s, const std::string& key, const std::string
   if (prefix == "bilateral") return route(bilateralParams(), s.bilateral);
   if (prefix == "lines") return route(linesParams(), s.lines);
   if (prefix == "quantize") return route(quantizeParams(), s.quantize);
+  if (prefix == "compose") return route(compositionParams(), s.compose);
   return Error{detail::unknownKeyMessage(key, allKeys())};
 }
 
@@ -151,6 +154,7 @@ std::vector<ParamInfo> allStyleParams() {
   add(bilateralParams());
   add(linesParams());
   add(quantizeParams());
+  add(compositionParams());
   return v;
 }
 
@@ -161,6 +165,7 @@ nlohmann::json styleSettingsToJson(const StyleSettings& s) {
   j.update(bilateralParams().toJson(s.bilateral));
   j.update(linesParams().toJson(s.lines));
   j.update(quantizeParams().toJson(s.quantize));
+  j.update(compositionParams().toJson(s.compose));
   return j;
 }
 

@@ -1,7 +1,9 @@
-// Colour along the composition: enhance sharpens lightness only (no colour fringes) (issue 12,
-// item 4).
+// Colour along the composition: enhance sharpens lightness only (no colour fringes), and with
+// compose.monotonic the chroma never comes back as importance falls (issue 12, items 3 and 4).
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +39,67 @@ cv::Mat goldBlueEdge() {
   return img;
 }
 
+// Mean CIE Lab chroma of each column.
+std::vector<float> columnChroma(const cv::Mat& bgr) {
+  const cv::Mat lab = labOf(bgr);
+  std::vector<float> c(static_cast<std::size_t>(bgr.cols), 0.f);
+  for (int y = 0; y < lab.rows; ++y)
+    for (int x = 0; x < lab.cols; ++x) c[static_cast<std::size_t>(x)] += chromaOf(lab.at<cv::Vec3f>(y, x));
+  for (float& v : c) v /= static_cast<float>(bgr.rows);
+  return c;
+}
+
+// Saturated horizontal stripes (each column holds the same colours) and a ramp 0..1 in x.
+cv::Mat stripes(int w, int h) {
+  cv::Mat hsv(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y)
+    hsv.row(y).setTo(cv::Scalar((y / 16) * 23 % 180, 230, 150 + (y / 16) % 3 * 40));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  return bgr;
+}
+cv::Mat ramp(int w, int h) {
+  cv::Mat I(h, w, CV_32F);
+  for (int x = 0; x < w; ++x) I.col(x).setTo(static_cast<float>(x) / static_cast<float>(w - 1));
+  return I;
+}
+
+// The largest rise of the column chroma above its least value at higher importance, walking
+// from importance 1 (right) down to 0 (left).
+float largestRise(const std::vector<float>& c) {
+  float least = c.back(), rise = 0.f;
+  for (std::size_t i = c.size(); i-- > 0;) {
+    rise = std::max(rise, c[i] - least);
+    least = std::min(least, c[i]);
+  }
+  return rise;
+}
+
+struct RampResult {
+  float rise = 0.f;    // largestRise of the output
+  float chroma = 0.f;  // mean chroma of the input (the scale of the tolerance)
+};
+RampResult composeRamp(const std::string& order, bool monotonic) {
+  const cv::Mat img = stripes(384, 128);
+  ComposeOptions o;
+  auto styles = parseStyleList(order);
+  EXPECT_TRUE(styles.ok());
+  o.styles = *styles;
+  o.settings.compose.monotonic = monotonic;
+  auto c = compose(img, ramp(img.cols, img.rows), o);
+  EXPECT_TRUE(c.ok()) << (c.ok() ? "" : c.error().message);
+  RampResult r;
+  if (!c.ok()) return r;
+  const auto in = columnChroma(img);
+  for (float v : in) r.chroma += v / static_cast<float>(in.size());
+  r.rise = largestRise(columnChroma(*c));
+  if (::testing::Test::HasFailure()) {
+    std::string name = "ramp_" + order;
+    std::replace(name.begin(), name.end(), ',', '_');
+    sf::test::dumpImages(name, *c, img);
+  }
+  return r;
+}
 }  // namespace
 
 TEST(ComposeEnhance, SharpensLightnessWithoutColourFringes) {
@@ -80,4 +143,40 @@ TEST(ComposeEnhance, FlatColourIsUnchanged) {
   double mx = 0;
   cv::minMaxLoc(d.reshape(1), nullptr, &mx);
   EXPECT_EQ(mx, 0.0);
+}
+
+class ComposeMonotonic : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ComposeMonotonic, ChromaDoesNotRiseAsImportanceFalls) {
+  const RampResult r = composeRamp(GetParam(), true);
+  EXPECT_GT(r.chroma, 30.f) << "the test image must be colourful";
+  EXPECT_LE(r.rise, 0.02f * r.chroma) << GetParam() << ": chroma rose by " << r.rise << " of "
+                                      << r.chroma << " as importance fell";
+}
+INSTANTIATE_TEST_SUITE_P(Orders, ComposeMonotonic,
+                         ::testing::Values("original,desaturate,lines",
+                                           "enhance,original,desaturate,bilateral,lines",
+                                           "desaturate,original,bilateral",
+                                           "enhance,smooth,desaturate,quantize"),
+                         [](const auto& p) {
+                           std::string s = p.param;
+                           std::replace(s.begin(), s.end(), ',', '_');
+                           return s;
+                         });
+
+TEST(ComposeMonotonic, OffKeepsEachStyleAsItIs) {
+  const RampResult on = composeRamp("enhance,original,desaturate,bilateral,lines", true);
+  const RampResult off = composeRamp("enhance,original,desaturate,bilateral,lines", false);
+  EXPECT_GT(off.rise, 0.3f * off.chroma) << "the bilateral band after desaturate shows colour again";
+  EXPECT_LT(on.rise, off.rise);
+}
+
+TEST(ComposeMonotonic, IsACompositionParameter) {
+  StyleSettings s;
+  EXPECT_TRUE(s.compose.monotonic) << "on by default";
+  ASSERT_TRUE(setStyleParam(s, "compose.monotonic=false").ok());
+  EXPECT_FALSE(s.compose.monotonic);
+  const auto all = allStyleParams();
+  EXPECT_TRUE(std::any_of(all.begin(), all.end(), [](const auto& i) { return i.key == "compose.monotonic"; }));
+  EXPECT_EQ(styleSettingsToJson(s)["compose"]["monotonic"], false);
 }

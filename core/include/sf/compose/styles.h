@@ -39,6 +39,7 @@ inline constexpr ParamMeta kSmoothGroup{"smooth"};
 inline constexpr ParamMeta kBilateralGroup{"bilateral"};
 inline constexpr ParamMeta kLinesGroup{"lines"};
 inline constexpr ParamMeta kQuantizeGroup{"quantize"};
+inline constexpr ParamMeta kComposeGroup{"compose"};  // the composition itself, not one style
 
 // X(type, member, key, default, lo, hi, unit, meta, help): one line per parameter.
 #define SF_DESATURATE_PARAMS(X)                                                                     \
@@ -80,6 +81,11 @@ inline constexpr ParamMeta kQuantizeGroup{"quantize"};
     "softness of the band edges (Winnemoller's phi_q; larger = harder)")                            \
   X(float, sigmaPx, "quantize.sigma_px", 2.f, 0, 8, "px", kQuantizeGroup.soft(0, 4),                \
     "pre-smoothing of lightness at full weight; scales with the weight")
+// How the composition treats the order of the styles (docs/compose.md).
+#define SF_COMPOSITION_PARAMS(X)                                                                    \
+  X(bool, monotonic, "compose.monotonic", true, 0, 1, "", kComposeGroup,                            \
+    "colour only falls with importance: a style after a desaturating one in the order inherits "    \
+    "its desaturation (false = each style as it is, colour may come back at lower importance)")
 
 #define SF_PARAM_FIELD_(type, name, key, def, lo, hi, unit, meta, help) type name = def;
 struct DesaturateOptions { SF_DESATURATE_PARAMS(SF_PARAM_FIELD_) };
@@ -88,6 +94,7 @@ struct SmoothOptions { SF_SMOOTH_PARAMS(SF_PARAM_FIELD_) };
 struct BilateralOptions { SF_BILATERAL_PARAMS(SF_PARAM_FIELD_) };
 struct LinesOptions { SF_LINES_PARAMS(SF_PARAM_FIELD_) };
 struct QuantizeOptions { SF_QUANTIZE_PARAMS(SF_PARAM_FIELD_) };
+struct CompositionOptions { SF_COMPOSITION_PARAMS(SF_PARAM_FIELD_) };
 #undef SF_PARAM_FIELD_
 
 const ParamTable<DesaturateOptions>& desaturateParams();
@@ -96,8 +103,10 @@ const ParamTable<SmoothOptions>& smoothParams();
 const ParamTable<BilateralOptions>& bilateralParams();
 const ParamTable<LinesOptions>& linesParams();
 const ParamTable<QuantizeOptions>& quantizeParams();
+const ParamTable<CompositionOptions>& compositionParams();
 
-// The options of every style (a style used twice shares its options).
+// The options of every style (a style used twice shares its options), and the composition's
+// own (`compose.*`).
 struct StyleSettings {
   DesaturateOptions desaturate;
   EnhanceOptions enhance;
@@ -105,6 +114,7 @@ struct StyleSettings {
   BilateralOptions bilateral;
   LinesOptions lines;
   QuantizeOptions quantize;
+  CompositionOptions compose;
 };
 
 // `--set lines.sigma_px=2`: routes the key to its style's table. Unknown keys get a
