@@ -68,9 +68,10 @@ cv::Mat desaturate(const cv::Mat& bgr, const DesaturateOptions& o) {
 }
 
 // Lines: D = G_s * g - tau G_ks * g (DoG); T = 1 where D >= epsilon, else 0 (hard) or
-// 1 + tanh(phi (D - epsilon)) (XDoG). Returns T (CV_32F) over the padded rect.
-// Returns T (CV_32F) over `inner` (a rect within the padded guide).
-cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const LinesOptions& o) {
+// 1 + tanh(phi (D - epsilon)) (XDoG). Returns T (CV_32F) over `inner` (a rect within the padded
+// guide); with `centre`, also G_s * g of the first channel over `inner` (the tone's luminance).
+cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const LinesOptions& o,
+                cv::Mat* centre = nullptr) {
   auto ksize = [](float sg) {
     const int r = std::max(1, static_cast<int>(std::ceil(3.f * sg)));
     return cv::Size(2 * r + 1, 2 * r + 1);
@@ -78,6 +79,7 @@ cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const 
   cv::Mat g1, g2;
   cv::GaussianBlur(guide, g1, ksize(sigma), sigma, sigma, cv::BORDER_REFLECT_101);
   cv::GaussianBlur(guide, g2, ksize(sigma * o.k), sigma * o.k, sigma * o.k, cv::BORDER_REFLECT_101);
+  if (centre && guide.channels() == 1) *centre = g1(inner);
   cv::Mat T(inner.size(), CV_32F);
   const int ch = guide.channels();
   for (int y = 0; y < inner.height; ++y) {
@@ -95,55 +97,134 @@ cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const 
   return T;
 }
 
-cv::Mat lines(const StyleInput& in, const Guides& g, const LinesOptions& o, const cv::Rect& rect,
-              const cv::Rect& pr, float scale) {
-  const float sigma = scale * o.sigmaPx;
-  cv::Mat T;
-  if (sigma >= 0.25f) {
-    const cv::Rect ir = inner(rect, pr);
-    const bool useGeometry = o.source != "image" && !g.geometry.empty();
-    const bool useImage = o.source != "geometry" || g.geometry.empty();
-    if (useImage) T = dogTone(g.grey(pr).clone(), ir, sigma, o);
-    if (useGeometry) {
-      cv::Mat Tg = dogTone(g.geometry(pr).clone(), ir, sigma, o);
-      if (T.empty()) T = Tg;
-      else cv::min(T, Tg, T);
-    }
+// The smallest line fragment kept at centre sigma `sigma`, in px (0 = keep all).
+float minFragmentPx(const LinesOptions& o, float sigma) { return o.minFragment * sigma * sigma; }
+// How far beyond a tile the fragment filter must see so that its verdict on any fragment
+// reaching into the tile is the one the whole image would give: an 8-connected fragment of
+// fewer than A pixels spans fewer than A pixels in x and in y.
+int fragmentPadPx(const LinesOptions& o, float sigma) {
+  const float a = minFragmentPx(o, sigma);
+  return a > 1.f ? static_cast<int>(std::ceil(a)) : 0;
+}
+
+// Drops the line fragments (8-connected pixels of T < 0.5) of fewer than `minArea` pixels: they
+// become paper (T = 1), with their XDoG fringe. A fragment touching an edge of T that is not an
+// edge of the image (`imageEdge`: left, top, right, bottom) may go on beyond it and is kept;
+// fragmentPadPx() makes that verdict irrelevant inside the tile.
+void dropSmallFragments(cv::Mat& T, float minArea, const bool imageEdge[4]) {
+  if (minArea <= 1.f) return;
+  cv::Mat mask = T < 0.5f;
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  std::vector<char> drop(static_cast<std::size_t>(n), 0);
+  bool any = false;
+  for (int i = 1; i < n; ++i) {
+    const int* st = stats.ptr<int>(i);
+    if (static_cast<float>(st[cv::CC_STAT_AREA]) >= minArea) continue;
+    const int x0 = st[cv::CC_STAT_LEFT], y0 = st[cv::CC_STAT_TOP];
+    const int x1 = x0 + st[cv::CC_STAT_WIDTH], y1 = y0 + st[cv::CC_STAT_HEIGHT];
+    if ((x0 == 0 && !imageEdge[0]) || (y0 == 0 && !imageEdge[1]) || (x1 == T.cols && !imageEdge[2]) ||
+        (y1 == T.rows && !imageEdge[3]))
+      continue;
+    drop[static_cast<std::size_t>(i)] = 1;
+    any = true;
   }
+  if (!any) return;
+  for (int y = 0; y < T.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    float* t = T.ptr<float>(y);
+    for (int x = 0; x < T.cols; ++x)
+      if (drop[static_cast<std::size_t>(l[x])]) t[x] = 1.f;
+  }
+}
+
+// The lines' background: paper, washed with the tone (paper * ((1 - tone) + tone * L), so
+// the picture's tonal structure stays and a blend with a neighbouring style never inverts its
+// luminance), then mixed towards the image by paper_mix; ink over it where T < 1. T and `lum`
+// (CV_32F over rect) may be empty: no lines, plain paper.
+cv::Mat inkOverTone(const StyleInput& in, const cv::Mat& T, const cv::Mat& lum, const LinesOptions& o,
+                    const cv::Rect& rect) {
   const cv::Vec3f ink(o.ink.b * 255.f, o.ink.g * 255.f, o.ink.r * 255.f);
   const cv::Vec3f paper(o.paper.b * 255.f, o.paper.g * 255.f, o.paper.r * 255.f);
   cv::Mat out(rect.size(), CV_8UC3);
-  if (o.paperMix <= 0.f) {  // ink over plain paper: a table over the tone
+  if (o.paperMix <= 0.f) {  // ink over (washed) paper: tables over the tone and the luminance
     cv::Vec3b lut[257];
     for (int i = 0; i <= 256; ++i) {
       const float tone = static_cast<float>(i) / 256.f;
       for (int c = 0; c < 3; ++c) lut[i][c] = cv::saturate_cast<uchar>(ink[c] + tone * (paper[c] - ink[c]));
     }
+    cv::Vec3f wash[257];
+    for (int i = 0; i <= 256; ++i)
+      wash[i] = paper * (1.f - o.tone + o.tone * static_cast<float>(i) / 256.f);
     for (int y = 0; y < rect.height; ++y) {
       const float* t = T.empty() ? nullptr : T.ptr<float>(y);
+      const float* l = lum.empty() ? nullptr : lum.ptr<float>(y);
       auto* d = out.ptr<cv::Vec3b>(y);
-      if (!t) {
-        for (int x = 0; x < rect.width; ++x) d[x] = lut[256];
+      if (!l) {
+        for (int x = 0; x < rect.width; ++x) d[x] = t ? lut[static_cast<int>(t[x] * 256.f + 0.5f)] : lut[256];
         continue;
       }
-      for (int x = 0; x < rect.width; ++x) d[x] = lut[static_cast<int>(t[x] * 256.f + 0.5f)];
+      for (int x = 0; x < rect.width; ++x) {
+        const float tv = t ? t[x] : 1.f;
+        const cv::Vec3f& bg = wash[std::clamp(static_cast<int>(l[x] * 256.f + 0.5f), 0, 256)];
+        d[x] = cv::Vec3b(cv::saturate_cast<uchar>(ink[0] + tv * (bg[0] - ink[0])),
+                         cv::saturate_cast<uchar>(ink[1] + tv * (bg[1] - ink[1])),
+                         cv::saturate_cast<uchar>(ink[2] + tv * (bg[2] - ink[2])));
+      }
     }
     return out;
   }
   for (int y = 0; y < rect.height; ++y) {
     const auto* src = in.image.ptr<cv::Vec3b>(rect.y + y) + rect.x;
     const float* t = T.empty() ? nullptr : T.ptr<float>(y);
+    const float* l = lum.empty() ? nullptr : lum.ptr<float>(y);
     auto* d = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < rect.width; ++x) {
       const float tone = t ? t[x] : 1.f;
-      cv::Vec3f bg = paper;
-      for (int c = 0; c < 3; ++c) bg[c] += o.paperMix * (static_cast<float>(src[x][c]) - paper[c]);
+      cv::Vec3f bg = l ? paper * (1.f - o.tone + o.tone * l[x]) : paper;
+      for (int c = 0; c < 3; ++c) bg[c] += o.paperMix * (static_cast<float>(src[x][c]) - bg[c]);
       d[x] = cv::Vec3b(cv::saturate_cast<uchar>(ink[0] + tone * (bg[0] - ink[0])),
                        cv::saturate_cast<uchar>(ink[1] + tone * (bg[1] - ink[1])),
                        cv::saturate_cast<uchar>(ink[2] + tone * (bg[2] - ink[2])));
     }
   }
   return out;
+}
+
+cv::Mat lines(const StyleInput& in, const Guides& g, const LinesOptions& o, const cv::Rect& rect,
+              const cv::Rect& pr, float scale) {
+  const float sigma = scale * o.sigmaPx;
+  cv::Mat T, lum;  // the line tone and the luminance under it, over rect
+  if (sigma >= 0.25f) {
+    // The DoG is evaluated over rect widened by the fragment filter's reach.
+    const cv::Rect fr = padded(rect, fragmentPadPx(o, sigma), in.image.size());
+    const cv::Rect ir = inner(fr, pr);
+    const cv::Rect inF(rect.x - fr.x, rect.y - fr.y, rect.width, rect.height);
+    const bool useGeometry = o.source != "image" && !g.geometry.empty();
+    const bool useImage = o.source != "geometry" || g.geometry.empty();
+    cv::Mat centre;
+    if (useImage) T = dogTone(g.grey(pr).clone(), ir, sigma, o, o.tone > 0.f ? &centre : nullptr);
+    if (useGeometry) {
+      cv::Mat Tg = dogTone(g.geometry(pr).clone(), ir, sigma, o);
+      if (T.empty()) T = Tg;
+      else cv::min(T, Tg, T);
+    }
+    const bool imageEdge[4] = {fr.x == 0, fr.y == 0, fr.x + fr.width == in.image.cols,
+                               fr.y + fr.height == in.image.rows};
+    dropSmallFragments(T, minFragmentPx(o, sigma), imageEdge);
+    T = T(inF);
+    if (o.tone > 0.f) {
+      if (centre.empty()) {
+        cv::GaussianBlur(g.grey(pr), centre, cv::Size(), sigma, sigma, cv::BORDER_REFLECT_101);
+        lum = centre(inner(rect, pr));
+      } else {
+        lum = centre(inF);
+      }
+    }
+  } else if (o.tone > 0.f) {
+    lum = g.grey(rect);
+  }
+  return inkOverTone(in, T, lum, o, rect);
 }
 
 cv::Mat quantize(const cv::Mat& bgrPadded, const cv::Rect& ir, const QuantizeOptions& o,
@@ -222,7 +303,8 @@ int paddingPx(StyleKind k, const StyleSettings& s) {
     case StyleKind::Smooth: return static_cast<int>(std::ceil(4.f * s.smooth.sigmaPx)) + 1;
     case StyleKind::Bilateral: return s.bilateral.passes * (s.bilateral.diameterPx / 2 + 1);
     case StyleKind::Lines:
-      return static_cast<int>(std::ceil(3.f * s.lines.k * s.lines.sigmaPx)) + 1;
+      return static_cast<int>(std::ceil(3.f * s.lines.k * s.lines.sigmaPx)) + 1 +
+             fragmentPadPx(s.lines, s.lines.sigmaPx);
     case StyleKind::Quantize: return static_cast<int>(std::ceil(4.f * s.quantize.sigmaPx)) + 1;
   }
   return 0;

@@ -157,6 +157,7 @@ TEST(Compose, LinesFromGeometryFollowDepthEdgesNotTexture) {
   in.depth = depth;
   StyleSettings s;
   s.lines.source = "geometry";
+  s.lines.tone = 0.f;  // plain paper: only the lines are dark
   auto out = renderStyle(StyleKind::Lines, in, constant(img, 1.f), s);
   ASSERT_TRUE(out.ok()) << out.error().message;
   cv::Mat grey;

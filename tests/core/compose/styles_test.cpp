@@ -79,7 +79,9 @@ TEST(ComposeStyles, DesaturationRemovesChromaAndKeepsLightness) {
 TEST(ComposeStyles, LinesAppearOnEdgesNotOnFlatRegions) {
   cv::Mat img(64, 64, CV_8UC3, cv::Scalar(180, 180, 180));
   img(cv::Rect(20, 20, 24, 24)).setTo(cv::Scalar(60, 60, 60));
-  const cv::Mat out = render(StyleKind::Lines, img, ones(img));
+  StyleSettings s;
+  s.lines.tone = 0.f;  // ink on plain paper: where the lines are (the tone: lines_test.cpp)
+  const cv::Mat out = render(StyleKind::Lines, img, ones(img), s);
   cv::Mat grey;
   cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
   int onEdge = 0, onFlat = 0;
@@ -102,9 +104,11 @@ TEST(ComposeStyles, LinesAppearOnEdgesNotOnFlatRegions) {
 TEST(ComposeStyles, LinesThinOutAsTheirWeightFalls) {
   cv::Mat img(64, 64, CV_8UC3, cv::Scalar(200, 200, 200));
   img(cv::Rect(32, 0, 32, 64)).setTo(cv::Scalar(50, 50, 50));
+  StyleSettings s;
+  s.lines.tone = 0.f;  // ink on plain paper: only the lines are dark
   auto darkness = [&](float w) {
     cv::Mat grey;
-    cv::cvtColor(render(StyleKind::Lines, img, ones(img, w)), grey, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(render(StyleKind::Lines, img, ones(img, w), s), grey, cv::COLOR_BGR2GRAY);
     return 255.0 * grey.total() - cv::sum(grey)[0];  // total ink
   };
   const double full = darkness(1.f), half = darkness(0.5f), none = darkness(0.f);

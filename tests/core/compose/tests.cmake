@@ -1,6 +1,7 @@
 sf_add_test(NAME test_core_compose LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/levels_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/styles_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/lines_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tiny_images_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compose_test.cpp)
 if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/video_test.cpp)

@@ -70,6 +70,11 @@ inline constexpr ParamMeta kQuantizeGroup{"quantize"};
   X(float, phi, "lines.phi", 40.f, 1, 500, "", kLinesGroup.soft(5, 200).log(), "XDoG sharpness of the soft threshold") \
   X(float, paperMix, "lines.paper_mix", 0.f, 0, 1, "", kLinesGroup,                                 \
     "background under the lines: 0 = paper colour, 1 = the image itself")                           \
+  X(float, tone, "lines.tone", 0.9f, 0, 1, "", kLinesGroup,                                         \
+    "tone wash under the lines: paper * ((1 - tone) + tone * L), L the luminance smoothed at the "  \
+    "DoG centre sigma (0 = plain paper; 1 = the full tonal range)")                                 \
+  X(float, minFragment, "lines.min_fragment", 10.f, 0, 50, "sigma^2", kLinesGroup.soft(0, 30),      \
+    "line fragments (8-connected) smaller than this * sigma^2 px are dropped (0 = keep specks)")    \
   X(glm::vec3, ink, "lines.ink", glm::vec3(0.08f), 0, 1, "rgb", kLinesGroup, "line colour")         \
   X(glm::vec3, paper, "lines.paper", glm::vec3(1.f), 0, 1, "rgb", kLinesGroup, "paper colour")      \
   X(std::string, source, "lines.source", "image", "image|geometry|both", 0, "", kLinesGroup,        \
