@@ -154,8 +154,11 @@ cv::Mat inkOverTone(const StyleInput& in, const cv::Mat& T, const cv::Mat& lum, 
       for (int c = 0; c < 3; ++c) lut[i][c] = cv::saturate_cast<uchar>(ink[c] + tone * (paper[c] - ink[c]));
     }
     cv::Vec3f wash[257];
-    for (int i = 0; i <= 256; ++i)
+    cv::Vec3b wash8[257];  // the wash itself, where T = 1 (no line: most pixels)
+    for (int i = 0; i <= 256; ++i) {
       wash[i] = paper * (1.f - o.tone + o.tone * static_cast<float>(i) / 256.f);
+      for (int c = 0; c < 3; ++c) wash8[i][c] = cv::saturate_cast<uchar>(wash[i][c]);
+    }
     for (int y = 0; y < rect.height; ++y) {
       const float* t = T.empty() ? nullptr : T.ptr<float>(y);
       const float* l = lum.empty() ? nullptr : lum.ptr<float>(y);
@@ -166,7 +169,12 @@ cv::Mat inkOverTone(const StyleInput& in, const cv::Mat& T, const cv::Mat& lum, 
       }
       for (int x = 0; x < rect.width; ++x) {
         const float tv = t ? t[x] : 1.f;
-        const cv::Vec3f& bg = wash[std::clamp(static_cast<int>(l[x] * 256.f + 0.5f), 0, 256)];
+        const int li = std::clamp(static_cast<int>(l[x] * 256.f + 0.5f), 0, 256);
+        if (tv >= 1.f) {
+          d[x] = wash8[li];
+          continue;
+        }
+        const cv::Vec3f& bg = wash[li];
         d[x] = cv::Vec3b(cv::saturate_cast<uchar>(ink[0] + tv * (bg[0] - ink[0])),
                          cv::saturate_cast<uchar>(ink[1] + tv * (bg[1] - ink[1])),
                          cv::saturate_cast<uchar>(ink[2] + tv * (bg[2] - ink[2])));
