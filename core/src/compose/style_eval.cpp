@@ -99,19 +99,19 @@ cv::Mat dogTone(const cv::Mat& guide, const cv::Rect& inner, float sigma, const 
 
 // The smallest line fragment kept at centre sigma `sigma`, in px (0 = keep all).
 float minFragmentPx(const LinesOptions& o, float sigma) { return o.minFragment * sigma * sigma; }
-// How far beyond a tile the fragment filter must see so that its verdict on any fragment
-// reaching into the tile is the one the whole image would give: an 8-connected fragment of
-// fewer than A pixels spans fewer than A pixels in x and in y.
+// A speck is a fragment of fewer than minFragmentPx() pixels that also spans fewer than this
+// many pixels in x and in y (a longer thin fragment is a line, kept); the tile is widened by it,
+// so a speck reaching into the tile is seen whole and the verdict is the whole image's.
 int fragmentPadPx(const LinesOptions& o, float sigma) {
   const float a = minFragmentPx(o, sigma);
-  return a > 1.f ? static_cast<int>(std::ceil(a)) : 0;
+  return a > 1.f ? 2 * static_cast<int>(std::ceil(std::sqrt(a))) : 0;
 }
 
-// Drops the line fragments (8-connected pixels of T < 0.5) of fewer than `minArea` pixels: they
-// become paper (T = 1), with their XDoG fringe. A fragment touching an edge of T that is not an
-// edge of the image (`imageEdge`: left, top, right, bottom) may go on beyond it and is kept;
-// fragmentPadPx() makes that verdict irrelevant inside the tile.
-void dropSmallFragments(cv::Mat& T, float minArea, const bool imageEdge[4]) {
+// Drops the specks (8-connected pixels of T < 0.5, fewer than `minArea` pixels and spanning
+// fewer than `maxSpan` in x and y): they become paper (T = 1). A fragment touching an edge of T
+// that is not an edge of the image (`imageEdge`: left, top, right, bottom) spans at least the
+// tile's widening (fragmentPadPx) and is kept, as the whole image would keep it.
+void dropSmallFragments(cv::Mat& T, float minArea, int maxSpan, const bool imageEdge[4]) {
   if (minArea <= 1.f) return;
   cv::Mat mask = T < 0.5f;
   cv::Mat labels, stats, centroids;
@@ -121,6 +121,7 @@ void dropSmallFragments(cv::Mat& T, float minArea, const bool imageEdge[4]) {
   for (int i = 1; i < n; ++i) {
     const int* st = stats.ptr<int>(i);
     if (static_cast<float>(st[cv::CC_STAT_AREA]) >= minArea) continue;
+    if (st[cv::CC_STAT_WIDTH] >= maxSpan || st[cv::CC_STAT_HEIGHT] >= maxSpan) continue;
     const int x0 = st[cv::CC_STAT_LEFT], y0 = st[cv::CC_STAT_TOP];
     const int x1 = x0 + st[cv::CC_STAT_WIDTH], y1 = y0 + st[cv::CC_STAT_HEIGHT];
     if ((x0 == 0 && !imageEdge[0]) || (y0 == 0 && !imageEdge[1]) || (x1 == T.cols && !imageEdge[2]) ||
@@ -219,7 +220,7 @@ cv::Mat lines(const StyleInput& in, const Guides& g, const LinesOptions& o, cons
     }
     const bool imageEdge[4] = {fr.x == 0, fr.y == 0, fr.x + fr.width == in.image.cols,
                                fr.y + fr.height == in.image.rows};
-    dropSmallFragments(T, minFragmentPx(o, sigma), imageEdge);
+    dropSmallFragments(T, minFragmentPx(o, sigma), fragmentPadPx(o, sigma), imageEdge);
     T = T(inF);
     if (o.tone > 0.f) {
       if (centre.empty()) {
