@@ -113,8 +113,9 @@ int fragmentPadPx(const LinesOptions& o, float sigma) {
 // tile's widening (fragmentPadPx) and is kept, as the whole image would keep it.
 void dropSmallFragments(cv::Mat& T, float minArea, int maxSpan, const bool imageEdge[4]) {
   if (minArea <= 1.f) return;
-  cv::Mat mask = T < 0.5f;
-  cv::Mat labels, stats, centroids;
+  // Reused between calls on this thread (fresh pages cost more than the labelling).
+  thread_local cv::Mat mask, labels, stats, centroids;
+  cv::compare(T, 0.5, mask, cv::CMP_LT);
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   std::vector<char> drop(static_cast<std::size_t>(n), 0);
   bool any = false;
