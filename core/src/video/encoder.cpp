@@ -1,6 +1,8 @@
 // H.264 (libx264, yuv420p) through libavcodec, muxed by libavformat with the input's audio.
 #include "encoder.h"
 
+#include "av_error.h"
+
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -16,14 +18,6 @@ extern "C" {
 namespace sf::video {
 
 namespace fs = std::filesystem;
-
-namespace {
-std::string avError(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
-}
-}  // namespace
 
 Result<InputTiming> probeInputTiming(const fs::path& input) {
   AVFormatContext* ctx = nullptr;

@@ -1,5 +1,5 @@
 list(APPEND SF_CORE_SOURCES
   video/encoder.cpp
-  video/remux.cpp
+  video/probe_streams.cpp
   video/video_compose.cpp
 )

@@ -79,10 +79,4 @@ struct StreamInfo {
 };
 Result<StreamInfo> probeStreams(const std::filesystem::path& path);
 
-// Writes `output` with the video stream of `videoOnly` and every audio stream of
-// `audioSource`, copying packets (no re-encoding).
-Status remuxWithAudio(const std::filesystem::path& videoOnly,
-                      const std::filesystem::path& audioSource,
-                      const std::filesystem::path& output, bool* audioKept = nullptr);
-
 }  // namespace sf::video
