@@ -148,6 +148,22 @@ int runRender(const RenderArgs& a) {
     if (!commonOptions().quiet) std::fprintf(stderr, "focus picked at pixel (%d, %d): %s\n", px->x, px->y, focus::focusToString(f).c_str());
   }
 
+  if (setup->focus.model == focus::FocusModel::Point2D && !commonOptions().quiet) {
+    // A 2D focus off the model leaves it de-emphasised, as asked; say so, and where it is nearest.
+    const glm::vec2 fp = setup->focus.point2d * glm::vec2(setup->width, setup->height);
+    const int fx = static_cast<int>(fp.x), fy = static_cast<int>(fp.y);
+    auto near = renderer.nearestPick(specFor(*setup), fx, fy);
+    if (!near) return fail(near.error());
+    if (!*near)
+      std::fprintf(stderr, "stylefocus: warning: the model is nowhere in view\n");
+    else if ((*near)->distancePx > 0.f)
+      std::fprintf(stderr,
+                   "stylefocus: warning: the 2D focus %s lies off the model; its nearest surface point is %.0f px away, "
+                   "at pixel %d,%d (world %.4g, %.4g, %.4g): --focus-at-pixel %d,%d focuses there\n",
+                   focus::focusToString(setup->focus).c_str(), (*near)->distancePx, (*near)->x, (*near)->y,
+                   (*near)->pick.position.x, (*near)->pick.position.y, (*near)->pick.position.z, (*near)->x, (*near)->y);
+  }
+
   auto spec = specFor(*setup);
   spec.readEmphasis = !a.emphasisOut.empty();
   spec.wantLayers = !a.layers.empty();

@@ -38,3 +38,10 @@ add_test(NAME cli.BuildWithoutGlRendersTheSameImage
           ${CMAKE_BINARY_DIR}/test-output/no_gl_build)
 set_tests_properties(cli.BuildWithoutGlRendersTheSameImage PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77
   ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# Issue 11 item 8: a 2D focus off the model is what the user asked for, but render says so and
+# where the nearest surface point is (the default scene, focus at the image's left edge).
+add_test(NAME cli.FocusOffTheModelIsReported
+  COMMAND $<TARGET_FILE:stylefocus> render --backend cpu --size 320x180 --focus 2d:0.01,0.5
+          -o ${CMAKE_BINARY_DIR}/test-output/focus_off_model.png)
+set_tests_properties(cli.FocusOffTheModelIsReported PROPERTIES LABELS "cpu;cli"
+  PASS_REGULAR_EXPRESSION "warning: the 2D focus 2d:0.01,0.5 lies off the model; its nearest surface point is [0-9]+ px away, at pixel [0-9]+,[0-9]+ .*--focus-at-pixel")

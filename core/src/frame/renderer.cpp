@@ -4,6 +4,7 @@
 #include "sf/frame/renderer.h"
 
 #include <chrono>
+#include <cmath>
 #include <future>
 
 #include "line_passes.h"
@@ -229,9 +230,8 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
   return f;
 }
 
-Result<std::optional<Pick>> Renderer::pick(const FrameSpec& spec, int x, int y) {
+Result<AuxLayers> Renderer::auxFor(const FrameSpec& spec) {
   if (!scene_) return Error{"pick: no scene"};
-  if (x < 0 || y < 0 || x >= spec.width || y >= spec.height) return std::optional<Pick>{};
   Cache& c = *cache_;
   const View view{spec.camera, spec.width, spec.height, backend_->samplesFor(spec.msaa)};
   if (!c.haveFrame || !(view == c.view)) {
@@ -244,11 +244,39 @@ Result<std::optional<Pick>> Renderer::pick(const FrameSpec& spec, int x, int y) 
     c.coloursValid = true;
   }
   const std::vector<glm::vec3>& colours = spec.componentColours.empty() ? c.colours : spec.componentColours;
-  SF_ASSIGN(AuxLayers aux, backend_->readAux({&spec.focus, &spec.style, colours}));
-  const int id = aux.ids.at<int>(y, x);
-  if (id == 0) return std::optional<Pick>{};
+  return backend_->readAux({&spec.focus, &spec.style, colours});
+}
+
+namespace {
+Pick pickAt(const AuxLayers& aux, int x, int y) {
   const cv::Vec3f p = aux.positions.at<cv::Vec3f>(y, x);
-  return std::optional<Pick>{Pick{glm::vec3(p[0], p[1], p[2]), id - 1}};
+  return Pick{glm::vec3(p[0], p[1], p[2]), aux.ids.at<int>(y, x) - 1};
+}
+}  // namespace
+
+Result<std::optional<Pick>> Renderer::pick(const FrameSpec& spec, int x, int y) {
+  if (!scene_) return Error{"pick: no scene"};
+  if (x < 0 || y < 0 || x >= spec.width || y >= spec.height) return std::optional<Pick>{};
+  SF_ASSIGN(AuxLayers aux, auxFor(spec));
+  if (aux.ids.at<int>(y, x) == 0) return std::optional<Pick>{};
+  return std::optional<Pick>{pickAt(aux, x, y)};
+}
+
+Result<std::optional<Renderer::NearestPick>> Renderer::nearestPick(const FrameSpec& spec, int x, int y) {
+  SF_ASSIGN(AuxLayers aux, auxFor(spec));
+  std::optional<NearestPick> best;
+  long bestD2 = -1;
+  for (int r = 0; r < aux.ids.rows; ++r) {
+    const int* id = aux.ids.ptr<int>(r);
+    for (int c = 0; c < aux.ids.cols; ++c) {
+      if (id[c] == 0) continue;
+      const long d2 = static_cast<long>(c - x) * (c - x) + static_cast<long>(r - y) * (r - y);
+      if (bestD2 >= 0 && d2 >= bestD2) continue;
+      bestD2 = d2;
+      best = NearestPick{pickAt(aux, c, r), c, r, std::sqrt(static_cast<float>(d2))};
+    }
+  }
+  return best;
 }
 
 }  // namespace sf::frame

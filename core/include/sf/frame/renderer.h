@@ -80,12 +80,21 @@ class Renderer {
   // The point of the model under pixel (x, y) of this spec's view (px, top-left origin), or
   // nothing on the background.
   Result<std::optional<Pick>> pick(const FrameSpec& spec, int x, int y);
+  // The model's pixel nearest to (x, y) in this spec's view — (x, y) itself when the model
+  // covers it — with its pick; nothing when the model is nowhere in view.
+  struct NearestPick {
+    Pick pick;
+    int x = 0, y = 0;
+    float distancePx = 0.f;
+  };
+  Result<std::optional<NearestPick>> nearestPick(const FrameSpec& spec, int x, int y);
 
   Backend& backend() { return *backend_; }
   const WorkCounts& work() const { return work_; }
 
  private:
   struct Cache;
+  Result<AuxLayers> auxFor(const FrameSpec& spec);  // the view drawn, its ids and positions
   std::unique_ptr<Backend> backend_;
   std::shared_ptr<const scene::Scene> scene_;
   SceneOptions sceneOptions_;
