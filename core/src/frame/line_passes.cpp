@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
@@ -195,9 +196,12 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
 
 // Per run, its centre line with the effects' values: [overshoot point] samples [overshoot
 // point]; runs of fewer than two points dropped. Fills `points`/`start` (Strokes) and, when
-// wanted, out.strokes.
-void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg, LineResult& out,
-                  std::vector<lines::StrokePoint>& packed, std::vector<std::uint32_t>& start) {
+// wanted, out.strokes. `outline[p]`: path p is a silhouette or boundary, whose width and
+// opacity do not fall below the style's outline floors (the context stays legible; beyond the
+// paper, whose transfers apply to every line alike).
+void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg,
+                  std::span<const std::uint8_t> outline, LineResult& out, std::vector<lines::StrokePoint>& packed,
+                  std::vector<std::uint32_t>& start) {
   const std::size_t R = out.runs.size();
   std::vector<std::uint32_t> firstPoint(R + 1, 0);
   for (std::size_t k = 0; k < R; ++k) firstPoint[k + 1] = firstPoint[k] + (out.runs[k].last - out.runs[k].first + 1 + 2);
@@ -245,10 +249,12 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
       }
       lines::StrokePoint* po = points.data() + firstPoint[k];
       io::SvgStroke* svg = wantSvg ? &out.strokes[k] : nullptr;
+      const bool isOutline = outline[run.pathId - smp.firstPathId] != 0;
+      const float minWidth = isOutline ? st.outlineWidthPx : 0.f, minOpacity = isOutline ? st.outlineOpacity : 0.f;
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const Pt& q = pts[i];
-        const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
-        const float alpha = std::clamp(st.lineOpacity(q.E), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
+        const float hw = 0.5f * std::max({0.f, st.lineWidth(q.E), minWidth}) * scale;
+        const float alpha = std::clamp(std::max(st.lineOpacity(q.E), minOpacity), 0.f, 1.f) * std::clamp(q.v, 0.f, 1.f);
         const float mix = std::clamp(st.lineTexture(q.E), 0.f, 1.f);
         po[i] = {q.p, hw, alpha, mix, q.arc};
         if (svg) {
@@ -298,6 +304,7 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
       out.priorityWidthPx[i] = std::max(0.f, st.lineDensity(E)) * scale;
     }
   });
+  std::vector<std::uint8_t> outline;  // per path: a silhouette or boundary (in this view)
   {
     lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
     meta.kinds = active.paths.kinds;
@@ -311,6 +318,9 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
     po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
     out.priority = lines::computePriority(meta, po, frameKinds);
+    outline.resize(meta.kinds.size());
+    for (std::size_t p = 0; p < outline.size(); ++p)
+      outline[p] = ((meta.kinds[p] | frameKinds[p]) & (lines::kSilhouette | lines::kBoundary)) != 0;
   }
   std::vector<std::uint32_t> visiblePaths;
   for (std::size_t p = 0; p < smp.pathCount(); ++p)
@@ -347,7 +357,7 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   // --- 4. strokes ---
   std::vector<lines::StrokePoint> points;
   std::vector<std::uint32_t> start;
-  strokePoints(smp, st, scale, spec.wantStrokes, out, points, start);
+  strokePoints(smp, st, scale, spec.wantStrokes, outline, out, points, start);
   out.strokePoints = points.size();
   Strokes s;
   s.points = points;

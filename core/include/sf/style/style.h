@@ -113,6 +113,10 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     kLineEffects.soft(0.25, 4).log(), "stroke width")                                               \
   X(Transfer, lineOpacity, "line_opacity", Transfer(0.f, 1.f, 0.35f, 1.f), 0, 1, "", kLineEffects,  \
     "stroke opacity (multiplied by the degree of visibility v)")                                    \
+  X(float, outlineOpacity, "lines.outline_opacity", 0.55f, 0, 1, "", kLineEffects,                 \
+    "the least opacity of silhouettes and boundaries, whatever the emphasis: the context stays legible") \
+  X(float, outlineWidthPx, "lines.outline_width", 1.1f, 0, 8, "px", kLineEffects.soft(0, 4),        \
+    "the least width of silhouettes and boundaries, whatever the emphasis")                         \
   X(Transfer, lineTexture, "line_texture", Transfer(0.f, 1.f, 1.f, 0.f), 0, 1, "", kLineEffects,    \
     "blend between lines.texture_strong (0) and lines.texture_weak (1)")                            \
   X(Transfer, lineOvershoot, "line_overshoot", Transfer(0.f, 1.f, 0.f, 0.f), 0, 40, "px",           \
