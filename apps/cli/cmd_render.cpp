@@ -161,6 +161,7 @@ int runRender(const RenderArgs& a) {
   auto stageImage = [&](const fs::path& p, const cv::Mat& m) {
     return outputs.stage(p, [&](const fs::path& tmp) { return io::writeImage(tmp, m); });
   };
+  io::SvgCounts svgCounts;
   Status st = stageImage(a.output, frame->image);
   if (st.ok() && !a.emphasisOut.empty()) {
     fs::path ep(a.emphasisOut);
@@ -178,7 +179,8 @@ int runRender(const RenderArgs& a) {
     so.width = setup->width;
     so.height = setup->height;
     so.colour = setup->style.lineColour;
-    st = outputs.stage(a.linesSvg, [&](const fs::path& tmp) { return io::writeLinesSvg(tmp, frame->lines.strokes, so); });
+    so.title = sceneFile->modelPath().filename().string();
+    st = outputs.stage(a.linesSvg, [&](const fs::path& tmp) { return io::writeLinesSvg(tmp, frame->lines.strokes, so, &svgCounts); });
   }
   if (st.ok() && !a.saveScene.empty()) {
     const io::SceneFile resolved = frame::resolvedSceneFile(*sceneFile, *setup, *over);
@@ -195,9 +197,12 @@ int runRender(const RenderArgs& a) {
     if (frame->drewLines)
       std::fprintf(stderr, ", lines %.1f ms: %zu + %zu paths, %zu samples, %zu strokes", frame->linesMs,
                    frame->lines.staticPaths, frame->lines.silhouettePaths, frame->lines.samples().size(),
-                   frame->lines.runs.size());
+                   frame->lines.strokeCount);
     std::fprintf(stderr, ")");
     std::fprintf(stderr, "\n");
+    if (!a.linesSvg.empty())
+      std::fprintf(stderr, "lines SVG: %zu runs in %zu paths (%zu split where the width or opacity changes)\n",
+                   svgCounts.runs, svgCounts.paths, svgCounts.paths - svgCounts.runs);
     for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
   }
   return 0;
@@ -243,7 +248,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--emphasis-out", a->emphasisOut, "Also write E(p) as a float image (.pfm or .exr) and as an 8-bit .png beside it");
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");
   cmd->add_option("--layers", a->layers, "Also write DIR/lines.png (the lines, RGBA over transparent) and DIR/colour.png (the colour pass alone)");
-  cmd->add_option("--lines-svg", a->linesSvg, "Also write the visible stylized line paths as SVG polylines (.svg)");
+  cmd->add_option("--lines-svg", a->linesSvg, "Also write the visible stylized lines as SVG (.svg): a path per stroked run, grouped by kind of line");
   cmd->add_option("--backend", a->backend,
                   "Where the frame rasterises: auto (the GPU through OpenGL; the CPU where the GL is a software "
                   "rasteriser such as llvmpipe, or none can be made), cpu, gl")

@@ -20,6 +20,11 @@ add_test(NAME cli.LayersSvgAndEmphasisOutputs
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layers_svg.sh $<TARGET_FILE:stylefocus>
           ${CMAKE_BINARY_DIR}/test-output/cli_layers)
 set_tests_properties(cli.LayersSvgAndEmphasisOutputs PROPERTIES LABELS "gl;cli")
+# The SVG a designer can use (issue 11): a path per run, drawn by librsvg as lines.png is.
+add_test(NAME cli.LinesSvgMatchesLinesLayer
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/lines_svg.sh $<TARGET_FILE:stylefocus> $<TARGET_FILE:sf_image_diff>
+          ${CMAKE_BINARY_DIR}/test-output/cli_lines_svg)
+set_tests_properties(cli.LinesSvgMatchesLinesLayer PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77)
 # The set-up guard: every system file the build uses comes from a package install-deps.sh installs.
 add_test(NAME setup.InstallDepsCoversEverythingTheBuildUses
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-deps.sh ${CMAKE_BINARY_DIR})

@@ -527,7 +527,7 @@ TEST_P(GlLines, FrameCompositesLinesOverColourAndExportsLayersAndSvg) {
   so.width = W;
   so.height = H;
   std::string svg = io::linesToSvg(f->lines.strokes, so);
-  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  EXPECT_NE(svg.find("<path"), std::string::npos);
   EXPECT_NE(svg.find("stroke-width"), std::string::npos);
   // Lines off: the frame is the colour pass.
   spec.lines = false;

@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
@@ -193,17 +195,37 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
   return segs;
 }
 
+// The SVG group of a path of these kinds (with kSilhouette for a static path on this view's
+// silhouette): the first of silhouette, boundary, border, crease and authored that it has and the
+// style draws (an authored edge on a crease is a crease while creases are drawn, authored when
+// only authored lines are).
+io::SvgGroup svgGroupOf(std::uint8_t kinds, std::uint8_t enabled) {
+  static constexpr std::pair<std::uint8_t, io::SvgGroup> order[] = {
+      {lines::kSilhouette, io::SvgGroup::Silhouette},
+      {lines::kBoundary, io::SvgGroup::Boundary},
+      {lines::kComponentBorder | lines::kMaterialBorder, io::SvgGroup::Border},
+      {lines::kCrease | lines::kNonManifold, io::SvgGroup::Crease},
+      {lines::kAuthored, io::SvgGroup::Authored}};
+  for (std::uint8_t m : {static_cast<std::uint8_t>(enabled | lines::kSilhouette), static_cast<std::uint8_t>(0xff)})
+    for (const auto& [bits, g] : order)
+      if (kinds & bits & m) return g;
+  return io::SvgGroup::Crease;
+}
+
 // Per run, its centre line with the effects' values: [overshoot point] samples [overshoot
 // point]; runs of fewer than two points dropped. Fills `points`/`start` (Strokes) and, when
-// wanted, out.strokes.
-void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg, LineResult& out,
-                  std::vector<lines::StrokePoint>& packed, std::vector<std::uint32_t>& start) {
+// wanted, out.strokes (each run's group from `pathKinds`, per path of `smp`, this frame's kinds).
+void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg,
+                  std::span<const std::uint8_t> pathKinds, LineResult& out, std::vector<lines::StrokePoint>& packed,
+                  std::vector<std::uint32_t>& start) {
   const std::size_t R = out.runs.size();
   std::vector<std::uint32_t> firstPoint(R + 1, 0);
   for (std::size_t k = 0; k < R; ++k) firstPoint[k + 1] = firstPoint[k] + (out.runs[k].last - out.runs[k].first + 1 + 2);
   std::vector<lines::StrokePoint> points(firstPoint[R]);
   std::vector<std::uint32_t> pcount(R, 0);
   if (wantSvg) out.strokes.assign(R, {});
+  const std::uint8_t enabled = enabledKinds(st);
+  const float inkStrong = style::lineTextureMean(st.lineTextureStrong), inkWeak = style::lineTextureMean(st.lineTextureWeak);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
     struct Pt {
       glm::vec2 p;
@@ -245,6 +267,7 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
       }
       lines::StrokePoint* po = points.data() + firstPoint[k];
       io::SvgStroke* svg = wantSvg ? &out.strokes[k] : nullptr;
+      if (svg) svg->group = svgGroupOf(pathKinds[run.pathId - smp.firstPathId], enabled);
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const Pt& q = pts[i];
         const float hw = 0.5f * std::max(0.f, st.lineWidth(q.E)) * scale;
@@ -255,6 +278,7 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
           svg->points.push_back(q.p);
           svg->widthPx.push_back(2.f * hw);
           svg->opacity.push_back(alpha);
+          svg->ink.push_back(inkStrong + (inkWeak - inkStrong) * mix);
         }
       }
       pcount[k] = static_cast<std::uint32_t>(pts.size());
@@ -298,15 +322,15 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
       out.priorityWidthPx[i] = std::max(0.f, st.lineDensity(E)) * scale;
     }
   });
+  lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
+  meta.kinds = active.paths.kinds;
+  meta.length3d = active.paths.length3d;
+  meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
+  meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
+  std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);  // kSilhouette: a static path on this view's silhouette
+  for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
+    if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
   {
-    lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
-    meta.kinds = active.paths.kinds;
-    meta.length3d = active.paths.length3d;
-    meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
-    meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
-    std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);
-    for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
-      if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
     lines::PriorityOptions po;
     po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
@@ -347,8 +371,11 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   // --- 4. strokes ---
   std::vector<lines::StrokePoint> points;
   std::vector<std::uint32_t> start;
-  strokePoints(smp, st, scale, spec.wantStrokes, out, points, start);
+  if (spec.wantStrokes)
+    for (std::size_t p = 0; p < frameKinds.size(); ++p) frameKinds[p] |= meta.kinds[p];
+  strokePoints(smp, st, scale, spec.wantStrokes, frameKinds, out, points, start);
   out.strokePoints = points.size();
+  out.strokeCount = start.size() - 1;
   Strokes s;
   s.points = points;
   s.start = start;

@@ -97,4 +97,15 @@ cv::Mat makeLineTexture(LineTexture texture, int length, int across) {
   return m;
 }
 
+float lineTextureMean(LineTexture texture) {
+  static const std::vector<float> means = [] {
+    std::vector<float> m;
+    for (std::size_t k = 0; k < lineTextureNames().size(); ++k)
+      m.push_back(static_cast<float>(cv::mean(makeLineTexture(static_cast<LineTexture>(k)))[0] / 255.0));
+    return m;
+  }();
+  const auto kind = static_cast<std::size_t>(texture);
+  return kind < means.size() ? means[kind] : 1.f;
+}
+
 }  // namespace sf::style

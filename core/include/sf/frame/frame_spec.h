@@ -58,8 +58,9 @@ struct LineResult {
   std::vector<float> priority;           // per path of `samples`
   std::vector<std::uint32_t> drawOrder;  // paths with visible samples, lowest priority first
   std::vector<float> v;                  // degree of visibility (after hysteresis)
-  std::vector<lines::SampleRun> runs;    // what was stroked
-  std::vector<io::SvgStroke> strokes;    // the stroked runs in px (with overshoot), when wanted
+  std::vector<lines::SampleRun> runs;    // what was stroked (runs of one distinct point are not)
+  std::size_t strokeCount = 0;           // the runs stroked: of two distinct points or more
+  std::vector<io::SvgStroke> strokes;    // per run, in px (with overshoot), when wanted; empty: not stroked
   cv::Mat itemIds, priorityIds;          // CV_32S, top row first, when keepLineBuffers
   std::size_t itemPaths = 0;             // paths drawn into the item buffer (not culled by depth)
   std::size_t itemSegments = 0;          // sample-to-sample segments drawn into the item buffer

@@ -22,6 +22,10 @@ const std::vector<std::string>& lineTextureNames();
 // outside the enum gives an empty Mat.
 cv::Mat makeLineTexture(LineTexture kind, int length = 256, int across = 32);
 
+// The mean ink coverage of a tile of the default size, in [0, 1] (what an SVG stroke, which has
+// no texture, takes as its opacity factor); 1 for a value outside the enum.
+float lineTextureMean(LineTexture kind);
+
 // Length of one tile along a stroke, in px at 720 lines (scale with the image height).
 inline constexpr float kLineTexturePeriodPx = 128.f;
 
