@@ -122,17 +122,23 @@ std::vector<Piece> splitStroke(const SvgStroke& st, std::size_t n, float ws, flo
   return pieces;
 }
 
-// stroke-width and stroke-opacity (left out at 1), the points as "M x y L x y x y ...".
+// ` NAME="V"`, left out where V is 1 to two decimals.
+void appendOpacity(std::string& out, const char* name, float v) {
+  if (std::lround(v * 100.f) >= 100) return;
+  out += ' ';
+  out += name;
+  out += "=\"";
+  appendNumber(out, v);
+  out += '"';
+}
+
+// stroke-width and stroke-opacity, the points as "M x y L x y x y ...".
 void appendPath(std::string& out, const SvgStroke& st, const Piece& p, float opacity, const char* indent) {
   out += indent;
   out += "<path stroke-width=\"";
   appendNumber(out, p.width);
   out += '"';
-  if (std::lround(opacity * 100.f) < 100) {
-    out += " stroke-opacity=\"";
-    appendNumber(out, opacity);
-    out += '"';
-  }
+  appendOpacity(out, "stroke-opacity", opacity);
   out += " d=\"M";
   for (std::size_t k = p.first; k <= p.last; ++k) {
     if (k == p.first + 1) out += 'L';
@@ -184,11 +190,7 @@ std::string linesToSvg(std::span<const SvgStroke> strokes, const SvgLinesOptions
       float top = 0.f;
       for (const Piece& p : pieces) top = std::max(top, p.opacity);
       out += "<g";
-      if (std::lround(top * 100.f) < 100) {
-        out += " opacity=\"";
-        appendNumber(out, top);
-        out += '"';
-      }
+      appendOpacity(out, "opacity", top);
       out += ">\n";
       for (const Piece& p : pieces) appendPath(out, st, p, top > 0.f ? p.opacity / top : 0.f, " ");
       out += "</g>\n";

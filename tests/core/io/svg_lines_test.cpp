@@ -45,6 +45,17 @@ std::pair<std::string, std::string> ends(const std::string& d) {
   const std::size_t sp = body.rfind(' ', body.rfind(' ') - 1);
   return {first, body.substr(std::max(sp, l) + 1)};
 }
+struct Written {
+  std::string svg;
+  io::SvgCounts counts;
+  std::vector<PathEl> paths;
+};
+Written write(const std::vector<io::SvgStroke>& s, const io::SvgLinesOptions& o = {}) {
+  Written w;
+  w.svg = io::linesToSvg(s, o, &w.counts);
+  w.paths = paths(w.svg);
+  return w;
+}
 std::vector<float> ramp(float from, float step, int n) {
   std::vector<float> v;
   for (int i = 0; i < n; ++i) v.push_back(from + step * static_cast<float>(i));
@@ -82,12 +93,9 @@ TEST(SvgLines, GroupsRunsByKindInAFixedOrderAndLeavesEmptyGroupsOut) {
 
 TEST(SvgLines, ARunIsOnePathWhileWidthAndOpacityStayWithinTheSteps) {
   // Width 1 .. 1.2 and opacity 0.5 .. 0.54 along 11 points: within 0.25 px and 0.04 of the start.
-  const std::vector<io::SvgStroke> s = {run(io::SvgGroup::Crease, ramp(1.f, 0.02f, 11), ramp(0.5f, 0.0039f, 11))};
-  io::SvgCounts c;
-  const std::string svg = io::linesToSvg(s, {}, &c);
+  const auto [svg, c, p] = write({run(io::SvgGroup::Crease, ramp(1.f, 0.02f, 11), ramp(0.5f, 0.0039f, 11))});
   EXPECT_EQ(c.runs, 1u);
-  EXPECT_EQ(c.paths, 1u);
-  const auto p = paths(svg);
+  ASSERT_EQ(c.paths, 1u);
   ASSERT_EQ(p.size(), 1u) << svg;
   EXPECT_EQ(p[0].d, "M0 10L2 10 4 10 6 10 8 10 10 10 12 10 14 10 16 10 18 10 20 10") << "every point, as it is";
   EXPECT_EQ(p[0].width, "1.1") << "the length-weighted mean width";
@@ -97,13 +105,10 @@ TEST(SvgLines, ARunIsOnePathWhileWidthAndOpacityStayWithinTheSteps) {
 
 TEST(SvgLines, SplitsWhereTheWidthStepsAndPiecesShareAPoint) {
   // Width 1 over 0..20 px, then 2 over 22..40 px: two pieces that meet at (20, 10).
-  const std::vector<io::SvgStroke> s = {run(io::SvgGroup::Border, steps({{11, 1.f}, {10, 2.f}}), steps({{21, 1.f}}))};
-  io::SvgCounts c;
-  const std::string svg = io::linesToSvg(s, {}, &c);
+  const auto [svg, c, p] = write({run(io::SvgGroup::Border, steps({{11, 1.f}, {10, 2.f}}), steps({{21, 1.f}}))});
   EXPECT_EQ(c.runs, 1u);
-  EXPECT_EQ(c.paths, 2u);
-  const auto p = paths(svg);
   ASSERT_EQ(p.size(), 2u) << svg;
+  EXPECT_EQ(c.paths, 2u);
   EXPECT_EQ(p[0].d, "M0 10L2 10 4 10 6 10 8 10 10 10 12 10 14 10 16 10 18 10 20 10");
   EXPECT_EQ(ends(p[1].d).first, "20 10") << "the second piece starts where the first ends";
   EXPECT_EQ(ends(p[1].d).second, "40 10");
@@ -115,13 +120,9 @@ TEST(SvgLines, SplitsWhereTheWidthStepsAndPiecesShareAPoint) {
 }
 
 TEST(SvgLines, AnOpacityStepSplitsAndTheRunsGroupCarriesItsLargestOpacity) {
-  const std::vector<io::SvgStroke> s = {
-      run(io::SvgGroup::Crease, steps({{21, 1.f}}), steps({{11, 0.2f}, {10, 0.6f}}))};
-  io::SvgCounts c;
-  const std::string svg = io::linesToSvg(s, {}, &c);
+  const auto [svg, c, p] = write({run(io::SvgGroup::Crease, steps({{21, 1.f}}), steps({{11, 0.2f}, {10, 0.6f}}))});
   EXPECT_EQ(c.paths, 2u);
   EXPECT_NE(svg.find("<g opacity=\"0.58\">"), std::string::npos) << "the second piece's mean: " << svg;
-  const auto p = paths(svg);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].opacity, "0.34") << "0.2 of 0.58";
   EXPECT_TRUE(p[1].opacity.empty()) << "the largest piece is the group's opacity";
