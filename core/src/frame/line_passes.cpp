@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <span>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
@@ -194,13 +195,30 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
   return segs;
 }
 
+// The SVG group of a path of these kinds (with kSilhouette for a static path on this view's
+// silhouette): the first of silhouette, boundary, border, crease and authored that it has and the
+// style draws (an authored edge on a crease is a crease while creases are drawn, authored when
+// only authored lines are).
+io::SvgGroup svgGroupOf(std::uint8_t kinds, std::uint8_t enabled) {
+  static constexpr std::pair<std::uint8_t, io::SvgGroup> order[] = {
+      {lines::kSilhouette, io::SvgGroup::Silhouette},
+      {lines::kBoundary, io::SvgGroup::Boundary},
+      {lines::kComponentBorder | lines::kMaterialBorder, io::SvgGroup::Border},
+      {lines::kCrease | lines::kNonManifold, io::SvgGroup::Crease},
+      {lines::kAuthored, io::SvgGroup::Authored}};
+  for (std::uint8_t m : {static_cast<std::uint8_t>(enabled | lines::kSilhouette), static_cast<std::uint8_t>(0xff)})
+    for (const auto& [bits, g] : order)
+      if (kinds & bits & m) return g;
+  return io::SvgGroup::Crease;
+}
+
 // Per run, its centre line with the effects' values: [overshoot point] samples [overshoot
 // point]; runs of fewer than two points dropped. Fills `points`/`start` (Strokes) and, when
-// wanted, out.strokes. `outline[p]`: path p is a silhouette or boundary, whose width and
-// opacity do not fall below the style's outline floors (the context stays legible; beyond the
-// paper, whose transfers apply to every line alike).
+// wanted, out.strokes (each run's group from `pathKinds`, per path of `smp`, this frame's kinds).
+// Silhouettes and boundaries keep the style's outline floors of width and opacity (the context
+// stays legible; beyond the paper, whose transfers apply to every line alike).
 void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float scale, bool wantSvg,
-                  std::span<const std::uint8_t> outline, LineResult& out, std::vector<lines::StrokePoint>& packed,
+                  std::span<const std::uint8_t> pathKinds, LineResult& out, std::vector<lines::StrokePoint>& packed,
                   std::vector<std::uint32_t>& start) {
   const std::size_t R = out.runs.size();
   std::vector<std::uint32_t> firstPoint(R + 1, 0);
@@ -208,6 +226,8 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
   std::vector<lines::StrokePoint> points(firstPoint[R]);
   std::vector<std::uint32_t> pcount(R, 0);
   if (wantSvg) out.strokes.assign(R, {});
+  const std::uint8_t enabled = enabledKinds(st);
+  const float inkStrong = style::lineTextureMean(st.lineTextureStrong), inkWeak = style::lineTextureMean(st.lineTextureWeak);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, R, 256), [&](const auto& rr) {
     struct Pt {
       glm::vec2 p;
@@ -249,7 +269,9 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
       }
       lines::StrokePoint* po = points.data() + firstPoint[k];
       io::SvgStroke* svg = wantSvg ? &out.strokes[k] : nullptr;
-      const bool isOutline = outline[run.pathId - smp.firstPathId] != 0;
+      const std::uint8_t kinds = pathKinds[run.pathId - smp.firstPathId];
+      if (svg) svg->group = svgGroupOf(kinds, enabled);
+      const bool isOutline = (kinds & (lines::kSilhouette | lines::kBoundary)) != 0;
       const float minWidth = isOutline ? st.outlineWidthPx : 0.f, minOpacity = isOutline ? st.outlineOpacity : 0.f;
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const Pt& q = pts[i];
@@ -261,6 +283,7 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
           svg->points.push_back(q.p);
           svg->widthPx.push_back(2.f * hw);
           svg->opacity.push_back(alpha);
+          svg->ink.push_back(inkStrong + (inkWeak - inkStrong) * mix);
         }
       }
       pcount[k] = static_cast<std::uint32_t>(pts.size());
@@ -304,23 +327,19 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
       out.priorityWidthPx[i] = std::max(0.f, st.lineDensity(E)) * scale;
     }
   });
-  std::vector<std::uint8_t> outline;  // per path: a silhouette or boundary (in this view)
+  lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
+  meta.kinds = active.paths.kinds;
+  meta.length3d = active.paths.length3d;
+  meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
+  meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
+  std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);  // kSilhouette: a static path on this view's silhouette
+  for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
+    if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
   {
-    lines::LinePaths meta;  // kinds and lengths only: what computePriority reads
-    meta.kinds = active.paths.kinds;
-    meta.length3d = active.paths.length3d;
-    meta.kinds.insert(meta.kinds.end(), sil.paths.kinds.begin(), sil.paths.kinds.end());
-    meta.length3d.insert(meta.length3d.end(), sil.paths.length3d.begin(), sil.paths.length3d.end());
-    std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);
-    for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
-      if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
     lines::PriorityOptions po;
     po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                      : lines::PriorityRule::Length3d;
     out.priority = lines::computePriority(meta, po, frameKinds);
-    outline.resize(meta.kinds.size());
-    for (std::size_t p = 0; p < outline.size(); ++p)
-      outline[p] = ((meta.kinds[p] | frameKinds[p]) & (lines::kSilhouette | lines::kBoundary)) != 0;
   }
   std::vector<std::uint32_t> visiblePaths;
   for (std::size_t p = 0; p < smp.pathCount(); ++p)
@@ -357,8 +376,12 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   // --- 4. strokes ---
   std::vector<lines::StrokePoint> points;
   std::vector<std::uint32_t> start;
-  strokePoints(smp, st, scale, spec.wantStrokes, outline, out, points, start);
+  // Each path's kinds in this frame: its own, and kSilhouette where a static path lies on the
+  // silhouette (the outline floors and the SVG groups read them).
+  for (std::size_t p = 0; p < frameKinds.size(); ++p) frameKinds[p] |= meta.kinds[p];
+  strokePoints(smp, st, scale, spec.wantStrokes, frameKinds, out, points, start);
   out.strokePoints = points.size();
+  out.strokeCount = start.size() - 1;
   Strokes s;
   s.points = points;
   s.start = start;
