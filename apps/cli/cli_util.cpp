@@ -48,9 +48,10 @@ Status applyCommonOptions() {
 
 int fail(const Error& e) { return fail(e.message); }
 
-int fail(const std::string& message) {
-  // One line, always: a library's message may carry newlines of its own.
-  // Nor may it carry a terminal's control bytes or invalid UTF-8 the user typed (shown as '?').
+namespace {
+// One line, always: a library's message may carry newlines of its own.
+// Nor may it carry a terminal's control bytes or invalid UTF-8 the user typed (shown as '?').
+std::string oneLine(const std::string& message) {
   std::string line = message;
   const bool utf8 = isValidUtf8(line);
   for (char& c : line) {
@@ -58,8 +59,17 @@ int fail(const std::string& message) {
     if (u < 0x20 || u == 0x7f) c = ' ';
     else if (u >= 0x80 && !utf8) c = '?';
   }
-  std::fprintf(stderr, "stylefocus: error: %s\n", line.c_str());
+  return line;
+}
+}  // namespace
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "stylefocus: error: %s\n", oneLine(message).c_str());
   return 1;
+}
+
+void warn(const std::string& message) {
+  if (!commonOptions().quiet) std::fprintf(stderr, "stylefocus: warning: %s\n", oneLine(message).c_str());
 }
 
 Progress::Progress(std::string label, long total, bool force)

@@ -27,6 +27,8 @@ Status applyCommonOptions();
 // Prints "stylefocus: error: <message>" on stderr (one line) and returns the exit code to use (1).
 int fail(const Error& e);
 int fail(const std::string& message);
+// Prints "stylefocus: warning: <message>" on stderr (one line) unless -q.
+void warn(const std::string& message);
 
 // A progress bar on stderr (only when stderr is a terminal, or always with force=true);
 // a final summary line in any case (unless quiet).

@@ -32,6 +32,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
       exitCode = fail(s.error());
       return;
     }
+    for (const auto& w : s->warnings) warn(w);
     std::fputs(scene::describeScene(*s, !*brief).c_str(), stdout);
     exitCode = 0;
   });

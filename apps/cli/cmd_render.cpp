@@ -107,6 +107,7 @@ int runRender(const RenderArgs& a) {
   auto t0 = std::chrono::steady_clock::now();
   auto model = scene::loadModel(sceneFile->modelPath(), lo);
   if (!model) return fail(model.error());
+  for (const auto& w : model->warnings) warn(w);
   double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   auto setup = frame::resolveSetup(*sceneFile, *model, *over);

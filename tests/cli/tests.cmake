@@ -38,3 +38,7 @@ add_test(NAME cli.BuildWithoutGlRendersTheSameImage
           ${CMAKE_BINARY_DIR}/test-output/no_gl_build)
 set_tests_properties(cli.BuildWithoutGlRendersTheSameImage PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77
   ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# A missing .mtl is one warning line, and the model still renders (with the palette).
+add_test(NAME cli.MissingMtlIsOneWarning
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/missing_mtl.sh $<TARGET_FILE:stylefocus> ${CMAKE_BINARY_DIR}/test-output/cli_missing_mtl)
+set_tests_properties(cli.MissingMtlIsOneWarning PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")

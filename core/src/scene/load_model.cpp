@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kLoaderVersion = 5;  // bump when the processed result changes
+constexpr std::uint64_t kLoaderVersion = 6;  // bump when the processed result changes
 
 // XXH3 over the model's bytes, the files it names (name and content) and the options: an edit in
 // place that keeps size and modification time still changes the key.
@@ -70,6 +70,7 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
   std::error_code ec;
   if (fs::file_size(path, ec) == 0) return Error::at(path.string(), "the file is empty");
   SF_ASSIGN(std::string bytes, readFileText(path));
+  SF_ASSIGN(const MissingMaterials missing, missingMaterialLibraries(path, bytes));
 
   fs::path cacheFile;
   std::uint64_t key = 0;
@@ -78,6 +79,7 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
     cacheFile = cacheFileFor(key);
     if (auto cached = readSceneCache(cacheFile, key)) {
       cached->sourcePath = path.string();
+      applyMissingMaterials(*cached, path, missing);
       return std::move(*cached);
     }
   }
@@ -92,6 +94,7 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
   if (!textured) s.mesh.uvs.clear();
   if (!s.mesh.uvs.empty()) s.mesh.uvs.resize(s.mesh.positions.size(), glm::vec2(0.f));
   s.sourcePath = path.string();
+  applyMissingMaterials(s, path, missing);
 
   if (!cacheFile.empty()) (void)writeSceneCache(cacheFile, s, key);  // a cache failure is not fatal
   return s;

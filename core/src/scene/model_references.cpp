@@ -56,17 +56,22 @@ Status addPresent(std::vector<fs::path>& out, const fs::path& referrer, std::str
   return okStatus();
 }
 
-Status objReferences(const fs::path& path, std::string_view bytes, std::vector<fs::path>& out) {
-  std::vector<fs::path> mtls;
-  Status st = okStatus();
-  // Only lines that start with "mtllib": a cheap find over the whole file.
-  for (std::size_t at = bytes.find("mtllib"); st.ok() && at != std::string_view::npos; at = bytes.find("mtllib", at + 6)) {
+// The names of an OBJ's "mtllib" lines: a cheap find over the whole file.
+std::vector<std::string> mtllibNames(std::string_view bytes) {
+  std::vector<std::string> names;
+  for (std::size_t at = bytes.find("mtllib"); at != std::string_view::npos; at = bytes.find("mtllib", at + 6)) {
     if (at > 0 && bytes[at - 1] != '\n') continue;
     std::size_t nl = bytes.find('\n', at);
     std::string name = trim(bytes.substr(at + 6, (nl == std::string_view::npos ? bytes.size() : nl) - at - 6));
-    if (!name.empty()) st = addPresent(mtls, path, name, "mtllib");
+    if (!name.empty()) names.push_back(std::move(name));
   }
-  if (!st.ok()) return st;
+  return names;
+}
+
+Status objReferences(const fs::path& path, std::string_view bytes, std::vector<fs::path>& out) {
+  std::vector<fs::path> mtls;
+  for (const auto& name : mtllibNames(bytes)) SF_TRY(addPresent(mtls, path, name, "mtllib"));
+  Status st = okStatus();
   for (const auto& mtl : mtls) {
     out.push_back(mtl);
     auto text = readFileText(mtl);
@@ -120,6 +125,35 @@ Status colladaReferences(const fs::path& path, std::string_view bytes, std::vect
 }
 
 }  // namespace
+
+Result<MissingMaterials> missingMaterialLibraries(const fs::path& path, std::string_view bytes) {
+  MissingMaterials out;
+  if (toLower(path.extension().string()) != ".obj") return out;
+  for (const auto& name : mtllibNames(bytes)) {
+    SF_ASSIGN(auto present, presentReferencedFile(path, name, "mtllib"));
+    if (!present) {
+      out.libraries.push_back(name);
+      continue;
+    }
+    auto text = readFileText(*present);
+    if (!text.ok()) return text.error();
+    lines(*text, [&](std::string_view l) {
+      const std::string t = trim(l);
+      if (toLower(t.substr(0, t.find_first_of(" \t"))) == "newmtl") out.defined.insert(trim(t.substr(6)));
+    });
+  }
+  return out;
+}
+
+void applyMissingMaterials(Scene& s, const fs::path& path, const MissingMaterials& m) {
+  if (m.libraries.empty()) return;
+  for (const auto& lib : m.libraries)
+    s.warnings.push_back(path.string() + ": material library " + lib + " not found; using the palette");
+  // Assimp invents a grey material for every `usemtl` it cannot find: those are not the file's
+  // colours.
+  for (auto& c : s.components)
+    if (!m.defined.contains(c.materialName)) c.hasMaterialColour = false;
+}
 
 Result<std::vector<fs::path>> referencedFiles(const fs::path& path, std::string_view bytes) {
   const std::string ext = toLower(path.extension().string());

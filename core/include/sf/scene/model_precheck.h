@@ -15,11 +15,13 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "sf/base/result.h"
+#include "sf/scene/scene.h"
 
 namespace sf::scene {
 
@@ -34,6 +36,18 @@ Status precheckModel(const std::filesystem::path& path, std::string_view bytes);
 // the model's folder or is not a regular file is an error.
 Result<std::vector<std::filesystem::path>> referencedFiles(const std::filesystem::path& path,
                                                            std::string_view bytes);
+
+// An OBJ's material libraries that are absent (`mtllib missing.mtl`), as the file names them, and
+// the materials its present libraries define. Other formats: none. Errors as referencedFiles'.
+struct MissingMaterials {
+  std::vector<std::string> libraries;
+  std::set<std::string> defined;  // `newmtl` names
+};
+Result<MissingMaterials> missingMaterialLibraries(const std::filesystem::path& path, std::string_view bytes);
+// Adds one warning per missing library to s.warnings ("<model>: material library missing.mtl not
+// found; using the palette") and drops the grey colours Assimp invents for the materials no
+// present library defines, so that the palette colours those components.
+void applyMissingMaterials(Scene& s, const std::filesystem::path& path, const MissingMaterials& m);
 
 // A file a model names, tolerated when missing: nullopt when neither `ref` (resolved against the
 // referrer's folder) nor its bare file name beside the referrer exists; an error when it exists

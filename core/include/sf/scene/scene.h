@@ -79,6 +79,10 @@ struct Scene {
 
   UpAxis sourceUp = UpAxis::Y;  // what the file declared (or the scene file overrode)
   float unitScale = 1.f;        // file units -> metres, where the file says
+  // What the loader noticed and worked around (a missing material library), one line each
+  // without a prefix, for the CLI's "stylefocus: warning: ..." lines. Not cached: loadModel
+  // finds them again on every load.
+  std::vector<std::string> warnings;
 
   float diameter() const { return bounds.diameter(); }
 };
