@@ -15,6 +15,7 @@
 #include "sf/colour/blur_levels.h"
 #include "sf/colour/lighting.h"
 #include "sf/colour/paper.h"
+#include "sf/colour/shading_normals.h"
 #include "sf/gl/backend_gl.h"
 #include "sf/gl/software_gl.h"
 
@@ -119,6 +120,7 @@ void BackendGL::setScene(std::shared_ptr<const scene::Scene> s) {
   // The GL copy is made by the first frame: uploading the flat and indexed vertices of the city
   // costs 200 ms on a software GL.
   gpu_.reset();
+  cornerAngle_.reset();
   scene_ = std::move(s);
   drawnSamples_ = 0;
 }
@@ -224,7 +226,7 @@ Status BackendGL::setSceneUniforms(const frame::ShadeInputs& in, const Program* 
     sp->set("uLightDir", lighting.towardsLight);
     sp->set("uAmbient", lighting.ambient);
     sp->set("uKey", lighting.key);
-    sp->set("uFlat", st.flatShading ? 1 : 0);
+    sp->set("uFlat", st.shading == style::Shading::Flat ? 1 : 0);
     sp->set("uQuantize", lighting.quantize);
     sp->set("uFocusModel", static_cast<int>(focus.model));
     sp->set("uFocusPoint", focus.point);
@@ -238,7 +240,18 @@ Status BackendGL::setSceneUniforms(const frame::ShadeInputs& in, const Program* 
   return okStatus();
 }
 
-void BackendGL::drawScene(bool flat, bool aux, const Program* plain, const Program* textured) {
+BackendGL::Vertices BackendGL::verticesFor(const style::Style& st, bool aux) {
+  if (st.shading == style::Shading::Auto) {
+    if (cornerAngle_ != st.creaseAngleDeg) {
+      gpu_->setCornerNormals(colour::shadingNormals(*scene_, st.creaseAngleDeg).corner);
+      cornerAngle_ = st.creaseAngleDeg;
+    }
+    return Vertices::CornerNormals;
+  }
+  return st.shading == style::Shading::Flat && !aux && gpu_->hasFlat() ? Vertices::FaceNormals : Vertices::Indexed;
+}
+
+void BackendGL::drawScene(Vertices v, bool aux, const Program* plain, const Program* textured) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
@@ -249,7 +262,8 @@ void BackendGL::drawScene(bool flat, bool aux, const Program* plain, const Progr
     (tex >= 0 && !aux ? textured : plain)->use();
     if (tex >= 0 && !aux) glBindTextureUnit(0, gpu_->texture(tex));
   };
-  if (flat && !aux) gpu_->drawFlat(perRange);
+  if (v == Vertices::FaceNormals) gpu_->drawFlat(perRange);
+  else if (v == Vertices::CornerNormals) gpu_->drawCorners(perRange);
   else gpu_->draw(perRange);
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -260,9 +274,11 @@ Status BackendGL::shade(const frame::ShadeInputs& in, frame::ShadeParts) {
   if (!gpu_) gpu_ = std::make_unique<GpuScene>(*scene_, /*withFlat=*/true);
   Targets& T = targetsFor(W, H, view_.samples);
   const style::Style& st = *in.style;
-  // Scene programs for this frame: flat faces lit per vertex (unindexed triangles) or smooth,
-  // the focus model compiled in, with and without a texture.
-  const bool flat = st.flatShading && gpu_->hasFlat();
+  // Scene programs for this frame: flat faces lit per vertex (unindexed triangles) or smooth
+  // (the file's normals or the per-corner ones, lit per fragment), the focus model compiled in,
+  // with and without a texture.
+  const Vertices vertices = verticesFor(st, false);
+  const bool flat = vertices == Vertices::FaceNormals;
   const std::string common = std::string("#define SF_VERTEX_COLOUR\n") + (flat ? "#define SF_VERTEX_LIGHT\n" : "#define SF_SMOOTH\n") +
                              "#define SF_FOCUS_MODEL " + std::to_string(static_cast<int>(in.focus->model)) + "\n";
   SF_ASSIGN(const Program* plain, sceneProgram(common));
@@ -276,7 +292,7 @@ Status BackendGL::shade(const frame::ShadeInputs& in, frame::ShadeParts) {
   glClearNamedFramebufferfv(T.geometry->id(), GL_COLOR, 1, zero);
   glClear(GL_DEPTH_BUFFER_BIT);
   if (view_.samples > 1) glEnable(GL_MULTISAMPLE);
-  drawScene(flat, false, plain, textured);
+  drawScene(vertices, false, plain, textured);
   if (view_.samples > 1) {
     blitColour(*T.geometry, 0, *T.resolved, 0);
     blitColour(*T.geometry, 1, *T.resolved, 1);
@@ -398,7 +414,7 @@ Result<frame::AuxLayers> BackendGL::readAux(const frame::ShadeInputs& in) {
   glClearNamedFramebufferfv(T.aux->id(), GL_COLOR, 2, zero);
   glClearNamedFramebufferuiv(T.aux->id(), GL_COLOR, 3, zeroU);
   glClear(GL_DEPTH_BUFFER_BIT);
-  drawScene(false, true, auxProgram, auxProgram);
+  drawScene(verticesFor(*in.style, true), true, auxProgram, auxProgram);
   frame::AuxLayers out;
   cv::extractChannel(readTexture(T.aux->id(), 1, W, H, GL_RG, GL_FLOAT, CV_32FC2), out.exactEmphasis, 0);
   cv::Mat pos4 = readTexture(T.aux->id(), 2, W, H, GL_RGBA, GL_FLOAT, CV_32FC4);

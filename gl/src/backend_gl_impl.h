@@ -4,6 +4,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,13 @@ class BackendGL final : public frame::Backend {
   Result<const Program*> sceneProgram(const std::string& defines);
   // Uniforms and buffers of the scene programs for this view and these inputs.
   Status setSceneUniforms(const frame::ShadeInputs& in, const Program* const* programs, int count);
-  void drawScene(bool flat, bool aux, const Program* plain, const Program* textured);
+  // Which vertex array draws the scene: the indexed one (the file's normals), the per-triangle one
+  // with face normals, or the per-corner normals of shading.normals = auto.
+  enum class Vertices { Indexed, FaceNormals, CornerNormals };
+  // The vertex array for this style (the corner normals made and uploaded when first needed);
+  // `aux`: for the auxiliary pass, which lights flat faces from dFdx rather than face normals.
+  Vertices verticesFor(const style::Style& st, bool aux);
+  void drawScene(Vertices v, bool aux, const Program* plain, const Program* textured);
   // The geometry pass's framebuffer when its depth is single-sample and of this view (the item
   // buffer copies it), else 0.
   unsigned singleSampleGeometry() const;
@@ -59,6 +66,7 @@ class BackendGL final : public frame::Backend {
   std::unique_ptr<Context> context_;       // first: destroyed after every GL object below
   std::shared_ptr<const scene::Scene> scene_;
   std::unique_ptr<GpuScene> gpu_;          // made on the first draw
+  std::optional<float> cornerAngle_;       // the crease angle gpu_'s corner normals were made for
   frame::View view_;
   int drawnSamples_ = 0;                    // samples of the geometry pass drawn last (0: none)
   std::vector<int> sampleCounts_;           // the multisample counts GL supports for RGBA8

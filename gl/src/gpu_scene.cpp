@@ -27,10 +27,8 @@ void describe(GLuint vao, GLuint vbo) {
   glVertexArrayAttribIFormat(vao, 3, 1, GL_UNSIGNED_INT, offsetof(Vertex, component));
   for (GLuint a = 0; a < 4; ++a) glVertexArrayAttribBinding(vao, a, 0);
 }
-}  // namespace
 
-GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : components_(s.components.size()) {
-  const auto& m = s.mesh;
+std::vector<Vertex> indexedVertices(const scene::Mesh& m) {
   std::vector<Vertex> verts(m.positions.size());
   for (std::size_t i = 0; i < verts.size(); ++i) {
     Vertex& v = verts[i];
@@ -44,6 +42,29 @@ GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : components_(s.compone
     }
     v.component = m.componentOfVertex[i];
   }
+  return verts;
+}
+
+// An unindexed copy (vertex k is index k's vertex) with the normal of each corner, uploaded into
+// a new buffer and vertex array.
+void uploadUnindexed(const scene::Mesh& m, const std::vector<Vertex>& verts, auto&& normalOf, GLuint& vbo, GLuint& vao) {
+  std::vector<Vertex> out(m.indices.size());
+  for (std::size_t q = 0; q < m.indices.size(); ++q) {
+    out[q] = verts[m.indices[q]];
+    const glm::vec3 n = normalOf(q);
+    std::memcpy(out[q].normal, &n, sizeof n);
+  }
+  glCreateBuffers(1, &vbo);
+  glNamedBufferStorage(vbo, static_cast<GLsizeiptr>(std::max<std::size_t>(out.size(), 1) * sizeof(Vertex)),
+                       out.empty() ? nullptr : out.data(), 0);
+  glCreateVertexArrays(1, &vao);
+  describe(vao, vbo);
+}
+}  // namespace
+
+GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : scene_(&s), components_(s.components.size()) {
+  const auto& m = s.mesh;
+  const std::vector<Vertex> verts = indexedVertices(m);
   glCreateBuffers(1, &vbo_);
   glNamedBufferStorage(vbo_, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)), verts.data(), 0);
   glCreateBuffers(1, &ibo_);
@@ -52,23 +73,14 @@ GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : components_(s.compone
   describe(vao_, vbo_);
   glVertexArrayElementBuffer(vao_, ibo_);
   if (withFlat) {
-    // Vertex k of the unindexed array is index k's vertex, with its triangle's face normal.
-    std::vector<Vertex> flat(m.indices.size());
-    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    // Each corner with its triangle's face normal.
+    uploadUnindexed(m, verts, [&](std::size_t q) {
+      const std::size_t t = q - q % 3;
       const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
-      glm::vec3 n = glm::cross(b - a, c - a);
+      const glm::vec3 n = glm::cross(b - a, c - a);
       const float len = glm::length(n);
-      n = len > 0.f ? n / len : m.normals[m.indices[t]];
-      for (std::size_t k = 0; k < 3; ++k) {
-        flat[t + k] = verts[m.indices[t + k]];
-        std::memcpy(flat[t + k].normal, &n, sizeof n);
-      }
-    }
-    glCreateBuffers(1, &flatVbo_);
-    glNamedBufferStorage(flatVbo_, static_cast<GLsizeiptr>(std::max<std::size_t>(flat.size(), 1) * sizeof(Vertex)),
-                         flat.empty() ? nullptr : flat.data(), 0);
-    glCreateVertexArrays(1, &flatVao_);
-    describe(flatVao_, flatVbo_);
+      return len > 0.f ? n / len : m.normals[m.indices[t]];
+    }, flatVbo_, flatVao_);
   }
 
   for (const auto& t : s.textures) {
@@ -98,7 +110,17 @@ GpuScene::GpuScene(const scene::Scene& s, bool withFlat) : components_(s.compone
   }
 }
 
+void GpuScene::setCornerNormals(const std::vector<glm::vec3>& corner) {
+  if (cornerVao_) glDeleteVertexArrays(1, &cornerVao_);
+  if (cornerVbo_) glDeleteBuffers(1, &cornerVbo_);
+  const auto& m = scene_->mesh;
+  uploadUnindexed(m, indexedVertices(m), [&](std::size_t q) { return q < corner.size() ? corner[q] : m.normals[m.indices[q]]; },
+                  cornerVbo_, cornerVao_);
+}
+
 GpuScene::~GpuScene() {
+  if (cornerVao_) glDeleteVertexArrays(1, &cornerVao_);
+  if (cornerVbo_) glDeleteBuffers(1, &cornerVbo_);
   glDeleteVertexArrays(1, &vao_);
   glDeleteBuffers(1, &vbo_);
   if (flatVao_) glDeleteVertexArrays(1, &flatVao_);

@@ -19,9 +19,10 @@ namespace {
 
 struct Case {
   const char* focus;
-  bool flat;
+  style::Shading shading;
   bool fxaa;
 };
+const char* shadingName(style::Shading s) { return s == style::Shading::Flat ? "Flat" : s == style::Shading::Smooth ? "Smooth" : "Auto"; }
 
 class GlAndCpu : public test::GlTest {
  protected:
@@ -60,11 +61,14 @@ double fractionAbove(const cv::Mat& a, const cv::Mat& b, int threshold) {
 TEST_P(CpuGeometry, MatchesTheGlPass) {
   const Case c = GetParam();
   scene::Scene s = test::rowOfBoxes();
+  // A curved part too: auto shades its side smooth and the boxes flat.
+  scene::addCylinder(s, {5.4f, 0.f, 1.1f}, 0.35f, 1.4f, 24, "post", {0.7f, 0.6f, 0.9f});
+  scene::finalizeScene(s);
   const int W = 400, H = 220;
   scene::Camera cam = scene::frameBounds(s.bounds, static_cast<float>(W) / H);
   auto spec = specFor(s, cam, W, H, c.focus);
   for (std::size_t i = 0; i < s.components.size(); ++i) spec.componentColours[i] = s.components[i].materialColour;
-  spec.style.flatShading = c.flat;
+  spec.style.shading = c.shading;
   spec.style.quantize = 0;
   spec.style.desaturation = Transfer(0.f, 1.f, 0.f, 0.9f);
   spec.style.blur = Transfer(0.f, 1.f, 0.f, 6.f);
@@ -80,7 +84,7 @@ TEST_P(CpuGeometry, MatchesTheGlPass) {
   const double off8 = fractionAbove(gf.frame.image, pf.frame.image, 8);
   EXPECT_LT(mean, 0.5) << c.focus;
   EXPECT_LT(off8, 0.005) << c.focus;
-  std::printf("%s %s fxaa=%d: mean |d| %.3f, %.3f%% of values off by > 8\n", c.focus, c.flat ? "flat" : "smooth", c.fxaa, mean, 100 * off8);
+  std::printf("%s %s fxaa=%d: mean |d| %.3f, %.3f%% of values off by > 8\n", c.focus, shadingName(c.shading), c.fxaa, mean, 100 * off8);
 
   // Components: the same at all but edge pixels.
   const double idsOff = static_cast<double>(cv::countNonZero(g.ids != p.ids)) / static_cast<double>(W * H);
@@ -104,12 +108,13 @@ TEST_P(CpuGeometry, MatchesTheGlPass) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FocusModelsAndShading, CpuGeometry,
-                         ::testing::Values(Case{"2d:0.3,0.5", true, true}, Case{"3d:4,0.5,0", true, false},
-                                           Case{"plane:6,0,0", false, true}, Case{"segment:box_b=1,*=0", true, true},
-                                           Case{"3d:2,0.5,0", false, false}),
+                         ::testing::Values(Case{"2d:0.3,0.5", style::Shading::Flat, true}, Case{"3d:4,0.5,0", style::Shading::Flat, false},
+                                           Case{"plane:6,0,0", style::Shading::Smooth, true}, Case{"segment:box_b=1,*=0", style::Shading::Flat, true},
+                                           Case{"3d:2,0.5,0", style::Shading::Smooth, false}, Case{"2d:0.5,0.5", style::Shading::Auto, true},
+                                           Case{"3d:5,0.5,1", style::Shading::Auto, false}),
                          [](const auto& param) {
                            const std::string f = param.param.focus;
-                           return f.substr(0, f.find(':')) + (param.param.flat ? "Flat" : "Smooth") + (param.param.fxaa ? "Fxaa" : "");
+                           return f.substr(0, f.find(':')) + shadingName(param.param.shading) + (param.param.fxaa ? "Fxaa" : "");
                          });
 
 class CpuDepth : public GlAndCpu {};

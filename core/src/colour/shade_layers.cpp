@@ -27,6 +27,15 @@ SceneShading::SceneShading(const scene::Scene& s) {
   for (const auto& t : s.textures) textures_.emplace_back(t);
 }
 
+const ShadingNormals& SceneShading::autoNormals(const scene::Scene& s, float creaseAngleDeg) const {
+  std::lock_guard lock(autoMutex_);
+  if (autoAngle_ != creaseAngleDeg) {
+    auto_ = shadingNormals(s, creaseAngleDeg);
+    autoAngle_ = creaseAngleDeg;
+  }
+  return auto_;
+}
+
 void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out,
                          ShadeParts parts) const {
   const int W = vis.width, H = vis.height;
@@ -55,7 +64,10 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
   const glm::vec3 dx = right * (tanX * 2.f / static_cast<float>(W));
   const glm::vec3 dy = -up * (tanY * 2.f / static_cast<float>(H));
   const glm::vec3 d00 = fwd - right * tanX + up * tanY;  // the ray at pixel coordinates (0, 0)
-  const bool flat = st.flatShading;
+  // Flat: every face lit once from its face normal; smooth: the file's vertex normals; auto: the
+  // faces of smooth components from their corner normals, the others flat.
+  const bool flat = st.shading == style::Shading::Flat;
+  const ShadingNormals* perCorner = st.shading == style::Shading::Auto ? &autoNormals(s, st.creaseAngleDeg) : nullptr;
   const bool hasUvs = m.uvs.size() == m.positions.size();
   // The pixel's world point: for smooth light, the aux positions and textures, and the focus models
   // measured in the world.
@@ -107,11 +119,12 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
           };
           const glm::vec3 base = comp < ncomp ? spec.componentColours[comp] : glm::vec3(0.8f);
           float light;
-          if (flat) {
+          if (flat || (perCorner && !perCorner->smoothTriangle[t])) {
             light = lightOf(L, n, c);  // the face lit once, at its provoking vertex
           } else {
             const glm::vec3 w = weightsAt(p);
-            const glm::vec3 ns = w.x * m.normals[i0] + w.y * m.normals[i1] + w.z * m.normals[i2];
+            const glm::vec3 ns = perCorner ? w.x * perCorner->corner[3 * t] + w.y * perCorner->corner[3 * t + 1] + w.z * perCorner->corner[3 * t + 2]
+                                           : w.x * m.normals[i0] + w.y * m.normals[i1] + w.z * m.normals[i2];
             const float len = glm::length(ns);
             light = lightOf(L, len > 0.f ? ns / len : n, p);
           }

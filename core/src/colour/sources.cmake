@@ -13,6 +13,7 @@ list(APPEND SF_CORE_SOURCES
   colour/lighting.cpp
   colour/paper.cpp
   colour/shade_layers.cpp
+  colour/shading_normals.cpp
   colour/texture_pyramid.cpp
   colour/triangle_raster.cpp
 )

@@ -153,7 +153,9 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
   cv::Mat colourImage;
   if (viewChanged) colourStatus = backend_->drawVisibility(view);
   auto tv = Clock::now();
-  const bool shadeColour = viewChanged || coloursChanged || (changed & bit(Invalidates::Shading));
+  // The crease angle also picks the shading normals of shading.normals = auto.
+  const bool shadeColour = viewChanged || coloursChanged || (changed & bit(Invalidates::Shading)) ||
+                           ((changed & bit(Invalidates::FeatureLines)) && st.shading == style::Shading::Auto);
   const ShadeInputs in{&spec.focus, &st, c.colours};
   if (colourStatus.ok()) colourStatus = backend_->shade(in, shadeColour ? kShadeAll : kShadeEmphasis);
   auto ts = Clock::now();

@@ -1,5 +1,8 @@
 #include "sf/scene/primitives.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sf::scene {
 
 namespace {
@@ -36,6 +39,34 @@ void addBox(Scene& s, const glm::vec3& lo, const glm::vec3& hi, const std::strin
                                      {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   for (const auto& q : quads) {
     for (std::uint32_t v : {q[0], q[1], q[2], q[0], q[2], q[3]}) s.mesh.indices.push_back(base + v);
+  }
+  closeComponent(s, id);
+}
+
+void addCylinder(Scene& s, const glm::vec3& base, float radius, float height, int segments, const std::string& name,
+                 const glm::vec3& colour) {
+  std::uint32_t id = addComponent(s, name, colour, true);
+  const auto first = static_cast<std::uint32_t>(s.mesh.positions.size());
+  const int n = std::max(segments, 3);
+  auto push = [&](const glm::vec3& p) {
+    s.mesh.positions.push_back(p);
+    s.mesh.normals.emplace_back(0.f);
+    s.mesh.componentOfVertex.push_back(id);
+  };
+  for (int ring = 0; ring < 2; ++ring)
+    for (int i = 0; i < n; ++i) {
+      const float a = 6.2831853f * static_cast<float>(i) / static_cast<float>(n);
+      push(base + glm::vec3(radius * std::cos(a), ring ? height : 0.f, radius * std::sin(a)));
+    }
+  push(base);                                // bottom centre: first + 2n
+  push(base + glm::vec3(0.f, height, 0.f));  // top centre
+  const auto nn = static_cast<std::uint32_t>(n);
+  for (std::uint32_t i = 0; i < nn; ++i) {
+    const std::uint32_t j = (i + 1) % nn, b0 = first + i, b1 = first + j, t0 = first + nn + i, t1 = first + nn + j;
+    // Counter-clockwise seen from outside (angles run from +X toward +Z).
+    for (std::uint32_t v : {b0, t0, t1, b0, t1, b1}) s.mesh.indices.push_back(v);
+    for (std::uint32_t v : {first + 2 * nn, b0, b1}) s.mesh.indices.push_back(v);
+    for (std::uint32_t v : {first + 2 * nn + 1, t1, t0}) s.mesh.indices.push_back(v);
   }
   closeComponent(s, id);
 }

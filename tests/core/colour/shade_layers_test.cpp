@@ -92,11 +92,11 @@ TEST(SceneShading, EmphasisAloneOrColourAloneEqualsAFullShade) {
   };
   for (focus::FocusModel model : {focus::FocusModel::Segmentation, focus::FocusModel::FocalPlane,
                                   focus::FocusModel::Point2D, focus::FocusModel::Point3D})
-    for (bool flat : {true, false})
+    for (style::Shading normals : {style::Shading::Flat, style::Shading::Smooth, style::Shading::Auto})
       for (bool aux : {false, true}) {
-        const std::string what = std::string(focus::focusModelName(model)) +
-                                 (flat ? " flat" : " smooth") + (aux ? " aux" : "");
-        spec.style.flatShading = flat;
+        const char* names[] = {" auto", " flat", " smooth"};
+        const std::string what = std::string(focus::focusModelName(model)) + names[static_cast<int>(normals)] + (aux ? " aux" : "");
+        spec.style.shading = normals;
         spec.aux = aux;
         spec.focus = frame(model, 0);
         colour::ShadedLayers before;

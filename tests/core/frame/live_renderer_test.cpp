@@ -171,7 +171,9 @@ TEST(LiveRenderer, EveryParameterRedoesWhatItsTableEntrySaysAndNoMore) {
         break;
       case Invalidates::FeatureLines:
         EXPECT_EQ(after.extractions, before.extractions + 1) << what << ": the feature lines were not extracted again";
-        EXPECT_EQ(after.colourShades, before.colourShades) << what << ": the lit colour was shaded again";
+        // The crease angle also picks the shading normals (shading.normals = auto).
+        EXPECT_EQ(after.colourShades, before.colourShades + (st.shading == style::Shading::Auto ? 1 : 0))
+            << what << ": the lit colour was shaded again, or not";
         break;
     }
     EXPECT_EQ(after.visibility, before.visibility) << what << ": the visibility buffer was rasterised again";
@@ -212,9 +214,9 @@ TEST(LiveRenderer, ACameraChangeRedoesTheView) {
 }
 
 // The parameters that once did nothing on a live renderer now take effect, and redo what they
-// must: the crease angle the feature lines, the palette the component colours, flat shading the
-// lit colour (not the visibility buffer).
-TEST(LiveRenderer, CreaseAnglePaletteAndFlatShadingTakeEffect) {
+// must: the crease angle the feature lines, the palette the component colours, the shading
+// normals the lit colour (not the visibility buffer).
+TEST(LiveRenderer, CreaseAnglePaletteAndShadingNormalsTakeEffect) {
   const style::Style base = inkWash();
   const frame::FrameSpec baseSpec = specFor(base, pointFocus(0.3f));
   struct Case {
@@ -222,7 +224,7 @@ TEST(LiveRenderer, CreaseAnglePaletteAndFlatShadingTakeEffect) {
     nlohmann::json value;
   };
   for (const Case& c : {Case{"lines.crease_angle_deg", 70.0}, Case{"colour.palette", "earth"},
-                        Case{"shading.flat", false}}) {
+                        Case{"shading.normals", "smooth"}}) {
     SCOPED_TRACE(c.key);
     Live live(baseSpec);
     auto first = live.r.render(baseSpec);
@@ -254,7 +256,7 @@ TEST(LiveRenderer, CreaseAnglePaletteAndFlatShadingTakeEffect) {
       EXPECT_EQ(after.visibility, before.visibility);
     } else {
       EXPECT_EQ(after.colourShades, before.colourShades + 1);
-      EXPECT_EQ(after.visibility, before.visibility) << "flat shading needs no new visibility buffer";
+      EXPECT_EQ(after.visibility, before.visibility) << "other normals need no new visibility buffer";
       EXPECT_EQ(after.samplings, before.samplings);
     }
   }

@@ -23,7 +23,7 @@ const ParamInfo& info(const std::string& key) {
 Invalidates expectedInvalidation(const std::string& key) {
   static const std::vector<std::pair<std::string, Invalidates>> rules{
       {"light.", Invalidates::Shading},
-      {"shading.flat", Invalidates::Shading},
+      {"shading.normals", Invalidates::Shading},
       {"colour.quantize", Invalidates::Shading},
       {"lines.creases", Invalidates::LineSelection},
       {"lines.boundaries", Invalidates::LineSelection},
@@ -74,7 +74,7 @@ TEST(StyleParams, EachKeyInvalidatesItsStage) {
         << e.info.key;
   EXPECT_EQ(info("lines.crease_angle_deg").invalidates, Invalidates::FeatureLines);
   EXPECT_EQ(info("colour.palette").invalidates, Invalidates::SceneColours);
-  EXPECT_EQ(info("shading.flat").invalidates, Invalidates::Shading);
+  EXPECT_EQ(info("shading.normals").invalidates, Invalidates::Shading);
   EXPECT_EQ(info("focus.d0").invalidates, Invalidates::Emphasis);
   EXPECT_EQ(info("line_width.at_hi").invalidates, Invalidates::Emphasis);
   EXPECT_EQ(info("lines.silhouettes").invalidates, Invalidates::LineSelection);
@@ -167,7 +167,7 @@ TEST(StyleParams, ReferenceDocumentsBothTables) {
   EXPECT_NE(md.find("| `paper.texture` | enum | `\"cold-press\"` | none / cold-press / rough / smooth |  |  | "
                     "emphasis | "),
             std::string::npos);
-  EXPECT_NE(md.find("| `shading.flat` | bool | `true` | true / false |  |  | shading | "), std::string::npos);
+  EXPECT_NE(md.find("| `shading.normals` | enum | `\"auto\"` | auto / flat / smooth |  |  | shading | "), std::string::npos);
   EXPECT_NE(md.find("| `background` | colour | `[0.97, 0.96, 0.93]` | "), std::string::npos);
   EXPECT_EQ(md.find("0000000"), std::string::npos) << "no float printed as its double";
   // The composition styles: the same columns but "redoes".

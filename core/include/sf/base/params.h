@@ -65,7 +65,7 @@ enum class Invalidates : std::uint8_t {
   Emphasis,       // E and what follows it: the composite, priority buffer, density and strokes
                   // (focus.*, every effect's transfer function, colours, paper)
   Shading,        // the lit colour and what follows; not the visibility buffer (light.*,
-                  // shading.flat, colour.quantize)
+                  // shading.normals, colour.quantize)
   LineSelection,  // the line samples and the item buffer; not the colour pass (which kinds of
                   // line, sample spacing)
   SceneColours,   // the per-component colours (colour.source, colour.palette, colour.variation)

@@ -1,18 +1,22 @@
 // Cole et al. 2006, §3.2: the colour pass's per-pixel layers — the model's lit colour and the
 // emphasis E (§3.1) — shaded once per pixel from a visibility buffer (colour/triangle_raster.h).
 // The CPU twin of gl/shaders/scene.vert + scene_colour.frag: flat faces lit from their face normal
-// at the provoking (last) vertex, smooth ones from the interpolated normal; E from the focus
+// at the provoking (last) vertex, smooth ones from the interpolated normal (the file's vertex
+// normals, or with shading.normals = auto colour/shading_normals.h's per corner); E from the focus
 // model at the pixel's world point (the view ray met with the triangle's plane, which is what
 // GL's perspective-correct interpolation gives at the pixel centre); diffuse textures sampled as
 // GL does (colour/texture_pyramid.h), the level of detail from the uv one pixel right and down.
 #pragma once
 
+#include <mutex>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <opencv2/core.hpp>
 
 #include "sf/focus/focus.h"
+#include "sf/colour/shading_normals.h"
 #include "sf/colour/texture_pyramid.h"
 #include "sf/colour/triangle_raster.h"
 #include "sf/scene/camera.h"
@@ -65,7 +69,14 @@ class SceneShading {
              ShadeParts parts = ShadeParts::All) const;
 
  private:
+  // shading.normals = auto: the per-corner normals for the crease angle they were made for, made
+  // on first use (shade() is called from one thread at a time; the lock makes that safe anyway).
+  const ShadingNormals& autoNormals(const scene::Scene& s, float creaseAngleDeg) const;
+
   std::vector<glm::vec3> faceNormal_;  // per triangle: unit normal (the vertex normal if degenerate)
+  mutable std::mutex autoMutex_;
+  mutable std::optional<float> autoAngle_;
+  mutable ShadingNormals auto_;
   std::vector<TexturePyramid> textures_;  // one per scene texture
   bool textured_ = false;
 };

@@ -24,11 +24,13 @@ enum class LineTexture { Solid, Ink, Pencil, Chalk, Charcoal, Dashed };
 enum class Palette { Workbench, Pastel, Earth };
 enum class ColourSource { Auto, Material, Palette, White };
 enum class PaperTexture { None, ColdPress, Rough, Smooth };
+enum class Shading { Auto, Flat, Smooth };
 constexpr const char* enumChoices(LinePriority) { return "length|silhouettes-first"; }
 constexpr const char* enumChoices(LineTexture) { return "solid|ink|pencil|chalk|charcoal|dashed"; }
 constexpr const char* enumChoices(Palette) { return "workbench|pastel|earth"; }
 constexpr const char* enumChoices(ColourSource) { return "auto|material|palette|white"; }
 constexpr const char* enumChoices(PaperTexture) { return "none|cold-press|rough|smooth"; }
+constexpr const char* enumChoices(Shading) { return "auto|flat|smooth"; }
 
 // The UI sections, each with what a change to its parameters redoes unless a parameter says
 // otherwise (.redoes(...)); .soft(lo, hi) is the slider's range, .log() its scale.
@@ -64,8 +66,9 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     "the palette for components without colours")                                                   \
   X(float, paletteVariation, "colour.variation", 0.35f, 0, 1, "", kModelColours,                    \
     "how much palette colours vary between components (0 = one colour)")                            \
-  X(bool, flatShading, "shading.flat", true, 0, 0, "", kLighting,                                   \
-    "facet (flat) shading, which suits architecture")                                               \
+  X(Shading, shading, "shading.normals", Shading::Auto, 0, 0, "", kLighting,                        \
+    "auto: per component, smooth where curved (split at lines.crease_angle_deg), flat where "        \
+    "planar; flat: facets everywhere; smooth: the file's vertex normals")                           \
   X(float, lightAzimuthDeg, "light.azimuth_deg", -35.f, -180, 180, "deg", kLighting,                \
     "key light direction around the view axis (0 = from the camera)")                               \
   X(float, lightElevationDeg, "light.elevation_deg", 40.f, -90, 90, "deg", kLighting,               \
@@ -113,6 +116,10 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     kLineEffects.soft(0.25, 4).log(), "stroke width")                                               \
   X(Transfer, lineOpacity, "line_opacity", Transfer(0.f, 1.f, 0.35f, 1.f), 0, 1, "", kLineEffects,  \
     "stroke opacity (multiplied by the degree of visibility v)")                                    \
+  X(float, outlineOpacity, "lines.outline_opacity", 0.55f, 0, 1, "", kLineEffects,                 \
+    "the least opacity of silhouettes and boundaries, whatever the emphasis: the context stays legible") \
+  X(float, outlineWidthPx, "lines.outline_width", 1.1f, 0, 8, "px", kLineEffects.soft(0, 4),        \
+    "the least width of silhouettes and boundaries, whatever the emphasis")                         \
   X(Transfer, lineTexture, "line_texture", Transfer(0.f, 1.f, 1.f, 0.f), 0, 1, "", kLineEffects,    \
     "blend between lines.texture_strong (0) and lines.texture_weak (1)")                            \
   X(Transfer, lineOvershoot, "line_overshoot", Transfer(0.f, 1.f, 0.f, 0.f), 0, 40, "px",           \

@@ -2,13 +2,14 @@
 // buffer, plus the textures; draw ranges group consecutive components that share a texture. For
 // flat shading a second, unindexed vertex array holds each triangle's own three vertices with its
 // face normal (when asked for at construction): the face's lighting is then computed once per vertex rather
-// than per fragment. Its positions are the same floats in the same order, so both draw the same
-// depth.
+// than per fragment; a third holds the same vertices with per-corner normals (shading.normals =
+// auto). Their positions are the same floats in the same order, so all draw the same depth.
 #pragma once
 
 #include <vector>
 
 #include <epoxy/gl.h>
+#include <glm/glm.hpp>
 
 #include "sf/scene/scene.h"
 
@@ -47,11 +48,24 @@ class GpuScene {
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
     }
   }
+  // Per-corner normals (3 per triangle, colour::shadingNormals): a third, unindexed vertex array
+  // with the flat one's vertices and these normals, replaced by each call; drawCorners draws it.
+  void setCornerNormals(const std::vector<glm::vec3>& corner);
+  bool hasCorners() const { return cornerVao_ != 0; }
+  template <class F>
+  void drawCorners(F&& perRange) const {
+    glBindVertexArray(cornerVao_);
+    for (const auto& r : ranges_) {
+      perRange(r.texture);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
+    }
+  }
   GLuint texture(int i) const { return textures_[static_cast<std::size_t>(i)]; }
   std::size_t componentCount() const { return components_; }
 
  private:
-  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, flatVao_ = 0, flatVbo_ = 0;
+  const scene::Scene* scene_;
+  GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, flatVao_ = 0, flatVbo_ = 0, cornerVao_ = 0, cornerVbo_ = 0;
   std::vector<GLuint> textures_;
   std::vector<DrawRange> ranges_;
   std::size_t components_ = 0;
