@@ -1,6 +1,7 @@
 sf_add_test(NAME test_core_frame LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/frame_setup_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/live_renderer_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/palette_render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/resolved_scene_test.cpp)
 # The line passes' density and priority through the one frame, on the CPU backend.
 sf_add_test(NAME test_core_frame_lines LABELS cpu SOURCES

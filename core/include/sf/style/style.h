@@ -21,13 +21,13 @@ namespace sf::style {
 // docs use.
 enum class LinePriority { Length, SilhouettesFirst };
 enum class LineTexture { Solid, Ink, Pencil, Chalk, Charcoal, Dashed };
-enum class Palette { Workbench, Pastel, Earth };
+enum class Palette { Workbench, Pastel, Earth, Illustrator };
 enum class ColourSource { Auto, Material, Palette, White };
 enum class PaperTexture { None, ColdPress, Rough, Smooth };
 enum class Shading { Auto, Flat, Smooth };
 constexpr const char* enumChoices(LinePriority) { return "length|silhouettes-first"; }
 constexpr const char* enumChoices(LineTexture) { return "solid|ink|pencil|chalk|charcoal|dashed"; }
-constexpr const char* enumChoices(Palette) { return "workbench|pastel|earth"; }
+constexpr const char* enumChoices(Palette) { return "workbench|pastel|earth|illustrator"; }
 constexpr const char* enumChoices(ColourSource) { return "auto|material|palette|white"; }
 constexpr const char* enumChoices(PaperTexture) { return "none|cold-press|rough|smooth"; }
 constexpr const char* enumChoices(Shading) { return "auto|flat|smooth"; }
@@ -62,8 +62,9 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
   /* Model colours and lighting. */                                                                 \
   X(ColourSource, colourSource, "colour.source", ColourSource::Auto, 0, 0, "", kModelColours,       \
     "auto: the file's material colours where it has them, else a palette per component")            \
-  X(Palette, palette, "colour.palette", Palette::Workbench, 0, 0, "", kModelColours,                \
-    "the palette for components without colours")                                                   \
+  X(Palette, palette, "colour.palette", Palette::Illustrator, 0, 0, "", kModelColours,              \
+    "the palette for components without colours (illustrator: low chroma, hue per name group, "      \
+    "the largest component near-neutral)")                                                          \
   X(float, paletteVariation, "colour.variation", 0.35f, 0, 1, "", kModelColours,                    \
     "how much palette colours vary between components (0 = one colour)")                            \
   X(Shading, shading, "shading.normals", Shading::Auto, 0, 0, "", kLighting,                        \
@@ -116,10 +117,6 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     kLineEffects.soft(0.25, 4).log(), "stroke width")                                               \
   X(Transfer, lineOpacity, "line_opacity", Transfer(0.f, 1.f, 0.35f, 1.f), 0, 1, "", kLineEffects,  \
     "stroke opacity (multiplied by the degree of visibility v)")                                    \
-  X(float, outlineOpacity, "lines.outline_opacity", 0.55f, 0, 1, "", kLineEffects,                 \
-    "the least opacity of silhouettes and boundaries, whatever the emphasis: the context stays legible") \
-  X(float, outlineWidthPx, "lines.outline_width", 1.1f, 0, 8, "px", kLineEffects.soft(0, 4),        \
-    "the least width of silhouettes and boundaries, whatever the emphasis")                         \
   X(Transfer, lineTexture, "line_texture", Transfer(0.f, 1.f, 1.f, 0.f), 0, 1, "", kLineEffects,    \
     "blend between lines.texture_strong (0) and lines.texture_weak (1)")                            \
   X(Transfer, lineOvershoot, "line_overshoot", Transfer(0.f, 1.f, 0.f, 0.f), 0, 40, "px",           \
