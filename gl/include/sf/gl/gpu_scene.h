@@ -42,11 +42,7 @@ class GpuScene {
   bool hasFlat() const { return flatVao_ != 0; }
   template <class F>
   void drawFlat(F&& perRange) const {
-    glBindVertexArray(flatVao_);
-    for (const auto& r : ranges_) {
-      perRange(r.texture);
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
-    }
+    drawUnindexed(flatVao_, perRange);
   }
   // Per-corner normals (3 per triangle, colour::shadingNormals): a third, unindexed vertex array
   // with the flat one's vertices and these normals, replaced by each call; drawCorners draws it.
@@ -54,16 +50,22 @@ class GpuScene {
   bool hasCorners() const { return cornerVao_ != 0; }
   template <class F>
   void drawCorners(F&& perRange) const {
-    glBindVertexArray(cornerVao_);
-    for (const auto& r : ranges_) {
-      perRange(r.texture);
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
-    }
+    drawUnindexed(cornerVao_, perRange);
   }
   GLuint texture(int i) const { return textures_[static_cast<std::size_t>(i)]; }
   std::size_t componentCount() const { return components_; }
 
  private:
+  // An unindexed array (vertex k is index k's vertex) drawn range by range.
+  template <class F>
+  void drawUnindexed(GLuint vao, F& perRange) const {
+    glBindVertexArray(vao);
+    for (const auto& r : ranges_) {
+      perRange(r.texture);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(r.firstIndex), r.count);
+    }
+  }
+
   const scene::Scene* scene_;
   GLuint vao_ = 0, vbo_ = 0, ibo_ = 0, flatVao_ = 0, flatVbo_ = 0, cornerVao_ = 0, cornerVbo_ = 0;
   std::vector<GLuint> textures_;
