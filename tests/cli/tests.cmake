@@ -50,3 +50,7 @@ add_test(NAME cli.FocusOffTheModelIsReported
           -o ${CMAKE_BINARY_DIR}/test-output/focus_off_model.png)
 set_tests_properties(cli.FocusOffTheModelIsReported PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "warning: the 2D focus 2d:0.01,0.5 lies off the model; its nearest surface point is [0-9]+ px away, at pixel [0-9]+,[0-9]+ .*--focus-at-pixel")
+# A missing .mtl is one warning line, and the model still renders (with the palette).
+add_test(NAME cli.MissingMtlIsOneWarning
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/missing_mtl.sh $<TARGET_FILE:stylefocus> ${CMAKE_BINARY_DIR}/test-output/cli_missing_mtl)
+set_tests_properties(cli.MissingMtlIsOneWarning PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")

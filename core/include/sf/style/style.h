@@ -21,14 +21,16 @@ namespace sf::style {
 // docs use.
 enum class LinePriority { Length, SilhouettesFirst };
 enum class LineTexture { Solid, Ink, Pencil, Chalk, Charcoal, Dashed };
-enum class Palette { Workbench, Pastel, Earth };
+enum class Palette { Workbench, Pastel, Earth, Illustrator };
 enum class ColourSource { Auto, Material, Palette, White };
 enum class PaperTexture { None, ColdPress, Rough, Smooth };
+enum class Shading { Auto, Flat, Smooth };
 constexpr const char* enumChoices(LinePriority) { return "length|silhouettes-first"; }
 constexpr const char* enumChoices(LineTexture) { return "solid|ink|pencil|chalk|charcoal|dashed"; }
-constexpr const char* enumChoices(Palette) { return "workbench|pastel|earth"; }
+constexpr const char* enumChoices(Palette) { return "workbench|pastel|earth|illustrator"; }
 constexpr const char* enumChoices(ColourSource) { return "auto|material|palette|white"; }
 constexpr const char* enumChoices(PaperTexture) { return "none|cold-press|rough|smooth"; }
+constexpr const char* enumChoices(Shading) { return "auto|flat|smooth"; }
 
 // The UI sections, each with what a change to its parameters redoes unless a parameter says
 // otherwise (.redoes(...)); .soft(lo, hi) is the slider's range, .log() its scale.
@@ -60,12 +62,14 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
   /* Model colours and lighting. */                                                                 \
   X(ColourSource, colourSource, "colour.source", ColourSource::Auto, 0, 0, "", kModelColours,       \
     "auto: the file's material colours where it has them, else a palette per component")            \
-  X(Palette, palette, "colour.palette", Palette::Workbench, 0, 0, "", kModelColours,                \
-    "the palette for components without colours")                                                   \
+  X(Palette, palette, "colour.palette", Palette::Illustrator, 0, 0, "", kModelColours,              \
+    "the palette for components without colours (illustrator: low chroma, hue per name group, "      \
+    "the largest component near-neutral)")                                                          \
   X(float, paletteVariation, "colour.variation", 0.35f, 0, 1, "", kModelColours,                    \
     "how much palette colours vary between components (0 = one colour)")                            \
-  X(bool, flatShading, "shading.flat", true, 0, 0, "", kLighting,                                   \
-    "facet (flat) shading, which suits architecture")                                               \
+  X(Shading, shading, "shading.normals", Shading::Auto, 0, 0, "", kLighting,                        \
+    "auto: per component, smooth where curved (split at lines.crease_angle_deg), flat where "        \
+    "planar; flat: facets everywhere; smooth: the file's vertex normals")                           \
   X(float, lightAzimuthDeg, "light.azimuth_deg", -35.f, -180, 180, "deg", kLighting,                \
     "key light direction around the view axis (0 = from the camera)")                               \
   X(float, lightElevationDeg, "light.elevation_deg", 40.f, -90, 90, "deg", kLighting,               \
