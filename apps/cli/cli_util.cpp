@@ -46,6 +46,14 @@ Status applyCommonOptions() {
   return okStatus();
 }
 
+CLI::Option* addUpOption(CLI::App* cmd, std::string& up, const std::string& help) {
+  return cmd->add_option("--up", up, help)->check(CLI::IsMember({"x", "y", "z", "+x", "+y", "+z", "-x", "-y", "-z"}));
+}
+
+void note(const std::string& message) {
+  if (!commonOptions().quiet) std::fprintf(stderr, "stylefocus: note: %s\n", message.c_str());
+}
+
 int fail(const Error& e) { return fail(e.message); }
 
 int fail(const std::string& message) {

@@ -24,6 +24,12 @@ void addCommonOptions(CLI::App* cmd);
 // Applies them to the library's limits; the error names the option.
 Status applyCommonOptions();
 
+// `--up AXIS` on a subcommand: x, y or z, "-z" for a model stored upside down.
+CLI::Option* addUpOption(CLI::App* cmd, std::string& up, const std::string& help);
+
+// Prints "stylefocus: note: <message>" on stderr (one line), unless -q.
+void note(const std::string& message);
+
 // Prints "stylefocus: error: <message>" on stderr (one line) and returns the exit code to use (1).
 int fail(const Error& e);
 int fail(const std::string& message);

@@ -19,7 +19,7 @@ void addInfoCommand(CLI::App& app, int& exitCode) {
   auto up = std::make_shared<std::string>();
   cmd->add_option("model", *path, "Model file (anything Assimp reads)")->required();
   cmd->add_flag("--brief", *brief, "Counts only, no component list");
-  cmd->add_option("--up", *up, "Override the file's up axis")->check(CLI::IsMember({"x", "y", "z"}));
+  addUpOption(cmd, *up, "Override the file's up axis (inferred for OBJ, PLY, OFF and STL; -z: upside down)");
   cmd->callback([=, &exitCode] {
     if (Status st = applyCommonOptions(); !st.ok()) {
       exitCode = fail(st.error());

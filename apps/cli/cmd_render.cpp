@@ -107,6 +107,7 @@ int runRender(const RenderArgs& a) {
   auto t0 = std::chrono::steady_clock::now();
   auto model = scene::loadModel(sceneFile->modelPath(), lo);
   if (!model) return fail(model.error());
+  if (const std::string n = scene::upAxisNote(*model); !n.empty()) note(n);
   double loadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   auto setup = frame::resolveSetup(*sceneFile, *model, *over);
@@ -238,7 +239,7 @@ void addRenderCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--style", a->style, "Built-in style name or style file (.json)");
   cmd->add_option("--set", a->set, "Override a style parameter, key=value (repeatable; see `stylefocus params`)");
   cmd->add_option("--camera", a->camera, "Explicit camera EX,EY,EZ,TX,TY,TZ[,FOV_DEG] (default: automatic 3/4 view)");
-  cmd->add_option("--up", a->up, "Override the model's up axis")->check(CLI::IsMember({"x", "y", "z"}));
+  addUpOption(cmd, a->up, "Override the model's up axis (inferred for OBJ, PLY, OFF and STL; -z: upside down)");
   cmd->add_option("--msaa", a->msaa, "MSAA samples for anti-aliasing; 1 = FXAA instead (default 4 for stills)");
   cmd->add_option("--emphasis-out", a->emphasisOut, "Also write E(p) as a float image (.pfm or .exr) and as an 8-bit .png beside it");
   cmd->add_option("--save-scene", a->saveScene, "Save the resolved scene (camera, focus, style overrides) as a scene file");

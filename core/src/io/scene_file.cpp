@@ -147,7 +147,7 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
   if (s.model.empty()) return Error::at(c.loc("model"), "\"model\" is empty");
   if (j.contains("up")) {
     const auto axis = scene::parseUpAxis(j["up"].is_string() ? j["up"].get<std::string>() : "");
-    if (!axis) return Error::at(c.loc("up"), "\"up\" must be \"x\", \"y\" or \"z\"");
+    if (!axis) return Error::at(c.loc("up"), "\"up\" must be \"x\", \"y\" or \"z\" (\"-z\" for upside down)");
     s.up = *axis;
   }
   if (j.contains("camera")) {
@@ -281,7 +281,10 @@ std::string sceneFileToJson(const SceneFile& s) {
   j["format"] = "stylefocus-scene";
   j["version"] = 1;
   j["model"] = s.model;
-  if (s.up) j["up"] = toLower(scene::upAxisName(*s.up));
+  if (s.up) {
+    std::string up = toLower(scene::upAxisName(*s.up));
+    j["up"] = up[0] == '+' ? up.substr(1) : up;  // "z", "-z"
+  }
   if (s.camera.automatic) {
     j["camera"]["auto"] = {{"azimuth_deg", s.camera.framing.azimuthDeg},
                            {"elevation_deg", s.camera.framing.elevationDeg},

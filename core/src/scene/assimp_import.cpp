@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <vector>
 
@@ -17,6 +18,7 @@
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/strings.h"
+#include "sf/scene/up_axis_inference.h"
 
 namespace sf::scene {
 namespace fs = std::filesystem;
@@ -35,6 +37,9 @@ glm::mat4 upToY(UpAxis a) {
     case UpAxis::Y: return glm::mat4(1.f);
     case UpAxis::Z: return glm::rotate(glm::mat4(1.f), glm::radians(-90.f), glm::vec3(1, 0, 0));
     case UpAxis::X: return glm::rotate(glm::mat4(1.f), glm::radians(90.f), glm::vec3(0, 0, 1));
+    case UpAxis::NegY: return glm::rotate(glm::mat4(1.f), glm::radians(180.f), glm::vec3(1, 0, 0));
+    case UpAxis::NegZ: return glm::rotate(glm::mat4(1.f), glm::radians(90.f), glm::vec3(1, 0, 0));
+    case UpAxis::NegX: return glm::rotate(glm::mat4(1.f), glm::radians(-90.f), glm::vec3(0, 0, 1));
   }
   return glm::mat4(1.f);
 }
@@ -211,9 +216,24 @@ std::optional<UpAxis> declaredUpAxis(const aiScene* s, const std::string& ext) {
   int32_t axis = 1, sign = 1;
   s->mMetaData->Get("UpAxis", axis);
   s->mMetaData->Get("UpAxisSign", sign);
-  if (axis == 2) return UpAxis::Z;
-  if (axis == 0) return UpAxis::X;
-  return UpAxis::Y;
+  if (axis == 2) return sign < 0 ? UpAxis::NegZ : UpAxis::Z;
+  if (axis == 0) return sign < 0 ? UpAxis::NegX : UpAxis::X;
+  return sign < 0 ? UpAxis::NegY : UpAxis::Y;
+}
+
+// The formats that carry no up axis (nor units): the up axis is inferred from the geometry.
+bool carriesNoUpAxis(const std::string& ext) {
+  return ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl";
+}
+
+// The first bytes of the file, where exporters name themselves ("# Blender v2.79 OBJ File").
+std::string fileHeader(const fs::path& path) {
+  std::string head(4096, '\0');
+  std::FILE* f = std::fopen(path.string().c_str(), "rb");
+  if (!f) return {};
+  head.resize(std::fread(head.data(), 1, head.size(), f));
+  std::fclose(f);
+  return head;
 }
 
 }  // namespace
@@ -266,31 +286,65 @@ Result<Scene> importWithAssimp(const fs::path& path, const LoadOptions& opt) {
   if (ai->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
     return Error::at(path.string(), "the file is incomplete (cut short or missing data)");
 
-  Importer imp;
-  imp.ai = ai;
-  imp.dir = path.parent_path();
-  imp.loadTextures = opt.loadTextures;
+  auto freshImporter = [&] {
+    Importer imp;
+    imp.ai = ai;
+    imp.dir = path.parent_path();
+    imp.loadTextures = opt.loadTextures;
+    return imp;
+  };
+  Importer imp = freshImporter();
   UpAxis declared = opt.upAxis ? *opt.upAxis : declaredUpAxis(ai, ext).value_or(UpAxis::Y);
+  imp.out.upSource = opt.upAxis ? UpSource::Override : UpSource::File;
   // Files Assimp converts report Z-up in metadata for information; we record what was declared.
   if (!opt.upAxis && (ext == ".dae" || ext == ".ifc")) {
     int32_t axis = 1;
     if (ai->mMetaData && ai->mMetaData->Get("UpAxis", axis) && axis == 2) imp.out.sourceUp = UpAxis::Z;
+    if (ext == ".ifc") imp.out.sourceUp = UpAxis::Z;  // IFC's world is Z-up; Assimp converts it
+    // Assimp 5.2's COLLADA reader converts <up_axis> without reporting it: read it here.
+    if (const auto at = daeText.find("<up_axis>"); at != std::string::npos) {
+      const std::string value = daeText.substr(at + 9, 24);
+      if (value.find("Z_UP") != std::string::npos) imp.out.sourceUp = UpAxis::Z;
+      if (value.find("X_UP") != std::string::npos) imp.out.sourceUp = UpAxis::X;
+    }
   }
   bool convertHere = opt.upAxis || ext == ".fbx";
+  imp.out.upReason = opt.upAxis                           ? "set by --up or the scene file's \"up\""
+                     : ext == ".dae"                      ? "the file's <up_axis>"
+                     : ext == ".ifc"                      ? "IFC is Z-up"
+                     : ext == ".gltf" || ext == ".glb"    ? "glTF is Y-up"
+                     : ext == ".fbx"                      ? "the file's UpAxis"
+                                                          : "the format's default";
   if (!opt.upAxis && ext == ".dae" && !daeText.empty() && daeText.find("<up_axis") == std::string::npos) {
     // COLLADA 1.4.1 requires an <asset> block; files without one come from exporters (SketchUp
     // derived, the stylized-focus authors' tools) whose convention is Z-up, as the spec's Y-up
     // default would lay them on their side. --up / the scene file's "up" overrides this.
     declared = UpAxis::Z;
     convertHere = true;
+    imp.out.upReason = "no <asset> block: the convention of the SketchUp-derived exporters that omit it";
   }
-  imp.walk(ai->mRootNode, convertHere ? upToY(declared) : glm::mat4(1.f));
-  if (convertHere) imp.out.sourceUp = declared;
-  if (ai->mMetaData) {
+  const bool sketchUpUnits = !opt.upAxis && ext == ".dae" && !daeText.empty() && daeText.find("<asset") == std::string::npos;
+  if (!opt.upAxis && carriesNoUpAxis(ext)) {
+    // Nothing declared: the geometry, in the file's coordinates, says (or the convention stays).
+    imp.walk(ai->mRootNode, glm::mat4(1.f));
+    const UpInference inferred = inferUpAxis(imp.out.mesh, upConvention(ext, fileHeader(path)));
+    if (inferred.up != UpAxis::Y) {
+      imp = freshImporter();
+      imp.walk(ai->mRootNode, upToY(inferred.up));
+    }
+    imp.out.sourceUp = inferred.up;
+    imp.out.upSource = inferred.fromGeometry ? UpSource::Inferred : UpSource::Convention;
+    imp.out.upReason = inferred.reason;
+  } else {
+    imp.walk(ai->mRootNode, convertHere ? upToY(declared) : glm::mat4(1.f));
+    if (convertHere) imp.out.sourceUp = declared;
+  }
+  if (ai->mMetaData && ext == ".fbx") {
+    // FBX's UnitScaleFactor is centimetres per file unit.
     double scale = 1.0;
     float scalef = 1.f;
-    if (ai->mMetaData->Get("UnitScaleFactor", scale)) imp.out.unitScale = static_cast<float>(scale);
-    else if (ai->mMetaData->Get("UnitScaleFactor", scalef)) imp.out.unitScale = scalef;
+    if (ai->mMetaData->Get("UnitScaleFactor", scale)) imp.out.unitScale = static_cast<float>(scale) * 0.01f;
+    else if (ai->mMetaData->Get("UnitScaleFactor", scalef)) imp.out.unitScale = scalef * 0.01f;
   }
 
   Scene& s = imp.out;
@@ -308,6 +362,23 @@ Result<Scene> importWithAssimp(const fs::path& path, const LoadOptions& opt) {
     s.bounds.extend(p);
   }
   for (const auto& p : s.lines.points) s.bounds.extend(p);
+  if (sketchUpUnits) {
+    // No <asset>, so no <unit>: COLLADA's default is metres, but the exporters that omit the
+    // block write SketchUp's internal inches as often as not.
+    s.unitsSource = UnitsSource::Unknown;
+    const glm::vec3 e = s.bounds.size();
+    const float d = std::max({e.x, e.y, e.z});
+    char why[200];
+    std::snprintf(why, sizeof why, "no <unit>: %.4g units across, %.3g m as SketchUp's inches, %.4g m as metres", d,
+                  d * 0.0254f, d);
+    s.unitsReason = why;
+  } else if (carriesNoUpAxis(ext)) {
+    // glTF, COLLADA and IFC are in metres once Assimp has read them; FBX states its scale.
+    const UnitsGuess units = guessUnits(s.bounds, ext);
+    s.unitsSource = units.source;
+    s.unitScale = units.metresPerUnit;
+    s.unitsReason = units.reason;
+  }
 
   return std::move(s);
 }

@@ -2,6 +2,7 @@
 // else import (in a child process, or here), decode textures, and cache the result.
 #include "sf/scene/load_model.h"
 
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -15,13 +16,14 @@
 #include "sf/scene/import_isolated.h"
 #include "sf/scene/model_precheck.h"
 #include "sf/scene/scene_cache.h"
+#include "sf/scene/up_axis_inference.h"
 
 namespace sf::scene {
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kLoaderVersion = 5;  // bump when the processed result changes
+constexpr std::uint64_t kLoaderVersion = 6;  // bump when the processed result changes
 
 // XXH3 over the model's bytes, the files it names (name and content) and the options: an edit in
 // place that keeps size and modification time still changes the key.
@@ -97,6 +99,51 @@ Result<Scene> loadModel(const fs::path& path, const LoadOptions& opt) {
   return s;
 }
 
+namespace {
+
+// "y", "-z": as --up and the scene file's "up" take it.
+std::string upArgument(UpAxis a) {
+  std::string n = upAxisName(a);
+  n[1] = static_cast<char>(n[1] - 'A' + 'a');
+  return n[0] == '+' ? n.substr(1) : n;
+}
+
+std::string overrideHint(UpAxis suggest) {
+  const std::string a = upArgument(suggest);
+  return "override with --up " + a + " or \"up\": \"" + a + "\" in the scene file";
+}
+
+std::string describeUpAxis(const Scene& s) {
+  switch (s.upSource) {
+    case UpSource::File: return "from the file: " + s.upReason;
+    case UpSource::Override: return s.upReason;
+    case UpSource::Inferred: return "inferred: " + s.upReason + "; " + overrideHint(UpAxis::Y);
+    case UpSource::Convention:
+      return "not stated in the file: " + s.upReason + "; " + overrideHint(s.sourceUp == UpAxis::Y ? UpAxis::Z : UpAxis::Y);
+  }
+  return s.upReason;
+}
+
+std::string describeUnits(const Scene& s) {
+  const std::string name = unitName(s.unitScale);
+  char scale[64];
+  std::snprintf(scale, sizeof scale, "%g m per file unit", s.unitScale);
+  switch (s.unitsSource) {
+    case UnitsSource::File: return (name.empty() ? std::string(scale) : name + " (" + scale + ")") + ", as the file says";
+    case UnitsSource::Guessed: return (name.empty() ? std::string(scale) : name) + " (inferred, " + s.unitsReason + ")";
+    case UnitsSource::Unknown: return "unknown (" + s.unitsReason + ")";
+  }
+  return scale;
+}
+
+}  // namespace
+
+std::string upAxisNote(const Scene& s) {
+  if (s.upSource != UpSource::Inferred) return {};
+  return fs::path(s.sourcePath).filename().string() + ": the file states no up axis; up axis inferred as " +
+         upAxisName(s.sourceUp) + " (" + s.upReason + "); " + overrideHint(UpAxis::Y);
+}
+
 std::string describeScene(const Scene& s, bool listComponents) {
   std::ostringstream o;
   o << "file:        " << s.sourcePath << "\n";
@@ -105,8 +152,8 @@ std::string describeScene(const Scene& s, bool listComponents) {
   o << "lines:       " << s.lines.segmentCount() << " authored segments\n";
   o << "components:  " << s.components.size() << "\n";
   o << "textures:    " << s.textures.size() << "\n";
-  o << "up axis:     " << upAxisName(s.sourceUp) << " in the file (shown Y-up)\n";
-  o << "unit scale:  " << s.unitScale << " m per file unit\n";
+  o << "up axis:     " << upAxisName(s.sourceUp) << " (" << describeUpAxis(s) << "; shown Y-up)\n";
+  o << "units:       " << describeUnits(s) << "\n";
   glm::vec3 sz = s.bounds.size();
   o << "bounds:      [" << s.bounds.lo.x << ", " << s.bounds.lo.y << ", " << s.bounds.lo.z << "] .. ["
     << s.bounds.hi.x << ", " << s.bounds.hi.y << ", " << s.bounds.hi.z << "]\n";

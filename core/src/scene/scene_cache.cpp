@@ -15,7 +15,7 @@ namespace sf::scene {
 namespace {
 
 constexpr std::uint32_t kMagic = 0x53465343;  // "SFSC"
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 // magic, version, key, payload length, checksum
 constexpr std::size_t kHeaderBytes = 4 + 4 + 8 + 8 + 8;
 // The fewest bytes a component / texture takes in the payload (three empty strings + fields).
@@ -54,7 +54,11 @@ void writePayload(W& w, const Scene& s) {
   }
   w.pod(s.bounds);
   w.pod(static_cast<std::int32_t>(s.sourceUp));
+  w.pod(static_cast<std::uint8_t>(s.upSource));
+  w.str(s.upReason);
   w.pod(s.unitScale);
+  w.pod(static_cast<std::uint8_t>(s.unitsSource));
+  w.str(s.unitsReason);
 }
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
@@ -90,7 +94,10 @@ Status validate(const Scene& s, bool pendingTextures) {
       return Error{"a texture's size disagrees with its pixels"};
   for (const auto& p : s.mesh.positions)
     if (!finite(p)) return Error{"a vertex position is not finite"};
-  if (static_cast<int>(s.sourceUp) < 0 || static_cast<int>(s.sourceUp) > 2) return Error{"bad up axis"};
+  if (static_cast<int>(s.sourceUp) < 0 || static_cast<int>(s.sourceUp) > static_cast<int>(UpAxis::NegX))
+    return Error{"bad up axis"};
+  if (static_cast<int>(s.upSource) > static_cast<int>(UpSource::Inferred)) return Error{"bad up-axis source"};
+  if (static_cast<int>(s.unitsSource) > static_cast<int>(UnitsSource::Unknown)) return Error{"bad units source"};
   if (!std::isfinite(s.unitScale) || s.unitScale <= 0) return Error{"bad unit scale"};
   return okStatus();
 }
@@ -146,9 +153,13 @@ Result<Scene> deserializeScene(std::string_view record, std::uint64_t key, bool 
   s.textures.resize(n);
   for (auto& t : s.textures) ok = ok && r.str(t.name) && r.pod(t.width) && r.pod(t.height) && r.vec(t.rgba);
   std::int32_t up = 0;
-  ok = ok && r.pod(s.bounds) && r.pod(up) && r.pod(s.unitScale) && r.atEnd();
+  std::uint8_t upSource = 0, unitsSource = 0;
+  ok = ok && r.pod(s.bounds) && r.pod(up) && r.pod(upSource) && r.str(s.upReason) && r.pod(s.unitScale) &&
+       r.pod(unitsSource) && r.str(s.unitsReason) && r.atEnd();
   if (!ok) return Error{"truncated or extended record"};
   s.sourceUp = static_cast<UpAxis>(up);
+  s.upSource = static_cast<UpSource>(upSource);
+  s.unitsSource = static_cast<UnitsSource>(unitsSource);
   if (Status st = validate(s, pendingTextures); !st.ok()) return st.error();
   return s;
 }

@@ -14,4 +14,5 @@ list(APPEND SF_CORE_SOURCES
   scene/scene_cache.cpp
   scene/primitives.cpp
   scene/scene.cpp
+  scene/up_axis_inference.cpp
 )

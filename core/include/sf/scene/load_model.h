@@ -16,7 +16,8 @@
 namespace sf::scene {
 
 struct LoadOptions {
-  // Overrides the file's declared up axis (OBJ and PLY carry none; Y is assumed).
+  // Overrides the file's declared up axis (OBJ, PLY, OFF and STL carry none: it is inferred,
+  // up_axis_inference.h).
   std::optional<UpAxis> upAxis;
   bool loadTextures = true;
   // Use the processed-scene cache in sf::cacheDir() (keyed by the content of the model and the
@@ -37,5 +38,9 @@ Result<std::filesystem::path> sceneCachePath(const std::filesystem::path& path, 
 
 // What was loaded, for `stylefocus info`: counts, bounds, up axis, components, materials.
 std::string describeScene(const Scene& s, bool listComponents = true);
+
+// One line for stderr when the up axis was inferred from the geometry against the format's
+// convention (what it was inferred as, why, and how to override it); empty otherwise.
+std::string upAxisNote(const Scene& s);
 
 }  // namespace sf::scene

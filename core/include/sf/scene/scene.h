@@ -67,7 +67,19 @@ struct AuthoredLines {
   std::size_t segmentCount() const { return segments.size() / 2; }
 };
 
-enum class UpAxis { Y, Z, X };
+// The file's up axis; the negative ones are models stored upside down (or lying the other way).
+enum class UpAxis { Y, Z, X, NegY, NegZ, NegX };
+
+// How the up axis was decided.
+enum class UpSource : std::uint8_t {
+  File,        // the file states it (COLLADA, glTF, IFC, FBX) or its exporter's convention is known
+  Override,    // --up or the scene file's "up"
+  Convention,  // the format carries none and the geometry did not say otherwise: the format's default
+  Inferred,    // the format carries none and the geometry said otherwise (up_axis_inference.h)
+};
+
+// How the unit scale was decided.
+enum class UnitsSource : std::uint8_t { File, Guessed, Unknown };
 
 struct Scene {
   std::string sourcePath;
@@ -78,13 +90,19 @@ struct Scene {
   Bounds bounds;
 
   UpAxis sourceUp = UpAxis::Y;  // what the file declared (or the scene file overrode)
-  float unitScale = 1.f;        // file units -> metres, where the file says
+  UpSource upSource = UpSource::File;
+  std::string upReason;         // how sourceUp was decided, for `stylefocus info`
+  float unitScale = 1.f;        // file units -> metres (as the file says, or a guess); never applied
+  UnitsSource unitsSource = UnitsSource::File;
+  std::string unitsReason;      // what the guess rests on (empty where the file says)
 
   float diameter() const { return bounds.diameter(); }
 };
 
+// "+Y", "-Z", ...
 const char* upAxisName(UpAxis a);
-// "x", "y" or "z" (any case) -> the axis; nothing for anything else.
+// "x", "y" or "z" (any case, with an optional leading "+" or "-") -> the axis; nothing for
+// anything else.
 std::optional<UpAxis> parseUpAxis(std::string_view text);
 
 }  // namespace sf::scene
