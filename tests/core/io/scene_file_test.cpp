@@ -60,11 +60,16 @@ TEST(SceneFile, ARenderInputIsASceneFileAModelOrTheDefaultScene) {
   EXPECT_NE(missing.error().message.find("no_such_model.obj"), std::string::npos);
 }
 
-TEST(SceneFile, UpAxesReadInAnyCaseAndNothingElse) {
+TEST(SceneFile, UpAxesReadInAnyCaseWithASignAndNothingElse) {
   EXPECT_EQ(scene::parseUpAxis("z"), scene::UpAxis::Z);
   EXPECT_EQ(scene::parseUpAxis("Y"), scene::UpAxis::Y);
   EXPECT_EQ(scene::parseUpAxis("x"), scene::UpAxis::X);
+  EXPECT_EQ(scene::parseUpAxis("-z"), scene::UpAxis::NegZ);
+  EXPECT_EQ(scene::parseUpAxis("+Y"), scene::UpAxis::Y);
+  EXPECT_EQ(scene::parseUpAxis("-X"), scene::UpAxis::NegX);
   EXPECT_FALSE(scene::parseUpAxis("").has_value());
   EXPECT_FALSE(scene::parseUpAxis("zz").has_value());
   EXPECT_FALSE(scene::parseUpAxis("w").has_value());
+  EXPECT_FALSE(scene::parseUpAxis("--z").has_value());
+  EXPECT_FALSE(scene::parseUpAxis("-").has_value());
 }

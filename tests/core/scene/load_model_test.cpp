@@ -3,17 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "sf/scene/scene_cache.h"
+#include "no_cache.h"
 #include "test_support.h"
 
 using namespace sf;
+using sf::test::noCache;
 
-namespace {
-scene::LoadOptions noCache() {
-  scene::LoadOptions o;
-  o.useCache = false;
-  return o;
-}
-}  // namespace
 
 TEST(LoadModel, KeepsGroupAndMaterialNamesAndColours) {
   auto s = scene::loadModel(test::testData("coloured.obj"), noCache());

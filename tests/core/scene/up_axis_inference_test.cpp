@@ -11,17 +11,13 @@
 
 #include "sf/scene/load_model.h"
 #include "sf/scene/scene_cache.h"
+#include "no_cache.h"
 #include "test_support.h"
 
 using namespace sf;
+using sf::test::noCache;
 
 namespace {
-
-scene::LoadOptions noCache() {
-  scene::LoadOptions o;
-  o.useCache = false;
-  return o;
-}
 
 // A closed triangle soup of axis-aligned boxes, outward-wound, in Y-up coordinates.
 struct Soup {
@@ -258,12 +254,7 @@ TEST(UpAxisInference, EverySharedModelStandsUpright) {
   }
 }
 
-TEST(UpAxisInference, SignedAxesParseAndTheDecisionSurvivesTheCache) {
-  EXPECT_EQ(scene::parseUpAxis("-z"), scene::UpAxis::NegZ);
-  EXPECT_EQ(scene::parseUpAxis("+Y"), scene::UpAxis::Y);
-  EXPECT_EQ(scene::parseUpAxis("-X"), scene::UpAxis::NegX);
-  EXPECT_FALSE(scene::parseUpAxis("--z").has_value());
-  EXPECT_FALSE(scene::parseUpAxis("-").has_value());
+TEST(UpAxisInference, TheDecisionSurvivesTheCache) {
   const auto path = writeModel(robotArm(), scene::UpAxis::Z, "cached_arm.stl");
   auto s = scene::loadModel(path, noCache());
   ASSERT_TRUE(s.ok()) << s.error().message;
