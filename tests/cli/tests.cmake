@@ -38,3 +38,8 @@ add_test(NAME cli.BuildWithoutGlRendersTheSameImage
           ${CMAKE_BINARY_DIR}/test-output/no_gl_build)
 set_tests_properties(cli.BuildWithoutGlRendersTheSameImage PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77
   ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# A model stood up by inference says so once on stderr; info says how and how to override.
+add_test(NAME cli.UpAxisInferredIsNotedOnce
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/up_axis_note.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_BINARY_DIR}/test-output/cli_up_axis)
+set_tests_properties(cli.UpAxisInferredIsNotedOnce PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
