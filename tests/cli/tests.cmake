@@ -54,3 +54,8 @@ set_tests_properties(cli.FocusOffTheModelIsReported PROPERTIES LABELS "cpu;cli"
 add_test(NAME cli.MissingMtlIsOneWarning
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/missing_mtl.sh $<TARGET_FILE:stylefocus> ${CMAKE_BINARY_DIR}/test-output/cli_missing_mtl)
 set_tests_properties(cli.MissingMtlIsOneWarning PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# A model stood up by inference says so once on stderr; info says how and how to override.
+add_test(NAME cli.UpAxisInferredIsNotedOnce
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/up_axis_note.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_BINARY_DIR}/test-output/cli_up_axis)
+set_tests_properties(cli.UpAxisInferredIsNotedOnce PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
