@@ -51,7 +51,7 @@ frame::FrameSpec newView(frame::FrameSpec spec, int k) {
 namespace {
 frame::WorkCounts minus(const frame::WorkCounts& a, const frame::WorkCounts& b) {
   return {a.featureLineExtractions - b.featureLineExtractions, a.colourRecomputes - b.colourRecomputes,
-          a.lineSamplings - b.lineSamplings, a.itemBuffers - b.itemBuffers, a.priorityBuffers - b.priorityBuffers,
+          a.lineSamplings - b.lineSamplings, a.lineVisibilityTests - b.lineVisibilityTests, a.priorityBuffers - b.priorityBuffers,
           a.strokePasses - b.strokePasses, a.frames - b.frames};
 }
 frame::BackendCounts minus(const frame::BackendCounts& a, const frame::BackendCounts& b) {
@@ -66,7 +66,7 @@ std::string FocusUpdates::note() const {
   std::snprintf(buf, sizeof buf,
                 "shade %.1f + composite %.1f + lines %.1f ms; per update: %.3g samplings, %.3g item buffers, "
                 "%.3g visibility passes, %.3g colour shades, %.3g emphasis shades, %.3g priority buffers",
-                shadeMs, compositeMs, linesMs, static_cast<double>(work.lineSamplings) / n, static_cast<double>(work.itemBuffers) / n,
+                shadeMs, compositeMs, linesMs, static_cast<double>(work.lineSamplings) / n, static_cast<double>(work.lineVisibilityTests) / n,
                 static_cast<double>(backend.visibilityPasses) / n, static_cast<double>(backend.colourShades) / n,
                 static_cast<double>(backend.emphasisShades) / n, static_cast<double>(work.priorityBuffers) / n);
   return buf;

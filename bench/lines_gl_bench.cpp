@@ -19,9 +19,9 @@ using namespace sf;
 namespace {
 
 struct Medians {
-  double frame = 0, lines = 0, colour = 0, silhouettes = 0, sample = 0, item = 0, itemTest = 0, priority = 0,
-         density = 0, strokes = 0, composite = 0, cull = 0, itemLines = 0;
-  std::size_t samples = 0, visible = 0, segments = 0, runs = 0, itemPaths = 0, itemSegments = 0, itemCandidates = 0;
+  double frame = 0, lines = 0, colour = 0, silhouettes = 0, sample = 0, visibility = 0, priority = 0, density = 0,
+         strokes = 0, composite = 0;
+  std::size_t samples = 0, visible = 0, segments = 0, runs = 0, depthVisible = 0;
 };
 
 double median(std::vector<double> v) {
@@ -30,31 +30,29 @@ double median(std::vector<double> v) {
 }
 
 Medians measureFrames(frame::Renderer& r, const frame::FrameSpec& spec, int runs) {
-  std::vector<double> t[13];
+  std::vector<double> t[10];
   Medians m;
   for (int k = 0; k < runs + 1; ++k) {
     auto f = r.render(bench::newView(spec, k));
     if (!f.ok() || k == 0) continue;  // the first frame warms up (feature lines, textures, buffers)
     const auto& l = f->lines;
-    const double v[13] = {f->milliseconds, f->linesMs, f->colourMs, l.silhouetteMs, l.sampleMs, l.itemMs, l.itemTestMs,
-                          l.priorityMs, l.densityMs, l.strokeMs, f->compositeMs, l.itemCullMs, l.itemLinesMs};
-    for (int i = 0; i < 13; ++i) t[i].push_back(v[i]);
+    const double v[10] = {f->milliseconds, f->linesMs,    f->colourMs, l.silhouetteMs, l.sampleMs,
+                          l.visibilityMs,  l.priorityMs, l.densityMs, l.strokeMs,    f->compositeMs};
+    for (int i = 0; i < 10; ++i) t[i].push_back(v[i]);
     m.samples = l.samples().size();
     m.visible = static_cast<std::size_t>(std::count(l.visible.begin(), l.visible.end(), 1));
     m.segments = l.prioritySegments;
     m.runs = l.runs.size();
-    m.itemPaths = l.itemPaths;
-    m.itemSegments = l.itemSegments;
-    m.itemCandidates = l.itemCandidates;
+    m.depthVisible = l.depthVisible;
   }
-  double* out[13] = {&m.frame, &m.lines, &m.colour, &m.silhouettes, &m.sample, &m.item, &m.itemTest, &m.priority,
-                     &m.density, &m.strokes, &m.composite, &m.cull, &m.itemLines};
-  for (int i = 0; i < 13; ++i) *out[i] = median(t[i]);
+  double* out[10] = {&m.frame,      &m.lines,    &m.colour,  &m.silhouettes, &m.sample,
+                     &m.visibility, &m.priority, &m.density, &m.strokes,     &m.composite};
+  for (int i = 0; i < 10; ++i) *out[i] = median(t[i]);
   return m;
 }
 
-// The polygons' depth the item buffer reads (Backend::depth after a frame): the CPU's visibility
-// buffer, or GL's colour-pass depth copied and read back. Also inside the item pass's cull.
+// The polygons' depth the line samples are tested against (Backend::depth after a frame): the
+// CPU's visibility buffer, or GL's colour-pass depth copied and read back. Inside .visibility.
 double depthMs(frame::Renderer& r) {
   return bench::medianMs([&] { (void)r.backend().depth(); }, 7, 1);
 }
@@ -98,17 +96,15 @@ SF_BENCH("city_lines_gl") {
   const Medians m = measureFrames(fr, spec, 7);
   const double fillMs = depthMs(fr);
   r.report("city.line_passes", m.lines, "ms",
-           "target <= 120 (silhouettes, sampling, item, priority, strokes)" + backend);
+           "target <= 120 (silhouettes, sampling, visibility, priority, strokes)" + backend);
   r.report("city.frame", whole.frame, "ms", "target <= 200 (a new view: colour FXAA + lines + composite; Blender Freestyle ~45 s)" + backend);
   r.report("city.frame_sequential", m.frame, "ms", "the same, line sampling after the colour pass instead of beside it");
   r.report("city.lines.silhouettes", m.silhouettes, "ms", "per-view silhouette edges");
   r.report("city.lines.sample", m.sample, "ms", std::to_string(m.samples) + " samples");
-  r.report("city.lines.item_pass", m.item, "ms", "polygon depth + cull + id lines + read-back");
-  r.report("city.lines.item_pass.fill", fillMs, "ms", "polygon depth: the colour pass's (Backend::depth; inside .cull)");
-  r.report("city.lines.item_pass.cull", m.cull, "ms", std::to_string(m.itemCandidates) + " samples in front of the depth");
-  r.report("city.lines.item_pass.lines", m.itemLines, "ms",
-           std::to_string(m.itemSegments) + " segments of " + std::to_string(m.itemPaths) + " paths, with ids");
-  r.report("city.lines.item_test", m.itemTest, "ms", std::to_string(m.visible) + " visible samples");
+  r.report("city.lines.visibility", m.visibility, "ms",
+           "polygon depth + depth test + run filter: " + std::to_string(m.depthVisible) + " samples in front of the depth, " +
+               std::to_string(m.visible) + " visible after the filter");
+  r.report("city.lines.visibility.depth", fillMs, "ms", "polygon depth: the colour pass's (Backend::depth; inside .visibility)");
   r.report("city.lines.priority_pass", m.priority, "ms", "E, priority, " + std::to_string(m.segments) + " capsules");
   r.report("city.lines.density", m.density, "ms", "v per sample, runs");
   r.report("city.lines.strokes", m.strokes, "ms", std::to_string(m.runs) + " strokes");
@@ -131,7 +127,7 @@ SF_BENCH("city_lines_gl") {
     } else {
       spec.overlapLineSampling = false;
       const Medians g = measureFrames(**gl, spec, 5);
-      r.report("city.line_passes_gl_raster", g.lines, "ms", "the same on the GL backend: item + priority buffers, strokes by " + (*gl)->backend().description());
+      r.report("city.line_passes_gl_raster", g.lines, "ms", "the same on the GL backend: depth + priority buffer, strokes by " + (*gl)->backend().description());
       r.report("city.frame_gl_raster", g.frame, "ms", "the sequential frame, every pass on the GL backend");
     }
   }

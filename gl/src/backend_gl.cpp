@@ -78,9 +78,9 @@ Result<std::unique_ptr<frame::Backend>> makeBackendGL(std::unique_ptr<Context> c
 
 BackendGL::~BackendGL() {
   for (auto& [k, t] : paper_) glDeleteTextures(1, &t);
-  unsigned bufs[] = {colourSsbo_, focusSsbo_, itemVbo_, itemIbo_, priVbo_, strokeVbo_, strokeIbo_};
+  unsigned bufs[] = {colourSsbo_, focusSsbo_, priVbo_, strokeVbo_, strokeIbo_};
   glDeleteBuffers(7, bufs);
-  unsigned vaos[] = {emptyVao_, itemVao_, priVao_, strokeVao_};
+  unsigned vaos[] = {emptyVao_, priVao_, strokeVao_};
   glDeleteVertexArrays(4, vaos);
   if (texArray_) glDeleteTextures(1, &texArray_);
 }
@@ -242,7 +242,7 @@ void BackendGL::drawScene(bool flat, bool aux, const Program* plain, const Progr
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
-  // The same offset as the item buffer's polygons, so that depth can be shared with it.
+  // The same offset as depth()'s polygons, so that this depth can be shared with the line test.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.f, 1.f);
   auto perRange = [&](int tex) {

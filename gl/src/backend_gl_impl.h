@@ -1,5 +1,5 @@
 // The GL backend's class (private to gl/src): backend_gl.cpp holds the colour pass (Cole §3.2),
-// backend_gl_lines.cpp the item buffer, priority buffer and strokes (§3.3).
+// backend_gl_lines.cpp the polygons' depth for the line test, the priority buffer and strokes (§3.3).
 #pragma once
 
 #include <map>
@@ -35,7 +35,6 @@ class BackendGL final : public frame::Backend {
   cv::Mat depth() override;
   Result<frame::AuxLayers> readAux(const frame::ShadeInputs& in) override;
 
-  frame::IdBuffer drawItemBuffer(const frame::ItemLines& in) override;
   frame::IdBuffer drawPriorityBuffer(std::span<const lines::IdCapsule> capsules) override;
   cv::Mat drawStrokes(const frame::Strokes& s) override;
 
@@ -49,8 +48,8 @@ class BackendGL final : public frame::Backend {
   // Uniforms and buffers of the scene programs for this view and these inputs.
   Status setSceneUniforms(const frame::ShadeInputs& in, const Program* const* programs, int count);
   void drawScene(bool flat, bool aux, const Program* plain, const Program* textured);
-  // The geometry pass's framebuffer when its depth is single-sample and of this view (the item
-  // buffer copies it), else 0.
+  // The geometry pass's framebuffer when its depth is single-sample and of this view (depth()
+  // copies it), else 0.
   unsigned singleSampleGeometry() const;
   void ensureLineTargets(int w, int h);
   unsigned textureArray();
@@ -69,9 +68,8 @@ class BackendGL final : public frame::Backend {
   std::map<style::PaperTexture, unsigned> paper_;
   unsigned colourSsbo_ = 0, focusSsbo_ = 0, emptyVao_ = 0;
   // Lines.
-  std::unique_ptr<Program> itemFill_, itemLine_, priority_, stroke_;
-  std::unique_ptr<Framebuffer> itemFbo_, priorityFbo_, strokeFbo_;
-  unsigned itemVbo_ = 0, itemIbo_ = 0, itemVao_ = 0;
+  std::unique_ptr<Program> itemFill_, priority_, stroke_;
+  std::unique_ptr<Framebuffer> depthFbo_, priorityFbo_, strokeFbo_;
   unsigned priVbo_ = 0, priVao_ = 0, strokeVbo_ = 0, strokeIbo_ = 0, strokeVao_ = 0, texArray_ = 0;
 };
 

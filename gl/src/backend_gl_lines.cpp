@@ -1,6 +1,5 @@
-// The GL backend's line passes (Cole et al. 2006, §3.3) on OpenGL 4.5: the item buffer (R32UI:
-// the polygons' depth, then the paths as 1-px line strips with their ids, depth-tested with a
-// relative view-depth bias), the priority buffer (R32UI, capsules as instanced quads, no depth
+// The GL backend's line passes (Cole et al. 2006, §3.3) on OpenGL 4.5: the polygons' depth the
+// line samples are tested against (the colour pass's, copied, or drawn again), the priority buffer (R32UI, capsules as instanced quads, no depth
 // test) and the strokes (R8, anti-aliased textured triangle strips blended with MAX). What is
 // drawn, and in what order, is core's (core/src/frame/line_passes.cpp); this file holds GL only.
 #include <algorithm>
@@ -16,10 +15,6 @@ namespace {
 constexpr std::uint32_t kRestart = 0xffffffffu;
 constexpr int kTextureLength = 256, kTextureAcross = 32;
 
-struct ItemVertex {
-  glm::vec3 pos;
-  std::uint32_t id;
-};
 // Priority-buffer capsules are drawn from lines::IdCapsule as instance data (a.xy b.xy, ra rb, id).
 static_assert(sizeof(lines::IdCapsule) == 28 && offsetof(lines::IdCapsule, ra) == 16 && offsetof(lines::IdCapsule, id) == 24);
 struct StrokeVertex {
@@ -42,26 +37,13 @@ frame::IdBuffer readIds(const Framebuffer& fb) {
 
 Status BackendGL::initLines() {
   SF_ASSIGN(Program fill, Program::build("scene.vert", "item_fill.frag"));
-  SF_ASSIGN(Program line, Program::build("item_line.vert", "item_line.frag"));
   SF_ASSIGN(Program pri, Program::build("priority_segment.vert", "priority_segment.frag"));
   SF_ASSIGN(Program stroke, Program::build("line_stroke.vert", "line_stroke.frag"));
   itemFill_ = std::make_unique<Program>(std::move(fill));
-  itemLine_ = std::make_unique<Program>(std::move(line));
   priority_ = std::make_unique<Program>(std::move(pri));
   stroke_ = std::make_unique<Program>(std::move(stroke));
-  unsigned* bufs[] = {&itemVbo_, &itemIbo_, &priVbo_, &strokeVbo_, &strokeIbo_};
+  unsigned* bufs[] = {&priVbo_, &strokeVbo_, &strokeIbo_};
   for (unsigned* b : bufs) glCreateBuffers(1, b);
-
-  // Item lines: position + id.
-  glCreateVertexArrays(1, &itemVao_);
-  glEnableVertexArrayAttrib(itemVao_, 0);
-  glVertexArrayAttribFormat(itemVao_, 0, 3, GL_FLOAT, GL_FALSE, offsetof(ItemVertex, pos));
-  glEnableVertexArrayAttrib(itemVao_, 1);
-  glVertexArrayAttribIFormat(itemVao_, 1, 1, GL_UNSIGNED_INT, offsetof(ItemVertex, id));
-  glVertexArrayAttribBinding(itemVao_, 0, 0);
-  glVertexArrayAttribBinding(itemVao_, 1, 0);
-  glVertexArrayVertexBuffer(itemVao_, 0, itemVbo_, 0, sizeof(ItemVertex));
-  glVertexArrayElementBuffer(itemVao_, itemIbo_);
 
   // Priority segments: one instance each.
   glCreateVertexArrays(1, &priVao_);
@@ -111,27 +93,27 @@ unsigned BackendGL::textureArray() {
 }
 
 void BackendGL::ensureLineTargets(int W, int H) {
-  if (itemFbo_ && itemFbo_->width() == W && itemFbo_->height() == H) return;
-  itemFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R32UI}, true, 1);
+  if (depthFbo_ && depthFbo_->width() == W && depthFbo_->height() == H) return;
+  depthFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R32UI}, true, 1);
   priorityFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R32UI}, false, 1);
   strokeFbo_ = std::make_unique<Framebuffer>(W, H, std::vector<GLenum>{GL_R8}, false, 1);
 }
 
 cv::Mat BackendGL::depth() {
-  // The item buffer's depth: the colour pass's single-sample depth copied, or the polygons drawn
-  // with the same offset; read back for the cull. drawItemBuffer() draws over it.
+  // The polygons' depth: the colour pass's single-sample depth copied, or the polygons drawn
+  // with the same offset; read back for the line samples' depth test (in core).
   const int W = view_.width, H = view_.height;
   ensureLineTargets(W, H);
   const GLuint zeroU[4] = {0, 0, 0, 0};
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
   glDisable(GL_MULTISAMPLE);
-  itemFbo_->bind();
-  glClearNamedFramebufferuiv(itemFbo_->id(), GL_COLOR, 0, zeroU);
+  depthFbo_->bind();
+  glClearNamedFramebufferuiv(depthFbo_->id(), GL_COLOR, 0, zeroU);
   glDepthMask(GL_TRUE);
   glEnable(GL_DEPTH_TEST);
   if (const unsigned geometry = singleSampleGeometry()) {
-    glBlitNamedFramebuffer(geometry, itemFbo_->id(), 0, 0, W, H, 0, 0, W, H, GL_DEPTH_BUFFER_BIT,
+    glBlitNamedFramebuffer(geometry, depthFbo_->id(), 0, 0, W, H, 0, 0, W, H, GL_DEPTH_BUFFER_BIT,
                            GL_NEAREST);
   } else {
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -145,64 +127,12 @@ cv::Mat BackendGL::depth() {
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
   cv::Mat d(H, W, CV_32F);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, itemFbo_->id());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, depthFbo_->id());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, d.data);
   cv::flip(d, d, 0);
   glDisable(GL_DEPTH_TEST);
   return d;
-}
-
-frame::IdBuffer BackendGL::drawItemBuffer(const frame::ItemLines& in) {
-  const lines::ScreenSamples& smp = *in.samples;
-  ensureLineTargets(in.view->width, in.view->height);
-  std::vector<ItemVertex> verts;
-  std::vector<std::uint32_t> idx;
-  verts.reserve(smp.size() / 4);
-  idx.reserve(smp.size() / 4);
-  for (std::size_t p = 0; p < smp.pathCount(); ++p) {
-    const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
-    // Samples between two path vertices lie on one straight 3D edge, so a strip only needs its
-    // ends and the vertices (corner samples) between: a software GL pays per line primitive too.
-    auto drawn = [&](std::uint32_t i) { return i + 1 < e && in.drawSegment[i]; };
-    bool open = false;  // a strip is being emitted
-    for (std::uint32_t i = b; i < e; ++i) {
-      if (drawn(i)) {
-        if (!open) {
-          idx.push_back(static_cast<std::uint32_t>(verts.size()));
-          verts.push_back({smp.world[i], smp.pathId[i]});
-          open = true;
-        }
-        if ((smp.flags[i + 1] & lines::kSampleCorner) || !drawn(i + 1)) {
-          idx.push_back(static_cast<std::uint32_t>(verts.size()));
-          verts.push_back({smp.world[i + 1], smp.pathId[i + 1]});
-        }
-      } else if (open) {
-        idx.push_back(kRestart);
-        open = false;
-      }
-    }
-    if (open) idx.push_back(kRestart);
-  }
-  // Over the depth depth() left in the item buffer.
-  itemFbo_->bind();
-  glEnable(GL_DEPTH_TEST);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LEQUAL);
-  itemLine_->set("uViewProj", in.view->viewProjection());
-  itemLine_->set("uEye", in.view->camera.eye);
-  itemLine_->set("uBias", in.depthBias);
-  itemLine_->use();
-  glEnable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-  glBindVertexArray(itemVao_);
-  if (!idx.empty()) {
-    upload(itemVbo_, verts.data(), verts.size() * sizeof(ItemVertex));
-    upload(itemIbo_, idx.data(), idx.size() * 4);
-    glDrawElements(GL_LINE_STRIP, static_cast<GLsizei>(idx.size()), GL_UNSIGNED_INT, nullptr);
-  }
-  glDisable(GL_PRIMITIVE_RESTART_FIXED_INDEX);
-  glDisable(GL_DEPTH_TEST);
-  return readIds(*itemFbo_);
 }
 
 frame::IdBuffer BackendGL::drawPriorityBuffer(std::span<const lines::IdCapsule> segs) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numeric>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -399,8 +400,8 @@ TEST_P(GlLines, TextureFollowsArcLengthSoAStillLineDoesNotChange) {
 // --- 5. the priority buffer agrees with the CPU reference -----------------------------------
 
 namespace {
-// The CPU reference of the priority pass (Cole et al. 2006, §3.3) on a frame's own item buffer:
-// the item test (3x3), E per sample from the focus, the priority buffer drawn by the reference
+// The CPU reference of the priority pass (Cole et al. 2006, §3.3) on a frame's own visibility:
+// E per sample from the focus, the priority buffer drawn by the reference
 // rasteriser (lines::drawPathsIntoIdImage: capsules between samples, lowest priority first, the
 // visible segments only) and v in the w x w window.
 struct PriorityReference {
@@ -412,9 +413,7 @@ PriorityReference priorityReference(const frame::LineResult& r, const frame::Fra
   const style::Style& st = spec.style;
   const lines::ScreenSamples& smp = r.samples();
   PriorityReference ref;
-  lines::ItemBufferOptions io;
-  io.neighbourhoodRadius = 1;
-  ref.visible = lines::testItemBuffer(smp, lines::viewOf(r.itemIds), io);
+  ref.visible = r.visible;
   const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
   std::vector<float> widths(smp.size());
   for (std::size_t i = 0; i < smp.size(); ++i)
@@ -443,11 +442,9 @@ TEST_P(GlLines, PriorityBufferAndVAgreeWithTheCpuReference) {
     spec.keepLineBuffers = true;
     const frame::LineResult r = linesOf(fr, spec);
     ASSERT_GT(r.prioritySegments, 50u);
-    ASSERT_EQ(r.itemIds.size(), cv::Size(W, H));
     ASSERT_EQ(r.priorityIds.size(), cv::Size(W, H));
     const PriorityReference ref = priorityReference(r, spec);
     ASSERT_EQ(ref.v.size(), r.v.size());
-    EXPECT_EQ(ref.visible, r.visible);
     const double differing = cv::countNonZero(ref.priorityIds != r.priorityIds) / static_cast<double>(W * H);
     // Merged capsules (collinear runs, linear widths within 0.05 px) flip a few edge pixels.
     EXPECT_LE(differing, 0.001) << f << ": priority buffer pixels differing";
@@ -554,6 +551,279 @@ TEST_P(GlLines, LineSamplingBesideTheColourPassGivesTheSameFrame) {
   cv::Mat diff;
   cv::absdiff(beside->image, after->image, diff);
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "the overlapped frame must equal the sequential one";
+}
+
+// --- 6. continuous visibility on models whose visible lines are known ---------------------
+
+namespace {
+// One component of `s` under construction, made of subdivided quads and triangles; its range is
+// closed when it goes out of scope.
+class Part {
+ public:
+  Part(scene::Scene& s, const std::string& name) : s_(s), id_(static_cast<std::uint32_t>(s.components.size())) {
+    scene::Component c;
+    c.name = c.meshName = name;
+    c.materialName = name + "_material";
+    c.firstIndex = static_cast<std::uint32_t>(s.mesh.indices.size());
+    s.components.push_back(c);
+  }
+  ~Part() {
+    scene::Component& c = s_.components[id_];
+    c.indexCount = static_cast<std::uint32_t>(s_.mesh.indices.size()) - c.firstIndex;
+  }
+  Part(const Part&) = delete;
+  Part& operator=(const Part&) = delete;
+  std::uint32_t vertex(const glm::vec3& p) {
+    s_.mesh.positions.push_back(p);
+    s_.mesh.normals.emplace_back(0.f);
+    s_.mesh.componentOfVertex.push_back(id_);
+    return static_cast<std::uint32_t>(s_.mesh.positions.size() - 1);
+  }
+  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    for (std::uint32_t v : {a, b, c}) s_.mesh.indices.push_back(v);
+  }
+  // The planar quad a b c d (counter-clockwise seen from outside) as nu x nv cells of two
+  // coplanar triangles each.
+  void quad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, int nu, int nv) {
+    const auto base = static_cast<std::uint32_t>(s_.mesh.positions.size());
+    for (int j = 0; j <= nv; ++j)
+      for (int i = 0; i <= nu; ++i) {
+        const float u = static_cast<float>(i) / static_cast<float>(nu), v = static_cast<float>(j) / static_cast<float>(nv);
+        vertex(glm::mix(glm::mix(a, b, u), glm::mix(d, c, u), v));
+      }
+    auto at = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nu + 1) + i); };
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+  }
+
+ private:
+  scene::Scene& s_;
+  std::uint32_t id_;
+};
+
+using Segment = std::pair<glm::vec3, glm::vec3>;
+
+// A box whose every face is n x n cells of coplanar triangles; its 12 edges appended to `truth`.
+void addSubdividedBox(scene::Scene& s, glm::vec3 lo, glm::vec3 hi, int n, const std::string& name,
+                      std::vector<Segment>& truth) {
+  auto corner = [&](int i) { return glm::vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z); };
+  Part part(s, name);
+  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& q : quads) part.quad(corner(q[0]), corner(q[1]), corner(q[2]), corner(q[3]), n, n);
+  for (int i = 0; i < 8; ++i)
+    for (int bit : {1, 2, 4})
+      if (!(i & bit)) truth.push_back({corner(i), corner(i | bit)});
+}
+
+// An L-shaped prism (profile (0,0) (3,0) (3,1) (1,1) (1,3) (0,3) times `unit`, extruded over
+// z in [z0, z1]), every face cells of `unit / 4` — a concave crease along its inner corner; its 18
+// edges appended to `truth`.
+void addLPrism(scene::Scene& s, float unit, float z0, float z1, std::vector<Segment>& truth) {
+  const glm::vec2 P[6] = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const float h = 0.25f * unit;
+  auto cells = [&](float len) { return std::max(1, static_cast<int>(std::lround(len / h))); };
+  Part part(s, "L");
+  for (int k = 0; k < 6; ++k) {
+    const glm::vec2 a = P[k] * unit, b = P[(k + 1) % 6] * unit;
+    part.quad({a, z0}, {b, z0}, {b, z1}, {a, z1}, cells(glm::distance(a, b)), cells(z1 - z0));
+    truth.push_back({{a, z0}, {b, z0}});
+    truth.push_back({{a, z1}, {b, z1}});
+    truth.push_back({{a, z0}, {a, z1}});
+  }
+  // The caps as three rectangles whose cells meet edge to edge (no T-junctions).
+  const glm::vec4 rects[3] = {{0, 0, 1, 1}, {1, 0, 3, 1}, {0, 1, 1, 3}};
+  for (glm::vec4 r : rects) {
+    r *= unit;
+    const int nu = cells(r.z - r.x), nv = cells(r.w - r.y);
+    part.quad({r.x, r.y, z1}, {r.z, r.y, z1}, {r.z, r.w, z1}, {r.x, r.w, z1}, nu, nv);
+    part.quad({r.x, r.y, z0}, {r.x, r.w, z0}, {r.z, r.w, z0}, {r.z, r.y, z0}, nv, nu);
+  }
+}
+
+// A cylinder about the y axis (radius r, y in [y0, y1]) of `around` side quads of `up` cells
+// each, capped by fans. Its two rims, and the side edges on the silhouette seen from `eye`, are
+// appended to `truth`.
+void addCylinder(scene::Scene& s, float r, float y0, float y1, int around, int up, glm::vec3 eye,
+                 std::vector<Segment>& truth) {
+  auto at = [&](int j, float y) {
+    const float t = 2.f * glm::pi<float>() * static_cast<float>(j % around) / static_cast<float>(around);
+    return glm::vec3(r * std::cos(t), y, r * std::sin(t));
+  };
+  Part part(s, "cylinder");
+  for (int j = 0; j < around; ++j) part.quad(at(j + 1, y0), at(j, y0), at(j, y1), at(j + 1, y1), 1, up);
+  const std::uint32_t top = part.vertex({0, y1, 0}), bottom = part.vertex({0, y0, 0});
+  std::vector<std::uint32_t> rimTop, rimBottom;
+  for (int j = 0; j < around; ++j) {
+    rimTop.push_back(part.vertex(at(j, y1)));
+    rimBottom.push_back(part.vertex(at(j, y0)));
+  }
+  for (int j = 0; j < around; ++j) {
+    const auto k = static_cast<std::size_t>(j), k1 = static_cast<std::size_t>((j + 1) % around);
+    part.triangle(top, rimTop[k1], rimTop[k]);
+    part.triangle(bottom, rimBottom[k], rimBottom[k1]);
+    truth.push_back({at(j, y1), at(j + 1, y1)});
+    truth.push_back({at(j, y0), at(j + 1, y0)});
+  }
+  // Side quad j spans angles j..j+1; the edge at j is on the silhouette where quads j-1 and j
+  // face the eye differently.
+  auto facing = [&](int j) {
+    const glm::vec3 a = at(j, y0), b = at(j + 1, y0);
+    const glm::vec3 n = glm::normalize(glm::vec3(a.x + b.x, 0.f, a.z + b.z));
+    return glm::dot(n, eye - a) > 0.f;
+  };
+  for (int j = 0; j < around; ++j)
+    if (facing((j + around - 1) % around) != facing(j)) truth.push_back({at(j, y0), at(j, y1)});
+}
+
+// Whether the segment from the eye to p crosses a triangle of `s` before p (by more than 1e-4 of
+// the distance): a dense ray test, in double precision.
+bool occluded(const scene::Scene& s, glm::dvec3 eye, glm::dvec3 p) {
+  const glm::dvec3 d = p - eye;
+  for (std::size_t t = 0; t + 2 < s.mesh.indices.size(); t += 3) {
+    const glm::dvec3 a(s.mesh.positions[s.mesh.indices[t]]), b(s.mesh.positions[s.mesh.indices[t + 1]]),
+        c(s.mesh.positions[s.mesh.indices[t + 2]]);
+    const glm::dvec3 e1 = b - a, e2 = c - a, q = glm::cross(d, e2);
+    const double det = glm::dot(e1, q);
+    if (std::abs(det) < 1e-14) continue;
+    const glm::dvec3 o = eye - a;
+    const double u = glm::dot(o, q) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const glm::dvec3 w = glm::cross(o, e1);
+    const double v = glm::dot(d, w) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double tt = glm::dot(e2, w) / det;
+    if (tt > 1e-6 && tt < 1.0 - 1e-4) return true;
+  }
+  return false;
+}
+
+// The true lines against what a frame drew, in projected length: the visible parts covered by
+// ink (>= 1/4) within a pixel, and the hidden parts (farther than 3 px from any visible part, so
+// that a line's width and its ends at an occluder's edge do not count) inked at all (>= 1/4).
+struct LineCoverage {
+  double visiblePx = 0, coveredPx = 0, hiddenPx = 0, drawnHiddenPx = 0;
+  double covered() const { return visiblePx > 0 ? coveredPx / visiblePx : 0.0; }
+  double drawnHidden() const { return hiddenPx > 0 ? drawnHiddenPx / hiddenPx : 0.0; }
+};
+LineCoverage measureCoverage(const scene::Scene& s, const scene::Camera& cam, const std::vector<Segment>& truth,
+                             const cv::Mat& coverage) {
+  struct Pt {
+    glm::vec2 px;
+    double len;
+    bool visible;
+  };
+  std::vector<Pt> pts;
+  for (const Segment& seg : truth) {
+    const glm::vec3 a = scene::projectToPixel(cam, W, H, seg.first), b = scene::projectToPixel(cam, W, H, seg.second);
+    const float len = glm::distance(glm::vec2(a), glm::vec2(b));
+    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.5f)));
+    for (int k = 0; k < steps; ++k) {
+      const glm::vec3 p = glm::mix(seg.first, seg.second, (static_cast<float>(k) + 0.5f) / static_cast<float>(steps));
+      const glm::vec3 q = scene::projectToPixel(cam, W, H, p);
+      if (q.z <= 0.f || q.x < 2.f || q.y < 2.f || q.x > W - 2.f || q.y > H - 2.f) continue;
+      pts.push_back({glm::vec2(q), len / steps, !occluded(s, glm::dvec3(cam.eye), glm::dvec3(p))});
+    }
+  }
+  cv::Mat nearVisible = cv::Mat::zeros(H, W, CV_8U);
+  for (const Pt& p : pts)
+    if (p.visible) nearVisible.at<std::uint8_t>(static_cast<int>(p.px.y), static_cast<int>(p.px.x)) = 255;
+  cv::dilate(nearVisible, nearVisible, cv::Mat::ones(7, 7, CV_8U));
+  LineCoverage c;
+  for (const Pt& p : pts) {
+    const int x = static_cast<int>(p.px.x), y = static_cast<int>(p.px.y);
+    if (p.visible) {
+      double ink = 0;
+      cv::minMaxLoc(coverage(cv::Rect(x - 1, y - 1, 3, 3)), nullptr, &ink);
+      c.visiblePx += p.len;
+      c.coveredPx += ink >= 64 ? p.len : 0.0;
+    } else if (!nearVisible.at<std::uint8_t>(y, x)) {
+      c.hiddenPx += p.len;
+      c.drawnHiddenPx += coverage.at<std::uint8_t>(y, x) >= 64 ? p.len : 0.0;
+    }
+  }
+  return c;
+}
+
+// Density control off (1-px priority lines, constant), 2-px solid strokes, no overshoot.
+style::Style continuityStyle(bool silhouettes) {
+  style::Style st = plainStyle();
+  st.drawSilhouettes = silhouettes;
+  return st;
+}
+
+scene::Camera viewFrom(const scene::Scene& s, glm::vec3 dir, float distance) {
+  scene::Camera c;
+  c.fovYDeg = 30.f;
+  c.target = s.bounds.centre();
+  c.eye = c.target + glm::normalize(dir) * distance;
+  c.up = {0, 1, 0};
+  scene::fitClipPlanes(c, s.bounds);
+  return c;
+}
+
+void expectContinuous(const char* what, const LineCoverage& c, const frame::LineResult& r, double minHiddenPx) {
+  std::printf("%s: %.1f of %.1f visible px covered (%.2f %%), %.1f of %.1f hidden px drawn (%.2f %%), %zu runs\n", what,
+              c.coveredPx, c.visiblePx, 100.0 * c.covered(), c.drawnHiddenPx, c.hiddenPx, 100.0 * c.drawnHidden(),
+              r.runs.size());
+  EXPECT_GT(c.visiblePx, 500.0) << what;
+  EXPECT_GE(c.covered(), 0.99) << what << ": visible lines must be drawn whole";
+  EXPECT_GE(c.hiddenPx, minHiddenPx) << what << ": the view must hide some lines";
+  EXPECT_LT(c.drawnHidden(), 0.01) << what << ": hidden lines must not be drawn";
+  if (::testing::Test::HasFailure()) test::dumpImages(std::string("continuity_") + what, r.coverage);
+}
+}  // namespace
+
+TEST_P(GlLines, EveryVisibleCreaseOfASubdividedCubeIsDrawnWhole) {
+  scene::Scene s;
+  std::vector<Segment> truth;
+  addSubdividedBox(s, {-1, -1, -1}, {1, 1, 1}, 16, "cube", truth);
+  scene::finalizeScene(s);
+  frame::Renderer& fr = lr(s);
+  for (glm::vec3 dir : {glm::vec3(1.0f, 0.8f, 1.4f), glm::vec3(-0.4f, 0.25f, 1.f), glm::vec3(2.f, -0.3f, 0.5f)}) {
+    const scene::Camera cam = viewFrom(s, dir, 7.f);
+    const frame::LineResult r = linesOf(fr, specOf(cam, continuityStyle(false), "2d:0.5,0.5", s));
+    ASSERT_EQ(fr.featureLines().paths.pathCount(), 12u) << "the coplanar triangles make no lines";
+    expectContinuous("cube", measureCoverage(s, cam, truth, r.coverage), r, 100.0);
+    // Each edge is one run or none: no dashes.
+    for (std::uint32_t id = 1; id <= 12; ++id) {
+      const auto runs = std::count_if(r.runs.begin(), r.runs.end(), [&](const lines::SampleRun& k) { return k.pathId == id; });
+      EXPECT_LE(runs, 1) << "edge " << id << " is drawn in pieces";
+    }
+  }
+}
+
+TEST_P(GlLines, SilhouettesOfAFinelyTessellatedCylinderAreDrawnWhole) {
+  const glm::vec3 dir(0.7f, 0.9f, 1.2f);
+  scene::Scene probe;
+  std::vector<Segment> unused;
+  addCylinder(probe, 1.f, -1.5f, 1.5f, 256, 8, glm::vec3(0.f), unused);
+  scene::finalizeScene(probe);
+  const scene::Camera cam = viewFrom(probe, dir, 9.f);
+  scene::Scene s;
+  std::vector<Segment> truth;
+  addCylinder(s, 1.f, -1.5f, 1.5f, 256, 8, cam.eye, truth);
+  scene::finalizeScene(s);
+  frame::Renderer& fr = lr(s);
+  const frame::LineResult r = linesOf(fr, specOf(cam, continuityStyle(true), "2d:0.5,0.5", s));
+  EXPECT_GE(r.silhouettePaths, 2u);
+  expectContinuous("cylinder", measureCoverage(s, cam, truth, r.coverage), r, 300.0);
+}
+
+TEST_P(GlLines, AnLShapeInFrontOfAWallHidesExactlyWhatItCovers) {
+  scene::Scene s;
+  std::vector<Segment> truth;
+  addSubdividedBox(s, {-1.f, -1.f, -1.f}, {2.f, 2.f, -0.6f}, 12, "wall", truth);
+  addLPrism(s, 1.f, 0.f, 1.f, truth);
+  scene::finalizeScene(s);
+  frame::Renderer& fr = lr(s);
+  for (glm::vec3 dir : {glm::vec3(0.35f, 0.45f, 1.f), glm::vec3(-0.5f, -0.3f, 1.f)}) {
+    const scene::Camera cam = viewFrom(s, dir, 14.f);
+    const frame::LineResult r = linesOf(fr, specOf(cam, continuityStyle(false), "2d:0.5,0.5", s));
+    expectContinuous("l_shape", measureCoverage(s, cam, truth, r.coverage), r, 100.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backend, GlLines, ::testing::Values(test::Backend::Gl, test::Backend::Cpu),

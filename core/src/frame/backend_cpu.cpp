@@ -2,11 +2,10 @@
 // rasterisers — no GL, no EGL. Stage 1 is colour::TriangleRasteriser's visibility buffer (one per
 // sample position at GL's standard positions), stage 2 colour::SceneShading (averaged over the
 // samples as GL's resolve averages), stage 3 colour::ColourComposite; the line passes are
-// lines::drawDepthTestedLines, drawCapsules and drawStrokes. Each is the twin of a GL pass and
+// lines::drawCapsules and drawStrokes (the line samples are tested against depth() in core). Each is the twin of a GL pass and
 // is held to it by tests (tests/gl).
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <tbb/parallel_for.h>
 
@@ -161,34 +160,6 @@ class CpuBackend final : public Backend {
     colour::ShadedLayers aux;
     shading_->shade(*scene_, centre_, ss, aux);
     return AuxLayers{aux.exactEmphasis, aux.positions, aux.ids};
-  }
-
-  IdBuffer drawItemBuffer(const ItemLines& in) override {
-    const lines::ScreenSamples& smp = *in.samples;
-    const View& v = *in.view;
-    const int W = v.width, H = v.height;
-    // The lines between consecutive samples, 1 px as GL draws them, depth-tested against the
-    // polygons' view depth as the GL lines are: pulled toward the eye by the bias, nearest wins
-    // (and later wins ties, as GL_LEQUAL in draw order).
-    const cv::Mat d = depth();
-    cv::Mat zview(H, W, CV_32FC1);
-    const float zn = v.camera.nearPlane, zf = v.camera.farPlane;
-    tbb::parallel_for(0, H, [&](int y) {
-      const float* src = d.ptr<float>(y);
-      float* dst = zview.ptr<float>(y);
-      for (int x = 0; x < W; ++x)
-        dst[x] = src[x] >= 1.f ? std::numeric_limits<float>::infinity()
-                               : 2.f * zn * zf / (zf + zn - (2.f * src[x] - 1.f) * (zf - zn));
-    });
-    std::vector<lines::DepthLine> segments;
-    const float bias = 1.f - in.depthBias;
-    for (std::size_t i = 0; i + 1 < smp.size(); ++i)
-      if (in.drawSegment[i])
-        segments.push_back({smp.pixel[i], smp.pixel[i + 1], smp.depth[i] * bias, smp.depth[i + 1] * bias, smp.pathId[i]});
-    IdBuffer out;
-    out.ids = cv::Mat::zeros(H, W, CV_32SC1);
-    lines::drawDepthTestedLines(out.ids, zview, segments);
-    return out;
   }
 
   IdBuffer drawPriorityBuffer(std::span<const lines::IdCapsule> capsules) override {

@@ -2,10 +2,12 @@
 // once over a Backend:
 //   1. samples: the static paths of the enabled kinds and this view's silhouettes, walked at a
 //      fixed screen spacing (lines::sampleScreenPaths);
-//   2. item buffer: the paths as 1-px lines with their ids, depth-tested against the polygons'
-//      depth with a relative view-depth bias; a sample is visible where its id lies in its 3x3
-//      neighbourhood (lines::testItemBuffer, radius 1). Only the segments next to a sample in
-//      front of the polygons' depth are drawn: the others can neither be seen nor hide a line;
+//   2. visibility (beyond the paper, after Cole & Finkelstein 2010): each sample depth-tested
+//      against the polygons' depth in its 2x2 footprint with a relative view-depth bias
+//      (lines::testSurfaceDepth) — the paper's item buffer let lines hide lines, and paths
+//      meeting or running within a pixel of each other came out dashed — then filtered along
+//      each path: short, only-just-hidden gaps closed, slivers dropped
+//      (lines::closeGapsAndDropSlivers);
 //   3. priority buffer: the visible segments as capsules of the width the density transfer gives
 //      E, lowest priority first; degree of visibility v per sample in a w x w window
 //      (lines::degreeOfVisibility), with per-path hysteresis;
@@ -18,18 +20,22 @@
 #include <chrono>
 #include <cmath>
 
-#include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
 #include "sf/base/pixel_scale.h"
+#include "sf/lines/continuous_visibility.h"
 #include "sf/lines/priority.h"
 #include "sf/style/line_textures.h"
 
 namespace sf::frame::detail {
 
 namespace {
-constexpr float kItemDepthBias = 2e-3f;  // relative view-depth offset of item-buffer lines
-constexpr float kItemCullTolerance = kItemDepthBias;  // as the lines' own bias: culling never changes the result
+constexpr float kDepthBias = 2e-3f;      // relative view-depth offset of a line toward the eye (on its own faces)
+constexpr float kClosableDepth = 1e-2f;  // hidden by less than this: a gap that may be closed
+// The 1D filter of the visibility bits along each path (beyond the paper), at 720 lines: gaps of
+// at most 6 px between visible samples (two missing samples at the default 2-px spacing) are
+// closed where the hidden samples are only just hidden; runs shorter than 3 px are dropped.
+constexpr float kMaxGapPx = 6.f, kMinRunPx = 3.f;
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point& t) {
@@ -37,31 +43,6 @@ double msSince(Clock::time_point& t) {
   double ms = std::chrono::duration<double, std::milli>(now - t).count();
   t = now;
   return ms;
-}
-
-// 1 for the samples inside the image that may be in front of the polygons: some pixel of the
-// sample's 3x3 neighbourhood has window depth `depth` (CV_32F, top row first) at or beyond the
-// sample's view depth pulled toward the eye by `tolerance` of itself, or no polygon at all.
-std::vector<std::uint8_t> depthCandidates(const lines::ScreenSamples& smp, const cv::Mat& depth, float zn, float zf,
-                                          float tolerance) {
-  // The 3x3 maximum of the depth, once: then each sample is one look-up, compared in window depth
-  // (monotonic in view depth) rather than linearising nine buffer values per sample.
-  const int W = depth.cols, H = depth.rows;
-  cv::Mat zmax;
-  cv::dilate(depth, zmax, cv::Mat::ones(3, 3, CV_8U), {-1, -1}, 1, cv::BORDER_CONSTANT, cv::Scalar(0.0));
-  const float a = (zf + zn) / (zf - zn), b = 2.f * zf * zn / (zf - zn);
-  std::vector<std::uint8_t> cand(smp.size(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, smp.size(), 8192), [&](const auto& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      const int x = static_cast<int>(std::floor(smp.pixel[i].x)), y = static_cast<int>(std::floor(smp.pixel[i].y));
-      if (x < 0 || y < 0 || x >= W || y >= H) continue;  // outside the image: never visible
-      const float zv = smp.depth[i] * (1.f - tolerance);
-      const float d = zv > 0.f ? 0.5f * (a - b / zv) + 0.5f : 0.f;  // window depth of the biased sample
-      const float dm = zmax.at<float>(y, x);
-      cand[i] = dm >= 1.f || d <= dm ? 1 : 0;
-    }
-  });
-  return cand;
 }
 }  // namespace
 
@@ -110,40 +91,29 @@ void sampleView(const lines::FeatureLines& fl, const ActivePaths& active, const 
   out.sampleMs = msSince(t);
 }
 
-void testVisibility(Backend& b, const View& v, bool keepBuffer, LineView& lv) {
+void testVisibility(Backend& b, const View& v, LineView& lv) {
   const lines::ScreenSamples& smp = *lv.samples;
   auto t = Clock::now();
-  // Cull before drawing lines. A sample none of whose 3x3 neighbourhood lies behind it in the
-  // polygons' depth (with the lines' own bias as tolerance) is hidden; a segment between two
-  // hidden samples can neither be seen nor hide a line that is seen (that line would pass the
-  // same depth test there). So only segments touching a candidate sample are drawn: in a framed
-  // city most of every path is hidden, and a software rasteriser pays per line pixel.
-  const std::vector<std::uint8_t> candidate =
-      depthCandidates(smp, b.depth(), v.camera.nearPlane, v.camera.farPlane, kItemCullTolerance);
-  lv.itemCandidates = static_cast<std::size_t>(std::count(candidate.begin(), candidate.end(), 1));
-  std::vector<std::uint8_t> drawSegment(smp.size(), 0), pathDrawn(smp.pathCount(), 0);
-  lv.itemPaths = lv.itemSegments = 0;
-  for (std::size_t p = 0; p < smp.pathCount(); ++p) {
-    bool any = false;
-    for (std::uint32_t i = smp.pathSampleStart[p]; i + 1 < smp.pathSampleStart[p + 1]; ++i) {
-      if ((smp.flags[i + 1] & lines::kSampleBreakBefore) || !(candidate[i] | candidate[i + 1])) continue;
-      drawSegment[i] = 1;
-      ++lv.itemSegments;
-      any = true;
-    }
-    lv.itemPaths += any;
-    pathDrawn[p] = any;
+  // Each sample against the polygons' depth (the colour pass's, with its slope-scaled offset):
+  // lines do not hide lines (Cole & Finkelstein 2010), so converging and near-coincident paths
+  // keep their pixels; then the bits are filtered along each path into runs.
+  lines::SurfaceTestOptions so;
+  so.depthBias = kDepthBias;
+  so.closableDepth = kClosableDepth;
+  const std::vector<std::uint8_t> test =
+      lines::testSurfaceDepth(smp, b.depth(), v.camera.nearPlane, v.camera.farPlane, so);
+  lv.visible.resize(test.size());
+  std::vector<std::uint8_t> closable(test.size());
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    lv.visible[i] = test[i] == 2 ? 1 : 0;
+    closable[i] = test[i] != 0 ? 1 : 0;
   }
-  lv.itemCullMs = msSince(t);
-  const IdBuffer item = b.drawItemBuffer({&smp, drawSegment, &v, kItemDepthBias});
-  lv.itemLinesMs = msSince(t);
-  lines::ItemBufferOptions io;
-  // 1-px lines (GL's, or the CPU's drawn the same way): the diamond-exit rule may pick the next row.
-  io.neighbourhoodRadius = 1;
-  io.pathsDrawn = pathDrawn;
-  lv.visible = lines::testItemBuffer(smp, item.view(), io);
-  lv.itemIds = keepBuffer ? item.topDown() : cv::Mat();
-  lv.itemTestMs = msSince(t);
+  lv.depthVisible = static_cast<std::size_t>(std::count(lv.visible.begin(), lv.visible.end(), 1));
+  lines::RunFilterOptions rf;
+  rf.maxGapPx = kMaxGapPx * pixelScale(v.height);
+  rf.minRunPx = kMinRunPx * pixelScale(v.height);
+  lv.visibilityFilter = lines::closeGapsAndDropSlivers(smp, lv.visible, closable, rf);
+  lv.visibilityMs = msSince(t);
 }
 
 namespace {
@@ -341,6 +311,13 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   }
   std::vector<std::uint8_t> drawable(N, 0);
   for (std::size_t i = 0; i < N; ++i) drawable[i] = out.visible[i] && out.v[i] > spec.minVisibility;
+  // The same filter on what is drawn: a density gap inside a visible stretch (v at the threshold
+  // flickering along a thinned line) is closed — opacity follows v there, so it fades rather than
+  // breaks — and a sliver left by the threshold is dropped.
+  lines::RunFilterOptions rf;
+  rf.maxGapPx = kMaxGapPx * scale;
+  rf.minRunPx = kMinRunPx * scale;
+  out.drawFilter = lines::closeGapsAndDropSlivers(smp, drawable, out.visible, rf);
   out.runs = lines::visibleRuns(smp, drawable, 2);
   out.densityMs = msSince(t);
 

@@ -8,6 +8,7 @@
 #include "sf/frame/backend.h"
 #include "sf/frame/frame_spec.h"
 #include "sf/frame/renderer.h"
+#include "sf/lines/continuous_visibility.h"
 #include "sf/lines/feature_edges.h"
 #include "sf/lines/silhouettes.h"
 
@@ -24,24 +25,24 @@ struct ActivePaths {
 };
 void selectPaths(const lines::LinePaths& all, std::uint8_t mask, ActivePaths& out);
 
-// What the line passes keep while the view and the line selection hold: the samples and the
-// item buffer's verdict on them.
+// What the line passes keep while the view and the line selection hold: the samples and their
+// visibility.
 struct LineView {
   lines::SilhouetteLines silhouettes;
   std::shared_ptr<const lines::ScreenSamples> samples;  // static paths (ids 1..staticPaths), then silhouettes
   std::uint32_t staticPaths = 0;
-  std::vector<std::uint8_t> visible;  // item-buffer test
-  std::size_t itemPaths = 0, itemSegments = 0, itemCandidates = 0;
-  cv::Mat itemIds;  // CV_32S top row first, when kept
-  double silhouetteMs = 0, sampleMs = 0, itemCullMs = 0, itemLinesMs = 0, itemTestMs = 0;
+  std::vector<std::uint8_t> visible;  // the surface depth test, filtered along the paths
+  std::size_t depthVisible = 0;        // samples the depth test passed, before the filter
+  lines::RunFilterCounts visibilityFilter;
+  double silhouetteMs = 0, sampleMs = 0, visibilityMs = 0;
 };
 
 // Step 1: this view's silhouettes and every path's screen samples (no backend: may run on
 // another thread while the colour pass draws).
 void sampleView(const lines::FeatureLines& fl, const ActivePaths& active, const style::Style& st, const View& v,
                 LineView& out);
-// Step 2: the item buffer over the polygons' depth (the colour pass's), and the item test.
-void testVisibility(Backend& b, const View& v, bool keepBuffer, LineView& lv);
+// Step 2: each sample against the polygons' depth (the colour pass's), filtered along the paths.
+void testVisibility(Backend& b, const View& v, LineView& lv);
 // Steps 3-4: E per visible sample, priority, the priority buffer, degree of visibility,
 // hysteresis, runs and strokes.
 void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const FrameSpec& spec,

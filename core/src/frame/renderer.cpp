@@ -184,16 +184,13 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
     LineResult& L = f.lines;
     if (resample) {
       if (!spec.overlapLineSampling) sample();
-      detail::testVisibility(*backend_, view, spec.keepLineBuffers, c.lineView);
-      ++work_.itemBuffers;
+      detail::testVisibility(*backend_, view, c.lineView);
+      ++work_.lineVisibilityTests;
       c.lineViewValid = true;
       c.lineViewOf = view;
       L.silhouetteMs = c.lineView.silhouetteMs;
       L.sampleMs = c.lineView.sampleMs;
-      L.itemCullMs = c.lineView.itemCullMs;
-      L.itemLinesMs = c.lineView.itemLinesMs;
-      L.itemMs = L.itemCullMs + L.itemLinesMs;
-      L.itemTestMs = c.lineView.itemTestMs;
+      L.visibilityMs = c.lineView.visibilityMs;
     } else {
       L.reusedView = true;
     }
@@ -203,14 +200,12 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
     L.staticPaths = lv.staticPaths;
     L.silhouettePaths = lv.silhouettes.paths.pathCount();
     L.visible = lv.visible;
-    L.itemPaths = lv.itemPaths;
-    L.itemSegments = lv.itemSegments;
-    L.itemCandidates = lv.itemCandidates;
-    if (spec.keepLineBuffers) L.itemIds = lv.itemIds;
+    L.depthVisible = lv.depthVisible;
+    L.visibilityFilter = lv.visibilityFilter;
     detail::drawLines(*backend_, lv, c.active, spec, history, L);
     ++work_.priorityBuffers;
     ++work_.strokePasses;
-    L.milliseconds = ms(tl, Clock::now()) + L.silhouetteMs + L.sampleMs + L.itemMs + L.itemTestMs;
+    L.milliseconds = ms(tl, Clock::now()) + L.silhouetteMs + L.sampleMs + L.visibilityMs;
   } else {
     f.lines.coverage = cv::Mat(H, W, CV_8UC1, cv::Scalar(0));
   }

@@ -1,5 +1,6 @@
 list(APPEND SF_CORE_SOURCES
   lines/chain_paths.cpp
+  lines/continuous_visibility.cpp
   lines/feature_edges.cpp
   lines/id_raster.cpp
   lines/line_cache.cpp

@@ -97,11 +97,11 @@ nlohmann::json otherValue(const ParamInfo& p, const nlohmann::json& now) {
 }
 
 struct Counts {
-  long samplings, itemBuffers, extractions, visibility, colourShades, emphasisShades;
+  long samplings, lineVisibilityTests, extractions, visibility, colourShades, emphasisShades;
   static Counts of(frame::Renderer& r) {
     const auto& w = r.work();
     const auto& b = r.backend().counts();
-    return {w.lineSamplings, w.itemBuffers, w.featureLineExtractions, b.visibilityPasses, b.colourShades, b.emphasisShades};
+    return {w.lineSamplings, w.lineVisibilityTests, w.featureLineExtractions, b.visibilityPasses, b.colourShades, b.emphasisShades};
   }
 };
 
@@ -117,7 +117,7 @@ TEST(LiveRenderer, AFocusMovedWithTheCameraFixedRedoesOnlyEmphasisAndWhatFollows
     ASSERT_TRUE(f.ok());
     const Counts after = Counts::of(live.r);
     EXPECT_EQ(after.samplings, before.samplings) << "the line samples were taken again";
-    EXPECT_EQ(after.itemBuffers, before.itemBuffers) << "the item buffer was drawn again";
+    EXPECT_EQ(after.lineVisibilityTests, before.lineVisibilityTests) << "the line visibility was tested again";
     EXPECT_EQ(after.extractions, before.extractions) << "the feature lines were extracted again";
     EXPECT_EQ(after.visibility, before.visibility) << "the visibility buffer was rasterised again";
     EXPECT_EQ(after.colourShades, before.colourShades) << "the lit colour was shaded again";
@@ -152,7 +152,7 @@ TEST(LiveRenderer, EveryParameterRedoesWhatItsTableEntrySaysAndNoMore) {
     switch (e.info.invalidates) {
       case Invalidates::Emphasis:
         EXPECT_EQ(after.samplings, before.samplings) << what << ": the line samples were taken again";
-        EXPECT_EQ(after.itemBuffers, before.itemBuffers) << what << ": the item buffer was drawn again";
+        EXPECT_EQ(after.lineVisibilityTests, before.lineVisibilityTests) << what << ": the line visibility was tested again";
         EXPECT_EQ(after.colourShades, before.colourShades) << what << ": the lit colour was shaded again";
         break;
       case Invalidates::Shading:
@@ -205,7 +205,7 @@ TEST(LiveRenderer, ACameraChangeRedoesTheView) {
   ASSERT_TRUE(live.r.render(spec).ok());
   const Counts after = Counts::of(live.r);
   EXPECT_EQ(after.samplings, before.samplings + 1);
-  EXPECT_EQ(after.itemBuffers, before.itemBuffers + 1);
+  EXPECT_EQ(after.lineVisibilityTests, before.lineVisibilityTests + 1);
   EXPECT_GT(after.visibility, before.visibility);
   EXPECT_EQ(after.colourShades, before.colourShades + 1);
   EXPECT_EQ(after.extractions, before.extractions) << "a new view needs no new feature lines";

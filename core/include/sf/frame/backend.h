@@ -73,16 +73,6 @@ struct IdBuffer {
   cv::Mat topDown() const;  // CV_32SC1, top row first (a copy only where bottomUp)
 };
 
-// The item buffer's lines (§3.3): segment (i, i + 1) of `samples` is drawn where drawSegment[i],
-// as a 1-px line with its path id, depth-tested against the polygons' depth pulled toward the eye
-// by `depthBias` of the view depth.
-struct ItemLines {
-  const lines::ScreenSamples* samples = nullptr;
-  std::span<const std::uint8_t> drawSegment;  // per sample
-  const View* view = nullptr;
-  float depthBias = 2e-3f;
-};
-
 // Strokes: stroke k is points[start[k] .. start[k + 1]); textures by index into
 // style::lineTextureNames(), one tile every periodPx along the stroke.
 struct Strokes {
@@ -124,12 +114,11 @@ class Backend {
   virtual Status composite(const style::Style& st, bool fxaa, bool colourUnchanged, cv::Mat& bgr) = 0;
   virtual SharpLayers readSharpLayers() = 0;
   // The polygons' window depth at pixel centres (CV_32F, top row first; 1 = background), drawn
-  // with glPolygonOffset(1, 1) as the item buffer's polygons are.
+  // with glPolygonOffset(1, 1): what the line samples are depth-tested against.
   virtual cv::Mat depth() = 0;
   virtual Result<AuxLayers> readAux(const ShadeInputs& in) = 0;
 
   // --- the line passes (§3.3) ---
-  virtual IdBuffer drawItemBuffer(const ItemLines& in) = 0;
   // Capsules in order (later overwrite), no depth test.
   virtual IdBuffer drawPriorityBuffer(std::span<const lines::IdCapsule> capsules) = 0;
   // Ink coverage (CV_8UC1, top row first), strokes combined with MAX.

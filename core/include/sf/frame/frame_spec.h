@@ -11,6 +11,7 @@
 #include "sf/focus/focus.h"
 #include "sf/frame/backend.h"
 #include "sf/io/svg_lines.h"
+#include "sf/lines/continuous_visibility.h"
 #include "sf/lines/screen_samples.h"
 #include "sf/lines/visibility.h"
 #include "sf/scene/camera.h"
@@ -38,7 +39,7 @@ struct FrameSpec {
   bool wantStrokes = false;      // Frame::lines.strokes (SVG export)
   bool readEmphasis = false;     // Frame::emphasis and Frame::coverage
   bool readLayers = false;       // Frame::sharp (the composite's inputs)
-  bool keepLineBuffers = false;  // Frame::lines.itemIds and priorityIds
+  bool keepLineBuffers = false;  // Frame::lines.priorityIds
   // Take the line samples on another thread while the colour pass draws. Off: one after the
   // other, so that each part's time is its own (benchmarks).
   bool overlapLineSampling = true;
@@ -52,7 +53,7 @@ struct LineResult {
   std::shared_ptr<const lines::ScreenSamples> samplesShared;
   const lines::ScreenSamples& samples() const;
   std::size_t staticPaths = 0, silhouettePaths = 0;
-  std::vector<std::uint8_t> visible;     // item-buffer test
+  std::vector<std::uint8_t> visible;     // depth test against the polygons, filtered along the paths
   std::vector<float> emphasis;           // E at visible samples (0 elsewhere)
   std::vector<float> priorityWidthPx;    // density transfer of E, px at this image height
   std::vector<float> priority;           // per path of `samples`
@@ -60,16 +61,15 @@ struct LineResult {
   std::vector<float> v;                  // degree of visibility (after hysteresis)
   std::vector<lines::SampleRun> runs;    // what was stroked
   std::vector<io::SvgStroke> strokes;    // the stroked runs in px (with overshoot), when wanted
-  cv::Mat itemIds, priorityIds;          // CV_32S, top row first, when keepLineBuffers
-  std::size_t itemPaths = 0;             // paths drawn into the item buffer (not culled by depth)
-  std::size_t itemSegments = 0;          // sample-to-sample segments drawn into the item buffer
-  std::size_t itemCandidates = 0;        // samples in front of the polygons' depth
+  cv::Mat priorityIds;                   // CV_32S, top row first, when keepLineBuffers
+  std::size_t depthVisible = 0;          // samples in front of the polygons' depth, before the filter
+  // Gaps closed and slivers dropped along the paths: in `visible`, and in what is drawn (v).
+  lines::RunFilterCounts visibilityFilter, drawFilter;
   std::size_t strokePoints = 0, prioritySegments = 0;  // prioritySegments: capsules drawn
-  bool reusedView = false;               // samples and item buffer kept from the last frame
+  bool reusedView = false;               // samples and their visibility kept from the last frame
   // Wall times in ms (0 for a stage kept from the last frame).
-  double silhouetteMs = 0, sampleMs = 0, itemMs = 0, itemTestMs = 0, priorityMs = 0, densityMs = 0,
+  double silhouetteMs = 0, sampleMs = 0, visibilityMs = 0, priorityMs = 0, densityMs = 0,
          strokeMs = 0, milliseconds = 0;
-  double itemCullMs = 0, itemLinesMs = 0;  // parts of itemMs
 };
 
 struct Frame {

@@ -2,14 +2,14 @@
 // was made (sf/frame/backend.h):
 //   colour (§3.2): 1. visibility → 2. shading (lit colour, E) → 3. blur pyramid + composite;
 //   lines (§3.2–3.3): samples (static paths of the enabled kinds + this view's silhouettes) →
-//     item buffer → item test → E per sample → priority → priority buffer → degree of
+//     depth test against the polygons → runs filtered along each path → E per sample → priority → priority buffer → degree of
 //     visibility in the w×w window → hysteresis (the caller's LineHistory) → runs → strokes with
 //     width, opacity, texture and overshoot;
 //   lines over colour.
 // A live renderer: it keeps each stage's result and, frame to frame, redoes only what the change
 // invalidates (each style parameter says what, sf::Invalidates in its table). A new focus with the
-// camera fixed keeps the visibility buffer, the shaded colour, the line samples and the item
-// buffer, and redoes E, the composite, the priority buffer, density and strokes — the paper's
+// camera fixed keeps the visibility buffer, the shaded colour, the line samples and their
+// visibility, and redoes E, the composite, the priority buffer, density and strokes — the paper's
 // "when only parameters such as the degree of focus are adjusted, the application refreshes at
 // video rates" (§4). A frame depends only on the spec, the scene and the LineHistory passed in.
 #pragma once
@@ -41,7 +41,7 @@ struct WorkCounts {
   long featureLineExtractions = 0;  // the scene's feature lines (crease angle)
   long colourRecomputes = 0;        // per-component colours from the style
   long lineSamplings = 0;           // static + silhouette paths sampled for a view
-  long itemBuffers = 0;             // item buffers drawn and tested
+  long lineVisibilityTests = 0;     // line samples depth-tested and filtered
   long priorityBuffers = 0;
   long strokePasses = 0;
   long frames = 0;
