@@ -826,6 +826,47 @@ TEST_P(GlLines, AnLShapeInFrontOfAWallHidesExactlyWhatItCovers) {
   }
 }
 
+TEST_P(GlLines, SeamsOfThinBattensLessThanAPixelApartAreDrawnWhole) {
+  // The default house's standing roof seams: battens so thin that their four long edges lie within
+  // a pixel of each other on screen. Lines do not hide lines, so each visible edge is one run.
+  scene::Scene s;
+  std::vector<Segment> truth, slabEdges;
+  addSubdividedBox(s, {-3.f, -0.2f, -2.f}, {3.f, 0.f, 2.f}, 12, "slab", slabEdges);
+  constexpr int kBattens = 8;
+  constexpr float kThin = 0.008f;
+  for (int k = 0; k < kBattens; ++k) {
+    const float x = -2.4f + 0.6f * static_cast<float>(k);  // running away from the eye, as up a roof
+    addSubdividedBox(s, {x, 0.f, -1.8f}, {x + kThin, kThin, 1.8f}, 4, "batten" + std::to_string(k), truth);
+  }
+  truth.insert(truth.end(), slabEdges.begin(), slabEdges.end());
+  scene::finalizeScene(s);
+  frame::Renderer& fr = lr(s);
+  const scene::Camera cam = viewFrom(s, {0.3f, 1.f, 1.1f}, 12.f);
+  const frame::LineResult r = linesOf(fr, specOf(cam, continuityStyle(false), "2d:0.5,0.5", s));
+  const lines::ScreenSamples& smp = r.samples();
+  // On screen the batten is under a pixel wide.
+  const glm::vec3 a = scene::projectToPixel(cam, W, H, {0.f, kThin, 0.f}), b = scene::projectToPixel(cam, W, H, {kThin, kThin, 0.f});
+  ASSERT_LT(glm::distance(glm::vec2(a), glm::vec2(b)), 1.f);
+  expectContinuous("battens", measureCoverage(s, cam, truth, r.coverage), r, 0.0);
+  // The long edges of every batten that the eye sees (both top edges and the bottom one on the
+  // eye's side, a concave crease against the slab) are visible as one run each. The paper's item
+  // buffer cut those bottom edges into 7 to 30 pieces here, as it did the house's seams. (What is
+  // drawn of them is then the priority buffer's business: lines within a pixel of each other thin
+  // each other even at 1 px — the ink, measured above, stays whole.)
+  const std::vector<lines::SampleRun> visibleRuns = lines::visibleRuns(smp, r.visible, 2);
+  int seen = 0;
+  for (std::uint32_t id = 1; id <= r.staticPaths; ++id) {
+    const std::uint32_t i0 = smp.begin(id), i1 = smp.end(id);
+    const glm::vec3 p0 = smp.world[i0], p1 = smp.world[i1 - 1];
+    if (i1 - i0 < 20 || p0.y < -1e-4f || std::abs(p0.y - p1.y) > 1e-4f || std::abs(p0.x - p1.x) > 1e-4f) continue;
+    if (occluded(s, glm::dvec3(cam.eye), glm::dvec3(smp.world[(i0 + i1) / 2]))) continue;
+    ++seen;
+    const auto runs = std::count_if(visibleRuns.begin(), visibleRuns.end(), [&](const lines::SampleRun& k) { return k.pathId == id; });
+    EXPECT_EQ(runs, 1) << "edge " << id << " at x = " << p0.x << ", y = " << p0.y;
+  }
+  EXPECT_GE(seen, 3 * kBattens);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backend, GlLines, ::testing::Values(test::Backend::Gl, test::Backend::Cpu),
                          test::backendParamName);
 

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 
 #include "sf/base/check.h"
+#include "sf/lines/visibility.h"
 
 namespace sf::lines {
 
@@ -70,20 +71,15 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
       }
       last = i;
     }
-    // 2. Slivers: runs of set samples shorter than minRunPx, unless the run is the whole path.
-    std::uint32_t i = b;
-    while (i < e) {
-      if (!flags[i]) {
-        ++i;
-        continue;
-      }
-      std::uint32_t j = i;
-      while (j + 1 < e && flags[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
-      if (s.arcPx[j] - s.arcPx[i] < opt.minRunPx - kArcTolerancePx && !(i == b && j + 1 == e)) {
-        std::fill(flags.begin() + i, flags.begin() + j + 1, std::uint8_t{0});
-        ++n.runsDropped;
-      }
-      i = j + 1;
+  }
+  // 2. Slivers: runs of set samples (split at breaks) shorter than minRunPx, unless the run is its
+  // whole path.
+  for (const SampleRun& run : visibleRuns(s, flags, 1)) {
+    const std::uint32_t p = run.pathId - s.firstPathId;
+    const bool wholePath = run.first == s.pathSampleStart[p] && run.last + 1 == s.pathSampleStart[p + 1];
+    if (s.arcPx[run.last] - s.arcPx[run.first] < opt.minRunPx - kArcTolerancePx && !wholePath) {
+      std::fill(flags.begin() + run.first, flags.begin() + run.last + 1, std::uint8_t{0});
+      ++n.runsDropped;
     }
   }
   return n;
