@@ -1,8 +1,9 @@
-// Issue 3 on both backends (Cole et al. 2006, §3.2–3.3): the real item buffer hides lines behind
-// walls, the priority buffer makes density follow emphasis and keeps the longer paths, each of
-// the five line effects changes what it should and nothing else, the priority buffer and v agree
-// with a CPU reference drawn from the frame's own item buffer, and the GL backend's line passes
-// agree with the CPU backend's. Every frame is frame::Renderer's, the lines given
+// Issues 3 and 11 on both backends (Cole et al. 2006, §3.2–3.3): the line samples' depth test
+// hides lines behind walls, and on models whose visible lines are known draws every visible line
+// whole and no hidden one; the priority buffer makes density follow emphasis and keeps the longer
+// paths, each of the five line effects changes what it should and nothing else, the priority
+// buffer and v agree with a CPU reference drawn from the frame's own visibility, and the GL
+// backend's line passes agree with the CPU backend's. Every frame is frame::Renderer's, the lines given
 // (Renderer::setFeatureLines) or extracted from the scene.
 #include <algorithm>
 #include <cmath>
@@ -131,7 +132,7 @@ double inkIn(const cv::Mat& coverage, const cv::Rect& r) { return cv::sum(covera
 
 }  // namespace
 
-// --- 1. item buffer -------------------------------------------------------------------------
+// --- 1. visibility --------------------------------------------------------------------------
 
 TEST_P(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
   // A wall covering the right half of the image at z = 0.5, in front of lines at z = 0.
@@ -143,13 +144,13 @@ TEST_P(GlLines, LineBehindAWallIsInvisibleAndHalfBehindIsHalfVisible) {
                                        {at(100, 150), at(300, 150)},    // 2: half behind (x = 200 is the edge)
                                        {at(20, 240), at(180, 240)},     // 3: beside the wall: visible
                                        {at(260, 200, 0.6f), at(380, 200, 0.6f)}}));  // 4: on the wall's face
-  // Both backends' item buffers (GL's passes, the CPU's rasterisers) must give these results.
+  // Both backends' polygon depth (GL's, the CPU's rasteriser) must give these results.
   const frame::LineResult r = linesOf(fr, specOf(planeCamera(0, 0, kUpp), plainStyle(), "2d:0.5,0.5", s));
   EXPECT_EQ(visibleFraction(r, 1), 0.0);
   EXPECT_NEAR(visibleFraction(r, 2), 0.5, 0.03);
   EXPECT_EQ(visibleFraction(r, 3), 1.0);
   EXPECT_GE(visibleFraction(r, 4), 0.97) << "a line on its own face must survive the depth offset";
-  // The split lies at the wall's edge: visible samples left of it (within the 3x3 tolerance).
+  // The split lies at the wall's edge: visible samples left of it (within the 2x2 footprint).
   for (std::uint32_t i = r.samples().begin(2); i < r.samples().end(2); ++i) {
     const float x = r.samples().pixel[i].x;
     if (x < 198.f) {
@@ -875,11 +876,10 @@ INSTANTIATE_TEST_SUITE_P(Backend, GlLines, ::testing::Values(test::Backend::Gl, 
 class GlAndCpuLines : public test::GlTest {};
 
 TEST_F(GlAndCpuLines, LinePassesAgree) {
-  // The CPU backend's item buffer, priority buffer and strokes stand in for GL's wherever the GL
-  // backend is not used; they must not change what is drawn. Both draw 1-px item lines one pixel
-  // per major-axis step; where two paths meet (a shared pixel holds one id) the depth tie is
-  // interpolated differently (GL: window depth of the biased point, CPU: view depth), so a sample
-  // may flip there — none does here.
+  // The CPU backend's depth, priority buffer and strokes stand in for GL's wherever the GL
+  // backend is not used; they must not change what is drawn. The line samples are tested in core
+  // against either backend's polygon depth (within 4e-5 of each other), so a sample may flip only
+  // where it lies within that of the bias — none does here.
   scene::Scene s = test::rowOfBoxes();
   frame::Renderer& gr = renderer(test::Backend::Gl, s);
   frame::Renderer& cr = renderer(test::Backend::Cpu, s);
@@ -920,7 +920,7 @@ TEST_F(GlAndCpuLines, LinePassesAgree) {
 }
 
 TEST_F(GlAndCpuLines, SharedColourDepthGivesTheSameVisibilityAsDrawingThePolygons) {
-  // The item buffer takes the polygons' depth from the colour pass — GL's one-sample depth
+  // The line test takes the polygons' depth from the colour pass — GL's one-sample depth
   // (blitted), or the CPU backend's visibility buffer — instead of drawing the polygons a second
   // time; the visibility must be what drawing them gives. The reference draws them: the GL
   // backend after a multisampled colour pass, whose depth it cannot share.
