@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -198,32 +201,82 @@ int fragmentPadPx(const LinesOptions& o, float sigma) {
 // fewer than `maxSpan` in x and y): they become paper (T = 1). A fragment touching an edge of T
 // that is not an edge of the image (`imageEdge`: left, top, right, bottom) spans at least the
 // tile's widening (fragmentPadPx) and is kept, as the whole image would keep it.
+// The components are those of cv::connectedComponentsWithStats (8-connected), found over runs
+// of line pixels with a union-find: lines are sparse, so this costs the runs, not the pixels,
+// and needs no label image (the labelling was most of the lines style's time).
 void dropSmallFragments(cv::Mat& T, float minArea, int maxSpan, const bool imageEdge[4]) {
   if (minArea <= 1.f) return;
-  // Reused between calls on this thread (fresh pages cost more than the labelling).
-  thread_local cv::Mat mask, labels, stats, centroids;
-  cv::compare(T, 0.5, mask, cv::CMP_LT);
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  std::vector<char> drop(static_cast<std::size_t>(n), 0);
-  bool any = false;
-  for (int i = 1; i < n; ++i) {
-    const int* st = stats.ptr<int>(i);
-    if (static_cast<float>(st[cv::CC_STAT_AREA]) >= minArea) continue;
-    if (st[cv::CC_STAT_WIDTH] >= maxSpan || st[cv::CC_STAT_HEIGHT] >= maxSpan) continue;
-    const int x0 = st[cv::CC_STAT_LEFT], y0 = st[cv::CC_STAT_TOP];
-    const int x1 = x0 + st[cv::CC_STAT_WIDTH], y1 = y0 + st[cv::CC_STAT_HEIGHT];
-    if ((x0 == 0 && !imageEdge[0]) || (y0 == 0 && !imageEdge[1]) || (x1 == T.cols && !imageEdge[2]) ||
-        (y1 == T.rows && !imageEdge[3]))
-      continue;
-    drop[static_cast<std::size_t>(i)] = 1;
-    any = true;
-  }
-  if (!any) return;
+  struct Run {
+    int y, x0, x1;  // pixels [x0, x1) of row y
+  };
+  struct Box {
+    int area, x0, y0, x1, y1;  // x1, y1: one past the last
+  };
+  // Reused between calls on this thread.
+  thread_local std::vector<Run> runs;
+  thread_local std::vector<int> parent;
+  thread_local std::vector<Box> box;
+  runs.clear();
+  parent.clear();
+  auto find = [](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) {
+      const int g = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+      parent[static_cast<std::size_t>(i)] = g;
+      i = g;
+    }
+    return i;
+  };
+  std::size_t prevBegin = 0, prevEnd = 0;  // the previous row's runs
+  thread_local cv::Mat mask;
+  cv::compare(T, 0.5, mask, cv::CMP_LT);  // vectorised; the scan below skips 8 paper pixels a step
   for (int y = 0; y < T.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    float* t = T.ptr<float>(y);
-    for (int x = 0; x < T.cols; ++x)
-      if (drop[static_cast<std::size_t>(l[x])]) t[x] = 1.f;
+    const uchar* m = mask.ptr<uchar>(y);
+    const std::size_t begin = runs.size();
+    std::size_t p = prevBegin;
+    for (int x = 0;;) {
+      for (std::uint64_t word = 0; x + 8 <= T.cols; x += 8) {
+        std::memcpy(&word, m + x, 8);
+        if (word) break;
+      }
+      while (x < T.cols && !m[x]) ++x;
+      if (x >= T.cols) break;
+      const int x0 = x;
+      while (x < T.cols && m[x]) ++x;
+      const int id = static_cast<int>(runs.size());
+      runs.push_back({y, x0, x});
+      parent.push_back(id);
+      // 8-connected to the runs above that reach [x0 - 1, x]: p.x0 <= x and p.x1 >= x0.
+      while (p < prevEnd && runs[p].x1 < x0) ++p;
+      for (std::size_t q = p; q < prevEnd && runs[q].x0 <= x; ++q) {
+        const int a = find(static_cast<int>(q)), b = find(id);
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+    prevBegin = begin;
+    prevEnd = runs.size();
+  }
+  if (runs.empty()) return;
+  box.assign(runs.size(), Box{0, T.cols, T.rows, 0, 0});
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    Box& b = box[static_cast<std::size_t>(find(static_cast<int>(i)))];
+    b.area += r.x1 - r.x0;
+    b.x0 = std::min(b.x0, r.x0);
+    b.x1 = std::max(b.x1, r.x1);
+    b.y0 = std::min(b.y0, r.y);
+    b.y1 = std::max(b.y1, r.y + 1);
+  }
+  auto drop = [&](const Box& b) {
+    if (static_cast<float>(b.area) >= minArea) return false;
+    if (b.x1 - b.x0 >= maxSpan || b.y1 - b.y0 >= maxSpan) return false;
+    return !((b.x0 == 0 && !imageEdge[0]) || (b.y0 == 0 && !imageEdge[1]) || (b.x1 == T.cols && !imageEdge[2]) ||
+             (b.y1 == T.rows && !imageEdge[3]));
+  };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const Run& r = runs[i];
+    if (!drop(box[static_cast<std::size_t>(find(static_cast<int>(i)))])) continue;
+    float* t = T.ptr<float>(r.y);
+    std::fill(t + r.x0, t + r.x1, 1.f);
   }
 }
 
