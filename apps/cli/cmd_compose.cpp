@@ -27,6 +27,7 @@ struct ComposeArgs {
   std::vector<std::string> sets;
   std::string normals, depth;
   float centrePrior = 0.3f;
+  std::string temporal = "flow";
   float temporalAlpha = 0.3f;
   int crf = 21;
 };
@@ -58,6 +59,8 @@ int run(const ComposeArgs& a) {
     return fail("--centre-prior " + std::to_string(a.centrePrior) + ": must lie in [0, 1]");
   if (!std::isfinite(a.temporalAlpha) || a.temporalAlpha <= 0.f || a.temporalAlpha > 1.f)
     return fail("--temporal-alpha: must lie in (0, 1]");
+  auto temporal = video::parseTemporalMode(a.temporal);
+  if (!temporal) return fail(Error::at("--temporal", temporal.error().message));
   if (a.crf < 0 || a.crf > 51) return fail("--crf " + std::to_string(a.crf) + ": must lie in [0, 51]");
   // Styles, levels, parameters.
   auto kinds = compose::parseStyleList(a.styles);
@@ -91,6 +94,7 @@ int run(const ComposeArgs& a) {
     if (!a.normals.empty() || !a.depth.empty()) return fail("--normals/--depth apply to images, not video");
     video::VideoComposeOptions vo;
     vo.compose = opt;
+    vo.temporal = *temporal;
     vo.temporalAlpha = a.temporalAlpha;
     vo.encoder.crf = a.crf;
     vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(*specs, frame, ic); };
@@ -113,9 +117,14 @@ int run(const ComposeArgs& a) {
     if (st.ok()) st = outputs.commit();
     if (!st.ok()) return fail(st.error());
     if (quiet) return 0;
-    std::fprintf(stderr, "%d frames at %.2f fps (%s), audio %s; importance flicker %.4f raw, %.4f smoothed (alpha %.2f)\n",
+    std::fprintf(stderr, "%d frames at %.2f fps (%s), audio %s; importance flicker %.4f raw, %.4f smoothed (%s, alpha %.2f)\n",
                  rep->frames, rep->fps, rep->codec.c_str(), rep->audioKept ? "kept" : "none in the input", rep->flickerRaw,
-                 rep->flickerSmoothed, a.temporalAlpha);
+                 rep->flickerSmoothed, video::temporalModeName(vo.temporal), a.temporalAlpha);
+    std::fprintf(stderr,
+                 "motion-compensated flicker: importance %.4f raw, %.4f smoothed; stylisation %.2f levels; "
+                 "flow %.1f ms/frame (%.0f%% of pixels trusted), measures %.1f ms/frame\n",
+                 rep->flickerRawCompensated, rep->flickerSmoothedCompensated, rep->stylisationFlicker,
+                 rep->flowMsPerFrame, 100.0 * rep->flowValidFraction, rep->measureMsPerFrame);
     std::printf("%s\n", a.output.c_str());
     return 0;
   }
@@ -200,6 +209,10 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--normals", args->normals, "a render's normal layer (lines from geometry)");
   cmd->add_option("--depth", args->depth, "a render's depth layer (lines from geometry)");
   cmd->add_option("--centre-prior", args->centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
+  cmd->add_option("--temporal", args->temporal,
+                  std::string("video: how the importance map is smoothed over time: ") + video::temporalModeChoices() +
+                      " (flow: warped along the optical flow before blending; ema: in place; none)")
+      ->capture_default_str();
   cmd->add_option("--temporal-alpha", args->temporalAlpha,
                   "video: weight of the current frame's map in its moving average (1 = no smoothing)")->capture_default_str();
   cmd->add_option("--crf", args->crf,

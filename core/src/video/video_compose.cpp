@@ -3,6 +3,7 @@
 #include "sf/video/video_compose.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -39,22 +40,6 @@ Status checkVideoOutput(const fs::path& output) {
   return okStatus();
 }
 
-double meanAbsChange(const cv::Mat& a, const cv::Mat& b) {
-  if (a.empty() || b.empty() || a.size() != b.size()) return 0;
-  cv::Mat d;
-  cv::absdiff(a, b, d);
-  return cv::mean(d)[0];
-}
-
-const cv::Mat& TemporalSmoother::push(const cv::Mat& I) {
-  if (state_.empty() || state_.size() != I.size() || alpha_ >= 1.f) {
-    state_ = I.clone();
-  } else {
-    cv::addWeighted(I, alpha_, state_, 1.0 - alpha_, 0.0, state_);
-  }
-  return state_;
-}
-
 Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
                                  const VideoComposeOptions& o) {
   if (!o.importance) return Error{"video: no importance source given"};
@@ -79,9 +64,15 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
 
   VideoReport rep;
   rep.fps = av_q2d(timing->frameRate);
-  TemporalSmoother smoother(o.temporalAlpha);
-  cv::Mat prevRaw, prevSmooth;
-  double sumRaw = 0, sumSmooth = 0;
+  TemporalSmoother smoother(o.temporalAlpha, o.temporal);
+  MotionEstimator motionOf(o.flow);
+  FrameMotion motion;
+  cv::Mat prevRaw, prevSmooth, styled, prevStyled;
+  double sumRaw = 0, sumSmooth = 0, sumRawC = 0, sumSmoothC = 0, sumStyled = 0, sumValid = 0, flowMs = 0, measureMs = 0;
+  int moved = 0;  // frames with a motion estimate (all but the first)
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
   cv::Mat frame;
   auto readFrame = [&] {
     LibraryQuiet quiet;  // a damaged stream makes FFmpeg print a line per bad packet
@@ -107,15 +98,36 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
       const int64_t pts = index > 0 && ms <= 0 ? -1 : std::llround(ms / 1000.0 / tb);
       auto raw = o.importance(frame, index);
       if (!raw) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + raw.error().message);
-      const cv::Mat& I = smoother.push(*raw);
+      // The motion from the previous frame (also measured under ema and none, for the
+      // motion-compensated flicker) and the smoothed map, timed together.
+      const auto t0 = std::chrono::steady_clock::now();
+      const bool hasMotion = motionOf.push(frame, motion);
+      const cv::Mat& I = smoother.push(*raw, hasMotion ? &motion : nullptr);
+      if (hasMotion) flowMs += since(t0);
       if (index > 0) {
         sumRaw += meanAbsChange(*raw, prevRaw);
         sumSmooth += meanAbsChange(I, prevSmooth);
+      }
+      auto t1 = std::chrono::steady_clock::now();
+      if (hasMotion) {
+        sumRawC += compensatedChange(*raw, prevRaw, motion);
+        sumSmoothC += compensatedChange(I, prevSmooth, motion);
+        sumValid += motion.validFraction;
+        measureMs += since(t1);
       }
       prevRaw = raw->clone();
       prevSmooth = I.clone();
       auto c = compose::compose(frame, I, o.compose);
       if (!c) return Error::at(input.string(), "frame " + std::to_string(index) + ": " + c.error().message);
+      // What the stylisation adds to the frame (output - input), compared along the motion.
+      t1 = std::chrono::steady_clock::now();
+      cv::subtract(*c, frame, styled, cv::noArray(), CV_16SC3);
+      if (hasMotion) {
+        sumStyled += compensatedChange(styled, prevStyled, motion);
+        ++moved;
+      }
+      std::swap(styled, prevStyled);
+      measureMs += since(t1);
       if (index == 0) {
         const auto bytes = static_cast<std::uint64_t>(c->total()) * 3 * 24;  // frame, map, style layers
         SF_TRY(checkMemoryEstimate(bytes, "composing frames of " + std::to_string(c->cols) + "x" + std::to_string(c->rows)));
@@ -146,6 +158,14 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
   if (rep.frames > 1) {
     rep.flickerRaw = sumRaw / (rep.frames - 1);
     rep.flickerSmoothed = sumSmooth / (rep.frames - 1);
+  }
+  if (moved > 0) {
+    rep.flickerRawCompensated = sumRawC / moved;
+    rep.flickerSmoothedCompensated = sumSmoothC / moved;
+    rep.stylisationFlicker = sumStyled / moved;
+    rep.flowValidFraction = sumValid / moved;
+    rep.flowMsPerFrame = flowMs / moved;
+    rep.measureMsPerFrame = measureMs / moved;
   }
   rep.audioKept = audio;
   return rep;

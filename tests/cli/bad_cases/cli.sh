@@ -39,6 +39,7 @@ bad video_to_png          "give a video output"     -- compose '$GEN/cli_clip.mp
 bad video_unknown_container "give a video output"   -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.xyz'
 bad video_importance_out  "apply to images, not video" -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --importance-out '$OUT/i.png'
 bad image_to_video        "give an image output"    -- compose "$P" -o '$OUT/a.mp4'
+bad video_bad_temporal    '--temporal: unknown temporal smoothing "optical" (flow|ema|none)' -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --temporal optical
 
 # Memory: estimated before the work starts.
 bad mem_render_huge       "would need about"        -- render "$T" --size 16000x16000 -o '$OUT/a.png'

@@ -1,6 +1,6 @@
 // Chen et al., §VI (video): the composition applied frame by frame, with what the paper leaves
-// open — temporal coherence. The importance map of each frame is smoothed over time (an
-// exponential moving average), and the flicker of the map is measured with and without it.
+// open — temporal coherence. The importance map of each frame is smoothed over time, along the
+// optical flow by default (sf/video/temporal.h), and flicker is measured with and without it.
 // The frames are encoded as H.264 (libx264, yuv420p) with FFmpeg's libavcodec, keeping the
 // input's time base and pts; the input's audio streams are copied (libavformat, not re-encoded).
 #pragma once
@@ -13,6 +13,7 @@
 
 #include "sf/base/result.h"
 #include "sf/compose/compose.h"
+#include "sf/video/temporal.h"
 
 namespace sf::video {
 
@@ -25,21 +26,6 @@ std::string videoExtensionList();
 // frame is composed.
 Status checkVideoOutput(const std::filesystem::path& output);
 
-// Flicker of a map sequence: the mean absolute change per pixel between consecutive frames.
-double meanAbsChange(const cv::Mat& a, const cv::Mat& b);
-
-// I_s(t) = alpha I(t) + (1 - alpha) I_s(t - 1): alpha = 1 is no smoothing.
-class TemporalSmoother {
- public:
-  explicit TemporalSmoother(float alpha) : alpha_(alpha) {}
-  const cv::Mat& push(const cv::Mat& importance);
-  void reset() { state_.release(); }
-
- private:
-  float alpha_;
-  cv::Mat state_;
-};
-
 // How the composed frames are encoded: H.264 (libx264), yuv420p, wherever the container can
 // hold it (.mp4 .m4v .mov .mkv .avi .flv .ts .mpg ...); .webm gets VP9 and .ogv Theora.
 struct EncoderSettings {
@@ -49,7 +35,9 @@ struct EncoderSettings {
 
 struct VideoComposeOptions {
   compose::ComposeOptions compose;
+  TemporalMode temporal = TemporalMode::Flow;  // how the map is smoothed over time
   float temporalAlpha = 0.3f;  // weight of the current frame's map (1 = no smoothing)
+  FlowOptions flow;            // the motion estimate (for flow smoothing and the flicker measures)
   EncoderSettings encoder;
   // The importance map of one frame (CV_32F in [0, 1], the frame's size). Required.
   std::function<Result<cv::Mat>(const cv::Mat& frame, int index)> importance;
@@ -63,6 +51,15 @@ struct VideoReport {
   bool audioKept = false;
   double flickerRaw = 0;       // mean |I(t) - I(t-1)| of the per-frame maps
   double flickerSmoothed = 0;  // the same for the smoothed maps the composition used
+  // Motion-compensated (previous frame warped along the input's flow, trusted pixels only):
+  double flickerRawCompensated = 0;       // of the per-frame maps, in [0, 1]
+  double flickerSmoothedCompensated = 0;  // of the smoothed maps
+  // Of what the stylisation adds (output - input frame, so the input's own noise and what the
+  // flow cannot explain cancel), in 8-bit levels per channel.
+  double stylisationFlicker = 0;
+  double flowValidFraction = 0;  // mean share of pixels whose flow is trusted
+  double flowMsPerFrame = 0;     // motion estimate and smoothing, per frame after the first
+  double measureMsPerFrame = 0;  // the motion-compensated flicker measures, per frame
 };
 
 // Reads `input`, writes `output` (format from its extension) atomically: on any error no file
