@@ -78,6 +78,6 @@ else fail_case "help render shows render's options" "$(head -c 300 "$WORK/cases/
 # A damaged video: whatever the outcome, at most our own lines on stderr (FFmpeg's stay quiet).
 head -c 6000 "$GEN/cli_clip.mp4" >"$GEN/cli_truncated.mp4"
 "$SF" compose "$GEN/cli_truncated.mp4" -o "$WORK/good/t.mp4" --styles original,desaturate >/dev/null 2>"$WORK/cases/truncated.err"
-n=$(grep -vc -e '^stylefocus: error: ' -e '^compose: ' -e ' frames at ' "$WORK/cases/truncated.err")
+n=$(grep -vc -e '^stylefocus: error: ' -e '^compose: ' -e ' frames at ' -e '^motion-compensated flicker: ' "$WORK/cases/truncated.err")
 if [ "$n" -eq 0 ]; then pass "a truncated video prints only our lines"
 else fail_case "a truncated video prints only our lines" "$(head -c 400 "$WORK/cases/truncated.err" | tr '\n' '|')"; fi
