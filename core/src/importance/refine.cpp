@@ -38,6 +38,71 @@ Working workingCopies(const cv::Mat& I, const cv::Mat& image, int workingWidth) 
   cv::resize(I, w.map, w.image.size(), 0, 0, cv::INTER_AREA);
   return w;
 }
+
+// A segment is thin when over 60 % of its pixels touch another segment (4-neighbours): a band
+// k px across has 2/k of them on its sides, so bands up to 3 px are thin; a compact segment that
+// thin would be smaller than the minimum size. Each thin segment takes the label of the
+// neighbouring segment, not thin itself where one exists, whose mean colour is nearest its own.
+void mergeThinSegments(const cv::Mat& image, cv::Mat& labels, int count) {
+  const auto n = static_cast<std::size_t>(count);
+  std::vector<int> area(n, 0), edge(n, 0);
+  std::vector<cv::Vec3d> colour(n, cv::Vec3d(0, 0, 0));
+  std::vector<std::map<int, int>> neighbours(n);
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) {
+      const int a = labels.at<int>(y, x);
+      const auto ua = static_cast<std::size_t>(a);
+      area[ua]++;
+      const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
+      colour[ua] += cv::Vec3d(c[0], c[1], c[2]);
+      bool onEdge = false;
+      const cv::Point nb[4] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& q : nb) {
+        if (q.x < 0 || q.y < 0 || q.x >= labels.cols || q.y >= labels.rows) continue;
+        const int b = labels.at<int>(q);
+        if (b == a) continue;
+        onEdge = true;
+        neighbours[ua][b]++;
+      }
+      if (onEdge) edge[ua]++;
+    }
+  std::vector<char> thin(n, 0);
+  bool any = false;
+  for (std::size_t l = 0; l < n; ++l) {
+    if (area[l] == 0) continue;
+    colour[l] /= static_cast<double>(area[l]);
+    thin[l] = edge[l] * 10 > area[l] * 6;
+    any = any || thin[l];
+  }
+  if (!any) return;
+  std::vector<int> target(n);
+  for (std::size_t l = 0; l < n; ++l) {
+    target[l] = static_cast<int>(l);
+    if (!thin[l]) continue;
+    double best = 0;
+    bool bestThin = true;
+    for (const auto& [b, shared] : neighbours[l]) {
+      const auto ub = static_cast<std::size_t>(b);
+      const double d = cv::norm(colour[l] - colour[ub]);
+      const bool better = target[l] == static_cast<int>(l) || (bestThin && !thin[ub]) ||
+                          (bestThin == static_cast<bool>(thin[ub]) && d < best);
+      if (better) {
+        target[l] = b;
+        best = d;
+        bestThin = thin[ub];
+      }
+    }
+  }
+  // A thin segment whose chosen neighbour is thin too follows that one's choice (at most a few
+  // steps: a thin neighbour is taken only where no other exists).
+  for (std::size_t l = 0; l < n; ++l)
+    for (int step = 0; step < 4 && thin[static_cast<std::size_t>(target[l])] &&
+                       target[static_cast<std::size_t>(target[l])] != target[l];
+         ++step)
+      target[l] = target[static_cast<std::size_t>(target[l])];
+  for (int y = 0; y < labels.rows; ++y)
+    for (int x = 0; x < labels.cols; ++x) labels.at<int>(y, x) = target[static_cast<std::size_t>(labels.at<int>(y, x))];
+}
 }  // namespace
 
 Result<RefineKind> parseRefine(const std::string& name) {
@@ -130,6 +195,11 @@ Result<cv::Mat> meanShiftLabels(const cv::Mat& image, const RefineOptions& o, in
       for (int x = 0; x < labels.cols; ++x)
         labels.at<int>(y, x) = target[static_cast<std::size_t>(labels.at<int>(y, x))];
   }
+  // Thin segments — the bands of in-between colours that mean shift leaves along a soft or
+  // anti-aliased edge, at most about 3 px across — join the neighbour closest in colour: their
+  // own mean importance, taken where the map crosses the edge, would draw a grey outline between
+  // the two regions they separate (beyond the paper).
+  mergeThinSegments(image, labels, next);
   // Renumber densely.
   std::vector<int> dense(static_cast<std::size_t>(next), -1);
   int used = 0;

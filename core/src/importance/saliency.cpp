@@ -1,10 +1,31 @@
 // Boolean Map Saliency — Zhang & Sclaroff, "Saliency Detection: A Boolean Map Approach",
-// ICCV 2013, §3 (Boolean maps by thresholding, attention from surroundedness, §3.2 attention map
-// normalisation by dilation and L2 norm) — and spectral residual (Hou & Zhang 2007) via OpenCV,
-// each with an explicit centre prior. Used as Chen et al.'s §IV.A automatic importance map.
+// ICCV 2013, §3 (Boolean maps by thresholding feature channels, attention from surroundedness,
+// the attention maps dilated by ω, averaged and smoothed), with the colour-space whitening of its
+// journal version (Zhang & Sclaroff, TPAMI 2016) — and spectral residual (Hou & Zhang 2007) via
+// OpenCV. Used as Chen et al.'s §IV.A automatic importance map.
+//
+// Beyond the paper (BMS predicts fixations; an importance map must cover the subject):
+//  - Surroundedness is soft: a region of a Boolean map keeps the weight exp(-BndCon²/2σ²), with
+//    BndCon = (its pixels on the image border) / sqrt(its area), the boundary connectivity of
+//    Zhu, Liang, Wei & Sun, "Saliency Optimization from Robust Background Detection", CVPR 2014
+//    (σ = 1 as theirs). BMS's flood fill from the border is the limit σ → 0, which zeroes a
+//    subject the frame cuts (petals filling a close-up, a person at the edge of a street); here a
+//    region that touches one border along part of its outline keeps most of its weight, while
+//    one spread along the border (sky, ground, the complement of a subject) keeps almost none.
+//  - BMS's L2 normalisation of each attention map (§3.2) favours small regions: a large subject
+//    gets 1/sqrt(its area) per pixel and loses to clutter. Instead each region is damped by its
+//    size, 1 - exp(-area / 1 % of the frame) (specks and clutter fragments count little), and each
+//    map by sqrt(the share of its surrounded mass that is its largest region): a map that isolates
+//    one region says more than one that cuts the image into fragments.
+//  - The centre prior is explicit and mild: S' = S * ((1 - w) + w * G(x)).
+//  - The map is stretched to the subject rather than to its single brightest pixel: the mean of
+//    its Otsu background (the class below the threshold of the map's own histogram) goes to 0 and
+//    the mean of its Otsu foreground to 1 (clamped), so a subject reaches importance 1 over most
+//    of its area and the background stays low.
 #include "sf/importance/saliency.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <mutex>
 #include <vector>
@@ -19,45 +40,86 @@ namespace sf::importance {
 
 namespace {
 
-// Marks the pixels of `mask` (0/1) connected to the image border (4-connectivity) with 0, leaving
-// the surrounded regions at 1: BMS's activation A(B) (§3.1).
-void keepSurrounded(cv::Mat& mask, std::vector<int>& stack) {
-  const int w = mask.cols, h = mask.rows;
-  uchar* m = mask.data;
-  stack.clear();
-  auto seed = [&](int i) {
-    if (m[i]) {
-      m[i] = 0;
-      stack.push_back(i);
-    }
-  };
+// The feature channels: CIE Lab, whitened with the image's own colour covariance (ZCA: the
+// channels decorrelated and scaled to unit variance, as BMS's journal version does), quantised
+// so that 0..255 spans ±3 standard deviations about the mean. The regulariser (in Lab units)
+// keeps a channel with almost no variance — a grey photo's a*, b* — from being blown up into
+// noise that every threshold would cut.
+std::array<cv::Mat, 3> whitenedLab(const cv::Mat& small) {
+  constexpr double kRegulariserLab = 4.0, kSpanSd = 3.0;
+  cv::Mat f, lab;
+  small.convertTo(f, CV_32FC3, 1.0 / 255.0);
+  cv::cvtColor(f, lab, cv::COLOR_BGR2Lab);  // L* 0..100, a*, b* about -110..110
+  const cv::Mat X = lab.reshape(1, lab.rows * lab.cols);
+  cv::Mat cov, mean;
+  cv::calcCovarMatrix(X, cov, mean, cv::COVAR_NORMAL | cv::COVAR_ROWS | cv::COVAR_SCALE, CV_64F);
+  cv::Mat values, vectors;  // cov = vectors^T diag(values) vectors
+  cv::eigen(cov, values, vectors);
+  cv::Mat D = cv::Mat::zeros(3, 3, CV_64F);
+  for (int i = 0; i < 3; ++i)
+    D.at<double>(i, i) = 1.0 / std::sqrt(std::max(0.0, values.at<double>(i)) + kRegulariserLab * kRegulariserLab);
+  const double scale = 127.5 / kSpanSd;
+  const cv::Mat W = scale * (vectors.t() * D * vectors);
+  cv::Mat M(3, 4, CV_64F);  // q = W (x - mean) + 127.5
+  W.copyTo(M.colRange(0, 3));
+  const cv::Mat offset = 127.5 - W * mean.t();
+  offset.copyTo(M.col(3));
+  cv::Mat q, q8;
+  cv::transform(lab, q, M);
+  q.convertTo(q8, CV_8UC3);  // rounds and saturates
+  std::array<cv::Mat, 3> ch;
+  cv::split(q8, ch.data());
+  return ch;
+}
+
+struct Scratch {
+  cv::Mat labels, stats, centroids;
+  std::vector<int> border;
+  std::vector<uchar> weight;
+};
+
+// The attention of one Boolean map B (0/1), 0..255: each 4-connected region of B weighted by its
+// boundary connectivity and its size (see the header comment). Returns the share of the map's
+// surrounded mass held by its largest region.
+double softSurroundedness(const cv::Mat& B, float sigma, Scratch& s, cv::Mat& A) {
+  constexpr double kSmallRegionFraction = 0.01;
+  const int n = cv::connectedComponentsWithStats(B, s.labels, s.stats, s.centroids, 4, CV_32S);
+  const int w = B.cols, h = B.rows;
+  s.border.assign(static_cast<std::size_t>(n), 0);
+  auto count = [&](int y, int x) { s.border[static_cast<std::size_t>(s.labels.at<int>(y, x))]++; };
   for (int x = 0; x < w; ++x) {
-    seed(x);
-    seed((h - 1) * w + x);
+    count(0, x);
+    if (h > 1) count(h - 1, x);
   }
+  for (int y = 1; y + 1 < h; ++y) {
+    count(y, 0);
+    if (w > 1) count(y, w - 1);
+  }
+  s.weight.assign(static_cast<std::size_t>(n), 0);  // label 0: the pixels where B is 0
+  const double k = sigma > 0.f ? 1.0 / (2.0 * sigma * sigma) : 0.0;
+  const double smallArea = kSmallRegionFraction * w * h;
+  double total = 0, largest = 0;
+  for (int l = 1; l < n; ++l) {
+    const auto b = static_cast<double>(s.border[static_cast<std::size_t>(l)]);
+    if (b > 0 && sigma <= 0.f) continue;  // BMS's hard rule
+    const double area = s.stats.at<int>(l, cv::CC_STAT_AREA);
+    const double wt = std::exp(-b * b / area * k) * (1.0 - std::exp(-area / smallArea));  // BndCon² = b²/area
+    const auto w8 = static_cast<uchar>(std::lround(255.0 * wt));
+    s.weight[static_cast<std::size_t>(l)] = w8;
+    total += w8 * area;
+    largest = std::max(largest, w8 * area);
+  }
+  A.create(B.size(), CV_8U);
   for (int y = 0; y < h; ++y) {
-    seed(y * w);
-    seed(y * w + w - 1);
+    const int* L = s.labels.ptr<int>(y);
+    uchar* a = A.ptr<uchar>(y);
+    for (int x = 0; x < w; ++x) a[x] = s.weight[static_cast<std::size_t>(L[x])];
   }
-  while (!stack.empty()) {
-    const int i = stack.back();
-    stack.pop_back();
-    const int x = i % w, y = i / w;
-    if (x > 0) seed(i - 1);
-    if (x + 1 < w) seed(i + 1);
-    if (y > 0) seed(i - w);
-    if (y + 1 < h) seed(i + w);
-  }
+  return total > 0 ? largest / total : 0.0;
 }
 
 cv::Mat booleanMapSaliency(const cv::Mat& small, const SaliencyOptions& o) {
-  cv::Mat lab;
-  cv::cvtColor(small, lab, cv::COLOR_BGR2Lab);  // 8-bit, each channel spans 0..255
-  std::vector<cv::Mat> ch;
-  cv::split(lab, ch);
-  // Each channel is stretched to the full range so the thresholds sample it evenly (BMS
-  // whitens the feature channels for the same reason).
-  for (auto& c : ch) cv::normalize(c, c, 0, 255, cv::NORM_MINMAX);
+  const std::array<cv::Mat, 3> ch = whitenedLab(small);
   struct Job {
     int channel;
     int threshold;
@@ -72,18 +134,15 @@ cv::Mat booleanMapSaliency(const cv::Mat& small, const SaliencyOptions& o) {
   std::mutex mu;
   tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t k) {
     const Job& j = jobs[k];
-    std::vector<int> stack;
-    cv::Mat sum = cv::Mat::zeros(small.size(), CV_32F);
+    const cv::Mat& c = ch[static_cast<std::size_t>(j.channel)];
+    Scratch scratch;
+    cv::Mat sum = cv::Mat::zeros(small.size(), CV_32F), B, A;
     for (int polarity = 0; polarity < 2; ++polarity) {
-      cv::Mat B = polarity == 0 ? (ch[static_cast<std::size_t>(j.channel)] > j.threshold)
-                                : (ch[static_cast<std::size_t>(j.channel)] <= j.threshold);
-      B /= 255;  // 0/1
-      keepSurrounded(B, stack);
-      if (o.dilationPx > 0) cv::dilate(B, B, kernel);
-      cv::Mat A;
-      B.convertTo(A, CV_32F);
-      const double n = cv::norm(A, cv::NORM_L2);  // §3.2: L2 normalisation favours small,
-      if (n > 0) sum += A / n;                    // compact surrounded regions
+      cv::compare(c, j.threshold, B, polarity == 0 ? cv::CMP_GT : cv::CMP_LE);  // a map and its complement
+      const double single = softSurroundedness(B, o.borderSigma, scratch, A);
+      if (single <= 0) continue;
+      if (o.dilationPx > 0) cv::dilate(A, A, kernel);  // §3.2: dilation by ω
+      cv::addWeighted(sum, 1.0, A, std::sqrt(single) / 255.0, 0.0, sum, CV_32F);
     }
     std::lock_guard<std::mutex> lock(mu);
     total += sum;
@@ -97,6 +156,44 @@ cv::Mat spectralResidual(const cv::Mat& small) {
   if (!sr->computeSaliency(small, map)) return cv::Mat::zeros(small.size(), CV_32F);
   map.convertTo(map, CV_32F);
   return map;
+}
+
+// Stretches S (in [0, 1]) so that the mean of its Otsu background becomes 0 and the mean of its
+// Otsu foreground 1, clamped to [0, 1]; a flat map is left as it is.
+void stretchToSubject(cv::Mat& S) {
+  constexpr int kBins = 256;
+  std::array<double, kBins> hist{}, value{};
+  for (int y = 0; y < S.rows; ++y) {
+    const float* p = S.ptr<float>(y);
+    for (int x = 0; x < S.cols; ++x) {
+      const auto b = static_cast<std::size_t>(std::clamp(static_cast<int>(p[x] * (kBins - 1) + 0.5f), 0, kBins - 1));
+      hist[b] += 1.0;
+      value[b] += p[x];
+    }
+  }
+  double total = 0, totalValue = 0;
+  for (std::size_t b = 0; b < kBins; ++b) {
+    total += hist[b];
+    totalValue += value[b];
+  }
+  // Otsu: the split that maximises the between-class variance w0 w1 (m1 - m0)².
+  double w0 = 0, v0 = 0, best = -1, bgMean = 0, fgMean = 0;
+  for (std::size_t b = 0; b + 1 < kBins; ++b) {
+    w0 += hist[b];
+    v0 += value[b];
+    const double w1 = total - w0;
+    if (w0 <= 0 || w1 <= 0) continue;
+    const double m0 = v0 / w0, m1 = (totalValue - v0) / w1;
+    const double between = w0 * w1 * (m1 - m0) * (m1 - m0);
+    if (between > best) {
+      best = between;
+      bgMean = m0;
+      fgMean = m1;
+    }
+  }
+  if (fgMean - bgMean < 1e-6) return;
+  S = (S - bgMean) * (1.0 / (fgMean - bgMean));
+  cv::min(cv::max(S, 0.0), 1.0, S);
 }
 
 }  // namespace
@@ -140,6 +237,8 @@ Result<cv::Mat> computeSaliency(const cv::Mat& image, const SaliencyOptions& o) 
   if (!(o.blurFraction >= 0.f && o.blurFraction <= 1.f))
     return Error{"saliency: the blur fraction must be a finite number in [0, 1]"};
   if (!(o.gamma >= 0.f && o.gamma <= 100.f)) return Error{"saliency: gamma must be a finite number in [0, 100]"};
+  if (!(o.borderSigma >= 0.f && o.borderSigma <= 100.f))
+    return Error{"saliency: the border sigma must be a finite number in [0, 100]"};
   if (o.dilationPx < 0 || o.dilationPx > 1000) return Error{"saliency: the dilation must lie in [0, 1000] px"};
   cv::Mat bgr = image;
   if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
@@ -159,7 +258,10 @@ Result<cv::Mat> computeSaliency(const cv::Mat& image, const SaliencyOptions& o) 
     cv::Mat G = centrePriorMap(S.size(), o.centreSigma);
     S = S.mul((1.f - o.centrePrior) + o.centrePrior * G);
   }
-  if (o.equalize) cv::normalize(S, S, 0, 1, cv::NORM_MINMAX);
+  if (o.equalize) {
+    cv::normalize(S, S, 0, 1, cv::NORM_MINMAX);
+    stretchToSubject(S);
+  }
   if (o.gamma > 0.f && o.gamma != 1.f) cv::pow(S, o.gamma, S);
   cv::Mat out;
   if (S.size() == image.size()) out = S;

@@ -2,6 +2,10 @@
 #include "sf/importance/refine.h"
 
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include "test_support.h"
 
 using namespace sf::importance;
 
@@ -69,4 +73,53 @@ TEST(ImportanceRefine, MismatchedSizesAreAnError) {
   EXPECT_FALSE(refineCrossBilateral(cv::Mat(10, 10, CV_32F), twoRegions()).ok());
   EXPECT_FALSE(refineSegments(cv::Mat(10, 10, CV_32F), twoRegions()).ok());
   EXPECT_FALSE(parseRefine("blurry").ok());
+}
+
+namespace {
+// The two regions with a soft edge (a Gaussian of sigma 2 px, as a photo's edge is), and a map
+// that steps there as a smoothed saliency map does (sigma 6 px). Mean shift cuts the ramp of
+// in-between colours into bands a pixel or two across.
+struct SoftEdge {
+  cv::Mat image, map;
+  int edge;
+};
+SoftEdge softEdge(int width) {
+  const int h = 48, edge = width / 2;
+  cv::Mat img(h, width, CV_8UC3, cv::Scalar(40, 40, 160));
+  img.colRange(edge, width).setTo(cv::Scalar(220, 180, 120));
+  cv::GaussianBlur(img, img, cv::Size(), 2.0);
+  cv::Mat I(h, width, CV_32F, cv::Scalar(0.1f));
+  I.colRange(0, edge).setTo(0.9f);
+  cv::GaussianBlur(I, I, cv::Size(), 6.0);
+  return {img, I, edge};
+}
+// The widest run, over the rows, of pixels whose value is more than `tol` away from both the
+// value far inside the left region and far inside the right one.
+int widestIntermediateBand(const cv::Mat& r, float tol) {
+  int widest = 0;
+  for (int y = 0; y < r.rows; ++y) {
+    const float left = r.at<float>(y, 2), right = r.at<float>(y, r.cols - 3);
+    int run = 0;
+    for (int x = 0; x < r.cols; ++x) {
+      const float v = r.at<float>(y, x);
+      const bool between = std::abs(v - left) > tol && std::abs(v - right) > tol;
+      run = between ? run + 1 : 0;
+      widest = std::max(widest, run);
+    }
+  }
+  return widest;
+}
+}  // namespace
+
+TEST(ImportanceRefine, SegmentsLeaveNoGreyOutlineAlongASoftEdge) {
+  for (const int width : {80, 1280}) {  // at the working size, and upsampled from 640 px
+    const SoftEdge s = softEdge(width);
+    auto r = refineSegments(s.map, s.image);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const float left = r->at<float>(24, 2), right = r->at<float>(24, width - 3);
+    EXPECT_GT(left - right, 0.5f) << "the step is kept";
+    EXPECT_LE(widestIntermediateBand(*r, 0.05f * (left - right)), 2)
+        << width << " px wide: a band of in-between importance along the edge";
+    if (HasFailure()) sf::test::dumpImages("refine_soft_edge", *r);
+  }
 }
