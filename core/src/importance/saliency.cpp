@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <mutex>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -73,8 +72,8 @@ std::array<cv::Mat, 3> whitenedLab(const cv::Mat& small) {
 }
 
 struct Scratch {
-  cv::Mat labels, stats, centroids;
-  std::vector<int> border;
+  cv::Mat labels;
+  std::vector<int> border, area;
   std::vector<uchar> weight;
 };
 
@@ -83,9 +82,14 @@ struct Scratch {
 // surrounded mass held by its largest region.
 double softSurroundedness(const cv::Mat& B, float sigma, Scratch& s, cv::Mat& A) {
   constexpr double kSmallRegionFraction = 0.01;
-  const int n = cv::connectedComponentsWithStats(B, s.labels, s.stats, s.centroids, 4, CV_32S);
+  const int n = cv::connectedComponents(B, s.labels, 4, CV_32S);
   const int w = B.cols, h = B.rows;
   s.border.assign(static_cast<std::size_t>(n), 0);
+  s.area.assign(static_cast<std::size_t>(n), 0);
+  for (int y = 0; y < h; ++y) {
+    const int* L = s.labels.ptr<int>(y);
+    for (int x = 0; x < w; ++x) s.area[static_cast<std::size_t>(L[x])]++;
+  }
   auto count = [&](int y, int x) { s.border[static_cast<std::size_t>(s.labels.at<int>(y, x))]++; };
   for (int x = 0; x < w; ++x) {
     count(0, x);
@@ -102,7 +106,7 @@ double softSurroundedness(const cv::Mat& B, float sigma, Scratch& s, cv::Mat& A)
   for (int l = 1; l < n; ++l) {
     const auto b = static_cast<double>(s.border[static_cast<std::size_t>(l)]);
     if (b > 0 && sigma <= 0.f) continue;  // BMS's hard rule
-    const double area = s.stats.at<int>(l, cv::CC_STAT_AREA);
+    const double area = s.area[static_cast<std::size_t>(l)];
     const double wt = std::exp(-b * b / area * k) * (1.0 - std::exp(-area / smallArea));  // BndCon² = b²/area
     const auto w8 = static_cast<uchar>(std::lround(255.0 * wt));
     s.weight[static_cast<std::size_t>(l)] = w8;
@@ -130,8 +134,8 @@ cv::Mat booleanMapSaliency(const cv::Mat& small, const SaliencyOptions& o) {
     for (int t = step / 2; t < 255; t += step) jobs.push_back({c, t});
   const cv::Mat kernel = cv::getStructuringElement(
       cv::MORPH_RECT, cv::Size(2 * o.dilationPx + 1, 2 * o.dilationPx + 1));
-  cv::Mat total = cv::Mat::zeros(small.size(), CV_32F);
-  std::mutex mu;
+  // One sum a job, added in job order afterwards: the map does not depend on the scheduling.
+  std::vector<cv::Mat> sums(jobs.size());
   tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t k) {
     const Job& j = jobs[k];
     const cv::Mat& c = ch[static_cast<std::size_t>(j.channel)];
@@ -144,9 +148,10 @@ cv::Mat booleanMapSaliency(const cv::Mat& small, const SaliencyOptions& o) {
       if (o.dilationPx > 0) cv::dilate(A, A, kernel);  // §3.2: dilation by ω
       cv::addWeighted(sum, 1.0, A, std::sqrt(single) / 255.0, 0.0, sum, CV_32F);
     }
-    std::lock_guard<std::mutex> lock(mu);
-    total += sum;
+    sums[k] = sum;
   });
+  cv::Mat total = cv::Mat::zeros(small.size(), CV_32F);
+  for (const cv::Mat& sum : sums) total += sum;
   return total;
 }
 
