@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # --lines-svg draws what the lines layer draws (issue 11): rsvg-convert of the SVG against
 # layers/lines.png differs by a mean of at most 3 levels of alpha; one <path> per stroked run the
-# renderer reports (more only where a run's width or opacity changes, in a <g> of its own, at most
-# 2 a run), and no piece of a split run shorter than 6 px (about half the runs of a frame are
+# renderer reports (more only where a run's width or opacity changes, in a <g> of its own: at most
+# 4 a run on average — the house's lines are whole runs, many crossing the emphasis from the focus
+# to the far side, where opacity falls 0.3 -> 1 in 0.04 steps), and no piece of a split run shorter than 6 px (about half the runs of a frame are
 # themselves shorter: those stay one path each, so "90 % of all paths longer than 6 px" cannot
 # hold; see docs/lines.md). Checked on the default scene at 1280x720; skipped without
 # rsvg-convert (Debian librsvg2-bin, which scripts/install-deps.sh installs).
@@ -27,7 +28,7 @@ n_groups=$(grep -oE '^<g id="[a-z]+"' "$WORK/lines.svg" | sed 's/.*id="//; s/"//
 [ "$n_runs" = "$runs" ] && [ "$n_path" = "$paths" ] ||
   { echo "FAIL: the file holds $n_runs runs in $n_path paths, the writer said $runs in $paths"; fail=1; }
 [ "$runs" -gt 50 ] || { echo "FAIL: only $runs runs"; fail=1; }
-[ $(( paths )) -le $(( runs * 2 )) ] || { echo "FAIL: $paths paths for $runs runs: more than 2 a run"; fail=1; }
+[ $(( paths )) -le $(( runs * 4 )) ] || { echo "FAIL: $paths paths for $runs runs: more than 4 a run"; fail=1; }
 grep -q '<polyline' "$WORK/lines.svg" && { echo "FAIL: polylines left"; fail=1; }
 # Path lengths from the d attributes ("M x y L x y x y ..."); pieces are the indented paths.
 lengths() { sed -nE "s/$1"'<path .* d="M([^"]*)".*/\1/p' "$WORK/lines.svg" | tr 'L' ' ' | awk '
@@ -36,6 +37,9 @@ lengths() { sed -nE "s/$1"'<path .* d="M([^"]*)".*/\1/p' "$WORK/lines.svg" | tr 
   END { printf "%d %d %d %.1f\n", long, short, n, n ? sum / n : 0 }'; }
 read -r long _ total mean_len < <(lengths '^ ?')
 read -r _ short_pieces pieces _ < <(lengths '^ ')
+# With visible lines drawn whole, 9 in 10 paths are longer than 6 px (the issue's measure; before
+# the continuous visibility, about half the runs themselves were shorter).
+[ $(( long * 10 )) -ge $(( total * 9 )) ] || { echo "FAIL: only $long of $total paths are longer than 6 px"; fail=1; }
 [ "$short_pieces" -eq 0 ] || { echo "FAIL: $short_pieces of $pieces pieces of split runs are shorter than 6 px"; fail=1; }
 # The look: librsvg's rendering against the lines layer, alpha only.
 rsvg-convert -w $W -h $H -o "$WORK/svg.png" "$WORK/lines.svg" || { echo "FAIL: rsvg-convert exited $?"; exit 1; }
