@@ -134,11 +134,13 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
   Ctx c{text, where};
   if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object, got " + kindOf(j));
   SF_TRY(checkKeys(c, j, "", {"format", "version", "model", "up", "camera", "light", "focus", "style",
-                              "set", "colour_rules", "output"}));
+                              "set", "colour_rules", "output", "animation"}));
   if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != "stylefocus-scene")
     return Error::at(c.loc("format"), "\"format\" must be \"stylefocus-scene\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() || j["version"] != 1)
-    return Error::at(c.loc("version"), "\"version\" must be 1");
+  if (!j.contains("version") || !j["version"].is_number_integer() || (j["version"] != 1 && j["version"] != 2))
+    return Error::at(c.loc("version"), "\"version\" must be 1, or 2 for a scene with keyframes");
+  if (j.contains("animation") && j["version"] != 2)
+    return Error::at(c.loc("animation"), "\"animation\" (keyframes) needs \"version\": 2");
   SceneFile s;
   s.baseDir = baseDir;
   if (!j.contains("model"))
@@ -268,6 +270,7 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
       (std::string(k) == "width" ? s.width : s.height) = v.get<int>();
     }
   }
+  if (j.contains("animation")) { SF_ASSIGN(s.animation, parseAnimation(j["animation"], text, where)); }
   return s;
 }
 
@@ -279,7 +282,7 @@ Result<SceneFile> loadSceneFile(const fs::path& path) {
 std::string sceneFileToJson(const SceneFile& s) {
   json j;
   j["format"] = "stylefocus-scene";
-  j["version"] = 1;
+  j["version"] = s.animation ? 2 : 1;
   j["model"] = s.model;
   if (s.up) j["up"] = toLower(scene::upAxisName(*s.up));
   if (s.camera.automatic) {
@@ -316,6 +319,7 @@ std::string sceneFileToJson(const SceneFile& s) {
     for (const auto& r : s.colourRules) j["colour_rules"].push_back({{"pattern", r.pattern}, {"colour", v3(r.colour)}});
   }
   j["output"] = {{"width", s.width}, {"height", s.height}};
+  if (s.animation) j["animation"] = animationToJson(*s.animation);
   return j.dump(2) + "\n";
 }
 

@@ -5,5 +5,6 @@ list(APPEND SF_CORE_SOURCES
   io/output_set.cpp
   io/view_text.cpp
   io/scene_file.cpp
+  io/scene_keyframes.cpp
   io/svg_lines.cpp
 )

@@ -14,8 +14,10 @@
 //   "style": "ink-wash",                           // built-in name or a .json path (default)
 //   "set": {"blur.at_lo": 6},                      // style overrides
 //   "colour_rules": [{"pattern": "IfcWindow*", "colour": [0.55, 0.7, 0.85]}],
-//   "output": {"width": 1280, "height": 720}
+//   "output": {"width": 1280, "height": 720},
+//   "animation": {"fps": 24, "keys": [...]}       // version 2 only (sf/io/scene_keyframes.h)
 // }
+// Version 1 (no animation) is still read; a file with an animation is saved as version 2.
 #pragma once
 
 #include <filesystem>
@@ -27,6 +29,7 @@
 
 #include "sf/base/result.h"
 #include "sf/focus/focus.h"
+#include "sf/io/scene_keyframes.h"
 #include "sf/scene/camera.h"
 #include "sf/style/palette.h"
 
@@ -50,6 +53,7 @@ struct SceneFile {
   nlohmann::json styleOverrides = nlohmann::json::object();
   std::vector<style::ColourRule> colourRules;
   int width = 1280, height = 720;
+  std::optional<Animation> animation;  // keyframes (version 2)
 
   std::filesystem::path modelPath() const;
 };

@@ -1,0 +1,54 @@
+// The focus pull as a timeline (issue 13; the focus pull is Cole et al. 2006 §3.1 and Fig. 3,
+// the animation beyond the paper): a scene file's keyframes (sf/io/scene_keyframes.h) evaluated
+// at a frame. Each track — focus, each style parameter, the camera — is interpolated between its
+// own two keys around the time, with the earlier key's easing:
+//   focus: the point (3d, plane) or image point (2d) linearly; a change of model switches at the
+//     later key;
+//   style parameters: through the table's typed interpolation (sf::interpolateParam: numbers
+//     linearly and clamped to range, ints rounded, bools, strings and enums step at the later key);
+//   camera: an orbit about the target — the target linearly, the eye's distance geometrically and
+//     its azimuth (the shorter way round) and elevation about the up axis linearly, the field of
+//     view linearly — so that the view never flips (the elevation is kept within ±89°).
+// A frame's setup is a function of its number alone.
+#pragma once
+
+#include <vector>
+
+#include "sf/base/result.h"
+#include "sf/frame/frame_setup.h"
+#include "sf/io/scene_keyframes.h"
+#include "sf/scene/scene.h"
+
+namespace sf::anim {
+
+// t in [0, 1] eased: linear; smooth = smoothstep 3t² − 2t³; ease-in t²; ease-out 1 − (1 − t)².
+float ease(io::Easing e, float t);
+
+// The orbit between two cameras about their (interpolated) target, with a stable up (a's).
+scene::Camera orbitBetween(const scene::Camera& a, const scene::Camera& b, float t);
+
+class Timeline {
+ public:
+  // `base` is the still the scene file resolves to (frame_setup.h); the keys change it per frame.
+  // `s` must outlive the timeline.
+  Timeline(io::Animation anim, frame::RenderSetup base, const scene::Scene& s);
+
+  int frameCount() const { return frames_; }
+  double fps() const { return anim_.fps; }
+  // The time of a frame: the first at 0, the last at the last key's time.
+  double timeOf(int frame) const;
+  Result<frame::RenderSetup> setupAt(int frame) const;
+  const io::Animation& animation() const { return anim_; }
+
+ private:
+  io::Animation anim_;
+  frame::RenderSetup base_;
+  const scene::Scene* scene_;
+  int frames_ = 1;
+};
+
+// The quick form of a pull (`stylefocus pull MODEL --from F --to F`): two keys, smooth easing,
+// over `seconds` at `fps`.
+io::Animation quickPull(const focus::Focus& from, const focus::Focus& to, double seconds, double fps);
+
+}  // namespace sf::anim
