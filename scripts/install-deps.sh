@@ -14,6 +14,7 @@ PKGS=(
   libimgui-dev
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev ffmpeg
   xvfb xauth
+  parallel
 )
 
 # --list: print the package names, one a line (scripts/check-deps.sh reads them).

@@ -6,6 +6,10 @@ add_executable(stylefocus
   cmd_params.cpp
   cmd_render.cpp
   cmd_compose.cpp
+  cmd_pull.cpp
+  cmd_encode.cpp
+  cmd_coherence.cpp
+  pull_args.cpp
 )
 target_link_libraries(stylefocus PRIVATE sf::core sf::backends CLI11::CLI11 sf::warnings)
 target_compile_features(stylefocus PRIVATE cxx_std_20)

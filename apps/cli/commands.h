@@ -9,5 +9,8 @@ void addInfoCommand(CLI::App& app, int& exitCode);
 void addParamsCommand(CLI::App& app, int& exitCode);
 void addRenderCommand(CLI::App& app, int& exitCode);
 void addComposeCommand(CLI::App& app, int& exitCode);
+void addPullCommand(CLI::App& app, int& exitCode);
+void addEncodeCommand(CLI::App& app, int& exitCode);
+void addCoherenceCommand(CLI::App& app, int& exitCode);
 
 }  // namespace sf::cli

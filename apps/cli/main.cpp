@@ -24,6 +24,9 @@ constexpr const char* kOverview =
     "commands:\n"
     "  render   stylized-focus renders of 3D models (Cole et al. 2006)\n"
     "  compose  importance-driven composition of styles for photos and video (Chen et al.)\n"
+    "  pull     a stylized focus pull (keyframes) as a video or image sequence\n"
+    "  encode   a numbered PNG sequence (a pull's shards) as one video\n"
+    "  coherence  the temporal coherence of a pull's lines, measured\n"
     "  info     what a model file contains\n"
     "  params   every style parameter, with range, unit and help\n"
     "\n"
@@ -64,6 +67,9 @@ int run(int argc, char** argv) {
   int exitCode = 0;
   sf::cli::addRenderCommand(app, exitCode);
   sf::cli::addComposeCommand(app, exitCode);
+  sf::cli::addPullCommand(app, exitCode);
+  sf::cli::addEncodeCommand(app, exitCode);
+  sf::cli::addCoherenceCommand(app, exitCode);
   sf::cli::addInfoCommand(app, exitCode);
   sf::cli::addParamsCommand(app, exitCode);
   for (auto* sub : app.get_subcommands({})) sf::cli::addCommonOptions(sub);
@@ -73,7 +79,7 @@ int run(int argc, char** argv) {
     for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
     if (std::find(names.begin(), names.end(), args[1]) == names.end()) {
       auto near = sf::nearestWord(args[1], names);
-      std::fprintf(stderr, "stylefocus: error: unknown command \"%s\"%s (commands: render, compose, info, params)\n",
+      std::fprintf(stderr, "stylefocus: error: unknown command \"%s\"%s (commands: render, compose, pull, encode, coherence, info, params)\n",
                    args[1].c_str(), near ? (": did you mean \"" + *near + "\"?").c_str() : "");
       return 2;
     }

@@ -45,3 +45,15 @@ add_test(NAME cli.FocusOffTheModelIsReported
           -o ${CMAKE_BINARY_DIR}/test-output/focus_off_model.png)
 set_tests_properties(cli.FocusOffTheModelIsReported PROPERTIES LABELS "cpu;cli"
   PASS_REGULAR_EXPRESSION "warning: the 2D focus 2d:0.01,0.5 lies off the model; its nearest surface point is [0-9]+ px away, at pixel [0-9]+,[0-9]+ .*--focus-at-pixel")
+# Issue 13: the stylized focus pull on the house (small, CPU backend): MP4 and PNG/SVG sequences,
+# a frame alone equal to the sequential run's, bad keyframes; shards (the GNU parallel recipe),
+# chunks, the Slurm array script, encode, and a killed run resumed.
+add_test(NAME cli.PullSequencesAndVideo
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/pull_sequences.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/test-output/cli_pull)
+set_tests_properties(cli.PullSequencesAndVideo PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
+add_test(NAME cli.PullShardsChunksResumeAndSlurm
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/pull_farm.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/scripts/slurm-pull.sbatch
+          ${CMAKE_BINARY_DIR}/test-output/cli_pull_farm)
+set_tests_properties(cli.PullShardsChunksResumeAndSlurm PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")

@@ -339,15 +339,17 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   out.priorityMs = msSince(t);
 
   lines::DensityOptions dopt;
-  // The window scales with the image like every pixel-sized parameter; kept odd.
-  dopt.windowPx = std::max(3, static_cast<int>(std::lround(static_cast<float>(st.densityWindowPx) * scale)) | 1);
+  // The window scales with the image like every pixel-sized parameter; kept odd. w = 1 is the
+  // paper's binary test (the sample's own pixel), at any size.
+  dopt.windowPx = st.densityWindowPx == 1
+                      ? 1
+                      : std::max(3, static_cast<int>(std::lround(static_cast<float>(st.densityWindowPx) * scale)) | 1);
   dopt.minWidthPx = 1.f;
   out.v = lines::degreeOfVisibility(smp, out.visible, out.priorityWidthPx, pri.view(), dopt);
   if (st.lineHysteresis && history) {
     // Only static paths keep their id from frame to frame: silhouettes start fresh every frame.
-    lines::PathHysteresis& h = history->hysteresis;
-    if (h.state.size() > Ns) h.state.resize(Ns);
-    h.apply(smp, out.v);
+    history->hysteresis.maxStep = st.lineTemporalRate;
+    history->hysteresis.apply(smp, Ns, out.v);
   }
   std::vector<std::uint8_t> drawable(N, 0);
   for (std::size_t i = 0; i < N; ++i) drawable[i] = out.visible[i] && out.v[i] > spec.minVisibility;

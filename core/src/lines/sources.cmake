@@ -8,5 +8,6 @@ list(APPEND SF_CORE_SOURCES
   lines/screen_samples.cpp
   lines/silhouettes.cpp
   lines/stroke_raster.cpp
+  lines/temporal_visibility.cpp
   lines/visibility.cpp
 )

@@ -23,17 +23,20 @@
 #include "sf/frame/frame_spec.h"
 #include "sf/lines/feature_edges.h"
 #include "sf/lines/silhouettes.h"
+#include "sf/lines/temporal_visibility.h"
 #include "sf/style/palette.h"
 
 namespace sf::frame {
 
-// The per-path visibility a sequence of frames remembers (the style's lines.hysteresis, beyond
-// the paper), owned by the caller: a frame is a pure function of its inputs plus this state.
-// It restarts by itself when the paths it was kept for change (another scene, other line kinds).
+// The per-path visibility a sequence of frames remembers (the style's lines.hysteresis and
+// lines.temporal_rate, beyond the paper), owned by the caller: a frame is a pure function of its
+// inputs plus this state, and the state one of the last few frames' inputs
+// (sf/lines/temporal_visibility.h). It restarts by itself when the paths it was kept for change
+// (another scene, other line kinds).
 struct LineHistory {
-  lines::PathHysteresis hysteresis;
+  lines::TemporalVisibility hysteresis;
   std::uint64_t pathsGeneration = 0;  // the renderer's path set it belongs to
-  void reset() { hysteresis.state.clear(); }
+  void reset() { hysteresis.reset(); }
 };
 
 // The work the renderer did, counted (not timed): tests check what a change redid.

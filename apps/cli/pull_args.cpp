@@ -1,0 +1,62 @@
+// The options `stylefocus pull` and `stylefocus coherence` share (pull_args.h).
+#include "pull_args.h"
+
+#include "cli_util.h"
+#include "sf/backends/open_backend.h"
+#include "sf/base/paths.h"
+#include "sf/base/input_file.h"
+#include "sf/frame/memory_estimate.h"
+
+namespace sf::cli {
+
+void addPullSceneOptions(CLI::App* cmd, PullSceneArgs& a) {
+  cmd->add_option("input", a.input, "Scene file with keyframes, or a model (quick form); default: the embedded scene");
+  cmd->add_option("--from", a.quick.from, "Quick form: the focus at the start (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z)");
+  cmd->add_option("--to", a.quick.to, "Quick form: the focus at the end");
+  cmd->add_option("--seconds", a.quick.seconds, "Quick form: the pull's length (default 5)");
+  cmd->add_option("--fps", a.quick.fps, "Quick form: frames per second (default 24)");
+  cmd->add_option("--frames", a.frames, "Only frames A-B (global numbers, inclusive) or N");
+  cmd->add_option("--size", a.size, "Image size WIDTHxHEIGHT (default the scene's)");
+  cmd->add_option("--style", a.style, "Built-in style name or style file (.json)");
+  cmd->add_option("--set", a.set, "Override a style parameter, key=value (repeatable)");
+  cmd->add_option("--up", a.up, "Override the model's up axis")->check(CLI::IsMember({"x", "y", "z"}));
+  cmd->add_option("--msaa", a.msaa, "MSAA samples; 1 = FXAA instead (default 4)");
+  cmd->add_option("--backend", a.backend, "auto, cpu or gl (see `stylefocus render --help`)")
+      ->check(CLI::IsMember({"auto", "cpu", "gl"}));
+}
+
+Result<anim::PullScene> loadPullScene(const PullSceneArgs& a) {
+  if (a.msaa < 1 || a.msaa > 16) return Error{"--msaa " + std::to_string(a.msaa) + ": must lie in 1..16"};
+  frame::Overrides over;
+  if (!a.style.empty()) over.style = a.style;
+  for (const auto& kv : a.set) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) return Error{"--set \"" + kv + "\": expected key=value"};
+    over.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (!a.size.empty()) {
+    SF_ASSIGN(auto wh, io::parseSize(a.size));
+    over.width = wh.first;
+    over.height = wh.second;
+  }
+  SF_ASSIGN(anim::PullScene p, anim::loadPull(a.input, scene::parseUpAxis(a.up), a.quick, over));
+  SF_TRY(checkMemoryEstimate(frame::estimateFrameBytes(p.base.width, p.base.height, a.msaa, p.model->mesh.triangleCount(), true),
+                             "rendering " + std::to_string(p.base.width) + "x" + std::to_string(p.base.height)));
+  return p;
+}
+
+Result<anim::FrameRange> framesArg(const PullSceneArgs& a, const anim::Timeline& tl) {
+  if (a.frames.empty()) return anim::FrameRange{0, tl.frameCount() - 1};
+  return anim::parseFrameRange(a.frames, tl.frameCount());
+}
+
+Result<std::unique_ptr<frame::Renderer>> pullRenderer(const PullSceneArgs& a, const anim::PullScene& p) {
+  SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
+  SF_ASSIGN(auto opened, backends::openBackend(choice));
+  if (commonOptions().verbose) std::fprintf(stderr, "backend: %s\n", opened.why.c_str());
+  auto r = std::make_unique<frame::Renderer>(std::move(opened.backend));
+  r->setScene(*p.model, {p.file.colourRules, cacheDir()});
+  return r;
+}
+
+}  // namespace sf::cli

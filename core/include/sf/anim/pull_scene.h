@@ -1,0 +1,36 @@
+// What `stylefocus pull` and `stylefocus coherence` animate: a scene file's keyframes, or the
+// quick form (a model or scene and two foci), with the command line's style and size, resolved and
+// every frame checked before the first is drawn.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sf/anim/timeline.h"
+#include "sf/base/result.h"
+#include "sf/frame/frame_setup.h"
+#include "sf/io/scene_file.h"
+#include "sf/scene/scene.h"
+
+namespace sf::anim {
+
+struct QuickPull {
+  std::string from, to;  // focus text (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z); both or neither
+  double seconds = 5, fps = 24;
+};
+
+struct PullScene {
+  io::SceneFile file;
+  std::unique_ptr<scene::Scene> model;
+  frame::RenderSetup base;
+  std::unique_ptr<Timeline> timeline;
+};
+
+// `input`: a scene file or model (empty: the embedded default scene). Errors name the flag or
+// the file line.
+Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<scene::UpAxis> up, const QuickPull& quick,
+                           const frame::Overrides& over);
+
+}  // namespace sf::anim

@@ -1,0 +1,42 @@
+// Beyond the paper (issue 13): coherence in time as well as in space. Cole et al. 2006 §3.3 make
+// the degree of visibility coherent in space (the w×w window instead of the binary test); here
+// each static path's visibility also moves towards its new value by at most `maxStep` per frame
+// (lines.temporal_rate), so a line fades over frames instead of popping.
+//
+// The state at frame t is a function of the last windowFrames() frames' path means alone: it is
+// started afresh at the oldest frame of that window and stepped through to t. So a render split
+// anywhere (render-farm shards, chunks, a resumed run) gets the state of a sequential run once it
+// replays lookBackFrames() frames before its first. Lag bound: after a path's value settles, its
+// state reaches it within lagBoundFrames() = ceil(1 / maxStep) frames, whatever it was before.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <span>
+#include <vector>
+
+#include "sf/lines/screen_samples.h"
+
+namespace sf::lines {
+
+struct TemporalVisibility {
+  std::vector<float> state;  // per static path, after the last apply (its path mean of v)
+  float maxStep = 0.25f;
+
+  static int lagBoundFrames(float maxStep);
+  static int windowFrames(float maxStep) { return lagBoundFrames(maxStep) + 1; }
+  static int lookBackFrames(float maxStep) { return windowFrames(maxStep) - 1; }
+
+  // Scales each of the first `staticPaths` paths' v so that its mean is the path's new state;
+  // the other paths (silhouettes, new every frame) are left as they are. Call once per frame.
+  void apply(const ScreenSamples& samples, std::size_t staticPaths, std::span<float> v);
+  void reset() {
+    state.clear();
+    recent_.clear();
+  }
+
+ private:
+  std::deque<std::vector<float>> recent_;  // the raw path means of the frames in the window
+};
+
+}  // namespace sf::lines

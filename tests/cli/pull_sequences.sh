@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Issue 13, point 1 (small): a keyframed pull of the house to MP4 (ffprobe: frame count, rate,
+# duration), to PNGs with an SVG per frame; a frame from the middle of the sequential run equals,
+# byte for byte, the same frame rendered alone with --frames N-N; the quick form; and point 4 on
+# the command line: a bad keyframe is one error line naming the file line, and writes nothing.
+set -u
+SF=$1; DATA=$2; WORK=$3
+rm -rf "$WORK"; mkdir -p "$WORK"
+scene=$DATA/pull/house_pull.json
+common=(--backend cpu --msaa 1 -q)
+fail=0
+"$SF" pull "$scene" "${common[@]}" -o "$WORK/pull.mp4" --crf 30 || { echo "FAIL: pull to mp4 exited $?"; exit 1; }
+n=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$WORK/pull.mp4")
+rate=$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$WORK/pull.mp4")
+codec=$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$WORK/pull.mp4")
+dur=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$WORK/pull.mp4")
+[ "$n" = 12 ] || { echo "FAIL: the mp4 has $n frames, not 12"; fail=1; }
+[ "$rate" = "6/1" ] || { echo "FAIL: the mp4's rate is $rate, not 6/1"; fail=1; }
+[ "$codec" = h264 ] || { echo "FAIL: the mp4's codec is $codec"; fail=1; }
+awk -v d="$dur" 'BEGIN { exit !(d > 1.95 && d < 2.05) }' || { echo "FAIL: the mp4 lasts $dur s, not 2"; fail=1; }
+
+"$SF" pull "$scene" "${common[@]}" -o "$WORK/seq/f_%05d.png" --svg "$WORK/svg/f_%05d.svg" ||
+  { echo "FAIL: pull to png exited $?"; exit 1; }
+[ "$(ls "$WORK/seq" | wc -l)" = 12 ] || { echo "FAIL: $(ls "$WORK/seq" | wc -l) PNGs, not 12"; fail=1; }
+[ "$(ls "$WORK/svg" | wc -l)" = 12 ] || { echo "FAIL: $(ls "$WORK/svg" | wc -l) SVGs, not 12"; fail=1; }
+grep -q "<polyline" "$WORK/svg/f_00006.svg" || { echo "FAIL: f_00006.svg holds no polyline"; fail=1; }
+for f in 6 11; do
+  "$SF" pull "$scene" "${common[@]}" -o "$WORK/one$f/f_%05d.png" --frames $f-$f || { echo "FAIL: --frames $f-$f exited $?"; fail=1; }
+  name=$(printf 'f_%05d.png' $f)
+  [ "$(ls "$WORK/one$f")" = "$name" ] || { echo "FAIL: --frames $f-$f wrote $(ls "$WORK/one$f")"; fail=1; }
+  cmp -s "$WORK/seq/$name" "$WORK/one$f/$name" || { echo "FAIL: frame $f alone differs from the sequential run's"; fail=1; }
+done
+# The frames differ from each other (the focus moves).
+cmp -s "$WORK/seq/f_00000.png" "$WORK/seq/f_00011.png" && { echo "FAIL: the first and last frames are the same"; fail=1; }
+
+"$SF" pull "${common[@]}" --size 96x54 --from 3d:0,1,-4 --to 3d:12,3,4 --seconds 1 --fps 5 -o "$WORK/quick/q_%03d.png" ||
+  { echo "FAIL: the quick form exited $?"; fail=1; }
+[ "$(ls "$WORK/quick" | tr '\n' ' ')" = "q_000.png q_001.png q_002.png q_003.png q_004.png " ] ||
+  { echo "FAIL: the quick form wrote $(ls "$WORK/quick" | tr '\n' ' ')"; fail=1; }
+
+err=$("$SF" pull "$DATA/pull/bad_unsorted.json" "${common[@]}" -o "$WORK/bad/f_%05d.png" 2>&1 >/dev/null); rc=$?
+[ $rc -ne 0 ] || { echo "FAIL: a bad keyframe exited 0"; fail=1; }
+[ "$(printf '%s\n' "$err" | wc -l)" = 1 ] || { echo "FAIL: not one error line: $err"; fail=1; }
+printf '%s' "$err" | grep -q '^stylefocus: error: .*bad_unsorted.json:9: keyframe 2 (animation.keys\[2\]): time 1 is not after' ||
+  { echo "FAIL: the error does not name the file line and keyframe: $err"; fail=1; }
+[ ! -e "$WORK/bad" ] || { echo "FAIL: a bad scene wrote output"; fail=1; }
+err=$("$SF" pull "$scene" "${common[@]}" -o "$WORK/bad2/f_%05d.png" --frames 5-12 2>&1 >/dev/null)
+printf '%s' "$err" | grep -q '^stylefocus: error: --frames 5-12: must lie within 0-11' || { echo "FAIL: --frames out of range: $err"; fail=1; }
+[ $fail = 0 ] && echo "pull sequences: mp4 $n frames at $rate over $dur s; frames alone equal the sequential run's"
+exit $fail
