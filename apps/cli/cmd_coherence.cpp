@@ -42,24 +42,29 @@ int runCoherence(const CoherenceArgs& a) {
   const double temporalOverW5 = runs[1].totalPoppingPx > 0 ? runs[2].totalPoppingPx / runs[1].totalPoppingPx : 0;
   std::printf("coherence over frames %d-%d (%dx%d): lines.temporal_rate %g, lag bound %d frames\n", range->first,
               range->last, pull->base.width, pull->base.height, rate, lag);
-  std::printf("  %-18s %14s %14s %12s %10s\n", "lines", "popping px", "px / frame", "toggle %", "flicker");
+  std::printf("  %-18s %12s %12s %14s %10s %9s\n", "lines", "popping px", "px / frame", "popping of v", "toggle %",
+              "flicker");
   for (const auto& r : runs)
-    std::printf("  %-18s %14.1f %14.2f %12.3f %10.4f\n", anim::lineSettingName(r.setting), r.totalPoppingPx,
-                r.meanPoppingPx, r.meanTogglePercent, r.meanFlicker);
-  std::printf("  popping: w = 5 / binary %.3f, temporal / w = 5 %.3f\n", w5OverBinary, temporalOverW5);
+    std::printf("  %-18s %12.1f %12.2f %14.1f %10.3f %9.4f\n", anim::lineSettingName(r.setting), r.totalPoppingPx,
+                r.meanPoppingPx, r.totalPoppingVPx, r.meanTogglePercent, r.meanFlicker);
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  std::printf("  popping: w = 5 / binary %.3f, temporal / w = 5 %.3f; of v alone: %.3f, %.3f\n", w5OverBinary,
+              temporalOverW5, ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx),
+              ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx));
   Status st = okStatus();
   if (!a.csv.empty()) {
     std::string t = "frame";
     for (const auto& r : runs) {
       const std::string n = r.setting == anim::LineSetting::Binary ? "binary" : r.setting == anim::LineSetting::Window ? "w5" : "temporal";
-      t += "," + n + "_popping_px," + n + "_toggle_percent," + n + "_flicker";
+      t += "," + n + "_popping_px," + n + "_popping_v_px," + n + "_toggle_percent," + n + "_flicker";
     }
     t += "\n";
     for (std::size_t i = 0; i < runs[0].steps.size(); ++i) {
       t += std::to_string(range->first + static_cast<int>(i) + 1);
       char buf[128];
       for (const auto& r : runs) {
-        std::snprintf(buf, sizeof buf, ",%.3f,%.4f,%.5f", r.steps[i].poppingPx, r.steps[i].togglePercent(), r.steps[i].flicker);
+        std::snprintf(buf, sizeof buf, ",%.3f,%.3f,%.4f,%.5f", r.steps[i].poppingPx, r.steps[i].poppingVPx,
+                      r.steps[i].togglePercent(), r.steps[i].flicker);
         t += buf;
       }
       t += "\n";

@@ -16,9 +16,10 @@ LineSnapshot snapshotOf(const frame::LineResult& L, const style::Style& st) {
   const std::size_t n = std::min(L.staticPaths, smp.pathCount());
   s.opacity.assign(n, 0.f);
   s.lengthPx.assign(n, 0.f);
+  s.visibility.assign(n, 0.f);
   s.pathSampleStart.assign(smp.pathSampleStart.begin(), smp.pathSampleStart.begin() + static_cast<std::ptrdiff_t>(n + 1));
   s.drawnPx.assign(s.pathSampleStart.back(), 0.f);
-  std::vector<double> weighted(n, 0.0);
+  std::vector<double> weighted(n, 0.0), weightedV(n, 0.0);
   for (const lines::SampleRun& r : L.runs) {
     const std::size_t p = r.pathId - smp.firstPathId;
     if (p >= n) continue;
@@ -29,10 +30,14 @@ LineSnapshot snapshotOf(const frame::LineResult& L, const style::Style& st) {
       s.drawnPx[i] = std::max(seg, 1e-6f);
       s.lengthPx[p] += seg;
       weighted[p] += static_cast<double>(seg) * op;
+      weightedV[p] += static_cast<double>(seg) * std::min(1.f, L.v[i]);
     }
   }
   for (std::size_t p = 0; p < n; ++p)
-    if (s.lengthPx[p] > 0.f) s.opacity[p] = static_cast<float>(weighted[p] / s.lengthPx[p]);
+    if (s.lengthPx[p] > 0.f) {
+      s.opacity[p] = static_cast<float>(weighted[p] / s.lengthPx[p]);
+      s.visibility[p] = static_cast<float>(weightedV[p] / s.lengthPx[p]);
+    }
   s.coverage = L.coverage;
   return s;
 }
@@ -40,8 +45,11 @@ LineSnapshot snapshotOf(const frame::LineResult& L, const style::Style& st) {
 CoherenceStep compareFrames(const LineSnapshot& a, const LineSnapshot& b) {
   CoherenceStep c;
   const std::size_t n = std::min(a.opacity.size(), b.opacity.size());
-  for (std::size_t p = 0; p < n; ++p)
-    c.poppingPx += std::fabs(static_cast<double>(b.opacity[p]) - a.opacity[p]) * std::max(a.lengthPx[p], b.lengthPx[p]);
+  for (std::size_t p = 0; p < n; ++p) {
+    const double len = std::max(a.lengthPx[p], b.lengthPx[p]);
+    c.poppingPx += std::fabs(static_cast<double>(b.opacity[p]) - a.opacity[p]) * len;
+    c.poppingVPx += std::fabs(static_cast<double>(b.visibility[p]) - a.visibility[p]) * len;
+  }
   for (float l : b.lengthPx) c.visiblePx += l;
   if (a.pathSampleStart == b.pathSampleStart) {
     for (std::size_t i = 0; i < a.drawnPx.size(); ++i)
@@ -91,6 +99,7 @@ Result<CoherenceRun> measureCoherence(frame::Renderer& r, const Timeline& tl, Fr
   }
   for (const auto& s : run.steps) {
     run.totalPoppingPx += s.poppingPx;
+    run.totalPoppingVPx += s.poppingVPx;
     run.meanTogglePercent += s.togglePercent();
     run.meanFlicker += s.flicker;
   }
@@ -124,7 +133,7 @@ cv::Mat coherenceGraph(const std::vector<CoherenceRun>& runs, int width, int hei
   cv::putText(g, buf, {width - right - 70, height - 6}, font, 0.33, axis, 1, cv::LINE_AA);
   cv::putText(g, "popping score per frame", {left + 4, 14}, font, 0.38, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   const cv::Scalar colours[] = {cv::Scalar(40, 40, 220), cv::Scalar(200, 110, 30), cv::Scalar(40, 150, 40)};
-  int legendX = width - right - 250;
+  int legendY = top + 10;
   for (std::size_t k = 0; k < runs.size(); ++k) {
     const cv::Scalar c = colours[static_cast<int>(runs[k].setting) % 3];
     std::vector<cv::Point> pts;
@@ -134,9 +143,10 @@ cv::Mat coherenceGraph(const std::vector<CoherenceRun>& runs, int width, int hei
       pts.emplace_back(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)));
     }
     if (!pts.empty()) cv::polylines(g, pts, false, c, 1, cv::LINE_AA);
-    cv::line(g, {legendX, 10}, {legendX + 14, 10}, c, 2);
-    cv::putText(g, lineSettingName(runs[k].setting), {legendX + 17, 14}, font, 0.33, c, 1, cv::LINE_AA);
-    legendX += 85;
+    const int lx = width - right - 130;
+    cv::line(g, {lx, legendY - 3}, {lx + 14, legendY - 3}, c, 2);
+    cv::putText(g, lineSettingName(runs[k].setting), {lx + 18, legendY}, font, 0.33, c, 1, cv::LINE_AA);
+    legendY += 13;
   }
   return g;
 }

@@ -349,7 +349,7 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   if (st.lineHysteresis && history) {
     // Only static paths keep their id from frame to frame: silhouettes start fresh every frame.
     history->hysteresis.maxStep = st.lineTemporalRate;
-    history->hysteresis.apply(smp, Ns, out.v);
+    history->hysteresis.apply(smp, Ns, out.visible, out.v);
   }
   std::vector<std::uint8_t> drawable(N, 0);
   for (std::size_t i = 0; i < N; ++i) drawable[i] = out.visible[i] && out.v[i] > spec.minVisibility;

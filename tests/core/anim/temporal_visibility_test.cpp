@@ -16,6 +16,7 @@ lines::ScreenSamples twoPaths() {
   return s;
 }
 std::vector<float> frameOf(float a, float b) { return {a, a, a, b, b, b}; }
+const std::vector<std::uint8_t> kVisible(6, 1);
 }  // namespace
 
 TEST(TemporalVisibility, AStepSettlesWithinTheLagBoundMovingAtMostTheRatePerFrame) {
@@ -26,11 +27,11 @@ TEST(TemporalVisibility, AStepSettlesWithinTheLagBoundMovingAtMostTheRatePerFram
     h.maxStep = rate;
     const auto s = twoPaths();
     auto v = frameOf(0.f, 1.f);
-    h.apply(s, 2, v);
+    h.apply(s, 2, kVisible, v);
     float prev = h.state[0];
     for (int f = 1; f <= lag; ++f) {
       v = frameOf(1.f, 1.f);
-      h.apply(s, 2, v);
+      h.apply(s, 2, kVisible, v);
       EXPECT_LE(h.state[0] - prev, rate + 1e-6f) << rate << " frame " << f;
       prev = h.state[0];
       EXPECT_NEAR(v[0], h.state[0], 1e-6f);  // the samples follow the path's state
@@ -52,18 +53,18 @@ TEST(TemporalVisibility, TheStateIsAFunctionOfTheLastWindowOfFramesAlone) {
   lines::TemporalVisibility all;
   std::vector<std::vector<float>> seq;
   for (auto v : frames) {
-    all.apply(s, 2, v);
+    all.apply(s, 2, kVisible, v);
     seq.push_back(v);
   }
   for (int start = 1; start < 40; ++start) {
     lines::TemporalVisibility part;
     for (int g = std::max(0, start - lines::TemporalVisibility::lookBackFrames(rate)); g < start; ++g) {
       auto v = frames[static_cast<std::size_t>(g)];
-      part.apply(s, 2, v);
+      part.apply(s, 2, kVisible, v);
     }
     for (int f = start; f < 40; ++f) {
       auto v = frames[static_cast<std::size_t>(f)];
-      part.apply(s, 2, v);
+      part.apply(s, 2, kVisible, v);
       ASSERT_EQ(v, seq[static_cast<std::size_t>(f)]) << "start " << start << " frame " << f << " window " << window;
     }
   }
@@ -73,10 +74,28 @@ TEST(TemporalVisibility, PathsPastTheStaticOnesAreLeftAlone) {
   lines::TemporalVisibility h;
   const auto s = twoPaths();
   auto v = frameOf(1.f, 1.f);
-  h.apply(s, 1, v);
+  h.apply(s, 1, kVisible, v);
   v = frameOf(0.2f, 0.2f);
-  h.apply(s, 1, v);
+  h.apply(s, 1, kVisible, v);
   EXPECT_NEAR(v[0], 0.75f, 1e-6f);
   EXPECT_FLOAT_EQ(v[3], 0.2f);
   EXPECT_EQ(h.state.size(), 1u);
+}
+
+TEST(TemporalVisibility, APathThinnedAwayFadesOutOverItsVisibleSamples) {
+  lines::TemporalVisibility h;
+  const auto s = twoPaths();
+  auto v = frameOf(1.f, 1.f);
+  h.apply(s, 2, kVisible, v);
+  const std::vector<std::uint8_t> visible{1, 0, 1, 1, 1, 1};
+  v = frameOf(0.f, 1.f);
+  h.apply(s, 2, visible, v);
+  EXPECT_FLOAT_EQ(v[0], 0.75f);
+  EXPECT_FLOAT_EQ(v[1], 0.f);  // hidden by the item test: stays hidden
+  EXPECT_FLOAT_EQ(v[2], 0.75f);
+  for (int f = 0; f < 3; ++f) {
+    v = frameOf(0.f, 1.f);
+    h.apply(s, 2, visible, v);
+  }
+  EXPECT_FLOAT_EQ(v[0], 0.f);  // gone within the lag bound (4 frames)
 }

@@ -4,6 +4,8 @@
 //   popping score: Σ over static paths of |Δ opacity| × visible length, px, per frame (a path's
 //     opacity: the mean stroke opacity, line_opacity(E) × v, over its drawn length; 0 when not
 //     drawn);
+//   (and the popping of v alone, the share of the density decisions without the emphasis's own
+//   change of opacity that the pull is made of);
 //   toggle rate: the share of the visible stroke length that appears or disappears between
 //     consecutive frames (per sample where the frames share their samples — a fixed camera —
 //     per path otherwise);
@@ -26,6 +28,7 @@ namespace sf::anim {
 // What a frame's lines were, for comparing with the next.
 struct LineSnapshot {
   std::vector<float> opacity, lengthPx;         // per static path
+  std::vector<float> visibility;                // per static path: its mean v over the drawn length
   std::vector<std::uint32_t> pathSampleStart;   // the static samples' layout
   std::vector<float> drawnPx;                   // per static sample: the length it drew (0: none)
   cv::Mat coverage;
@@ -34,6 +37,7 @@ LineSnapshot snapshotOf(const frame::LineResult& lines, const style::Style& st);
 
 struct CoherenceStep {
   double poppingPx = 0;  // Σ |Δ opacity| × visible length
+  double poppingVPx = 0; // the same for v alone (the density's share, without emphasis)
   double toggledPx = 0;  // stroke length that appeared or disappeared
   double visiblePx = 0;  // stroke length drawn in this frame
   double flicker = 0;    // mean |Δ coverage|, 0..255
@@ -47,7 +51,7 @@ const char* lineSettingName(LineSetting s);  // "binary (w = 1)", "w = 5", "w = 
 struct CoherenceRun {
   LineSetting setting = LineSetting::Binary;
   std::vector<CoherenceStep> steps;  // steps[i]: frame first + i + 1 against the frame before
-  double totalPoppingPx = 0, meanPoppingPx = 0, meanTogglePercent = 0, meanFlicker = 0;
+  double totalPoppingPx = 0, meanPoppingPx = 0, meanTogglePercent = 0, meanFlicker = 0, totalPoppingVPx = 0;
 };
 
 // Renders `range` of the timeline with each setting (the window of w = 5 at 720 lines, scaled
