@@ -8,10 +8,22 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+
+#include "sf/base/paths.h"
+#include "sf/scene/load_model.h"
 #include <vector>
 
 namespace sf::test {
 namespace fs = std::filesystem;
+
+const scene::Scene& house() {
+  static const scene::Scene s = [] {
+    auto m = scene::loadModel(assetDir() / "models" / "fzk_haus.obj");
+    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
+    return m.ok() ? *m : scene::Scene{};
+  }();
+  return s;
+}
 
 fs::path sharedAsset(const std::string& rel) {
   fs::path p = fs::path(SF_TEST_SHARED_DIR) / "assets" / rel;

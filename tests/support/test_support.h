@@ -6,7 +6,14 @@
 
 #include <opencv2/core.hpp>
 
+namespace sf::scene {
+struct Scene;
+}
+
 namespace sf::test {
+
+// The project's own house (assets/models/fzk_haus.obj), loaded once (a failed load fails the test).
+const scene::Scene& house();
 
 // ../shared/assets/<rel>, or an empty path when ../shared is absent (then GTEST_SKIP).
 std::filesystem::path sharedAsset(const std::string& rel);

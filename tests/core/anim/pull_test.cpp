@@ -21,14 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const scene::Scene& house() {
-  static const scene::Scene s = [] {
-    auto m = scene::loadModel(assetDir() / "models" / "fzk_haus.obj");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-    return m.ok() ? *m : scene::Scene{};
-  }();
-  return s;
-}
+using test::house;
 
 constexpr int kFrames = 14;
 

@@ -14,14 +14,7 @@ using namespace sf;
 
 namespace {
 
-const scene::Scene& house() {
-  static const scene::Scene s = [] {
-    auto m = scene::loadModel(assetDir() / "models" / "fzk_haus.obj");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-    return m.ok() ? *m : scene::Scene{};
-  }();
-  return s;
-}
+using test::house;
 
 std::string sceneWith(const std::string& keys, int version = 2) {
   return "{\n"

@@ -18,14 +18,7 @@ namespace {
 
 constexpr int kW = 320, kH = 180;
 
-const scene::Scene& house() {
-  static const scene::Scene s = [] {
-    auto m = scene::loadModel(assetDir() / "models" / "fzk_haus.obj");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-    return m.ok() ? *m : scene::Scene{};
-  }();
-  return s;
-}
+using test::house;
 
 frame::FrameSpec specFor(const style::Style& st, const focus::Focus& f) {
   frame::FrameSpec spec;
