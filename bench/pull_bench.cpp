@@ -1,0 +1,82 @@
+// The stylized focus pull (issue 13, point 5): frames per second of a 24-frame pull of the city
+// and of Fallingwater at 1280x720 to MP4 (H.264 encode included), on the backend
+// backends::openBackend(Auto) picks; and the coherence of the Fallingwater pull of point 3
+// (fixed camera, 960x540, the three line settings of sf/anim/coherence.h).
+#include <filesystem>
+
+#include "bench_support.h"
+#include "frame_bench.h"
+#include "sf/anim/coherence.h"
+#include "sf/anim/pull.h"
+#include "sf/frame/frame_setup.h"
+#include "sf/scene/load_model.h"
+
+using namespace sf;
+namespace fs = std::filesystem;
+
+namespace {
+// The quick-form pulls of docs/focus.md: a 2D focus from 2d:U0,0.6 to 2d:U1,0.4, ink-wash.
+std::unique_ptr<anim::Timeline> pullOf(const scene::Scene& s, int W, int H, double seconds, double fps, float u0 = 0.2f,
+                                       float u1 = 0.8f) {
+  io::SceneFile sf;
+  sf.width = W;
+  sf.height = H;
+  auto base = frame::resolveSetup(sf, s, {});
+  if (!base) return nullptr;
+  focus::Focus a, b;
+  a.model = b.model = focus::FocusModel::Point2D;
+  a.point2d = {u0, 0.6f};
+  b.point2d = {u1, 0.4f};
+  return std::make_unique<anim::Timeline>(anim::quickPull(a, b, seconds, fps), *base, s);
+}
+
+void pullFps(bench::Reporter& r, const char* key, const char* rel, const char* target) {
+  auto path = bench::sharedAsset(rel);
+  if (path.empty()) {
+    r.skip(key, std::string("../shared/assets/") + rel + " absent");
+    return;
+  }
+  bench::useBenchCache();
+  auto s = scene::loadModel(path);
+  if (!s) return r.skip(key, s.error().message);
+  auto ren = bench::openRenderer(backends::Choice::Auto, *s);
+  if (!ren) return r.skip(key, ren.error().message);
+  auto tl = pullOf(*s, 1280, 720, 1.0, 24.0);
+  if (!tl) return r.skip(key, "no setup");
+  anim::PullJob job;
+  job.range = {0, tl->frameCount() - 1};
+  job.runs = {job.range};
+  job.video = fs::temp_directory_path() / "stylefocus-bench-pull.mp4";
+  auto rep = anim::renderPull(**ren, *tl, job);
+  std::error_code ec;
+  fs::remove(*job.video, ec);
+  if (!rep) return r.skip(key, rep.error().message);
+  r.report(key, rep->framesPerSecond, "fps",
+           std::string(target) + " (24 frames, 1280x720, 4x MSAA, H.264 encode included) [" + (*ren)->backend().name() + " backend]");
+}
+}  // namespace
+
+SF_BENCH("pull") {
+  pullFps(r, "pull.city_fps", "models/architecture/0ad_napata_city_247k.obj", "target >= 5");
+  pullFps(r, "pull.fallingwater_fps", "models/architecture/dpix_fallingwater.dae", "target >= 20");
+
+  auto path = bench::sharedAsset("models/architecture/dpix_fallingwater.dae");
+  if (path.empty()) return r.skip("pull.popping_*", "../shared/assets/models/architecture/dpix_fallingwater.dae absent");
+  auto s = scene::loadModel(path);
+  if (!s) return r.skip("pull.popping_*", s.error().message);
+  auto tl = pullOf(*s, 960, 540, 2.0, 12.0, 0.15f, 0.85f);
+  if (!tl) return r.skip("pull.popping_*", "no setup");
+  std::vector<anim::CoherenceRun> runs;
+  for (auto setting : {anim::LineSetting::Binary, anim::LineSetting::Window, anim::LineSetting::Temporal}) {
+    auto ren = bench::openRenderer(backends::Choice::Auto, *s);
+    if (!ren) return r.skip("pull.popping_*", ren.error().message);
+    auto run = anim::measureCoherence(**ren, *tl, {0, tl->frameCount() - 1}, setting, 1);
+    if (!run) return r.skip("pull.popping_*", run.error().message);
+    runs.push_back(*run);
+  }
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
+  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
+           "target <= 0.4 (Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
+  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "", "target <= 0.5");
+  r.report("pull.toggle_rate_percent", runs[2].meanTogglePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
+}
