@@ -15,6 +15,7 @@ PKGS=(
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev ffmpeg
   xvfb xauth
   librsvg2-bin   # rsvg-convert: cli.LinesSvgMatchesLinesLayer renders the --lines-svg output
+  parallel       # GNU parallel: cli.PullShardsChunksResumeAndSlurm runs the docs' render-farm recipe
 )
 
 # --list: print the package names, one a line (scripts/check-deps.sh reads them).
