@@ -38,8 +38,9 @@ int runCoherence(const CoherenceArgs& a) {
   }
   const float rate = pull->base.style.lineTemporalRate;
   const int lag = lines::TemporalVisibility::lagBoundFrames(rate);
-  const double w5OverBinary = runs[0].totalPoppingPx > 0 ? runs[1].totalPoppingPx / runs[0].totalPoppingPx : 0;
-  const double temporalOverW5 = runs[1].totalPoppingPx > 0 ? runs[2].totalPoppingPx / runs[1].totalPoppingPx : 0;
+  auto ratio = [](double num, double den) { return den > 0 ? num / den : 0.0; };
+  const double w5OverBinary = ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx);
+  const double temporalOverW5 = ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx);
   std::printf("coherence over frames %d-%d (%dx%d): lines.temporal_rate %g, lag bound %d frames\n", range->first,
               range->last, pull->base.width, pull->base.height, rate, lag);
   std::printf("  %-18s %12s %12s %14s %10s %9s\n", "lines", "popping px", "px / frame", "popping of v", "toggle %",
@@ -47,7 +48,6 @@ int runCoherence(const CoherenceArgs& a) {
   for (const auto& r : runs)
     std::printf("  %-18s %12.1f %12.2f %14.1f %10.3f %9.4f\n", anim::lineSettingName(r.setting), r.totalPoppingPx,
                 r.meanPoppingPx, r.totalPoppingVPx, r.meanTogglePercent, r.meanFlicker);
-  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
   std::printf("  popping: w = 5 / binary %.3f, temporal / w = 5 %.3f; of v alone: %.3f, %.3f\n", w5OverBinary,
               temporalOverW5, ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx),
               ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx));
