@@ -23,7 +23,7 @@ awk -v d="$dur" 'BEGIN { exit !(d > 1.95 && d < 2.05) }' || { echo "FAIL: the mp
   { echo "FAIL: pull to png exited $?"; exit 1; }
 [ "$(ls "$WORK/seq" | wc -l)" = 12 ] || { echo "FAIL: $(ls "$WORK/seq" | wc -l) PNGs, not 12"; fail=1; }
 [ "$(ls "$WORK/svg" | wc -l)" = 12 ] || { echo "FAIL: $(ls "$WORK/svg" | wc -l) SVGs, not 12"; fail=1; }
-grep -q "<polyline" "$WORK/svg/f_00006.svg" || { echo "FAIL: f_00006.svg holds no polyline"; fail=1; }
+grep -q "<path " "$WORK/svg/f_00006.svg" || { echo "FAIL: f_00006.svg holds no line path"; fail=1; }
 for f in 6 11; do
   "$SF" pull "$scene" "${common[@]}" -o "$WORK/one$f/f_%05d.png" --frames $f-$f || { echo "FAIL: --frames $f-$f exited $?"; fail=1; }
   name=$(printf 'f_%05d.png' $f)
