@@ -9,16 +9,25 @@
 namespace sf::frame {
 namespace {
 
-TEST(NearestPick, FindsTheModelsNearestPixelFromOffTheModel) {
-  scene::Scene s;
-  scene::addBox(s, {-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}, "box");
-  scene::finalizeScene(s);
-  Renderer r(makeCpuBackend());
-  r.setScene(s);
+// A unit box framed in a view of w x h on the CPU backend.
+struct BoxView {
+  Renderer r{makeCpuBackend()};
   FrameSpec spec;
-  spec.width = 320;
-  spec.height = 180;
-  spec.camera = scene::frameBounds(s.bounds, 320.f / 180.f);
+  BoxView(int w, int h) {
+    scene::Scene s;
+    scene::addBox(s, {-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}, "box");
+    scene::finalizeScene(s);
+    r.setScene(s);
+    spec.width = w;
+    spec.height = h;
+    spec.camera = scene::frameBounds(s.bounds, static_cast<float>(w) / static_cast<float>(h));
+  }
+};
+
+TEST(NearestPick, FindsTheModelsNearestPixelFromOffTheModel) {
+  BoxView b(320, 180);
+  Renderer& r = b.r;
+  const FrameSpec& spec = b.spec;
   auto on = r.nearestPick(spec, 160, 90);  // the centre: on the box
   ASSERT_TRUE(on.ok()) << on.error().message;
   ASSERT_TRUE(on->has_value());
@@ -48,15 +57,9 @@ TEST(NearestPick, FindsTheModelsNearestPixelFromOffTheModel) {
 }
 
 TEST(NearestPick, NothingWhenTheModelIsOutOfView) {
-  scene::Scene s;
-  scene::addBox(s, {-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}, "box");
-  scene::finalizeScene(s);
-  Renderer r(makeCpuBackend());
-  r.setScene(s);
-  FrameSpec spec;
-  spec.width = 64;
-  spec.height = 64;
-  spec.camera = scene::frameBounds(s.bounds, 1.f);
+  BoxView b(64, 64);
+  Renderer& r = b.r;
+  FrameSpec& spec = b.spec;
   spec.camera.target += glm::vec3(100.f, 0.f, 0.f);  // looking far to the side
   spec.camera.eye += glm::vec3(100.f, 0.f, 0.f);
   auto n = r.nearestPick(spec, 32, 32);
