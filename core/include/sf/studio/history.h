@@ -1,0 +1,54 @@
+// Undo and redo for every edit (issue 14): the document at the start plus the actions applied
+// since, and a cursor. A slider drag is one step: an action with the same non-empty merge key as
+// the step before it replaces that step. The playhead (set_time) moves without a step.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sf/base/result.h"
+#include "sf/studio/actions.h"
+#include "sf/studio/document.h"
+
+namespace sf::studio {
+
+class History {
+ public:
+  explicit History(Document initial = {});
+
+  const Document& current() const { return current_; }
+  // Applies `a` and records it (dropping any redo steps). `mergeKey`: a gesture's id (e.g.
+  // "drag:focus.d1#3"); the same key as the last step's replaces it. Errors leave all unchanged.
+  Status apply(const Action& a, const std::string& mergeKey = {});
+  bool canUndo() const { return cursor_ > 0; }
+  bool canRedo() const { return cursor_ < actions_.size(); }
+  bool undo();
+  bool redo();
+  // A new document (opened file): the history starts again from it.
+  void reset(Document initial);
+
+  std::size_t cursor() const { return cursor_; }     // steps applied
+  std::size_t size() const { return actions_.size(); }  // steps recorded (cursor..size: redo)
+  const std::vector<Action>& steps() const { return actions_; }
+
+  // Saved state (the unsaved-changes prompt): dirty when the current state is not the one last
+  // marked saved.
+  void markSaved();
+  bool dirty() const;
+
+  // The whole history (initial document, steps, cursor, saved mark) for the autosave.
+  nlohmann::json toJson() const;
+  static Result<History> fromJson(const nlohmann::json& j, const std::string& where);
+
+ private:  // (the implementation's to choose)
+  Document initial_, current_;
+  std::vector<Action> actions_;
+  std::vector<std::string> mergeKeys_;
+  std::size_t cursor_ = 0;
+  long savedAt_ = 0;  // cursor at the last save (-1: none)
+};
+
+}  // namespace sf::studio

@@ -1,0 +1,98 @@
+// The studio renders on a worker, never on the UI thread (issue 14): the UI submits the newest
+// request and shows the newest finished frame; a request not yet started when a newer one
+// arrives is dropped (stale). The worker owns the live renderer (sf/frame/renderer.h) — made once
+// with the backend chosen once (sf/backends/open_backend.h) — so every frame is the one the
+// command line would render, and its caches make a focus drag cheap.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <opencv2/core.hpp>
+
+#include "sf/base/result.h"
+#include "sf/frame/renderer.h"
+
+namespace sf::studio {
+
+struct FrameRequest {
+  std::uint64_t id = 0;           // the UI's counter; the result carries it back
+  frame::FrameSpec spec;
+  // Set: the request also picks the model point under this pixel (a click), before rendering.
+  std::optional<glm::ivec2> pickAt;
+};
+
+struct FinishedFrame {
+  std::uint64_t id = 0;
+  cv::Mat image;                  // CV_8UC3 BGR, spec.width × spec.height
+  cv::Mat emphasis;               // CV_32F when the spec asked for it (band overlay)
+  std::optional<frame::Pick> pick;  // for a request with pickAt, on the model
+  double milliseconds = 0;        // render time on the worker
+  std::string error;              // non-empty: the render failed (shown as a notification)
+};
+
+struct WorkerStats {
+  std::uint64_t rendered = 0, dropped = 0;
+  double lastMs = 0;
+};
+
+class RenderWorker {
+ public:
+  // `backend` is made by the caller (openBackend), once. The worker thread starts here.
+  explicit RenderWorker(std::unique_ptr<frame::Backend> backend);
+  ~RenderWorker();  // finishes the frame in progress, drops the rest, joins
+  RenderWorker(const RenderWorker&) = delete;
+  RenderWorker& operator=(const RenderWorker&) = delete;
+
+  // A new scene for the following requests (runs on the worker, before the next request).
+  void setScene(std::shared_ptr<const scene::Scene> s, frame::SceneOptions o = {});
+  // Never blocks: replaces a pending request (counted as dropped).
+  void submit(FrameRequest r);
+  // The newest finished frame since the last call, if any. Never blocks.
+  std::optional<FinishedFrame> takeFinished();
+  // Blocks until everything submitted so far is finished (scripts' wait_idle; tests).
+  void waitIdle();
+  bool busy() const;
+  WorkerStats stats() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Background work that may take long (an export of a pull, a video, a 4K still): runs on its own
+// thread, reports progress, can be cancelled; one job at a time per BackgroundJob.
+class BackgroundJob {
+ public:
+  struct Progress {
+    int done = 0, total = 0;
+    std::string what;  // "frame 12/120"
+  };
+  // `work` calls report() as it goes and returns early when cancelled() turns true.
+  using Work = std::function<Status(const std::function<void(Progress)>& report,
+                                    const std::function<bool()>& cancelled)>;
+  BackgroundJob() = default;
+  ~BackgroundJob();  // cancels and joins
+  // Refused (false) while a job runs.
+  bool start(Work work);
+  void cancel();
+  bool running() const;
+  Progress progress() const;
+  // Once finished: its status (cancelled work returns an error "cancelled").
+  std::optional<Status> result() const;
+
+ private:
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  Progress progress_;
+  std::optional<Status> result_;
+  std::atomic<bool> cancel_{false}, running_{false};
+};
+
+}  // namespace sf::studio

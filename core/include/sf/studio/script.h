@@ -1,0 +1,49 @@
+// Scripted studio sessions (issue 14): `stylefocus-studio --record FILE` writes the UI steps a
+// person makes, `--script FILE` replays them (tests, demos), `--screenshot FILE` saves the window
+// after. A script is JSON lines, one step each, in window pixels where a step has a position:
+//   {"step": "open", "path": "scene.json"}            (relative to the script's folder)
+//   {"step": "click", "x": 640, "y": 360, "shift": false}   viewport click: focal point / plane / image point
+//   {"step": "drag_param", "key": "focus.d1", "to": 0.6, "frames": 10}   a slider dragged over N frames
+//   {"step": "action", "action": {<sf/studio/actions.h>}}  any edit, directly
+//   {"step": "orbit", "dx": 40, "dy": 0}  "pan" {...}  "zoom" {"amount": 1.2}  "frame_all" {}
+//   {"step": "undo"}  {"step": "redo"}
+//   {"step": "save", "path": "out.json"}   {"step": "export", "path": "out.png"}
+//   {"step": "wait_frames", "count": 5}    {"step": "wait_idle"}   (the newest frame rendered)
+//   {"step": "screenshot", "path": "step1.png"}
+//   {"step": "quit"}
+// Lines starting with '#' and blank lines are comments. Errors name the file, line and field.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sf/base/result.h"
+
+namespace sf::studio {
+
+struct ScriptStep {
+  std::string step;                               // one of scriptStepNames()
+  nlohmann::json args = nlohmann::json::object(); // the rest of the line's object
+  int line = 0;                                   // in the file
+};
+
+const std::vector<std::string>& scriptStepNames();
+
+Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::string& where);
+Result<std::vector<ScriptStep>> loadScript(const std::filesystem::path& path);
+// One line of a recording (no newline).
+std::string scriptLine(const ScriptStep& s);
+
+// Appends steps to a recording as they happen, flushed per line (a killed studio keeps them).
+class ScriptRecorder {
+ public:
+  static Result<ScriptRecorder> open(const std::filesystem::path& path);
+  Status record(const ScriptStep& s);
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace sf::studio
