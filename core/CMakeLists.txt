@@ -1,7 +1,7 @@
 # sf::core — plain C++20: no GL, no windowing. Each module lists its own sources in
 # src/<module>/sources.cmake (explicit lists, no globbing).
 set(SF_CORE_SOURCES "")
-foreach(module base scene focus style colour io importance compose lines frame eval video anim)
+foreach(module base scene focus style colour io importance compose lines frame eval video anim studio)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/sources.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/sources.cmake)
   endif()

@@ -26,7 +26,7 @@ function(sf_add_test)
 endfunction()
 
 foreach(dir core/base core/scene core/focus core/style core/colour core/io core/importance
-            core/compose core/lines core/frame core/eval core/anim gl gl_lines cli fuzz)
+            core/compose core/lines core/frame core/eval core/anim core/studio gl gl_lines cli studio fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tests.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${dir}/tests.cmake)
   endif()
