@@ -71,3 +71,9 @@ add_test(NAME cli.PullShardsChunksResumeAndSlurm
           ${CMAKE_CURRENT_SOURCE_DIR}/data ${PROJECT_SOURCE_DIR}/scripts/slurm-pull.sbatch
           ${CMAKE_BINARY_DIR}/test-output/cli_pull_farm)
 set_tests_properties(cli.PullShardsChunksResumeAndSlurm PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# Issue 13, point 1 on the shared models: 120-frame pulls across Fallingwater and the city to MP4
+# and PNGs, ffprobe'd, and a middle frame alone equal to the sequential run's (skips without ../shared).
+add_test(NAME cli.PullOfSharedModels
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/pull_shared_models.sh $<TARGET_FILE:stylefocus>
+          ${SF_SHARED_DIR}/assets/models ${CMAKE_BINARY_DIR}/test-output/cli_pull_shared)
+set_tests_properties(cli.PullOfSharedModels PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77 ENVIRONMENT "STYLEFOCUS_CACHE=off")

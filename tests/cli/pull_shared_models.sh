@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Issue 13, point 1 on the shared models: a 120-frame focus pull across Fallingwater
+# (dpix_fallingwater.dae) and across the city (0ad_napata_city_247k.obj), each to MP4 and to a
+# PNG sequence: ffprobe sees 120 H.264 frames at 24/1 over 5 s, and a frame from the middle of
+# the sequential run equals, byte for byte, the same frame rendered alone with --frames N-N.
+# The focus travels along the model's widest horizontal axis, through its centre, from a tenth
+# of the way in to nine tenths. Skips (exit 77) when ../shared is not beside the checkout.
+set -u
+SF=$1; MODELS=$2; WORK=$3
+[ -d "$MODELS" ] || { echo "SKIP: $MODELS is absent (the shared assets are not beside the checkout)"; exit 77; }
+rm -rf "$WORK"; mkdir -p "$WORK"
+common=(--backend cpu --msaa 1 -q --size 960x540 --seconds 5 --fps 24)
+fail=0
+for model in architecture/dpix_fallingwater.dae architecture/0ad_napata_city_247k.obj; do
+  path=$MODELS/$model; name=$(basename "${model%.*}")
+  [ -f "$path" ] || { echo "SKIP: $path is absent"; exit 77; }
+  # "bounds:      [x0, y0, z0] .. [x1, y1, z1]" in the shown (Y-up) frame.
+  read -r x0 y0 z0 x1 y1 z1 < <("$SF" info "$path" | sed -n 's/^bounds: *\[\(.*\)\] \.\. \[\(.*\)\]/\1 \2/p' | tr -d ',')
+  ends=$(awk -v x0="$x0" -v y0="$y0" -v z0="$z0" -v x1="$x1" -v y1="$y1" -v z1="$z1" 'BEGIN {
+    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
+    if (x1 - x0 >= z1 - z0) printf "3d:%g,%g,%g 3d:%g,%g,%g", x0 + 0.1 * (x1 - x0), cy, cz, x1 - 0.1 * (x1 - x0), cy, cz
+    else                   printf "3d:%g,%g,%g 3d:%g,%g,%g", cx, cy, z0 + 0.1 * (z1 - z0), cx, cy, z1 - 0.1 * (z1 - z0) }')
+  read -r from to <<<"$ends"
+  pull=("$SF" pull "$path" "${common[@]}" --from "$from" --to "$to")
+  "${pull[@]}" -o "$WORK/$name.mp4" --crf 28 || { echo "FAIL: $name: pull to mp4 exited $?"; fail=1; continue; }
+  n=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$WORK/$name.mp4")
+  rate=$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$WORK/$name.mp4")
+  codec=$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$WORK/$name.mp4")
+  dur=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$WORK/$name.mp4")
+  [ "$n" = 120 ] || { echo "FAIL: $name.mp4 has $n frames, not 120"; fail=1; }
+  [ "$rate" = "24/1" ] || { echo "FAIL: $name.mp4's rate is $rate, not 24/1"; fail=1; }
+  [ "$codec" = h264 ] || { echo "FAIL: $name.mp4's codec is $codec"; fail=1; }
+  awk -v d="$dur" 'BEGIN { exit !(d > 4.95 && d < 5.05) }' || { echo "FAIL: $name.mp4 lasts $dur s, not 5"; fail=1; }
+  "${pull[@]}" -o "$WORK/$name/f_%05d.png" || { echo "FAIL: $name: pull to png exited $?"; fail=1; continue; }
+  count=$(ls "$WORK/$name" | wc -l)
+  [ "$count" = 120 ] || { echo "FAIL: $name: $count PNGs, not 120"; fail=1; }
+  "${pull[@]}" -o "$WORK/$name-alone/f_%05d.png" --frames 60-60 || { echo "FAIL: $name: --frames 60-60 exited $?"; fail=1; continue; }
+  cmp -s "$WORK/$name/f_00060.png" "$WORK/$name-alone/f_00060.png" ||
+    { echo "FAIL: $name: frame 60 alone differs from the sequential run's"; fail=1; }
+  cmp -s "$WORK/$name/f_00000.png" "$WORK/$name/f_00119.png" && { echo "FAIL: $name: the first and last frames are the same"; fail=1; }
+  [ $fail = 0 ] && echo "$name: focus $from -> $to; mp4 $n frames at $rate over $dur s; 120 PNGs; frame 60 alone equals the sequential run's"
+done
+exit $fail
