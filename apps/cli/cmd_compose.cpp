@@ -5,7 +5,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "sf/base/input_file.h"
-#include "sf/compose/compose.h"
+#include "sf/compose/compose_job.h"
 #include "sf/frame/memory_estimate.h"
 #include "sf/importance/importance_spec.h"
 #include "sf/io/image_io.h"
@@ -18,15 +18,9 @@ namespace {
 
 struct ComposeArgs {
   std::string input, output;
-  std::string styles = "original,desaturate,lines";
-  std::string levels;
-  std::vector<std::string> importance{"saliency"};
-  std::string combine = "multiply";
-  std::string refine = "none";
+  compose::ComposeJobText job;  // styles, levels, importance, combine, refine, sets, centre prior
   std::string importanceOut, levelsOut;
-  std::vector<std::string> sets;
   std::string normals, depth;
-  float centrePrior = 0.3f;
   std::string temporal = "flow";
   float temporalAlpha = 0.3f;
   int crf = 21;
@@ -55,39 +49,15 @@ int run(const ComposeArgs& a) {
   const bool isVideo = video::looksLikeVideo(a.input);
   io::OutputSet outputs;
   if (Status st = declareOutputs(a, isVideo, outputs); !st.ok()) return fail(st.error());
-  if (!std::isfinite(a.centrePrior) || a.centrePrior < 0.f || a.centrePrior > 1.f)
-    return fail("--centre-prior " + std::to_string(a.centrePrior) + ": must lie in [0, 1]");
   if (!std::isfinite(a.temporalAlpha) || a.temporalAlpha <= 0.f || a.temporalAlpha > 1.f)
     return fail("--temporal-alpha: must lie in (0, 1]");
   auto temporal = video::parseTemporalMode(a.temporal);
   if (!temporal) return fail(Error::at("--temporal", temporal.error().message));
   if (a.crf < 0 || a.crf > 51) return fail("--crf " + std::to_string(a.crf) + ": must lie in [0, 51]");
-  // Styles, levels, parameters.
-  auto kinds = compose::parseStyleList(a.styles);
-  if (!kinds) return fail(kinds.error());
-  compose::ComposeOptions opt;
-  opt.styles = *kinds;
-  if (!a.levels.empty()) {
-    auto lv = compose::parseLevels(a.levels, opt.styles.size());
-    if (!lv) return fail(lv.error());
-    opt.levels = *lv;
-  }
-  for (const auto& s : a.sets) {
-    auto st = compose::setStyleParam(opt.settings, s);
-    if (!st) return fail("--set " + s + ": " + st.error().message);
-  }
-  importance::ImportanceContext ic;
-  ic.styleNames = compose::styleNames(opt.styles);
-  ic.levels = compose::levelsOf(opt);
-  ic.centrePrior = a.centrePrior;
-  auto op = importance::parseCombineOp(a.combine);
-  if (!op) return fail(Error::at("--combine", op.error().message));
-  ic.combine = *op;
-  auto refine = importance::parseRefine(a.refine);
-  if (!refine) return fail(Error::at("--refine", refine.error().message));
-  ic.refine = *refine;
-  auto specs = importance::parseImportanceSpecs(a.importance);
-  if (!specs) return fail(specs.error());
+  // Styles, levels, parameters, importance.
+  auto job = compose::parseComposeJob(a.job);
+  if (!job) return fail(job.error());
+  const compose::ComposeOptions& opt = job->options;
 
   // Video.
   if (isVideo) {
@@ -97,7 +67,7 @@ int run(const ComposeArgs& a) {
     vo.temporal = *temporal;
     vo.temporalAlpha = a.temporalAlpha;
     vo.encoder.crf = a.crf;
-    vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(*specs, frame, ic); };
+    vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(job->importance, frame, job->context); };
     std::unique_ptr<Progress> progress;
     vo.progress = [&](long done, long total) {
       if (!progress) progress = std::make_unique<Progress>("compose", total);
@@ -144,23 +114,20 @@ int run(const ComposeArgs& a) {
     if (!d) return fail(Error::at("--depth", d.error().message));
     in.depth = *d;
   }
-  compose::preferGeometryLines(opt.settings, in);
   if (Status st = checkMemoryEstimate(frame::estimateComposeBytes(in.image.cols, in.image.rows,
                                                                    static_cast<int>(opt.styles.size())),
                                       "composing " + std::to_string(in.image.cols) + "x" + std::to_string(in.image.rows));
       !st.ok())
     return fail(st.error());
-  auto I = importance::frameImportance(*specs, in.image, ic);
-  if (!I) return fail(I.error());
-  auto out = compose::compose(in, *I, opt);
+  auto out = compose::runComposeJob(*job, in);
   if (!out) return fail(out.error());
   // Every output is staged, then all are committed together: a failure leaves none of them.
-  Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) { return io::writeImage(tmp, *out); });
+  Status st = outputs.stage(a.output, [&](const std::filesystem::path& tmp) { return io::writeImage(tmp, out->image); });
   if (st.ok() && !a.importanceOut.empty())
-    st = outputs.stage(a.importanceOut, [&](const std::filesystem::path& tmp) { return importance::saveImportanceMap(tmp, *I); });
+    st = outputs.stage(a.importanceOut, [&](const std::filesystem::path& tmp) { return importance::saveImportanceMap(tmp, out->importance); });
   if (st.ok() && !a.levelsOut.empty())
     st = outputs.stage(a.levelsOut, [&](const std::filesystem::path& tmp) {
-      return io::writeImage(tmp, compose::visualizeLevels(*I, ic.levels));
+      return io::writeImage(tmp, compose::visualizeLevels(out->importance, job->context.levels));
     });
   if (st.ok()) st = outputs.commit();
   if (!st.ok()) return fail(st.error());
@@ -198,17 +165,17 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       "      --importance map:emphasis.pfm");
   cmd->add_option("input", args->input, "image or video to compose")->required();
   cmd->add_option("-o,--output", args->output, "output image (.png, .jpg, .webp, ...) or video (.mp4, .mkv, ...)")->required();
-  cmd->add_option("--styles", args->styles, "comma-separated styles, most important first")->capture_default_str();
-  cmd->add_option("--levels", args->levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
-  cmd->add_option("--importance", args->importance, "importance source (repeatable; see below)")->capture_default_str();
-  cmd->add_option("--combine", args->combine, "how several importance maps combine: multiply, min, max, mean")->capture_default_str();
-  cmd->add_option("--refine", args->refine, "refine the map against the image: none, cbf (eq. 2), segments (eq. 3)")->capture_default_str();
+  cmd->add_option("--styles", args->job.styles, "comma-separated styles, most important first")->capture_default_str();
+  cmd->add_option("--levels", args->job.levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
+  cmd->add_option("--importance", args->job.importance, "importance source (repeatable; see below)")->capture_default_str();
+  cmd->add_option("--combine", args->job.combine, "how several importance maps combine: multiply, min, max, mean")->capture_default_str();
+  cmd->add_option("--refine", args->job.refine, "refine the map against the image: none, cbf (eq. 2), segments (eq. 3)")->capture_default_str();
   cmd->add_option("--importance-out", args->importanceOut, "also save the importance map (.png 16-bit, .exr, .pfm)");
   cmd->add_option("--levels-out", args->levelsOut, "also save the map coloured per style (as the paper's Fig. 3)");
-  cmd->add_option("--set", args->sets, "style parameter key=value (repeatable), e.g. lines.sigma_px=1.5");
+  cmd->add_option("--set", args->job.sets, "style parameter key=value (repeatable), e.g. lines.sigma_px=1.5");
   cmd->add_option("--normals", args->normals, "a render's normal layer (lines from geometry)");
   cmd->add_option("--depth", args->depth, "a render's depth layer (lines from geometry)");
-  cmd->add_option("--centre-prior", args->centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
+  cmd->add_option("--centre-prior", args->job.centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
   cmd->add_option("--temporal", args->temporal,
                   std::string("video: how the importance map is smoothed over time: ") + video::temporalModeChoices() +
                       " (flow: warped along the optical flow before blending; ema: in place; none)")
