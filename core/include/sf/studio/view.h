@@ -31,7 +31,8 @@ struct OrbitCamera {
   void orbit(float dxPx, float dyPx, int viewportHeightPx);  // a drag across the viewport
   void pan(float dxPx, float dyPx, int viewportHeightPx);    // the point under the cursor follows it
   void zoom(float factor);                                   // > 1: closer
-  void frameAll(const scene::Scene& s);                      // the whole model in view
+  // The whole model in view at this aspect ratio (width / height), from the current direction.
+  void frameAll(const scene::Scene& s, float aspect = 16.f / 9.f);
 };
 
 // The scene-file camera JSON of an orbit camera (for the "set_camera" action).
