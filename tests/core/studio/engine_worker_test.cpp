@@ -1,0 +1,253 @@
+// The studio's render worker (issue 14): stale requests are dropped, its frame is the renderer's
+// frame byte for byte, a click picks the point on the model, failures come back as text, and it
+// stops cleanly mid-render; background jobs report progress, cancel and give their result.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <thread>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "sf/scene/camera.h"
+#include "sf/scene/primitives.h"
+#include "sf/studio/render_worker.h"
+
+namespace sf::studio {
+namespace {
+
+// A box from -1 to 1 (on a ground grid), and a view of it.
+std::shared_ptr<const scene::Scene> boxScene(bool ground = true) {
+  auto s = std::make_shared<scene::Scene>();
+  scene::addBox(*s, {-1.f, -1.f, -1.f}, {1.f, 1.f, 1.f}, "box");
+  if (ground) scene::addGrid(*s, {-3.f, -1.f, -3.f}, {3.f, -1.f, 3.f}, 4, 4, "ground");
+  scene::finalizeScene(*s);
+  return s;
+}
+
+frame::FrameSpec specOf(const scene::Scene& s, int w, int h) {
+  frame::FrameSpec spec;
+  spec.width = w;
+  spec.height = h;
+  spec.camera = scene::frameBounds(s.bounds, static_cast<float>(w) / static_cast<float>(h));
+  spec.focus = *focus::makeFocusFrame(focus::Focus{}, s, spec.camera, w, h);
+  return spec;
+}
+
+bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+TEST(RenderWorker, ItsFrameIsTheRenderersFrameByteForByte) {
+  auto s = boxScene();
+  frame::FrameSpec spec = specOf(*s, 160, 90);
+  spec.readEmphasis = true;
+  frame::Renderer direct(frame::makeCpuBackend());
+  direct.setScene(*s);
+  auto expected = direct.render(spec);
+  ASSERT_TRUE(expected.ok()) << expected.error().message;
+
+  RenderWorker w(frame::makeCpuBackend());
+  w.setScene(s);
+  w.submit({7, spec, std::nullopt});
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 7u);
+  EXPECT_TRUE(f->error.empty()) << f->error;
+  EXPECT_TRUE(sameBytes(f->image, expected->image));
+  EXPECT_TRUE(sameBytes(f->emphasis, expected->emphasis));
+  EXPECT_FALSE(w.takeFinished().has_value()) << "a frame is taken once";
+  EXPECT_EQ(w.stats().rendered, 1u);
+}
+
+TEST(RenderWorker, DropsStaleRequestsAndReturnsTheNewest) {
+  auto s = boxScene();
+  RenderWorker w(frame::makeCpuBackend());
+  w.setScene(s);
+  const frame::FrameSpec spec = specOf(*s, 640, 360);
+  w.submit({1, spec, std::nullopt});
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // let the first start (not asserted)
+  for (std::uint64_t id = 2; id <= 21; ++id) w.submit({id, spec, std::nullopt});
+  w.waitIdle();
+  const WorkerStats st = w.stats();
+  EXPECT_LE(st.rendered, 3u) << "the first and at most two after it";
+  EXPECT_GE(st.dropped, 18u);
+  EXPECT_EQ(st.rendered + st.dropped, 21u);
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 21u);
+  EXPECT_FALSE(w.busy());
+}
+
+TEST(RenderWorker, APickReturnsThePointOnTheBox) {
+  auto s = boxScene(false);
+  RenderWorker w(frame::makeCpuBackend());
+  w.setScene(s);
+  const int W = 200, H = 120;
+  const frame::FrameSpec spec = specOf(*s, W, H);
+  const glm::ivec2 px{W / 2 + 7, H / 2 - 5};
+  w.submit({3, spec, px});
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->error.empty()) << f->error;
+  ASSERT_TRUE(f->pick.has_value()) << "the pixel lies on the box";
+  EXPECT_EQ(f->pick->component, 0);
+  EXPECT_EQ(f->image.cols, W);
+  // The ray through the pixel's centre meets the box [-1, 1]^3 at its slab entry.
+  const glm::mat4 inv = glm::inverse(spec.camera.projection(static_cast<float>(W) / H) * spec.camera.view());
+  const float nx = (px.x + 0.5f) / W * 2.f - 1.f, ny = 1.f - (px.y + 0.5f) / H * 2.f;
+  glm::vec4 far = inv * glm::vec4(nx, ny, 1.f, 1.f);
+  const glm::vec3 o = spec.camera.eye, dir = glm::normalize(glm::vec3(far) / far.w - o);
+  float tEnter = -std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const float t0 = (-1.f - o[a]) / dir[a], t1 = (1.f - o[a]) / dir[a];
+    tEnter = std::max(tEnter, std::min(t0, t1));
+  }
+  const glm::vec3 hit = o + tEnter * dir;
+  EXPECT_LT(glm::distance(f->pick->position, hit), 0.03f)
+      << "pick " << f->pick->position.x << "," << f->pick->position.y << "," << f->pick->position.z << " hit " << hit.x
+      << "," << hit.y << "," << hit.z;
+  // The background: no pick, and the frame still comes.
+  w.submit({4, spec, glm::ivec2{0, 0}});
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_TRUE(f->error.empty()) << f->error;
+  EXPECT_FALSE(f->pick.has_value());
+  EXPECT_FALSE(f->image.empty());
+}
+
+TEST(RenderWorker, ErrorsComeBackAsText) {
+  RenderWorker w(frame::makeCpuBackend());
+  frame::FrameSpec spec;
+  w.submit({1, spec, std::nullopt});  // no scene yet
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->error.empty());
+  auto s = boxScene();
+  w.setScene(s);
+  spec = specOf(*s, 64, 64);
+  spec.width = 0;  // refused by the renderer
+  w.submit({2, spec, std::nullopt});
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 2u);
+  EXPECT_NE(f->error.find("image size"), std::string::npos) << f->error;
+  EXPECT_TRUE(f->image.empty());
+  // And the next good request renders.
+  spec.width = 64;
+  w.submit({3, spec, glm::ivec2{5000, 5000}});  // a pick outside the image
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  if (f->error.empty()) {
+    EXPECT_FALSE(f->image.empty());
+  }
+}
+
+TEST(RenderWorker, SetSceneTakesEffectBeforeTheNextRequest) {
+  auto box = boxScene();
+  auto other = std::make_shared<scene::Scene>();
+  scene::addCylinder(*other, {0.f, -1.f, 0.f}, 1.f, 2.f, 24, "cylinder");
+  scene::finalizeScene(*other);
+  const frame::FrameSpec spec = specOf(*box, 96, 64);
+  frame::Renderer direct(frame::makeCpuBackend());
+  direct.setScene(*other);
+  auto expected = direct.render(spec);
+  ASSERT_TRUE(expected.ok());
+  RenderWorker w(frame::makeCpuBackend());
+  w.setScene(box);
+  w.submit({1, spec, std::nullopt});
+  w.setScene(other);
+  w.submit({2, spec, std::nullopt});
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 2u);
+  EXPECT_TRUE(sameBytes(f->image, expected->image));
+}
+
+TEST(RenderWorker, DestructionMidRenderIsClean) {
+  auto s = boxScene();
+  for (int k = 0; k < 3; ++k) {
+    RenderWorker w(frame::makeCpuBackend());
+    w.setScene(s);
+    w.submit({1, specOf(*s, 960, 540), std::nullopt});
+    w.submit({2, specOf(*s, 960, 540), std::nullopt});
+    if (k == 1) std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }  // each destroyed while it works: joined, nothing leaked (the sanitizer build checks)
+  SUCCEED();
+}
+
+// --- BackgroundJob ---------------------------------------------------------------------------
+
+TEST(BackgroundJob, ReportsProgressAndCancels) {
+  BackgroundJob job;
+  std::atomic<bool> reported{false};
+  ASSERT_TRUE(job.start([&](const auto& report, const auto& cancelled) -> Status {
+    for (int i = 0; i < 1000000 && !cancelled(); ++i) {
+      if (i == 3) {
+        report({3, 10, "frame 3/10"});
+        reported = true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return okStatus();
+  }));
+  while (!reported) std::this_thread::yield();
+  EXPECT_TRUE(job.running());
+  EXPECT_FALSE(job.start([](const auto&, const auto&) { return okStatus(); })) << "one job at a time";
+  const auto p = job.progress();
+  EXPECT_EQ(p.done, 3);
+  EXPECT_EQ(p.total, 10);
+  EXPECT_EQ(p.what, "frame 3/10");
+  EXPECT_FALSE(job.result().has_value());
+  job.cancel();
+  while (job.running()) std::this_thread::yield();
+  ASSERT_TRUE(job.result().has_value());
+  ASSERT_FALSE(job.result()->ok());
+  EXPECT_EQ(job.result()->error().message, "cancelled");
+}
+
+TEST(BackgroundJob, GivesItsResultAndRunsAgain) {
+  BackgroundJob job;
+  ASSERT_TRUE(job.start([](const auto& report, const auto&) -> Status {
+    report({1, 1, "done"});
+    return Error{"disk full"};
+  }));
+  while (job.running()) std::this_thread::yield();
+  ASSERT_TRUE(job.result().has_value());
+  EXPECT_EQ(job.result()->error().message, "disk full");
+  ASSERT_TRUE(job.start([](const auto&, const auto&) -> Status { throw std::runtime_error("boom"); }));
+  while (job.running()) std::this_thread::yield();
+  ASSERT_TRUE(job.result().has_value());
+  EXPECT_NE(job.result()->error().message.find("boom"), std::string::npos);
+  ASSERT_TRUE(job.start([](const auto&, const auto&) { return okStatus(); }));
+  while (job.running()) std::this_thread::yield();
+  ASSERT_TRUE(job.result().has_value());
+  EXPECT_TRUE(job.result()->ok());
+  EXPECT_EQ(job.progress().done, 0) << "progress starts afresh";
+}
+
+TEST(BackgroundJob, DestructionCancelsAndJoins) {
+  std::atomic<bool> started{false}, sawCancel{false};
+  {
+    BackgroundJob job;
+    job.start([&](const auto&, const auto& cancelled) -> Status {
+      started = true;
+      while (!cancelled()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      sawCancel = true;
+      return okStatus();
+    });
+    while (!started) std::this_thread::yield();
+  }
+  EXPECT_TRUE(sawCancel);
+}
+
+}  // namespace
+}  // namespace sf::studio
