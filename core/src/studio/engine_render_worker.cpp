@@ -10,9 +10,10 @@
 namespace sf::studio {
 
 struct RenderWorker::State {
-  explicit State(std::unique_ptr<frame::Backend> b) : renderer(std::move(b)) {}
-
-  frame::Renderer renderer;  // used on the worker thread only
+  // Made on the worker thread when `make` is given, used there only, and destroyed there.
+  std::unique_ptr<frame::Renderer> renderer;
+  BackendFactory make;
+  std::string backendError;
   mutable std::mutex mutex;
   std::condition_variable wake, idle;
   std::optional<FrameRequest> pending;
@@ -50,19 +51,23 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r) {
   f.id = r.id;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    if (!renderer.hasScene()) {
+    if (!renderer) {
+      f.error = backendError.empty() ? "no renderer" : backendError;
+      return f;
+    }
+    if (!renderer->hasScene()) {
       f.error = "no scene to render";
       return f;
     }
     if (r.pickAt) {
-      auto p = renderer.pick(r.spec, r.pickAt->x, r.pickAt->y);
+      auto p = renderer->pick(r.spec, r.pickAt->x, r.pickAt->y);
       if (!p) {
         f.error = p.error().message;
         return f;
       }
       f.pick = *p;
     }
-    auto frame = renderer.render(r.spec);
+    auto frame = renderer->render(r.spec);
     if (!frame) {
       f.error = frame.error().message;
       return f;
@@ -78,6 +83,15 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r) {
 }
 
 void RenderWorker::State::loop() {
+  if (make) {
+    try {
+      auto b = make();
+      if (b) renderer = std::make_unique<frame::Renderer>(std::move(*b));
+      else backendError = "no renderer: " + b.error().message;
+    } catch (...) {
+      backendError = "no renderer: " + describe(std::current_exception());
+    }
+  }
   std::unique_lock lock(mutex);
   for (;;) {
     wake.wait(lock, [&] { return stop || pending || pendingScene; });
@@ -88,7 +102,7 @@ void RenderWorker::State::loop() {
       pendingScene.reset();
       lock.unlock();
       try {
-        if (ns.scene) renderer.setScene(*ns.scene, std::move(ns.options));
+        if (ns.scene && renderer) renderer->setScene(*ns.scene, std::move(ns.options));
       } catch (...) {
         std::lock_guard g(mutex);
         sceneError = describe(std::current_exception());
@@ -118,12 +132,20 @@ void RenderWorker::State::loop() {
     working = false;
     if (!pending && !pendingScene) idle.notify_all();
   }
+  lock.unlock();
+  renderer.reset();  // on the thread that drew with it
+  lock.lock();
   working = false;
   idle.notify_all();
 }
 
-RenderWorker::RenderWorker(std::unique_ptr<frame::Backend> backend)
-    : state_(std::make_unique<State>(std::move(backend))) {
+RenderWorker::RenderWorker(std::unique_ptr<frame::Backend> backend) : state_(std::make_unique<State>()) {
+  state_->renderer = std::make_unique<frame::Renderer>(std::move(backend));
+  state_->thread = std::thread([s = state_.get()] { s->loop(); });
+}
+
+RenderWorker::RenderWorker(BackendFactory make) : state_(std::make_unique<State>()) {
+  state_->make = std::move(make);
   state_->thread = std::thread([s = state_.get()] { s->loop(); });
 }
 

@@ -150,6 +150,38 @@ TEST(RenderWorker, ErrorsComeBackAsText) {
   }
 }
 
+TEST(RenderWorker, ABackendMadeOnTheWorkerThreadDrawsTheSameFrame) {
+  auto s = boxScene();
+  const frame::FrameSpec spec = specOf(*s, 120, 80);
+  frame::Renderer direct(frame::makeCpuBackend());
+  direct.setScene(*s);
+  auto expected = direct.render(spec);
+  ASSERT_TRUE(expected.ok());
+  std::thread::id madeOn;
+  RenderWorker w(RenderWorker::BackendFactory([&]() -> Result<std::unique_ptr<frame::Backend>> {
+    madeOn = std::this_thread::get_id();
+    return frame::makeCpuBackend();
+  }));
+  w.setScene(s);
+  w.submit({1, spec, std::nullopt});
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_TRUE(f->error.empty()) << f->error;
+  EXPECT_TRUE(sameBytes(f->image, expected->image));
+  EXPECT_NE(madeOn, std::this_thread::get_id());
+  // A backend that cannot be made: every frame says why.
+  RenderWorker none(RenderWorker::BackendFactory([]() -> Result<std::unique_ptr<frame::Backend>> {
+    return Error{"no GL context"};
+  }));
+  none.setScene(s);
+  none.submit({2, spec, std::nullopt});
+  none.waitIdle();
+  f = none.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NE(f->error.find("no GL context"), std::string::npos) << f->error;
+}
+
 TEST(RenderWorker, SetSceneTakesEffectBeforeTheNextRequest) {
   auto box = boxScene();
   auto other = std::make_shared<scene::Scene>();

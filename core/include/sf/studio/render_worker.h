@@ -46,6 +46,10 @@ class RenderWorker {
  public:
   // `backend` is made by the caller (openBackend), once. The worker thread starts here.
   explicit RenderWorker(std::unique_ptr<frame::Backend> backend);
+  // The backend made on the worker thread, by `make` (e.g. openBackend): a GL backend's context
+  // is then current on the thread that draws with it. A failure is every frame's error.
+  using BackendFactory = std::function<Result<std::unique_ptr<frame::Backend>>()>;
+  explicit RenderWorker(BackendFactory make);
   ~RenderWorker();  // finishes the frame in progress, drops the rest, joins
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
