@@ -1,5 +1,6 @@
 // `stylefocus compose`: importance-driven composition of styles (Chen et al.) for a photo, a
-// video (audio kept) or a render's colour / normal / depth layers.
+// video (audio kept) or a render's colour / normal / depth layers. Arguments, outputs, video and
+// printing only: the composition is the job of sf/compose/compose_job.h (stylefocus-studio's too).
 #include <cmath>
 
 #include "cli_util.h"
