@@ -75,8 +75,17 @@ SF_BENCH("pull") {
     runs.push_back(*run);
   }
   auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
-           "target <= 0.4 (Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
-  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "", "target <= 0.5");
+  // On the popping of v, the density decisions (docs/focus.md says why); with the pull's own fade
+  // of opacity in it, the ratios are reported beside.
+  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx), "",
+           "target <= 0.4 (popping of v; Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
+  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx), "",
+           "target <= 0.5 (popping of v)");
+  r.report("pull.popping_opacity_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
+           "popping with the emphasis's fade of opacity in it (no target)");
+  r.report("pull.popping_opacity_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "",
+           "popping with the emphasis's fade of opacity in it (no target)");
   r.report("pull.toggle_rate_percent", runs[2].meanTogglePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
+  r.report("pull.near_over_far_density", runs[2].nearOverFar(), "",
+           "target >= 1.5 (w = 5 + temporal: line ink of the model's third nearest the focus over the farthest, last frame)");
 }

@@ -1,5 +1,5 @@
-// Beyond the paper: the degree of visibility made coherent in time, with a bounded rate over a
-// fixed window of frames (sf/lines/temporal_visibility.h).
+// Beyond the paper: the degree of visibility made coherent in time — a low-pass over a fixed
+// window of frames and a hysteresis around the drawing threshold (sf/lines/temporal_visibility.h).
 #include "sf/lines/temporal_visibility.h"
 
 #include <algorithm>
@@ -33,23 +33,47 @@ void TemporalVisibility::apply(const ScreenSamples& s, std::size_t staticPaths, 
   cur.v.assign(v.begin(), v.begin() + ns);
   recent_.push_back(std::move(cur));
   while (static_cast<int>(recent_.size()) > windowFrames(maxStep)) recent_.pop_front();
-  // The state, replayed from the window's oldest frame: a function of the window alone.
+  const int window = windowFrames(maxStep);
+  // Each path's state: the mean of its means over the window, the frames before the oldest that
+  // has it counting as that one.
   state.assign(n, -1.f);
-  for (const auto& r : recent_)
-    for (std::size_t p = 0; p < n && p < r.mean.size(); ++p) {
-      if (r.mean[p] < 0.f) continue;
-      float& st = state[p];
-      st = st < 0.f ? r.mean[p] : st + std::clamp(r.mean[p] - st, -maxStep, maxStep);
-    }
-  // Where the whole window has these very samples (a camera held still), each sample steps on
-  // its own: parts of a path that thin or return fade as whole paths do.
+  for (std::size_t p = 0; p < n; ++p) {
+    double sum = 0.0, oldest = -1.0;
+    int k = 0;
+    for (const auto& r : recent_)
+      if (p < r.mean.size() && r.mean[p] >= 0.f) {
+        if (oldest < 0.0) oldest = r.mean[p];
+        sum += r.mean[p];
+        ++k;
+      }
+    if (k > 0) state[p] = static_cast<float>((sum + (window - k) * oldest) / window);
+  }
+  // Where the whole window has these very samples (a camera held still), each sample is filtered
+  // on its own: parts of a path that thin or return fade as whole paths do.
   const bool sameSamples = std::all_of(recent_.begin(), recent_.end(),
                                        [&](const Recent& r) { return r.layout == recent_.back().layout; });
   if (sameSamples) {
+    const float on = drawThreshold + toggleBand, off = drawThreshold - toggleBand;
+    const float drawnFloor = std::nextafter(drawThreshold, 1.f);
     for (std::uint32_t i = 0; i < ns; ++i) {
-      float st = recent_.front().v[i];
-      for (auto it = std::next(recent_.begin()); it != recent_.end(); ++it) st += std::clamp(it->v[i] - st, -maxStep, maxStep);
-      v[i] = visible[i] ? std::clamp(st, 0.f, 1.f) : 0.f;
+      if (!visible[i]) {
+        v[i] = 0.f;
+        continue;
+      }
+      // The low-pass: frames before the window's oldest count as the oldest (a run's first
+      // frames then move no faster than a full window's).
+      double sum = static_cast<double>(window - static_cast<int>(recent_.size())) * recent_.front().v[i];
+      float lo = 1.f, hi = 0.f;
+      for (const auto& r : recent_) {
+        sum += r.v[i];
+        lo = std::min(lo, r.v[i]);
+        hi = std::max(hi, r.v[i]);
+      }
+      const float lowPass = std::clamp(static_cast<float>(sum / window), 0.f, 1.f);
+      // The hysteresis: inside the band the sample is drawn only if it was clearly drawn in one
+      // of the window's frames, or above the threshold in all of them.
+      const bool drawn = lowPass > on || (lowPass > off && (hi > on || lo > drawThreshold));
+      v[i] = drawn ? std::max(lowPass, drawnFloor) : std::min(lowPass, drawThreshold);
     }
     return;
   }

@@ -31,7 +31,7 @@ const anim::Timeline& timeline() {
     sf.model = "house";
     sf.width = 160;
     sf.height = 90;
-    // A sharp emphasis moving fast and a slow temporal rate (look-back 7 frames): history
+    // A sharp emphasis moving fast and a slow temporal rate (look-back 6 frames): history
     // changes the frames, and frame 9 starts its replay after frame 0.
     sf.styleOverrides = {{"focus.d0", 0.0}, {"focus.d1", 0.12}, {"lines.temporal_rate", 0.15}};
     auto setup = frame::resolveSetup(sf, house(), {});
@@ -126,7 +126,7 @@ TEST(PullDeterminism, AFrameRenderedAloneEqualsItInASequentialRun) {
   const auto rep = run(one, {9, 9});
   EXPECT_EQ(rep.written, 1);
   EXPECT_EQ(rep.replayed, rep.lookBack);
-  EXPECT_EQ(rep.lookBack, 7);
+  EXPECT_EQ(rep.lookBack, 6);  // the window of ceil(1 / 0.15) = 7 frames, less the frame itself
   const std::string a = bytesOf(sequential() / "f_00009.png"), b = bytesOf(one / "f_00009.png");
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "frame 9 alone differs from frame 9 of the sequential run";

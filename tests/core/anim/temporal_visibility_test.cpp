@@ -1,6 +1,7 @@
 // Beyond the paper: the degree of visibility coherent in time (sf/lines/temporal_visibility.h):
-// a bounded rate, a stated lag bound, and a state that is a function of the last few frames alone
-// (what lets a render be split anywhere).
+// an oscillating v damped, a step or a ramp reaching its steady state within the stated lag
+// bound and never faster than the rate, a hysteresis at the drawing threshold, and a state that
+// is a function of the last few frames alone (what lets a render be split anywhere).
 #include "sf/lines/temporal_visibility.h"
 
 #include <gtest/gtest.h>
@@ -77,7 +78,7 @@ TEST(TemporalVisibility, PathsPastTheStaticOnesAreLeftAlone) {
   h.apply(s, 1, kVisible, v);
   v = frameOf(0.2f, 0.2f);
   h.apply(s, 1, kVisible, v);
-  EXPECT_NEAR(v[0], 0.75f, 1e-6f);
+  EXPECT_NEAR(v[0], 0.8f, 1e-6f);  // the window's mean, the first frame standing for those before it
   EXPECT_FLOAT_EQ(v[3], 0.2f);
   EXPECT_EQ(h.state.size(), 1u);
 }
@@ -98,4 +99,84 @@ TEST(TemporalVisibility, APathThinnedAwayFadesOutOverItsVisibleSamples) {
     h.apply(s, 2, visible, v);
   }
   EXPECT_FLOAT_EQ(v[0], 0.f);  // gone within the lag bound (4 frames)
+}
+
+// A frame of one path whose three samples all have v = x.
+std::vector<float> steady(float x) { return frameOf(x, x); }
+
+TEST(TemporalVisibility, AnOscillatingVIsDampedToAtMostItsSwingOverTheWindow) {
+  for (float rate : {0.25f, 0.2f, 0.1f}) {
+    const int K = lines::TemporalVisibility::windowFrames(rate);
+    lines::TemporalVisibility h;
+    h.maxStep = rate;
+    const auto s = twoPaths();
+    // v flips between 0.2 and 0.9 every frame (the binary test's aliasing, a priority width
+    // dithering): once the window is full, the filtered v moves by at most the swing / K.
+    std::vector<float> out;
+    for (int f = 0; f < 30; ++f) {
+      auto v = steady(f % 2 ? 0.9f : 0.2f);
+      h.apply(s, 2, kVisible, v);
+      out.push_back(v[0]);
+    }
+    for (int f = K; f < 30; ++f)
+      EXPECT_LE(std::fabs(out[f] - out[f - 1]), 0.7f / K + 1e-6f) << "rate " << rate << " frame " << f;
+    // The old bounded rate moved 0.7 per frame here at rate 1 and min(0.7, rate) at any rate:
+    // damping, not a slope limit.
+    EXPECT_LT(std::fabs(out[29] - out[28]), 0.7f * 0.5f) << rate;
+  }
+}
+
+TEST(TemporalVisibility, AMonotoneRampReachesItsSteadyStateWithinTheLagBound) {
+  for (float rate : {0.25f, 0.15f, 0.5f}) {
+    const int lag = lines::TemporalVisibility::lagBoundFrames(rate);
+    lines::TemporalVisibility h;
+    h.maxStep = rate;
+    const auto s = twoPaths();
+    // v ramps from 0.1 to 0.8 over 12 frames, then holds.
+    const int kRamp = 12;
+    auto raw = [kRamp](int f) { return 0.1f + 0.7f * std::min(f, kRamp) / kRamp; };
+    float prev = 0.f;
+    for (int f = 0; f <= kRamp + lag + 3; ++f) {
+      auto v = steady(raw(f));
+      h.apply(s, 2, kVisible, v);
+      if (f > 0) {
+        EXPECT_LE(std::fabs(v[0] - prev), rate + 1e-6f) << "faster than the rate at frame " << f;
+      }
+      prev = v[0];
+      // The steady state is first held at frame kRamp; the lag-th frame at it is kRamp + lag - 1.
+      if (f >= kRamp + lag - 1) {
+        EXPECT_FLOAT_EQ(v[0], 0.8f) << "rate " << rate << " frame " << f;
+      }
+    }
+  }
+}
+
+TEST(TemporalVisibility, AVHoveringAtTheDrawingThresholdIsNotSwitchedOnAndOffEachFrame) {
+  lines::TemporalVisibility h;
+  const auto s = twoPaths();
+  const float thr = h.drawThreshold;
+  // Drawn for a long while, then v dithering just either side of the threshold (thr ± the band):
+  // it stays drawn (the band keeps it above thr), faint; the unfiltered value toggles each frame.
+  for (int f = 0; f < 8; ++f) {
+    auto v = steady(0.5f);
+    h.apply(s, 2, kVisible, v);
+  }
+  int toggles = 0;
+  bool wasDrawn = true;
+  for (int f = 0; f < 40; ++f) {
+    auto v = steady(f % 2 ? thr + h.toggleBand : thr - h.toggleBand);
+    h.apply(s, 2, kVisible, v);
+    const bool drawn = v[0] > thr;
+    toggles += drawn != wasDrawn;
+    wasDrawn = drawn;
+  }
+  EXPECT_LE(toggles, 1) << "the unfiltered v would have toggled 40 times";
+  // And a value that settles below the band is let go within the lag bound.
+  for (int f = 0; f < lines::TemporalVisibility::lagBoundFrames(h.maxStep); ++f) {
+    auto v = steady(0.f);
+    h.apply(s, 2, kVisible, v);
+    if (f + 1 == lines::TemporalVisibility::lagBoundFrames(h.maxStep)) {
+      EXPECT_FLOAT_EQ(v[0], 0.f);
+    }
+  }
 }

@@ -1,14 +1,28 @@
 // Beyond the paper (issue 13): coherence in time as well as in space. Cole et al. 2006 §3.3 make
 // the degree of visibility coherent in space (the w×w window instead of the binary test); here
-// each static path's visibility also moves towards its new value by at most `maxStep` per frame
-// (lines.temporal_rate), so a line fades over frames instead of popping: per sample where the
-// frames of the window share their samples (a camera held still), else per path (its mean).
+// it is also made coherent in time, so that lines neither flicker nor pop:
+//   - a low-pass: each static sample's v is the mean of its raw v over the last K frames
+//     (K = windowFrames(rate) = ceil(1 / rate), lines.temporal_rate): an oscillation of v is
+//     damped (one of period 2 to at most 1/K of its swing), and a step becomes a fade of K
+//     frames that moves at most 1/K <= rate per frame;
+//   - a hysteresis around the drawing threshold (drawThreshold, the frame spec's minVisibility),
+//     within the same window: above threshold + toggleBand a sample is drawn, at or below
+//     threshold - toggleBand it is not, and in the band it is drawn only if it was clearly drawn
+//     (raw v above the band) in one of the window's frames or above the threshold in all of them,
+//     so a v dithering across the threshold is not switched on and off from frame to frame.
+// Frames before the oldest of the window (a run's first frames) count as that oldest frame.
+// Per sample where the frames of the window share their samples (a camera held still), else per
+// path (each path's samples scaled so that its mean is the low-pass of its means).
 //
-// The state at frame t is a function of the last windowFrames() frames' path means alone: it is
-// started afresh at the oldest frame of that window and stepped through to t. So a render split
-// anywhere (render-farm shards, chunks, a resumed run) gets the state of a sequential run once it
-// replays lookBackFrames() frames before its first. Lag bound: after a path's value settles, its
-// state reaches it within lagBoundFrames() = ceil(1 / maxStep) frames, whatever it was before.
+// The state at frame t is a function of the last windowFrames() frames' raw values alone (the
+// hysteresis is replayed from the oldest frame of the window), so a render split anywhere
+// (render-farm shards, chunks, a resumed run) gets the state of a sequential run once it replays
+// lookBackFrames() frames before its first. Lag bound: once a value has settled, the filtered
+// value equals it from the lagBoundFrames()-th frame at the new value on (that frame counted),
+// whatever came before; the hysteresis never outlasts that either (a window of equal values
+// decides the drawn state as the unfiltered value would). Note what a low-pass cannot do: a
+// monotone change of v keeps its total variation (it is only delayed), so the popping it removes
+// is the part of v's change that goes back and forth within the window.
 #pragma once
 
 #include <cstddef>
@@ -22,17 +36,20 @@
 namespace sf::lines {
 
 struct TemporalVisibility {
-  std::vector<float> state;  // per static path, after the last apply (its path mean of v)
-  float maxStep = 0.25f;
+  std::vector<float> state;  // per static path, after the last apply (the low-pass of its mean v)
+  float maxStep = 0.25f;     // lines.temporal_rate: sets the window, K = ceil(1 / maxStep) frames
+  // What line_passes draws: v > the frame spec's minVisibility (default 0.05; a test keeps the
+  // two equal). The band: half the width of the hysteresis around it.
+  float drawThreshold = 0.05f;
+  float toggleBand = 0.02f;
 
   static int lagBoundFrames(float maxStep);
-  static int windowFrames(float maxStep) { return lagBoundFrames(maxStep) + 1; }
+  static int windowFrames(float maxStep) { return lagBoundFrames(maxStep); }
   static int lookBackFrames(float maxStep) { return windowFrames(maxStep) - 1; }
 
-  // Scales each of the first `staticPaths` paths' v so that its mean is the path's new state; a
-  // path whose v fell to 0 everywhere fades out instead, at its state, over its `visible`
-  // (item-test) samples. The other paths (silhouettes, new every frame) are left as they are.
-  // Call once per frame.
+  // Filters the first `staticPaths` paths' v as above; a path whose v fell to 0 everywhere fades
+  // out instead, over its `visible` (item-test) samples. Samples the item test hides stay 0. The
+  // other paths (silhouettes, new every frame) are left as they are. Call once per frame.
   void apply(const ScreenSamples& samples, std::size_t staticPaths, std::span<const std::uint8_t> visible,
              std::span<float> v);
   void reset() {
@@ -42,7 +59,7 @@ struct TemporalVisibility {
 
  private:
   struct Recent {
-    std::vector<float> mean;             // raw path means
+    std::vector<float> mean;             // raw path means (-1: no samples)
     std::vector<std::uint32_t> layout;   // the static paths' sample offsets
     std::vector<float> v;                // raw v of the static samples
   };
