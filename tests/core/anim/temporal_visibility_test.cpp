@@ -120,9 +120,9 @@ TEST(TemporalVisibility, AnOscillatingVIsDampedToAtMostItsSwingOverTheWindow) {
     }
     for (int f = K; f < 30; ++f)
       EXPECT_LE(std::fabs(out[f] - out[f - 1]), 0.7f / K + 1e-6f) << "rate " << rate << " frame " << f;
-    // The old bounded rate moved 0.7 per frame here at rate 1 and min(0.7, rate) at any rate:
-    // damping, not a slope limit.
-    EXPECT_LT(std::fabs(out[29] - out[28]), 0.7f * 0.5f) << rate;
+    // A bounded rate (the filter before this one) swings by min(0.7, rate) here for ever: a
+    // slope limit, not damping.
+    EXPECT_LT(std::fabs(out[29] - out[28]), 0.75f * std::min(0.7f, rate)) << rate;
   }
 }
 
