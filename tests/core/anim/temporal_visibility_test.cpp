@@ -180,3 +180,22 @@ TEST(TemporalVisibility, AVHoveringAtTheDrawingThresholdIsNotSwitchedOnAndOffEac
     }
   }
 }
+
+TEST(TemporalVisibility, WithAMovingCameraEachPathsMeanIsLowPassedAndItsSamplesScaled) {
+  // The samples change from frame to frame (a moving camera): per path, each path's samples are
+  // scaled so that their mean is the window's mean of the path's means.
+  lines::TemporalVisibility h;
+  lines::ScreenSamples a = twoPaths(), b;
+  b.pathSampleStart = {0, 2, 6};  // other samples: path 0 has two, path 1 four
+  b.pixel.assign(6, glm::vec2(0.f));
+  auto v = frameOf(1.f, 0.4f);
+  h.apply(a, 2, kVisible, v);
+  std::vector<float> w{0.2f, 0.6f, 0.4f, 0.4f, 0.4f, 0.4f};  // path 0's mean 0.4
+  h.apply(b, 2, kVisible, w);
+  // The window (K = 4) so far: path 0's means 1 (standing for the frames before too) and 0.4.
+  EXPECT_NEAR(h.state[0], (3 * 1.f + 0.4f) / 4, 1e-6f);
+  EXPECT_NEAR(w[0], 0.2f * h.state[0] / 0.4f, 1e-6f);
+  EXPECT_NEAR(w[1], 1.f, 1e-6f);  // 0.6 scaled past 1: clamped
+  EXPECT_NEAR(h.state[1], 0.4f, 1e-6f);
+  EXPECT_NEAR(w[2], 0.4f, 1e-6f);
+}
