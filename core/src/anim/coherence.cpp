@@ -261,7 +261,7 @@ cv::Mat coherenceGraph(const std::vector<CoherenceRun>& runs, GraphValue value, 
       pts.emplace_back(static_cast<int>(std::lround(x)), static_cast<int>(std::lround(y)));
     }
     if (!pts.empty()) cv::polylines(g, pts, false, c, 1, cv::LINE_AA);
-    const int lx = width - right - 130;
+    const int lx = left + 8;  // top left: the pulls start calm
     cv::line(g, {lx, legendY - 3}, {lx + 14, legendY - 3}, c, 2);
     cv::putText(g, lineSettingName(runs[k].setting), {lx + 18, legendY}, font, 0.33, c, 1, cv::LINE_AA);
     legendY += 13;
