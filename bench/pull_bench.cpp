@@ -1,7 +1,8 @@
 // The stylized focus pull (issue 13, point 5): frames per second of a 24-frame pull of the city
 // and of Fallingwater at 1280x720 to MP4 (H.264 encode included), on the backend
 // backends::openBackend(Auto) picks; and the coherence of the Fallingwater pull of point 3
-// (fixed camera, 960x540, the three line settings of sf/anim/coherence.h).
+// (fixed camera, 960x540, the three line settings of sf/anim/coherence.h): popping of v, with
+// opacity, toggle rate and near/far-third density.
 #include <filesystem>
 
 #include "bench_support.h"

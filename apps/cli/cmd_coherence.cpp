@@ -1,5 +1,6 @@
 // stylefocus coherence: the temporal coherence of the lines over a pull, per frame and in total
-// (popping score, toggle rate, flicker), for the binary test, the w = 5 window and the window
+// (popping score and its share of v, abrupt pops, toggle rate and threshold crossings, flicker,
+// near/far-third density), for the binary test, the w = 5 window and the window
 // with temporal coherence (sf/anim/coherence.h). Arguments and printing only.
 #include <cstdio>
 #include <fstream>
