@@ -1,7 +1,8 @@
 // The stylized focus pull (issue 13, point 5): frames per second of a 24-frame pull of the city
 // and of Fallingwater at 1280x720 to MP4 (H.264 encode included), on the backend
 // backends::openBackend(Auto) picks; and the coherence of the Fallingwater pull of point 3
-// (fixed camera, 960x540, the three line settings of sf/anim/coherence.h).
+// (fixed camera, 960x540, the three line settings of sf/anim/coherence.h): popping of v, with
+// opacity, toggle rate and near/far-third density.
 #include <filesystem>
 
 #include "bench_support.h"
@@ -75,8 +76,17 @@ SF_BENCH("pull") {
     runs.push_back(*run);
   }
   auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
-  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
-           "target <= 0.4 (Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
-  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "", "target <= 0.5");
+  // On the popping of v, the density decisions (docs/focus.md says why); with the pull's own fade
+  // of opacity in it, the ratios are reported beside.
+  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx), "",
+           "target <= 0.4 (popping of v; Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
+  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx), "",
+           "target <= 0.5 (popping of v)");
+  r.report("pull.popping_opacity_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
+           "popping with the emphasis's fade of opacity in it (no target)");
+  r.report("pull.popping_opacity_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "",
+           "popping with the emphasis's fade of opacity in it (no target)");
   r.report("pull.toggle_rate_percent", runs[2].meanTogglePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
+  r.report("pull.near_over_far_density", runs[2].nearOverFar(), "",
+           "target >= 1.5 (w = 5 + temporal: line ink of the model's third nearest the focus over the farthest, last frame)");
 }
