@@ -31,6 +31,22 @@ std::unique_ptr<anim::Timeline> pullOf(const scene::Scene& s, int W, int H, doub
   return std::make_unique<anim::Timeline>(anim::quickPull(a, b, seconds, fps), *base, s);
 }
 
+std::unique_ptr<anim::Timeline> acrossPull(const scene::Scene& s, int W, int H, double seconds, double fps) {
+  io::SceneFile sf;
+  sf.width = W;
+  sf.height = H;
+  auto base = frame::resolveSetup(sf, s, {});
+  if (!base) return nullptr;
+  const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi, c = s.bounds.centre();
+  const int axis = hi.x - lo.x >= hi.z - lo.z ? 0 : 2;
+  focus::Focus a, b;
+  a.model = b.model = focus::FocusModel::Point3D;
+  a.point = b.point = c;
+  a.point[axis] = lo[axis] + 0.1f * (hi[axis] - lo[axis]);
+  b.point[axis] = hi[axis] - 0.1f * (hi[axis] - lo[axis]);
+  return std::make_unique<anim::Timeline>(anim::quickPull(a, b, seconds, fps), *base, s);
+}
+
 void pullFps(bench::Reporter& r, const char* key, const char* rel, const char* target) {
   auto path = bench::sharedAsset(rel);
   if (path.empty()) {
@@ -65,7 +81,10 @@ SF_BENCH("pull") {
   if (path.empty()) return r.skip("pull.popping_*", "../shared/assets/models/architecture/dpix_fallingwater.dae absent");
   auto s = scene::loadModel(path);
   if (!s) return r.skip("pull.popping_*", s.error().message);
-  auto tl = pullOf(*s, 960, 540, 2.0, 12.0, 0.15f, 0.85f);
+  // The pull of the point 1 (cli.PullOfSharedModels): 120 frames, 5 s at 24 fps, the
+  // focus through the model's centre along its widest horizontal axis, from a tenth of the way
+  // across to nine tenths.
+  auto tl = acrossPull(*s, 960, 540, 5.0, 24.0);
   if (!tl) return r.skip("pull.popping_*", "no setup");
   std::vector<anim::CoherenceRun> runs;
   for (auto setting : {anim::LineSetting::Binary, anim::LineSetting::Window, anim::LineSetting::Temporal}) {
@@ -79,7 +98,7 @@ SF_BENCH("pull") {
   // On the popping of v, the density decisions (docs/focus.md says why); with the pull's own fade
   // of opacity in it, the ratios are reported beside.
   r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx), "",
-           "target <= 0.4 (popping of v; Fallingwater, fixed camera, 24 frames at 960x540; docs/focus.md)");
+           "target <= 0.4 (popping of v; Fallingwater, fixed camera, the 120-frame pull across it at 960x540; docs/focus.md)");
   r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx), "",
            "target <= 0.5 (popping of v)");
   r.report("pull.popping_opacity_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
