@@ -18,12 +18,17 @@
 //   "delete_key"     {"index": i}
 //   "set_easing"     {"index": i, "easing": "smooth"}
 //   "set_mode"       {"mode": "image"}
-//   "open_image"     {"path": ...}                         Image mode's input (absolute path)
+//   "open_image"     {"path": ...}                         Image mode's input (absolute path);
+//                                                         switches to Image mode
 //   "add_importance" {"source": "radial:0.5,0.5,0.9,0.5"}  "remove_importance" {"index": i}
+//   "set_importance_options" {"combine": "min", "refine": "cbf", "centre_prior": 0.3}  (any of them)
 //   "add_stroke"     {"points": [[x,y],...], "radius_px": r, "style": i}   "remove_stroke" {"index": i}
 //   "add_style"      {"name": "quantize", "at": i}         "remove_style" {"index": i}
 //   "move_style"     {"from": i, "to": j}                  "set_level" {"index": i, "value": E}
-//   "set_levels"     {"levels": [...]}
+//   "set_levels"     {"levels": [...]}                     ([] = evenly spaced)
+// Styles and what refers to them: a stroke keeps its style through add/move/remove_style (a
+// removed style's strokes go with it); explicit levels stay by position (E_0 > E_1 > ...), a new
+// style's level is put midway between its neighbours', a removed style's level is dropped.
 // Opening a scene or model replaces the whole document (History::reset), not an Action.
 #pragma once
 

@@ -17,14 +17,17 @@ enum class ControlKind { Slider, LogSlider, IntSlider, Checkbox, Colour, Combo, 
 
 struct Control {
   std::string key;      // "focus.d1"
-  std::string label;    // "d1" (the key's last part, readable: "at_lo" -> "at lo")
+  std::string label;    // "d1" (the key's last part, readable: "sample_spacing_px" ->
+                        // "sample spacing px"; a transfer function's four parts keep its name:
+                        // "line_width.at_lo" -> "line width at lo")
   std::string group;    // the table's group ("Focus")
   ControlKind kind = ControlKind::Slider;
   double lo = 0, hi = 1;          // the slider's range: the soft range
   double hardLo = 0, hardHi = 1;  // typed values are clamped to the hard range
   std::string unit;
   std::string format;   // printf format for the value with its unit ("%.2f px")
-  std::string tooltip;  // the help, then the hard range and what a change redoes
+  std::string tooltip;  // the help, then the hard range and (for the live renderer's style
+                        // parameters) what a change redoes
   nlohmann::json defaultValue;
   std::vector<std::string> choices;  // Combo
   Invalidates invalidates = Invalidates::Emphasis;
