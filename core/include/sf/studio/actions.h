@@ -28,7 +28,8 @@
 //   "set_levels"     {"levels": [...]}                     ([] = evenly spaced)
 // Styles and what refers to them: a stroke keeps its style through add/move/remove_style (a
 // removed style's strokes go with it); explicit levels stay by position (E_0 > E_1 > ...), a new
-// style's level is put midway between its neighbours', a removed style's level is dropped.
+// style's level is put midway between its neighbours' (when there is no room between them, the
+// levels go back to evenly spaced), a removed style's level is dropped.
 // Opening a scene or model replaces the whole document (History::reset), not an Action.
 #pragma once
 

@@ -44,9 +44,15 @@ class History {
   static Result<History> fromJson(const nlohmann::json& j, const std::string& where);
 
  private:  // (the implementation's to choose)
+  // The document after `steps` steps (the playhead aside): the nearest checkpoint, then replay.
+  Document docAt(std::size_t steps) const;
+  void dropRedo();
+
   Document initial_, current_;
   std::vector<Action> actions_;
   std::vector<std::string> mergeKeys_;
+  // checkpoints_[k]: the document after k * kCheckpointEvery steps, for every such k <= size().
+  std::vector<Document> checkpoints_;
   std::size_t cursor_ = 0;
   long savedAt_ = 0;  // cursor at the last save (-1: none)
 };

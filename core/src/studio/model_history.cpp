@@ -1,0 +1,136 @@
+// Undo and redo (issue 14; beyond the papers): the initial document, the actions since and a
+// cursor. A checkpoint is kept every kCheckpointEvery steps, so any state is at most that many
+// replays away (a 500-step history undoes in microseconds, not 500 replays). The playhead
+// (set_time) is no step: it keeps its place through undo and redo.
+#include "sf/studio/history.h"
+
+#include "sf/base/check.h"
+
+namespace sf::studio {
+using nlohmann::json;
+
+namespace {
+constexpr std::size_t kCheckpointEvery = 16;
+constexpr const char* kFormat = "stylefocus-studio-history";
+}  // namespace
+
+History::History(Document initial) : initial_(initial), current_(initial), checkpoints_{std::move(initial)} {}
+
+Document History::docAt(std::size_t steps) const {
+  SF_CHECK(steps <= actions_.size());
+  const std::size_t k = steps / kCheckpointEvery;
+  SF_CHECK(k < checkpoints_.size());
+  Document d = checkpoints_[k];
+  for (std::size_t i = k * kCheckpointEvery; i < steps; ++i) {
+    auto next = applyAction(d, actions_[i]);
+    SF_CHECK(next.ok());  // every recorded step applied once, and actions are pure
+    d = std::move(*next);
+  }
+  d.time = current_.time;
+  return d;
+}
+
+void History::dropRedo() {
+  actions_.resize(cursor_);
+  mergeKeys_.resize(cursor_);
+  checkpoints_.resize(cursor_ / kCheckpointEvery + 1);
+  if (savedAt_ > static_cast<long>(cursor_)) savedAt_ = -1;  // the saved state is gone
+}
+
+Status History::apply(const Action& a, const std::string& mergeKey) {
+  if (a.type == "set_time") {
+    SF_ASSIGN(current_, applyAction(current_, a));
+    return okStatus();
+  }
+  const bool merge = !mergeKey.empty() && cursor_ > 0 && mergeKeys_[cursor_ - 1] == mergeKey;
+  // A merged step replaces the last: applied to the state before it, as a replay would.
+  Document base = merge ? docAt(cursor_ - 1) : current_;
+  SF_ASSIGN(Document next, applyAction(base, a));
+  dropRedo();
+  if (merge) {
+    actions_[cursor_ - 1] = a;
+    if (savedAt_ == static_cast<long>(cursor_)) savedAt_ = -1;
+    if (cursor_ % kCheckpointEvery == 0) checkpoints_.back() = next;
+  } else {
+    actions_.push_back(a);
+    mergeKeys_.push_back(mergeKey);
+    ++cursor_;
+    if (cursor_ % kCheckpointEvery == 0) checkpoints_.push_back(next);
+  }
+  current_ = std::move(next);
+  return okStatus();
+}
+
+bool History::undo() {
+  if (!canUndo()) return false;
+  current_ = docAt(--cursor_);
+  return true;
+}
+
+bool History::redo() {
+  if (!canRedo()) return false;
+  auto next = applyAction(current_, actions_[cursor_]);
+  SF_CHECK(next.ok());
+  current_ = std::move(*next);
+  ++cursor_;
+  return true;
+}
+
+void History::reset(Document initial) { *this = History(std::move(initial)); }
+
+void History::markSaved() { savedAt_ = static_cast<long>(cursor_); }
+bool History::dirty() const { return savedAt_ != static_cast<long>(cursor_); }
+
+json History::toJson() const {
+  json steps = json::array();
+  for (std::size_t i = 0; i < actions_.size(); ++i)
+    steps.push_back({{"action", actionToJson(actions_[i])}, {"merge_key", mergeKeys_[i]}});
+  return {{"format", kFormat},
+          {"version", 1},
+          {"initial", documentToJson(initial_)},
+          {"steps", steps},
+          {"cursor", cursor_},
+          {"saved_at", savedAt_},
+          {"time", current_.time}};
+}
+
+Result<History> History::fromJson(const json& j, const std::string& where) {
+  if (!j.is_object() || j.value("format", json()) != kFormat)
+    return Error::at(where, std::string("not a studio history (\"format\": \"") + kFormat + "\" is missing)");
+  if (j.value("version", json()) != 1) return Error::at(where, "\"version\" must be 1");
+  for (const char* k : {"initial", "steps", "cursor", "saved_at", "time"})
+    if (!j.contains(k)) return Error::at(where, std::string("missing \"") + k + "\"");
+  SF_ASSIGN(Document initial, documentFromJson(j["initial"], where + ": initial"));
+  History h(std::move(initial));
+  const json& steps = j["steps"];
+  if (!steps.is_array()) return Error::at(where, "\"steps\" must be a list");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string at = where + ": steps[" + std::to_string(i) + "]";
+    const json& s = steps[i];
+    if (!s.is_object() || !s.contains("action") || !s.value("merge_key", json()).is_string())
+      return Error::at(at, "a step is {\"action\": {...}, \"merge_key\": \"...\"}");
+    SF_ASSIGN(Action a, actionFromJson(s["action"], at));
+    auto next = applyAction(h.current_, a);
+    if (!next.ok()) return Error::at(at, next.error().message);
+    h.current_ = std::move(*next);
+    h.actions_.push_back(std::move(a));
+    h.mergeKeys_.push_back(s["merge_key"].get<std::string>());
+    if (h.actions_.size() % kCheckpointEvery == 0) h.checkpoints_.push_back(h.current_);
+  }
+  const json& c = j["cursor"];
+  if (!c.is_number_unsigned() && !(c.is_number_integer() && c >= 0)) return Error::at(where, "\"cursor\" must be a whole number");
+  if (!(c <= h.actions_.size())) return Error::at(where, "\"cursor\" is past the last step");
+  const json& saved = j["saved_at"];
+  if (!saved.is_number_integer() || !(saved >= -1) || !(saved <= h.actions_.size()))
+    return Error::at(where, "\"saved_at\" must be -1 or a step number");
+  const json& t = j["time"];
+  if (!t.is_number() || !(t.get<double>() >= 0 && t.get<double>() <= 1e9))
+    return Error::at(where, "\"time\" must be a number of seconds");
+  h.cursor_ = c.get<std::size_t>();
+  h.savedAt_ = saved.get<long>();
+  h.current_.time = t.get<double>();
+  h.current_ = h.docAt(h.cursor_);
+  return h;
+}
+
+}  // namespace sf::studio

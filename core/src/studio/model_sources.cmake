@@ -1,0 +1,12 @@
+# The studio's document and its edits (issue 14): actions, undo, autosave, controls, scripts.
+list(APPEND SF_CORE_SOURCES
+  studio/model_checks.cpp
+  studio/model_document.cpp
+  studio/model_actions.cpp
+  studio/model_actions_scene.cpp
+  studio/model_actions_keys.cpp
+  studio/model_actions_image.cpp
+  studio/model_history.cpp
+  studio/model_autosave.cpp
+  studio/model_controls.cpp
+  studio/model_script.cpp)
