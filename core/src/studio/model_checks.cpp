@@ -139,7 +139,8 @@ Result<json> checkedComposeValue(const std::string& key, const json& value) {
   json out;
   if (Status st = sf::detail::checkAndConvert(*it, value, out); !st.ok()) return Error{key + ": " + st.error().message};
   // Routed through the tables as `--set` is, so that the two can never disagree.
-  if (Status st = compose::setStyleParam(probe, key, out.dump()); !st.ok()) return Error{key + ": " + st.error().message};
+  const std::string text = out.is_string() ? out.get<std::string>() : out.dump();
+  if (Status st = compose::setStyleParam(probe, key, text); !st.ok()) return Error{key + ": " + st.error().message};
   return canonical(it->type, out);
 }
 

@@ -1,0 +1,116 @@
+// Scripts: JSON lines with comments, every step's fields checked with errors naming the file and
+// line, and a recording read back as the steps that made it.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "sf/base/atomic_file.h"
+#include "sf/studio/script.h"
+#include "test_support.h"
+
+using namespace sf;
+using namespace sf::studio;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kScript =
+    "# a session\n"
+    "{\"step\": \"open\", \"path\": \"scene.json\"}\n"
+    "\n"
+    "   {\"step\": \"click\", \"x\": 640, \"y\": 360, \"shift\": true}\r\n"
+    "{\"step\": \"drag_param\", \"key\": \"focus.d1\", \"to\": 0.6, \"frames\": 10}\n"
+    "{\"step\": \"action\", \"action\": {\"type\": \"add_key\", \"args\": {\"time\": 2}}}\n"
+    "{\"step\": \"orbit\", \"dx\": 40, \"dy\": 0}\n"
+    "{\"step\": \"pan\", \"dx\": -3, \"dy\": 5.5}\n"
+    "{\"step\": \"zoom\", \"amount\": 1.2}\n"
+    "{\"step\": \"frame_all\"}\n"
+    "{\"step\": \"undo\"}\n"
+    "{\"step\": \"redo\"}\n"
+    "{\"step\": \"save\", \"path\": \"out.json\"}\n"
+    "{\"step\": \"export\", \"path\": \"out.png\"}\n"
+    "{\"step\": \"wait_frames\", \"count\": 5}\n"
+    "{\"step\": \"wait_idle\"}\n"
+    "{\"step\": \"screenshot\", \"path\": \"step1.png\"}\n"
+    "{\"step\": \"quit\"}";
+
+std::string errorOf(const std::string& text) {
+  auto r = parseScript(text, "demo.script");
+  EXPECT_FALSE(r.ok()) << text;
+  return r.ok() ? std::string() : r.error().message;
+}
+
+}  // namespace
+
+TEST(StudioScript, ParsesEveryStepWithItsLine) {
+  auto steps = parseScript(kScript, "demo.script");
+  ASSERT_TRUE(steps.ok()) << steps.error().message;
+  ASSERT_EQ(steps->size(), 16u);
+  EXPECT_EQ(steps->size(), scriptStepNames().size());  // every step kind appears once
+  EXPECT_EQ((*steps)[0].step, "open");
+  EXPECT_EQ((*steps)[0].line, 2);
+  EXPECT_EQ((*steps)[0].args, json({{"path", "scene.json"}}));
+  EXPECT_EQ((*steps)[1].step, "click");
+  EXPECT_EQ((*steps)[1].line, 4);
+  EXPECT_EQ((*steps)[1].args.at("shift"), true);
+  EXPECT_EQ((*steps)[3].args.at("action").at("type"), "add_key");
+  EXPECT_EQ(steps->back().line, 18);
+}
+
+TEST(StudioScript, ErrorsNameFileLineStepAndField) {
+  EXPECT_EQ(errorOf("# x\n{\"step\": \"drag_param\", \"key\": \"focus.d1\"}"), "demo.script:2: drag_param: missing \"to\"");
+  EXPECT_EQ(errorOf("{\"step\": \"click\", \"x\": \"left\", \"y\": 3}"),
+            "demo.script:1: click: x: expected a finite number, got \"left\"");
+  EXPECT_NE(errorOf("{\"step\": \"clik\", \"x\": 1, \"y\": 3}").find("demo.script:1: unknown step \"clik\" (did you mean \"click\"?)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"zoom\", \"amont\": 2}").find("demo.script:1: zoom: unknown field \"amont\" (did you mean \"amount\"?)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"zoom\", \"amount\": 0}").find("zoom: amount: expected a number above 0"), std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"wait_frames\", \"count\": 2.5}").find("wait_frames: count:"), std::string::npos);
+  EXPECT_NE(errorOf("\n\n{\"step\": \"undo\"\n").find("demo.script:3: invalid JSON"), std::string::npos);
+  EXPECT_NE(errorOf("[1, 2]").find("demo.script:1: a step is a JSON object"), std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"action\", \"action\": {\"type\": \"undo_all\"}}").find("demo.script:1: action: action: unknown action"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"open\", \"path\": \"\"}").find("open: path: expected a non-empty string"), std::string::npos);
+}
+
+TEST(StudioScript, ARecordingReadsBackAsItsSteps) {
+  auto steps = parseScript(kScript, "demo.script");
+  ASSERT_TRUE(steps.ok());
+  const fs::path file = sf::test::freshDir("studio_script_record") / "rec" / "session.script";
+  auto rec = ScriptRecorder::open(file);
+  ASSERT_TRUE(rec.ok()) << rec.error().message;
+  for (const auto& s : *steps) {
+    ASSERT_TRUE(rec->record(s).ok());
+    // Flushed per line: the file already holds every step so far.
+    auto sofar = loadScript(file);
+    ASSERT_TRUE(sofar.ok()) << sofar.error().message;
+    ASSERT_EQ(sofar->back().step, s.step);
+  }
+  auto back = loadScript(file);
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_EQ(back->size(), steps->size());
+  for (std::size_t i = 0; i < steps->size(); ++i) {
+    EXPECT_EQ((*back)[i].step, (*steps)[i].step);
+    EXPECT_EQ((*back)[i].args, (*steps)[i].args);
+    EXPECT_EQ((*back)[i].line, static_cast<int>(i) + 1);
+  }
+  // One line each, the step first.
+  EXPECT_EQ(scriptLine((*steps)[0]), "{\"step\": \"open\", \"path\": \"scene.json\"}");
+  // Opening again starts a new recording.
+  ASSERT_TRUE(ScriptRecorder::open(file).ok());
+  auto empty = loadScript(file);
+  ASSERT_TRUE(empty.ok());
+  EXPECT_TRUE(empty->empty());
+}
+
+TEST(StudioScript, AMissingOrUnwritableFileIsNamed) {
+  auto r = loadScript("/nonexistent/dir/x.script");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("/nonexistent/dir/x.script"), std::string::npos);
+  const fs::path dir = sf::test::freshDir("studio_script_unwritable");
+  auto rec = ScriptRecorder::open(dir);  // a folder, not a file
+  ASSERT_FALSE(rec.ok());
+  EXPECT_NE(rec.error().message.find(dir.string()), std::string::npos);
+}
