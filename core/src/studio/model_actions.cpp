@@ -6,7 +6,6 @@
 
 #include "model_action_handlers.h"
 #include "sf/base/params.h"
-#include "sf/base/strings.h"
 
 namespace sf::studio {
 using nlohmann::json;
@@ -25,8 +24,7 @@ const std::vector<detail::ActionHandler>& allHandlers() {
 }
 
 Error unknownType(const std::string& type) {
-  const auto near = nearestWord(type, actionTypes());
-  return Error{"unknown action \"" + type + "\"" + (near ? " (did you mean \"" + *near + "\"?)" : "")};
+  return Error{"unknown action \"" + type + "\"" + detail::didYouMean(type, actionTypes())};
 }
 
 }  // namespace

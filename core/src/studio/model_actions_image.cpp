@@ -38,12 +38,16 @@ Status addImportance(Document& d, const Args& a) {
   return okStatus();
 }
 
-Status removeImportance(Document& d, const Args& a) {
+// {"index": i}: the i-th entry of `list` goes.
+template <class T>
+Status removeIndexed(std::vector<T>& list, const Args& a) {
   SF_TRY(a.only({"index"}));
-  SF_ASSIGN(std::size_t i, a.index("index", d.image.importance.size()));
-  eraseAt(d.image.importance, i);
+  SF_ASSIGN(std::size_t i, a.index("index", list.size()));
+  eraseAt(list, i);
   return okStatus();
 }
+
+Status removeImportance(Document& d, const Args& a) { return removeIndexed(d.image.importance, a); }
 
 Status setImportanceOptions(Document& d, const Args& a) {
   SF_TRY(a.only({"combine", "refine", "centre_prior"}));
@@ -77,12 +81,7 @@ Status addStroke(Document& d, const Args& a) {
   return okStatus();
 }
 
-Status removeStroke(Document& d, const Args& a) {
-  SF_TRY(a.only({"index"}));
-  SF_ASSIGN(std::size_t i, a.index("index", d.image.strokes.size()));
-  eraseAt(d.image.strokes, i);
-  return okStatus();
-}
+Status removeStroke(Document& d, const Args& a) { return removeIndexed(d.image.strokes, a); }
 
 Status addStyle(Document& d, const Args& a) {
   SF_TRY(a.only({"name", "at"}));

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "model_action_handlers.h"
-#include "sf/base/strings.h"
 
 namespace sf::studio::detail {
 using nlohmann::json;
@@ -98,8 +97,7 @@ Status setEasing(Document& d, const Args& a) {
     std::vector<std::string> names;
     for (auto x : {io::Easing::Linear, io::Easing::Smooth, io::Easing::EaseIn, io::Easing::EaseOut})
       names.emplace_back(io::easingName(x));
-    const auto near = nearestWord(name, names);
-    return a.error("easing", "unknown easing \"" + name + "\"" + (near ? " (did you mean \"" + *near + "\"?)" : "") +
+    return a.error("easing", "unknown easing \"" + name + "\"" + didYouMean(name, names) +
                                  "; linear, smooth, ease-in or ease-out");
   }
   keys[i].easing = *e;

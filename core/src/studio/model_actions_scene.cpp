@@ -3,7 +3,6 @@
 // style, the focus, the camera, the playhead and the mode.
 #include "model_action_handlers.h"
 
-#include "sf/base/strings.h"
 
 namespace sf::studio::detail {
 using nlohmann::json;
@@ -63,8 +62,7 @@ Status setMode(Document& d, const Args& a) {
   SF_TRY(a.only({"mode"}));
   SF_ASSIGN(std::string mode, a.text("mode"));
   if (mode != "scene" && mode != "image") {
-    const auto near = nearestWord(mode, {"scene", "image"});
-    return a.error("mode", "\"" + mode + "\" is not scene or image" + (near ? " (did you mean \"" + *near + "\"?)" : ""));
+    return a.error("mode", "\"" + mode + "\" is not scene or image" + didYouMean(mode, {"scene", "image"}));
   }
   d.mode = mode == "image" ? Mode::Image : Mode::Scene;
   return okStatus();

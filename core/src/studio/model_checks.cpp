@@ -61,15 +61,18 @@ const ParamInfo* composeParam(const std::string& key) {
 
 }  // namespace
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& names) {
+  const auto near = nearestWord(word, names);
+  return near ? " (did you mean " + quoted(*near) + "?)" : "";
+}
+
 Status Args::only(const std::vector<std::string>& allowed) const {
   if (!j_.is_object()) return Error{what_ + ": the arguments must be an object, got " + sf::detail::shortDump(j_)};
   for (auto it = j_.begin(); it != j_.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       std::string all;
       for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-      const auto near = nearestWord(it.key(), allowed);
-      return Error{what_ + ": unknown field " + quoted(it.key()) +
-                   (near ? " (did you mean " + quoted(*near) + "?)" : "") +
+      return Error{what_ + ": unknown field " + quoted(it.key()) + didYouMean(it.key(), allowed) +
                    (all.empty() ? "; it takes none" : "; it takes " + all)};
     }
   return okStatus();
@@ -166,10 +169,9 @@ Status checkSceneStyle(const std::string& name) {
   if (name.find('/') != std::string::npos || name.find(".json") != std::string::npos) return okStatus();
   const auto names = style::builtinStyleNames();
   if (std::find(names.begin(), names.end(), name) != names.end()) return okStatus();
-  const auto near = nearestWord(name, names);
   std::string all;
   for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-  return Error{"unknown style " + quoted(name) + (near ? " (did you mean " + quoted(*near) + "?)" : "") +
+  return Error{"unknown style " + quoted(name) + didYouMean(name, names) +
                "; built-in styles: " + all + "; or a .json file"};
 }
 

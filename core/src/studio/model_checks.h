@@ -16,6 +16,9 @@
 
 namespace sf::studio::detail {
 
+// " (did you mean \"x\"?)" for the name nearest `word`, or "" when none is near.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& names);
+
 // An action's (or a document part's) arguments: errors read "<what>: <field>: <problem>".
 class Args {
  public:

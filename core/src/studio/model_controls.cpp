@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "sf/base/params_doc.h"
 #include "sf/base/strings.h"
 #include "sf/style/style.h"
 
@@ -30,11 +30,7 @@ std::string labelOf(const std::string& key) {
   return readable(last);
 }
 
-std::string number(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+std::string number(double v) { return shortestFloat(static_cast<float>(v)); }
 
 // Decimals enough for a hundredth of the slider's span.
 int decimalsFor(double lo, double hi) {

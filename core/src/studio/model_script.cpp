@@ -84,8 +84,7 @@ Status checkStep(const ScriptStep& s) {
   const auto& specs = stepSpecs();
   const auto spec = std::find_if(specs.begin(), specs.end(), [&](const StepSpec& x) { return s.step == x.step; });
   if (spec == specs.end()) {
-    const auto near = nearestWord(s.step, scriptStepNames());
-    return Error{"unknown step \"" + s.step + "\"" + (near ? " (did you mean \"" + *near + "\"?)" : "")};
+    return Error{"unknown step \"" + s.step + "\"" + detail::didYouMean(s.step, scriptStepNames())};
   }
   const detail::Args a(s.step, s.args);
   std::vector<std::string> names;
