@@ -63,7 +63,8 @@ Result<Document> applyAction(const Document& d, const Action& a) {
   const auto h = std::find_if(all.begin(), all.end(), [&](const detail::ActionHandler& x) { return a.type == x.type; });
   if (h == all.end()) return unknownType(a.type);
   Document out = d;
-  SF_TRY(h->apply(out, detail::Args(a.type, a.args)));
+  static const json none = json::object();
+  SF_TRY(h->apply(out, detail::Args(a.type, a.args.is_null() ? none : a.args)));  // null: no arguments
   return out;
 }
 

@@ -33,7 +33,11 @@ Status openImage(Document& d, const Args& a) {
 Status addImportance(Document& d, const Args& a) {
   SF_TRY(a.only({"source"}));
   SF_ASSIGN(std::string source, a.text("source"));
-  if (auto spec = importance::parseImportanceSpec(source); !spec.ok()) return a.error("source", spec.error().message);
+  if (auto spec = importance::parseImportanceSpec(source); !spec.ok()) {
+    const std::string& m = spec.error().message;  // "--importance TEXT: ...": the flag is not ours
+    const std::string flag = "--importance ";
+    return a.error("source", m.rfind(flag, 0) == 0 ? m.substr(flag.size()) : m);
+  }
   d.image.importance.push_back(source);
   return okStatus();
 }

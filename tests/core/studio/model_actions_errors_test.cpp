@@ -47,6 +47,8 @@ TEST(StudioActionErrors, UnknownTypeAndFieldSuggestTheNearest) {
   expectHas(refusal(d, act("set_parm", {{"key", "focus.d1"}, {"value", 0.2}})), "did you mean \"set_param\"");
   const std::string m = refusal(d, act("set_param", {{"key", "focus.d1"}, {"vlaue", 0.2}}));
   expectHas(m, "set_param: unknown field \"vlaue\" (did you mean \"value\"?)");
+  // Null arguments are no arguments.
+  EXPECT_EQ(refusal(d, Action{"add_key", nullptr}), "add_key: missing \"time\"");
   auto parsed = actionFromJson(json{{"type", "add_kye"}, {"args", json::object()}}, "script.txt:3");
   ASSERT_FALSE(parsed.ok());
   expectHas(parsed.error().message, "script.txt:3: unknown action \"add_kye\" (did you mean \"add_key\"?)");

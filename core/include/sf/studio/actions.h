@@ -52,7 +52,8 @@ struct Action {
 nlohmann::json actionToJson(const Action& a);  // {"type": ..., "args": {...}}
 Result<Action> actionFromJson(const nlohmann::json& j, const std::string& where);
 
-// The document after `a`; `d` is unchanged. Errors: "set_param: focus.d1: 7 is outside 0 … 1".
+// The document after `a`; `d` is unchanged. Errors name the action and the field:
+// "set_param: focus.d1: value 7 is out of range [0, 2]", "move_key: index: 3 is outside 0 … 1".
 Result<Document> applyAction(const Document& d, const Action& a);
 
 // The action types, for docs and "did you mean".
