@@ -32,11 +32,14 @@ std::string labelOf(const std::string& key) {
 
 std::string number(double v) { return shortestFloat(static_cast<float>(v)); }
 
-// Decimals enough for a hundredth of the slider's span.
-int decimalsFor(double lo, double hi) {
+// Decimals enough for a hundredth of the slider's span; on a log slider, also two significant
+// digits at its low end (0.05 … 1 shows 0.050, not 0.05 and 0.1 alike).
+int decimalsFor(double lo, double hi, bool log) {
   const double span = std::fabs(hi - lo);
   if (!(span > 0)) return 2;
-  return std::clamp(static_cast<int>(std::ceil(-std::log10(span / 100.0))), 0, 4);
+  int d = static_cast<int>(std::ceil(-std::log10(span / 100.0)));
+  if (log && lo > 0) d = std::max(d, static_cast<int>(std::ceil(-std::log10(lo))) + 1);
+  return std::clamp(d, 0, 4);
 }
 
 std::string escapedUnit(const std::string& unit) {
@@ -85,7 +88,7 @@ Control controlFor(const ParamInfo& p) {
     case ParamType::Float:
       // A log slider needs a range above 0; a table that gave none gets a linear one.
       c.kind = p.scale == ParamScale::Log && c.lo > 0 && c.hi > c.lo ? ControlKind::LogSlider : ControlKind::Slider;
-      c.format = "%." + std::to_string(decimalsFor(c.lo, c.hi)) + "f" + escapedUnit(p.unit);
+      c.format = "%." + std::to_string(decimalsFor(c.lo, c.hi, c.kind == ControlKind::LogSlider)) + "f" + escapedUnit(p.unit);
       break;
     case ParamType::Int:
       c.kind = ControlKind::IntSlider;

@@ -25,10 +25,12 @@ Result<Document> defaultDocument() {
 
 namespace {
 
-// A path as the saved scene should hold it: relative to `dir` when both share a root.
+// A relative path (to `oldDir`) made relative to `newDir` when both share a root; an absolute
+// path stays as it is.
 std::string rebased(const fs::path& p, const fs::path& oldDir, const fs::path& newDir) {
+  if (p.is_absolute()) return p.string();
   std::error_code ec;
-  const fs::path abs = fs::absolute(p.is_absolute() ? p : oldDir / p, ec).lexically_normal();
+  const fs::path abs = fs::absolute(oldDir / p, ec).lexically_normal();
   if (ec) return p.string();
   const fs::path dir = fs::absolute(newDir, ec).lexically_normal();
   if (ec || abs.root_path() != dir.root_path()) return abs.string();

@@ -122,7 +122,7 @@ TEST(StudioControls, LabelsTooltipsAndGroups) {
   const Control width = controlFor(t.find("line_width.at_lo")->info);
   EXPECT_EQ(width.label, "line width at lo");
   EXPECT_EQ(width.kind, ControlKind::LogSlider);
-  EXPECT_NE(width.format.find(" px"), std::string::npos);
+  EXPECT_EQ(width.format, "%.2f px");  // 0.25 … 4 on a log scale: two decimals at the low end
   const Control spacing = controlFor(t.find("lines.sample_spacing_px")->info);
   EXPECT_EQ(spacing.label, "sample spacing px");
   EXPECT_NE(spacing.tooltip.find("changing it redoes line selection"), std::string::npos);

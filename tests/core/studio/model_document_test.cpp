@@ -133,4 +133,6 @@ TEST(StudioDocument, SceneForFileRebasesModelAndStyleFile) {
   EXPECT_EQ(r.modelPath().lexically_normal(), fs::path("/data/models/house.obj"));
   s.style = "blueprint";  // a built-in name stays
   EXPECT_EQ(sceneForFile(s, "/x/y.json").style, "blueprint");
+  s.model = "/models/tree.obj";  // an absolute path stays
+  EXPECT_EQ(sceneForFile(s, "/x/y.json").model, "/models/tree.obj");
 }

@@ -59,9 +59,9 @@ struct Document {
 // The document a fresh studio starts with: Scene mode, the embedded default scene.
 Result<Document> defaultDocument();
 
-// The scene as saved to `file` (what the studio's "save" hands io::saveSceneFile): the model
-// path, and a style given as a relative file, rewritten relative to file's folder; baseDir that
-// folder. Path arithmetic only, no file is read.
+// The scene as saved to `file` (what the studio's "save" hands io::saveSceneFile): a relative
+// model path, and a style given as a relative file, rewritten relative to file's folder
+// (absolute ones stay); baseDir that folder. Path arithmetic only, no file is read.
 io::SceneFile sceneForFile(const io::SceneFile& s, const std::filesystem::path& file);
 
 nlohmann::json documentToJson(const Document& d);
