@@ -44,9 +44,12 @@ Status History::apply(const Action& a, const std::string& mergeKey) {
   }
   const bool merge = !mergeKey.empty() && cursor_ > 0 && mergeKeys_[cursor_ - 1] == mergeKey;
   // A merged step replaces the last: applied to the state before it, as a replay would.
-  Document base = merge ? docAt(cursor_ - 1) : current_;
+  Document base = merge ? (mergeBase_ ? *mergeBase_ : docAt(cursor_ - 1)) : current_;
+  base.time = current_.time;
   SF_ASSIGN(Document next, applyAction(base, a));
   dropRedo();
+  if (mergeKey.empty()) mergeBase_.reset();
+  else mergeBase_ = std::move(base);
   if (merge) {
     actions_[cursor_ - 1] = a;
     if (savedAt_ == static_cast<long>(cursor_)) savedAt_ = -1;
@@ -63,12 +66,14 @@ Status History::apply(const Action& a, const std::string& mergeKey) {
 
 bool History::undo() {
   if (!canUndo()) return false;
+  mergeBase_.reset();
   current_ = docAt(--cursor_);
   return true;
 }
 
 bool History::redo() {
   if (!canRedo()) return false;
+  mergeBase_.reset();
   auto next = applyAction(current_, actions_[cursor_]);
   SF_CHECK(next.ok());
   current_ = std::move(*next);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ class History {
   std::vector<std::string> mergeKeys_;
   // checkpoints_[k]: the document after k * kCheckpointEvery steps, for every such k <= size().
   std::vector<Document> checkpoints_;
+  // The document before the last step while a gesture (a merge key) goes on: a drag's events
+  // replace that step without a replay each.
+  std::optional<Document> mergeBase_;
   std::size_t cursor_ = 0;
   long savedAt_ = 0;  // cursor at the last save (-1: none)
 };
