@@ -28,8 +28,6 @@ Status Autosave::save(const History& h) {
   if (text == lastText_) return okStatus();  // unchanged: not written again
   SF_TRY(writeFileAtomic(sessionFile(), text));
   lastText_ = std::move(text);
-  lastCursor_ = h.cursor();
-  lastSize_ = h.size();
   return okStatus();
 }
 

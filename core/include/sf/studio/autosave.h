@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "sf/base/result.h"
 #include "sf/studio/history.h"
@@ -33,8 +34,7 @@ class Autosave {
 
  private:
   std::filesystem::path dir_;
-  std::size_t lastCursor_ = static_cast<std::size_t>(-1), lastSize_ = 0;
-  std::string lastText_;
+  std::string lastText_;  // what the file holds, as this object last wrote or read it
 };
 
 }  // namespace sf::studio
