@@ -14,7 +14,6 @@
 #include "sf/importance/importance_spec.h"
 #include "sf/importance/map_io.h"
 #include "sf/importance/refine.h"
-#include "sf/io/view_text.h"
 #include "sf/style/style.h"
 
 namespace sf::studio::detail {
@@ -153,16 +152,6 @@ Result<io::SceneFile> parseSceneFields(const json& fields, const std::string& wh
   auto s = io::parseSceneFile(j.dump(), what, {});
   if (!s.ok()) return relocated(s.error(), what);
   return s;
-}
-
-json focusJson(const io::SceneFile& s) {
-  const json j = json::parse(io::sceneFileToJson(s));
-  return j.value("focus", json());
-}
-
-json cameraJson(const io::SceneFile& s) {
-  const json j = json::parse(io::sceneFileToJson(s));
-  return j.value("camera", json());
 }
 
 Status checkSceneStyle(const std::string& name) {

@@ -50,9 +50,6 @@ Result<nlohmann::json> checkedComposeValue(const std::string& key, const nlohman
 // `fields` ({"focus": ...} or {"camera": ...}) read by io::parseSceneFile, as a scene file
 // holding them would be; errors start "<what>: ".
 Result<io::SceneFile> parseSceneFields(const nlohmann::json& fields, const std::string& what);
-// The scene file's JSON form of a focus or a camera (what set_focus / set_camera take).
-nlohmann::json focusJson(const io::SceneFile& s);
-nlohmann::json cameraJson(const io::SceneFile& s);
 
 // A built-in style name, or a style file's path (not read here).
 Status checkSceneStyle(const std::string& name);
