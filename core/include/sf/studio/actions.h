@@ -18,12 +18,18 @@
 //   "delete_key"     {"index": i}
 //   "set_easing"     {"index": i, "easing": "smooth"}
 //   "set_mode"       {"mode": "image"}
-//   "open_image"     {"path": ...}                         Image mode's input (absolute path)
+//   "open_image"     {"path": ...}                         Image mode's input (absolute path);
+//                                                         switches to Image mode
 //   "add_importance" {"source": "radial:0.5,0.5,0.9,0.5"}  "remove_importance" {"index": i}
+//   "set_importance_options" {"combine": "min", "refine": "cbf", "centre_prior": 0.3}  (any of them)
 //   "add_stroke"     {"points": [[x,y],...], "radius_px": r, "style": i}   "remove_stroke" {"index": i}
 //   "add_style"      {"name": "quantize", "at": i}         "remove_style" {"index": i}
 //   "move_style"     {"from": i, "to": j}                  "set_level" {"index": i, "value": E}
-//   "set_levels"     {"levels": [...]}
+//   "set_levels"     {"levels": [...]}                     ([] = evenly spaced)
+// Styles and what refers to them: a stroke keeps its style through add/move/remove_style (a
+// removed style's strokes go with it); explicit levels stay by position (E_0 > E_1 > ...), a new
+// style's level is put midway between its neighbours' (when there is no room between them, the
+// levels go back to evenly spaced), a removed style's level is dropped.
 // Opening a scene or model replaces the whole document (History::reset), not an Action.
 #pragma once
 
@@ -46,7 +52,8 @@ struct Action {
 nlohmann::json actionToJson(const Action& a);  // {"type": ..., "args": {...}}
 Result<Action> actionFromJson(const nlohmann::json& j, const std::string& where);
 
-// The document after `a`; `d` is unchanged. Errors: "set_param: focus.d1: 7 is outside 0 … 1".
+// The document after `a`; `d` is unchanged. Errors name the action and the field:
+// "set_param: focus.d1: value 7 is out of range [0, 2]", "move_key: index: 3 is outside 0 … 1".
 Result<Document> applyAction(const Document& d, const Action& a);
 
 // The action types, for docs and "did you mean".
