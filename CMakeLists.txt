@@ -34,6 +34,9 @@ else()
   endif()
   add_subdirectory(backends)
   add_subdirectory(apps/cli)
+  if(SF_WITH_GL)
+    add_subdirectory(apps/studio)  # stylefocus-studio (issue 14): GLFW + Dear ImGui
+  endif()
 endif()
 
 if(SF_BUILD_TESTS)

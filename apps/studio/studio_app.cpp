@@ -1,0 +1,687 @@
+// stylefocus-studio's loop (issue 14): one UI frame at a time — take the worker's newest finished
+// frame, draw the panels, run a script step, submit the document's frame if it changed — and the
+// handlers every input goes through. The UI thread never renders and never waits on the worker.
+#include "studio_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "sf/backends/open_backend.h"
+#include "sf/base/atomic_file.h"
+#include "sf/base/paths.h"
+#include "sf/frame/frame_setup.h"
+#include "sf/io/scene_file.h"
+#include "sf/scene/load_model.h"
+
+namespace sf::studio_app {
+namespace fs = std::filesystem;
+using studio::Action;
+
+namespace {
+
+double nowSeconds() {
+  using clock = std::chrono::steady_clock;
+  static const auto t0 = clock::now();
+  return std::chrono::duration<double>(clock::now() - t0).count();
+}
+
+bool isImageFile(const fs::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* x : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".avi", ".mp4", ".mov", ".mkv"})
+    if (e == x) return true;
+  return false;
+}
+
+StudioApp* gApp = nullptr;
+
+void dropCallback(GLFWwindow*, int count, const char** paths) {
+  if (!gApp || count < 1) return;
+  gApp->record("open", {{"path", paths[0]}});
+  if (Status st = gApp->open(paths[0]); !st.ok()) gApp->notifications.error(st.error().message);
+}
+
+}  // namespace
+
+void Texture::upload(const cv::Mat& bgr) {
+  if (bgr.empty()) return;
+  if (!id) glGenTextures(1, &id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  cv::Mat c = bgr.isContinuous() ? bgr : bgr.clone();
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, c.cols, c.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, c.data);
+  width = c.cols;
+  height = c.rows;
+}
+
+void Texture::release() {
+  if (id) glDeleteTextures(1, &id);
+  id = 0;
+}
+
+StudioApp::StudioApp(AppOptions o) : options(std::move(o)) { gApp = this; }
+
+StudioApp::~StudioApp() {
+  player_.reset();
+  worker.reset();
+  gApp = nullptr;
+}
+
+void StudioApp::record(const std::string& step, nlohmann::json args) {
+  if (!recorder || player_) return;
+  studio::ScriptStep s;
+  s.step = step;
+  s.args = std::move(args);
+  if (Status st = recorder->record(s); !st.ok()) notifications.error(st.error().message);
+}
+
+const style::Style& StudioApp::resolvedStyle() {
+  if (styleVersion_ != version_) {
+    auto st = frame::resolveStyle(doc().scene, {});
+    if (st) style_ = *st;
+    styleVersion_ = version_;
+  }
+  return style_;
+}
+
+void StudioApp::changed() {
+  ++version_;
+  if (autosave_) {
+    if (Status st = autosave_->save(history_); !st.ok()) notifications.error(st.error().message);
+  }
+}
+
+Status StudioApp::loadSceneModel() {
+  if (doc().mode != studio::Mode::Scene) return okStatus();
+  const std::string path = doc().scene.modelPath().string();
+  if (path == sceneModelPath_ && scene_) return okStatus();
+  scene::LoadOptions lo;
+  lo.upAxis = doc().scene.up;
+  auto model = scene::loadModel(path, lo);
+  if (!model) return model.error();
+  for (const auto& w : model->warnings) notifications.note(w);
+  scene_ = std::make_shared<const scene::Scene>(std::move(*model));
+  sceneModelPath_ = path;
+  worker->setScene(scene_, {doc().scene.colourRules, cacheDir()});
+  return okStatus();
+}
+
+Status StudioApp::open(const fs::path& path) {
+  std::error_code ec;
+  const fs::path abs = fs::absolute(path, ec);
+  if (!fs::exists(abs, ec)) return Error{abs.string() + ": no such file"};
+  if (isImageFile(abs)) {
+    studio::Document d = doc();
+    d.mode = studio::Mode::Image;
+    d.image = studio::ImageDoc{};
+    d.image.input = abs.string();
+    d.path.clear();
+    history_.reset(d);
+  } else {
+    auto sf = io::sceneOrModel(abs);
+    if (!sf) return sf.error();
+    SF_ASSIGN(studio::Document d, studio::defaultDocument());
+    d.scene = *sf;
+    d.path = io::isSceneFile(abs) ? abs : fs::path();
+    history_.reset(d);
+  }
+  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), abs.string()), recentFiles.end());
+  recentFiles.insert(recentFiles.begin(), abs.string());
+  if (recentFiles.size() > 8) recentFiles.resize(8);
+  changed();
+  if (Status st = loadSceneModel(); !st.ok()) return st;
+  viewport.submittedVersion = 0;
+  notifications.note("opened " + abs.filename().string());
+  return okStatus();
+}
+
+Status StudioApp::save(const fs::path& path) {
+  std::error_code ec;
+  const fs::path abs = fs::absolute(path, ec);
+  io::SceneFile s = doc().scene;
+  // The model stays where it is: its path is written relative to the new file's folder.
+  const fs::path model = fs::absolute(s.modelPath(), ec);
+  s.baseDir = abs.parent_path();
+  fs::path rel = fs::relative(model, s.baseDir, ec);
+  s.model = (ec || rel.empty()) ? model.string() : rel.generic_string();
+  SF_TRY(io::saveSceneFile(abs, s));
+  history_.markSaved();
+  changed();
+  notifications.note("saved " + abs.filename().string());
+  return okStatus();
+}
+
+bool StudioApp::edit(const Action& a, const std::string& mergeKey) {
+  Status st = history_.apply(a, mergeKey);
+  if (!st.ok()) {
+    notifications.error(st.error().message);
+    return false;
+  }
+  changed();
+  if (a.type == "set_mode" || a.type == "open_image") {
+    if (Status ls = loadSceneModel(); !ls.ok()) notifications.error(ls.error().message);
+  }
+  return true;
+}
+
+bool StudioApp::undo() {
+  if (!history_.undo()) return false;
+  changed();
+  return true;
+}
+
+bool StudioApp::redo() {
+  if (!history_.redo()) return false;
+  changed();
+  return true;
+}
+
+void StudioApp::click(float windowX, float windowY, bool shift) {
+  const ViewportState& v = viewport;
+  const float u = (windowX - v.x) / v.w, t = (windowY - v.y) / v.h;
+  if (u < 0 || u > 1 || t < 0 || t > 1 || !scene_) return;
+  const auto& f = doc().scene.focus;
+  if (f && f->model == focus::FocusModel::Point2D && !shift) {
+    edit(Action{"set_focus", {{"focus", {{"model", "2d"}, {"point", {u, t}}}}}});
+    return;
+  }
+  auto spec = studio::frameSpecAt(doc(), *scene_, doc().time, v.renderW, v.renderH);
+  if (!spec) {
+    notifications.error(spec.error().message);
+    return;
+  }
+  studio::FrameRequest r;
+  r.id = viewport.nextId++;
+  r.spec = *spec;
+  r.pickAt = glm::ivec2(static_cast<int>(u * (v.renderW - 1) + 0.5f), static_cast<int>(t * (v.renderH - 1) + 0.5f));
+  viewport.pendingPick = r.id;
+  viewport.pendingShift = shift;
+  viewport.submittedVersion = version_;
+  worker->submit(std::move(r));
+}
+
+void StudioApp::finishPick(const studio::FinishedFrame& f) {
+  viewport.pendingPick.reset();
+  if (!f.pick) {
+    notifications.note("nothing under the cursor: the focus stays");
+    return;
+  }
+  const glm::vec3 p = f.pick->position;
+  const char* model = viewport.pendingShift ? "plane" : "3d";
+  edit(Action{"set_focus", {{"focus", {{"model", model}, {"point", {p.x, p.y, p.z}}}}}});
+}
+
+namespace {
+// The orbit camera of the document's current view.
+std::optional<studio::OrbitCamera> orbitOf(const StudioApp& app) {
+  if (!app.scene()) return std::nullopt;
+  auto setup = studio::setupAt(app.doc(), *app.scene(), app.doc().time, app.viewport.renderW, app.viewport.renderH);
+  if (!setup) return std::nullopt;
+  return studio::OrbitCamera::from(setup->camera);
+}
+}  // namespace
+
+void StudioApp::orbit(float dx, float dy, const std::string& mergeKey) {
+  auto oc = orbitOf(*this);
+  if (!oc) return;
+  oc->orbit(dx, dy, static_cast<int>(viewport.h));
+  edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
+}
+
+void StudioApp::pan(float dx, float dy, const std::string& mergeKey) {
+  auto oc = orbitOf(*this);
+  if (!oc) return;
+  oc->pan(dx, dy, static_cast<int>(viewport.h));
+  edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
+}
+
+void StudioApp::zoom(float factor, const std::string& mergeKey) {
+  auto oc = orbitOf(*this);
+  if (!oc) return;
+  oc->zoom(factor);
+  edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
+}
+
+void StudioApp::frameAll() {
+  auto oc = orbitOf(*this);
+  if (!oc) return;
+  oc->frameAll(*scene_);
+  edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}});
+}
+
+void StudioApp::requestQuit() { quitRequested = true; }
+
+Status StudioApp::screenshot(const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  pendingScreenshots.push_back(path);
+  return okStatus();
+}
+
+bool StudioApp::workerIdle() const {
+  if (doc().mode == studio::Mode::Image) return imagePreviewIdle(*this);
+  return !viewport.pendingPick && viewport.submittedVersion == version_ && viewport.shownId + 1 == viewport.nextId &&
+         !worker->busy();
+}
+
+void StudioApp::pollWorker() {
+  auto f = worker->takeFinished();
+  if (!f) return;
+  if (!f->error.empty()) notifications.error(f->error);
+  if (!f->image.empty()) {
+    viewport.shown = f->image;
+    viewport.emphasis = f->emphasis;
+    viewport.texture.upload(viewport.bandsOverlay ? cv::Mat() : f->image);
+    if (viewport.bandsOverlay) updateBandsOverlay(*this);
+    ++viewport.framesShown;
+  }
+  viewport.shownId = f->id;
+  if (viewport.pendingPick && *viewport.pendingPick == f->id) finishPick(*f);
+}
+
+void StudioApp::submitIfChanged() {
+  if (doc().mode != studio::Mode::Scene || !scene_) return;
+  const bool bands = emphasisWanted;
+  if (bands != viewport.bandsOverlay) {
+    viewport.bandsOverlay = bands;
+    viewport.submittedVersion = 0;
+    if (!bands && !viewport.shown.empty()) viewport.texture.upload(viewport.shown);
+  }
+  if (viewport.submittedVersion == version_ || viewport.pendingPick) return;
+  auto spec = studio::frameSpecAt(doc(), *scene_, doc().time, viewport.renderW, viewport.renderH);
+  if (!spec) {
+    notifications.error(spec.error().message);
+    viewport.submittedVersion = version_;
+    return;
+  }
+  spec->readEmphasis = bands;
+  studio::FrameRequest r;
+  r.id = viewport.nextId++;
+  r.spec = std::move(*spec);
+  worker->submit(std::move(r));
+  viewport.submittedVersion = version_;
+}
+
+void StudioApp::handleKeys() {
+  ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_Z)) {
+    if (shift) {
+      record("redo");
+      redo();
+    } else {
+      record("undo");
+      undo();
+    }
+  }
+  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_Y)) {
+    record("redo");
+    redo();
+  }
+  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_S) && !doc().path.empty()) {
+    record("save", {{"path", doc().path.string()}});
+    if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
+  }
+  if (!ctrl && ImGui::IsKeyPressed(ImGuiKey_F) && doc().mode == studio::Mode::Scene) {
+    record("frame_all");
+    frameAll();
+  }
+  if (!ctrl && ImGui::IsKeyPressed(ImGuiKey_Space)) timeline.playing = !timeline.playing;
+}
+
+void StudioApp::drawMenu() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    for (const auto& r : recentFiles)
+      if (ImGui::MenuItem(fs::path(r).filename().string().c_str())) {
+        record("open", {{"path", r}});
+        if (Status st = open(r); !st.ok()) notifications.error(st.error().message);
+      }
+    if (!recentFiles.empty()) ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc().path.empty())) {
+      record("save", {{"path", doc().path.string()}});
+      if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
+    }
+    if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_, 1);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, history_.canUndo())) {
+      record("undo");
+      undo();
+    }
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, history_.canRedo())) {
+      record("redo");
+      redo();
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    const bool scene = doc().mode == studio::Mode::Scene;
+    if (ImGui::MenuItem("Scene mode", nullptr, scene) && !scene) {
+      Action a{"set_mode", {{"mode", "scene"}}};
+      record("action", {{"action", studio::actionToJson(a)}});
+      edit(a);
+    }
+    if (ImGui::MenuItem("Image mode", nullptr, !scene) && scene) {
+      Action a{"set_mode", {{"mode", "image"}}};
+      record("action", {{"action", studio::actionToJson(a)}});
+      edit(a);
+    }
+    if (ImGui::MenuItem("Frame all", "F", false, scene)) {
+      record("frame_all");
+      frameAll();
+    }
+    ImGui::EndMenu();
+  }
+  // The document's name and state on the right.
+  std::string title = doc().path.empty() ? std::string("untitled") : doc().path.filename().string();
+  if (history_.dirty()) title += " *";
+  char info[160];
+  std::snprintf(info, sizeof info, "%s   |   %s mode   |   step %zu/%zu", title.c_str(), studio::modeName(doc().mode),
+                history_.cursor(), history_.size());
+  ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(info).x - 16);
+  ImGui::TextDisabled("%s", info);
+  ImGui::EndMainMenuBar();
+}
+
+void StudioApp::drawQuitModal() {
+  if (showQuitModal) {
+    ImGui::OpenPopup("Unsaved changes");
+    showQuitModal = false;
+  }
+  ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The document has changes that are not saved.");
+    ImGui::Text("The session is kept: the next start restores it.");
+    ImGui::Spacing();
+    if (!doc().path.empty() && ImGui::Button("Save and quit", ImVec2(130, 0))) {
+      if (Status st = save(doc().path); st.ok()) {
+        quitConfirmed = true;
+        glfwSetWindowShouldClose(window_, 1);
+      } else {
+        notifications.error(st.error().message);
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Quit without saving", ImVec2(150, 0))) {
+      quitConfirmed = true;
+      glfwSetWindowShouldClose(window_, 1);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(80, 0))) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void StudioApp::layout() {
+  drawMenu();
+  const ImGuiViewport* mv = ImGui::GetMainViewport();
+  const float top = mv->WorkPos.y, W = mv->WorkSize.x, H = mv->WorkSize.y;
+  const float side = std::clamp(W * 0.27f, 300.f, 420.f);
+  const bool scene = doc().mode == studio::Mode::Scene;
+  const float bottom = scene ? 150.f : 0.f;
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                 ImGuiWindowFlags_NoSavedSettings;
+
+  ImGui::SetNextWindowPos(ImVec2(0, top));
+  ImGui::SetNextWindowSize(ImVec2(side, H));
+  if (ImGui::Begin(scene ? "Scene" : "Image", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) {
+    if (scene) {
+      if (ImGui::BeginTabBar("side")) {
+        if (ImGui::BeginTabItem("Parameters")) {
+          drawParamPanel(*this);
+          ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Styles")) {
+          drawStylePanel(*this);
+          ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+      }
+    } else {
+      drawImagePanel(*this);
+    }
+  }
+  ImGui::End();
+
+  ImGui::SetNextWindowPos(ImVec2(side, top));
+  ImGui::SetNextWindowSize(ImVec2(W - side, H - bottom));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  if (ImGui::Begin("Viewport", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                            ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBringToFrontOnFocus)) {
+    if (scene) drawViewport(*this);
+    else drawImageMode(*this);
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+
+  if (scene) {
+    ImGui::SetNextWindowPos(ImVec2(side, top + H - bottom));
+    ImGui::SetNextWindowSize(ImVec2(W - side, bottom));
+    if (ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawTimelinePanel(*this);
+    ImGui::End();
+  }
+  notifications.draw(W - 12, top + H - bottom - 12);
+  drawQuitModal();
+}
+
+void StudioApp::frame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  emphasisWanted = false;
+  pollWorker();
+  if (doc().mode == studio::Mode::Image) updateImagePreview(*this);
+  layout();
+  handleKeys();
+  if (player_ && !player_->step()) {
+    const bool failed = player_->failed();
+    player_.reset();
+    if (failed) {
+      std::fprintf(stderr, "stylefocus: error: studio: the script failed\n");
+      quitConfirmed = true;
+      quitRequested = true;
+    } else if (!options.screenshot.empty()) {
+      // Taken after this frame is drawn (below); then quit.
+    }
+  }
+  submitIfChanged();
+  ImGui::Render();
+}
+
+void StudioApp::writeStats() {
+  const double meanMs = uiFrames ? sumFrameMs / static_cast<double>(uiFrames) : 0;
+  const auto ws = worker ? worker->stats() : studio::WorkerStats{};
+  nlohmann::json j = {{"ui_frames", uiFrames},
+                      {"ui_max_frame_ms", maxFrameMs},
+                      {"ui_mean_frame_ms", meanMs},
+                      {"frames_shown", viewport.framesShown},
+                      {"worker_rendered", ws.rendered},
+                      {"worker_dropped", ws.dropped}};
+  if (!options.statsFile.empty()) {
+    if (Status st = writeFileAtomic(options.statsFile, j.dump(2) + "\n"); !st.ok())
+      std::fprintf(stderr, "stylefocus: error: --stats: %s\n", st.error().message.c_str());
+  } else {
+    std::printf("studio: %ld UI frames, max %.1f ms, mean %.1f ms; %llu worker frames shown\n", uiFrames, maxFrameMs,
+                meanMs, static_cast<unsigned long long>(viewport.framesShown));
+  }
+}
+
+int StudioApp::run() {
+  glfwSetErrorCallback([](int, const char* d) { std::fprintf(stderr, "stylefocus: warning: glfw: %s\n", d); });
+  if (!glfwInit()) {
+    std::fprintf(stderr, "stylefocus: error: studio: no display (GLFW could not start; run under xvfb-run?)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  window_ = glfwCreateWindow(options.width, options.height, "stylefocus studio", nullptr, nullptr);
+  if (!window_) {
+    std::fprintf(stderr, "stylefocus: error: studio: could not open a %dx%d OpenGL 3.3 window\n", options.width, options.height);
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(0);
+  glfwSetDropCallback(window_, dropCallback);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  applyDarkTheme();
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  int rc = 0;
+  auto choice = backends::parseChoice(options.backend);
+  auto opened = choice ? backends::openBackend(*choice) : Result<backends::Opened>(choice.error());
+  if (!opened) {
+    std::fprintf(stderr, "stylefocus: error: --backend: %s\n", opened.error().message.c_str());
+    rc = 1;
+  } else {
+    worker = std::make_unique<studio::RenderWorker>(std::move(opened->backend));
+    autosave_ = std::make_unique<studio::Autosave>(options.sessionDir.empty() ? studio::defaultSessionDir()
+                                                                               : fs::path(options.sessionDir));
+    bool restored = false;
+    if (!options.noRestore) {
+      auto r = autosave_->restore();
+      if (!r) {
+        notifications.error(r.error().message + " (starting fresh)");
+      } else if (*r) {
+        history_ = std::move(**r);
+        restored = true;
+        notifications.note("restored the previous session (step " + std::to_string(history_.cursor()) + " of " +
+                           std::to_string(history_.size()) + ")");
+      }
+    }
+    if (!restored) {
+      auto d = studio::defaultDocument();
+      if (!d) {
+        std::fprintf(stderr, "stylefocus: error: %s\n", d.error().message.c_str());
+        rc = 1;
+      } else {
+        history_.reset(*d);
+      }
+    }
+    if (rc == 0 && !restored && !options.file.empty()) {
+      if (Status st = open(options.file); !st.ok()) {
+        std::fprintf(stderr, "stylefocus: error: %s\n", st.error().message.c_str());
+        rc = 1;
+      }
+    }
+    if (rc == 0) {
+      if (Status st = loadSceneModel(); !st.ok()) notifications.error(st.error().message);
+      changed();
+    }
+    if (rc == 0 && !options.record.empty()) {
+      auto rec = studio::ScriptRecorder::open(options.record);
+      if (!rec) {
+        std::fprintf(stderr, "stylefocus: error: --record: %s\n", rec.error().message.c_str());
+        rc = 1;
+      } else {
+        recorder = std::move(*rec);
+      }
+    }
+    if (rc == 0 && !options.script.empty()) {
+      auto steps = studio::loadScript(options.script);
+      if (!steps) {
+        std::fprintf(stderr, "stylefocus: error: %s\n", steps.error().message.c_str());
+        rc = 1;
+      } else {
+        player_ = std::make_unique<ScriptPlayer>(*this, std::move(*steps), fs::absolute(options.script).parent_path());
+      }
+    }
+    if (rc == 0) startThumbnails(*this);
+  }
+
+  const bool scripted = !options.script.empty();
+  int framesAfter = 0;
+  while (rc == 0) {
+    const double t0 = nowSeconds();
+    glfwPollEvents();
+    if (glfwWindowShouldClose(window_)) {
+      if (history_.dirty() && !quitConfirmed && !scripted) {
+        glfwSetWindowShouldClose(window_, 0);
+        showQuitModal = true;
+      } else {
+        break;
+      }
+    }
+    int fbW = 0, fbH = 0;
+    glfwGetFramebufferSize(window_, &fbW, &fbH);
+    frame();
+    glViewport(0, 0, fbW, fbH);
+    glClearColor(0.09f, 0.09f, 0.10f, 1.f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    for (const auto& p : pendingScreenshots)
+      if (Status st = saveWindowPng(p, fbW, fbH); !st.ok()) notifications.error(st.error().message);
+    pendingScreenshots.clear();
+    // The final screenshot: after the script, or once the first frame is shown.
+    const bool done = scripted ? !player_ : (viewport.framesShown > 0 || doc().mode == studio::Mode::Image) && workerIdle();
+    if (!options.screenshot.empty() && done && ++framesAfter == 3) {
+      if (Status st = saveWindowPng(options.screenshot, fbW, fbH); !st.ok()) {
+        std::fprintf(stderr, "stylefocus: error: --screenshot: %s\n", st.error().message.c_str());
+        rc = 1;
+      }
+      quitRequested = true;
+      quitConfirmed = true;
+    }
+    glfwSwapBuffers(window_);
+    const double ms = (nowSeconds() - t0) * 1000.0;
+    if (uiFrames > 2) maxFrameMs = std::max(maxFrameMs, ms);  // the first frames build fonts
+    sumFrameMs += ms;
+    ++uiFrames;
+    if (scripted && !player_ && options.screenshot.empty()) quitRequested = true;
+    if (quitRequested && (quitConfirmed || scripted || !history_.dirty())) break;
+    if (quitRequested) {
+      quitRequested = false;
+      showQuitModal = true;
+    }
+    // About 60 UI frames a second at most; input wakes it at once.
+    const double left = 1.0 / 60 - (nowSeconds() - t0);
+    if (left > 0.001) glfwWaitEventsTimeout(left);
+  }
+
+  if (!options.dumpSession.empty()) {
+    if (Status st = writeFileAtomic(options.dumpSession, history_.toJson().dump(2) + "\n"); !st.ok())
+      std::fprintf(stderr, "stylefocus: error: --dump-session: %s\n", st.error().message.c_str());
+  }
+  if (options.stats) writeStats();
+  // A clean quit ends the session (the next start is fresh); a script keeps it for the tests.
+  if (rc == 0 && autosave_ && !scripted) {
+    if (Status st = autosave_->clear(); !st.ok()) std::fprintf(stderr, "stylefocus: warning: %s\n", st.error().message.c_str());
+  }
+  player_.reset();
+  image.job.cancel();
+  timeline.exportJob.cancel();
+  worker.reset();
+  viewport.texture.release();
+  image.texture.release();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+  return rc;
+}
+
+}  // namespace sf::studio_app

@@ -1,0 +1,225 @@
+// stylefocus-studio's application (issue 14): the GLFW window, the ImGui frame loop and the state
+// the panels share. Everything that is not GL or ImGui lives in sf::studio (sf/studio/*.h): the
+// document, its actions and their undo history, the autosave, the controls generated from the
+// parameter tables, scripts, the render worker and the viewport's frame spec. Every input — the
+// mouse, a key, a script step — reaches the document through the same handlers below.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <opencv2/core.hpp>
+
+#include "sf/scene/scene.h"
+#include "sf/studio/actions.h"
+#include "sf/studio/autosave.h"
+#include "sf/studio/history.h"
+#include "sf/studio/render_worker.h"
+#include "sf/studio/script.h"
+#include "sf/studio/view.h"
+
+struct GLFWwindow;
+
+namespace sf::studio_app {
+
+struct AppOptions {
+  std::string file;                  // FILE: a scene, a model or a photo
+  std::string script, record, screenshot;
+  int width = 1280, height = 720;
+  std::string sessionDir;            // default: sf::studio::defaultSessionDir()
+  std::string backend = "auto";
+  bool stats = false;
+  std::string statsFile;             // --stats FILE: JSON
+  std::string dumpSession;           // --dump-session FILE: the history's JSON at exit
+  bool noRestore = false;
+};
+
+// A GL texture holding an 8-bit BGR image.
+struct Texture {
+  unsigned id = 0;
+  int width = 0, height = 0;
+  void upload(const cv::Mat& bgr);
+  void release();
+};
+
+// Notifications: errors and notes shown in the corner for a few seconds, never a crash.
+struct Notifications {
+  struct Item {
+    std::string text;
+    bool error = false;
+    double until = 0;
+  };
+  std::deque<Item> items;
+  void note(const std::string& text);
+  void error(const std::string& text);
+  void draw(float x, float y);
+};
+
+// What the viewport shows and where (window pixels).
+struct ViewportState {
+  float x = 0, y = 0, w = 1, h = 1;  // the image's rectangle in the window
+  int renderW = 640, renderH = 360;  // the frame size requested from the worker
+  Texture texture;
+  cv::Mat shown;                     // the newest finished frame (BGR)
+  cv::Mat emphasis;                  // its E when asked for (band overlay)
+  std::uint64_t nextId = 1, shownId = 0, submittedVersion = 0;
+  bool bandsOverlay = false;         // d0/d1 being dragged: tint by E bands
+  std::uint64_t framesShown = 0;     // distinct worker frames displayed
+  // A click waiting for its pick: the request id and whether shift was held.
+  std::optional<std::uint64_t> pendingPick;
+  bool pendingShift = false;
+  // Mouse gestures.
+  int orbitGesture = 0;
+  bool dragging = false;
+  studio::OrbitCamera orbit;
+};
+
+// Image mode's preview (the composition of the photo, made on a background job) and canvas tools.
+struct ImageState {
+  cv::Mat photo;                 // BGR, the input
+  std::string photoPath;
+  cv::Mat preview, importance;   // the last composition of the document
+  cv::Mat weights;               // per-style weights, coloured
+  std::uint64_t previewVersion = 0, wantedVersion = 0;
+  studio::BackgroundJob job;
+  std::shared_ptr<struct ImagePreviewResult> pending;
+  Texture texture;
+  int tool = 0;                  // 0: radial, 1: linear, 2: symmetric, 3: stroke
+  bool drawing = false;
+  glm::vec2 dragFrom{0}, dragTo{0};
+  std::vector<glm::vec2> stroke;
+  float strokeRadius = 24.f;
+  int strokeStyle = 0;
+  int view = 0;                  // 0: result, 1: split before/after, 2: importance, 3: weights
+  float split = 0.5f;
+  int levelGesture = 0;
+};
+
+struct TimelineState {
+  bool playing = false;
+  int selectedKey = -1;
+  int keyGesture = 0;
+  studio::BackgroundJob exportJob;
+  std::string exportPath = "pull.mp4";
+  std::string lastExportMessage;
+};
+
+class StudioApp {
+ public:
+  explicit StudioApp(AppOptions o);
+  ~StudioApp();
+  int run();
+
+  // --- handlers shared by the mouse, the keys and scripts ---
+  Status open(const std::filesystem::path& path);  // scene, model or photo; resets the history
+  Status save(const std::filesystem::path& path);  // the scene file (io::saveSceneFile)
+  Status exportImage(const std::filesystem::path& path);  // Image mode: the composition
+  // Applies an edit through the history, autosaves; errors become notifications.
+  bool edit(const studio::Action& a, const std::string& mergeKey = {});
+  bool undo();
+  bool redo();
+  void click(float windowX, float windowY, bool shift);  // viewport click
+  void orbit(float dx, float dy, const std::string& mergeKey);
+  void pan(float dx, float dy, const std::string& mergeKey);
+  void zoom(float factor, const std::string& mergeKey);
+  void frameAll();
+  Status screenshot(const std::filesystem::path& path);
+  void requestQuit();
+
+  // --- shared state (the panels read and edit it) ---
+  const studio::Document& doc() const { return history_.current(); }
+  studio::History& history() { return history_; }
+  const scene::Scene* scene() const { return scene_.get(); }
+  // The document's style with its overrides (cached per document version).
+  const style::Style& resolvedStyle();
+  std::uint64_t version() const { return version_; }
+  bool workerIdle() const;  // the newest submitted frame (or composition) is shown
+
+  AppOptions options;
+  Notifications notifications;
+  ViewportState viewport;
+  ImageState image;
+  TimelineState timeline;
+  std::unique_ptr<studio::RenderWorker> worker;
+  std::vector<std::string> recentFiles;
+  std::string openPathText, savePathText, exportPathText;
+  bool emphasisWanted = false;  // a panel asks for the band overlay this frame
+  bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
+  std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
+  double maxFrameMs = 0, sumFrameMs = 0;
+  long uiFrames = 0;
+  std::optional<studio::ScriptRecorder> recorder;
+  void record(const std::string& step, nlohmann::json args = nlohmann::json::object());
+
+ private:
+  void frame();            // one UI frame
+  void layout();
+  void pollWorker();
+  void submitIfChanged();
+  void changed();          // after any document change
+  Status loadSceneModel();  // the document's model into scene_ and the worker
+  void finishPick(const studio::FinishedFrame& f);
+  void handleMouse();
+  void handleKeys();
+  void drawMenu();
+  void drawQuitModal();
+  void writeStats();
+
+  GLFWwindow* window_ = nullptr;
+  studio::History history_;
+  std::unique_ptr<studio::Autosave> autosave_;
+  std::shared_ptr<const scene::Scene> scene_;
+  std::string sceneModelPath_;
+  std::uint64_t version_ = 1, styleVersion_ = 0;
+  style::Style style_;
+  std::unique_ptr<class ScriptPlayer> player_;
+  friend class ScriptPlayer;
+};
+
+// --- panels (one file each) ---
+void drawViewport(StudioApp& app);                 // viewport.cpp
+void updateBandsOverlay(StudioApp& app);           // viewport.cpp: tint by E bands
+void drawParamPanel(StudioApp& app);               // param_panel.cpp
+void drawStylePanel(StudioApp& app);               // style_panel.cpp
+void drawTimelinePanel(StudioApp& app);            // timeline_panel.cpp
+void drawImageMode(StudioApp& app);                // image_mode.cpp: canvas
+void drawImagePanel(StudioApp& app);               // image_mode.cpp: sources, styles, levels
+void updateImagePreview(StudioApp& app);           // image_mode.cpp: the background composition
+bool imagePreviewIdle(const StudioApp& app);
+void applyDarkTheme();                             // notifications.cpp (with the other look)
+
+// Style thumbnails: each built-in style at 160×90, rendered in the background (style_panel.cpp).
+void startThumbnails(StudioApp& app);
+
+// Screenshots: the window's back buffer as a PNG (screenshot.cpp).
+Status saveWindowPng(const std::filesystem::path& path, int width, int height);
+
+// ScriptSteps, one per UI frame, through the same handlers as the mouse (script_player.cpp).
+class ScriptPlayer {
+ public:
+  ScriptPlayer(StudioApp& app, std::vector<studio::ScriptStep> steps, std::filesystem::path baseDir);
+  // Runs what this frame allows; false when the script has finished.
+  bool step();
+  bool failed() const { return failed_; }
+
+ private:
+  bool runStep(const studio::ScriptStep& s);  // false: wait (call again next frame)
+  std::filesystem::path resolve(const std::string& p) const;
+  StudioApp& app_;
+  std::vector<studio::ScriptStep> steps_;
+  std::filesystem::path baseDir_;
+  std::size_t next_ = 0;
+  int waitFrames_ = -1;
+  int dragFrame_ = -1;
+  double dragFrom_ = 0;
+  int gesture_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace sf::studio_app
