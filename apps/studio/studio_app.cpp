@@ -152,12 +152,7 @@ Status StudioApp::open(const fs::path& path) {
 Status StudioApp::save(const fs::path& path) {
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
-  io::SceneFile s = doc().scene;
-  // The model stays where it is: its path is written relative to the new file's folder.
-  const fs::path model = fs::absolute(s.modelPath(), ec);
-  s.baseDir = abs.parent_path();
-  fs::path rel = fs::relative(model, s.baseDir, ec);
-  s.model = (ec || rel.empty()) ? model.string() : rel.generic_string();
+  const io::SceneFile s = studio::sceneForFile(doc().scene, abs);
   SF_TRY(io::saveSceneFile(abs, s));
   history_.markSaved();
   changed();
@@ -281,6 +276,10 @@ bool StudioApp::workerIdle() const {
 void StudioApp::pollWorker() {
   auto f = worker->takeFinished();
   if (!f) return;
+  if (takeThumbnail(*this, *f)) {
+    viewport.shownId = std::max(viewport.shownId, f->id);
+    return;
+  }
   if (!f->error.empty()) notifications.error(f->error);
   if (!f->image.empty()) {
     viewport.shown = f->image;
@@ -320,7 +319,7 @@ void StudioApp::handleKeys() {
   ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput) return;
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_Z)) {
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
     if (shift) {
       record("redo");
       redo();
@@ -329,19 +328,19 @@ void StudioApp::handleKeys() {
       undo();
     }
   }
-  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_Y)) {
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y)) {
     record("redo");
     redo();
   }
-  if (ctrl && ImGui::IsKeyPressed(ImGuiKey_S) && !doc().path.empty()) {
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !doc().path.empty()) {
     record("save", {{"path", doc().path.string()}});
     if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
   }
-  if (!ctrl && ImGui::IsKeyPressed(ImGuiKey_F) && doc().mode == studio::Mode::Scene) {
+  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_F) && doc().mode == studio::Mode::Scene) {
     record("frame_all");
     frameAll();
   }
-  if (!ctrl && ImGui::IsKeyPressed(ImGuiKey_Space)) timeline.playing = !timeline.playing;
+  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_Space)) timeline.playing = !timeline.playing;
 }
 
 void StudioApp::drawMenu() {
@@ -504,6 +503,7 @@ void StudioApp::frame() {
     }
   }
   submitIfChanged();
+  if (doc().mode == studio::Mode::Scene) pumpThumbnails(*this);
   ImGui::Render();
 }
 

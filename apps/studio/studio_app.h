@@ -98,7 +98,12 @@ struct ImageState {
   int strokeStyle = 0;
   int view = 0;                  // 0: result, 1: split before/after, 2: importance, 3: weights
   float split = 0.5f;
+  int shownView = -1;
+  float shownSplit = -1.f;
   int levelGesture = 0;
+  studio::BackgroundJob exportJob;
+  std::string exportPath;
+  bool exportReported = true;
 };
 
 struct TimelineState {
@@ -108,6 +113,15 @@ struct TimelineState {
   studio::BackgroundJob exportJob;
   std::string exportPath = "pull.mp4";
   std::string lastExportMessage;
+};
+
+// Built-in styles' thumbnails, 160×90, rendered by the worker while it is otherwise idle.
+struct Thumbnails {
+  std::vector<std::string> names;
+  std::vector<Texture> textures;
+  std::size_t next = 0;
+  std::uint64_t pendingId = 0;
+  std::string forModel;
 };
 
 class StudioApp {
@@ -136,6 +150,7 @@ class StudioApp {
   const studio::Document& doc() const { return history_.current(); }
   studio::History& history() { return history_; }
   const scene::Scene* scene() const { return scene_.get(); }
+  std::shared_ptr<const scene::Scene> sceneShared() const { return scene_; }
   // The document's style with its overrides (cached per document version).
   const style::Style& resolvedStyle();
   std::uint64_t version() const { return version_; }
@@ -146,6 +161,7 @@ class StudioApp {
   ViewportState viewport;
   ImageState image;
   TimelineState timeline;
+  Thumbnails thumbnails;
   std::unique_ptr<studio::RenderWorker> worker;
   std::vector<std::string> recentFiles;
   std::string openPathText, savePathText, exportPathText;
@@ -196,6 +212,10 @@ void applyDarkTheme();                             // notifications.cpp (with th
 
 // Style thumbnails: each built-in style at 160×90, rendered in the background (style_panel.cpp).
 void startThumbnails(StudioApp& app);
+void pumpThumbnails(StudioApp& app);                                // submits one when the worker idles
+bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f);  // true: it was a thumbnail
+// A parameter set during a drag gesture (param_panel.cpp; also the script's drag_param).
+void dragParam(StudioApp& app, const std::string& key, const nlohmann::json& value, const std::string& mergeKey);
 
 // Screenshots: the window's back buffer as a PNG (screenshot.cpp).
 Status saveWindowPng(const std::filesystem::path& path, int width, int height);
@@ -220,6 +240,7 @@ class ScriptPlayer {
   double dragFrom_ = 0;
   int gesture_ = 0;
   bool failed_ = false;
+  bool exportStarted_ = false;
 };
 
 }  // namespace sf::studio_app

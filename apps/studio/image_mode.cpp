@@ -1,0 +1,396 @@
+// Image mode (issue 14; Chen et al. §IV.B): a photo (or a video's first frame), its importance —
+// saliency, radial/linear/symmetric gradients dragged by their two points, strokes painted with
+// a radius and a style — the gradient slider whose bars set the levels E_i, the styles added,
+// removed, reordered; a before/after split, the importance map and the weights; the export. The
+// composition runs in the background through compose::runComposeJob with the job the document
+// states (sf/studio/image_job.h) — the function `stylefocus compose` calls.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+
+#include <unistd.h>
+
+#include <imgui.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "sf/compose/compose_job.h"
+#include "sf/compose/levels.h"
+#include "sf/compose/styles.h"
+#include "sf/io/image_io.h"
+#include "sf/studio/image_job.h"
+#include "studio_app.h"
+
+namespace sf::studio_app {
+namespace fs = std::filesystem;
+using studio::Action;
+
+struct ImagePreviewResult {
+  std::mutex mutex;
+  cv::Mat image, importance, weights;
+  std::uint64_t version = 0;
+};
+
+namespace {
+
+void editRecorded(StudioApp& app, const Action& a, const std::string& mergeKey = {}) {
+  app.record("action", {{"action", studio::actionToJson(a)}});
+  app.edit(a, mergeKey);
+}
+
+Result<cv::Mat> readInput(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (e == ".avi" || e == ".mp4" || e == ".mov" || e == ".mkv") {
+    cv::VideoCapture cap(path);
+    cv::Mat f;
+    if (!cap.isOpened() || !cap.read(f) || f.empty()) return Error{path + ": no frame could be read from the video"};
+    return f;
+  }
+  return io::readBgr8(path, "input");
+}
+
+fs::path strokesFileFor(const fs::path& out) { return out.parent_path() / (out.stem().string() + ".strokes.json"); }
+
+// The composition of `doc` on `photo`, as the export and `stylefocus compose` make it.
+Result<compose::ComposeOutput> composeDoc(const studio::ImageDoc& doc, const cv::Mat& photo, const fs::path& strokesFile) {
+  SF_ASSIGN(compose::ComposeJobText text, studio::jobTextFor(doc, strokesFile));
+  SF_ASSIGN(compose::ComposeJob job, compose::parseComposeJob(text));
+  compose::StyleInput in;
+  in.image = photo;
+  return compose::runComposeJob(job, in);
+}
+
+std::vector<float> levelsOf(const studio::ImageDoc& d) {
+  return d.levels.empty() ? compose::evenLevels(static_cast<int>(d.styles.size())) : d.levels;
+}
+
+ImVec2 gCanvasOrigin, gCanvasSize;
+
+// Window pixel -> image pixel.
+glm::vec2 toImage(const StudioApp& app, ImVec2 m) {
+  const cv::Mat& p = app.image.photo;
+  return {(m.x - gCanvasOrigin.x) / gCanvasSize.x * static_cast<float>(p.cols),
+          (m.y - gCanvasOrigin.y) / gCanvasSize.y * static_cast<float>(p.rows)};
+}
+ImVec2 toWindow(const StudioApp& app, glm::vec2 q) {
+  const cv::Mat& p = app.image.photo;
+  return {gCanvasOrigin.x + q.x / static_cast<float>(p.cols) * gCanvasSize.x,
+          gCanvasOrigin.y + q.y / static_cast<float>(p.rows) * gCanvasSize.y};
+}
+
+}  // namespace
+
+bool imagePreviewIdle(const StudioApp& app) {
+  return !app.image.job.running() && app.image.previewVersion == app.version() && !app.image.exportJob.running();
+}
+
+void updateImagePreview(StudioApp& app) {
+  ImageState& s = app.image;
+  const studio::ImageDoc& d = app.doc().image;
+  if (d.input.empty()) return;
+  if (s.photoPath != d.input) {
+    auto img = readInput(d.input);
+    s.photoPath = d.input;
+    s.previewVersion = 0;
+    if (!img) {
+      app.notifications.error(img.error().message);
+      s.photo = cv::Mat();
+      return;
+    }
+    s.photo = *img;
+  }
+  if (s.photo.empty()) return;
+  if (!s.pending) s.pending = std::make_shared<ImagePreviewResult>();
+  // A finished composition: show it.
+  if (!s.job.running() && s.job.result()) {
+    std::lock_guard lock(s.pending->mutex);
+    if (s.pending->version && s.pending->version != s.previewVersion) {
+      if (!s.job.result()->ok()) app.notifications.error(s.job.result()->error().message);
+      s.preview = s.pending->image;
+      s.importance = s.pending->importance;
+      s.weights = s.pending->weights;
+      s.previewVersion = s.pending->version;
+      s.shownView = -1;
+    }
+  }
+  // The document changed: compose again (the newest state only; never waits).
+  if (!s.job.running() && s.wantedVersion != app.version()) {
+    s.wantedVersion = app.version();
+    auto out = s.pending;
+    const studio::ImageDoc doc = d;
+    const cv::Mat photo = s.photo;
+    const std::uint64_t v = app.version();
+    const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
+    s.job.start([out, doc, photo, v, strokes](const auto& report, const auto&) -> Status {
+      report({0, 1, "composing"});
+      auto r = composeDoc(doc, photo, strokes);
+      std::lock_guard lock(out->mutex);
+      out->version = v;
+      if (!r) {
+        out->image = photo;
+        return r.error();
+      }
+      out->image = r->image;
+      cv::Mat imp8;
+      r->importance.convertTo(imp8, CV_8U, 255.0);
+      cv::cvtColor(imp8, out->importance, cv::COLOR_GRAY2BGR);
+      out->weights = compose::visualizeLevels(r->importance, levelsOf(doc));
+      return okStatus();
+    });
+  }
+}
+
+Status StudioApp::exportImage(const fs::path& path) {
+  if (doc().mode != studio::Mode::Image) return Error{"export: only Image mode exports a still (the timeline exports a pull)"};
+  if (image.photo.empty()) return Error{"export: open a photo first"};
+  std::error_code ec;
+  const fs::path out = fs::absolute(path, ec);
+  const studio::ImageDoc d = doc().image;
+  const cv::Mat photo = image.photo;
+  if (!image.exportJob.start([d, photo, out](const auto& report, const auto&) -> Status {
+        report({0, 1, "exporting"});
+        SF_ASSIGN(compose::ComposeOutput r, composeDoc(d, photo, strokesFileFor(out)));
+        return io::writeImage(out, r.image);
+      }))
+    return Error{"export: an export is already running"};
+  image.exportPath = out.string();
+  image.exportReported = false;
+  return okStatus();
+}
+
+void drawImageMode(StudioApp& app) {
+  ImageState& s = app.image;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
+  if (s.photo.empty()) {
+    const char* msg = "open a photo or a video (File, or drop it here)";
+    const ImVec2 ts = ImGui::CalcTextSize(msg);
+    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg);
+    return;
+  }
+  // The view's image: result, split (before | after), importance, weights.
+  if (s.shownView != s.view || s.shownSplit != s.split) {
+    cv::Mat shown = s.preview.empty() ? s.photo : s.preview;
+    if (s.view == 2 && !s.importance.empty()) shown = s.importance;
+    if (s.view == 3 && !s.weights.empty()) shown = s.weights;
+    if (s.view == 1 && !s.preview.empty()) {
+      shown = s.preview.clone();
+      const int cut = std::clamp(static_cast<int>(s.split * static_cast<float>(shown.cols)), 0, shown.cols);
+      s.photo(cv::Rect(0, 0, cut, shown.rows)).copyTo(shown(cv::Rect(0, 0, cut, shown.rows)));
+    }
+    s.texture.upload(shown);
+    s.shownView = s.view;
+    s.shownSplit = s.split;
+  }
+  const float scale = std::min((avail.x - 20) / static_cast<float>(s.photo.cols), (avail.y - 20) / static_cast<float>(s.photo.rows));
+  gCanvasSize = ImVec2(static_cast<float>(s.photo.cols) * scale, static_cast<float>(s.photo.rows) * scale);
+  gCanvasOrigin = ImVec2(origin.x + (avail.x - gCanvasSize.x) / 2, origin.y + (avail.y - gCanvasSize.y) / 2);
+  app.viewport.x = gCanvasOrigin.x;
+  app.viewport.y = gCanvasOrigin.y;
+  app.viewport.w = gCanvasSize.x;
+  app.viewport.h = gCanvasSize.y;
+  dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(s.texture.id)), gCanvasOrigin,
+               ImVec2(gCanvasOrigin.x + gCanvasSize.x, gCanvasOrigin.y + gCanvasSize.y));
+  if (s.view == 1) {
+    const float x = gCanvasOrigin.x + s.split * gCanvasSize.x;
+    dl->AddLine(ImVec2(x, gCanvasOrigin.y), ImVec2(x, gCanvasOrigin.y + gCanvasSize.y), IM_COL32(255, 255, 255, 200), 2.f);
+  }
+  ImGui::SetCursorScreenPos(gCanvasOrigin);
+  ImGui::InvisibleButton("##canvas", gCanvasSize);
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (ImGui::IsItemActivated()) {
+    s.drawing = true;
+    s.dragFrom = s.dragTo = toImage(app, m);
+    s.stroke = {s.dragFrom};
+  }
+  if (s.drawing && ImGui::IsItemActive()) {
+    s.dragTo = toImage(app, m);
+    if (s.view == 1) {
+      s.split = std::clamp((m.x - gCanvasOrigin.x) / gCanvasSize.x, 0.f, 1.f);
+    } else if (s.tool == 3 && glm::distance(s.stroke.back(), s.dragTo) > s.strokeRadius * 0.25f) {
+      s.stroke.push_back(s.dragTo);
+    }
+  }
+  if (s.drawing && ImGui::IsItemDeactivated()) {
+    s.drawing = false;
+    if (s.view != 1) {
+      const float W = static_cast<float>(s.photo.cols), H = static_cast<float>(s.photo.rows);
+      if (s.tool < 3 && glm::distance(s.dragFrom, s.dragTo) > 3) {
+        static const char* kinds[] = {"radial", "linear", "symmetric"};
+        char src[160];
+        std::snprintf(src, sizeof src, "%s:%.4f,%.4f,%.4f,%.4f", kinds[s.tool], std::clamp(s.dragFrom.x / W, 0.f, 1.f),
+                      std::clamp(s.dragFrom.y / H, 0.f, 1.f), std::clamp(s.dragTo.x / W, 0.f, 1.f), std::clamp(s.dragTo.y / H, 0.f, 1.f));
+        editRecorded(app, Action{"add_importance", {{"source", src}}});
+      } else if (s.tool == 3) {
+        nlohmann::json pts = nlohmann::json::array();
+        for (const auto& p : s.stroke) pts.push_back({p.x, p.y});
+        editRecorded(app, Action{"add_stroke", {{"points", pts}, {"radius_px", s.strokeRadius}, {"style", s.strokeStyle}}});
+      }
+    }
+  }
+  // The gesture in progress, and the document's strokes.
+  if (s.drawing && s.view != 1) {
+    if (s.tool < 3) {
+      const ImVec2 a = toWindow(app, s.dragFrom), b = toWindow(app, s.dragTo);
+      dl->AddLine(a, b, IM_COL32(255, 220, 90, 255), 2.f);
+      dl->AddCircleFilled(a, 5, IM_COL32(255, 220, 90, 255));
+      dl->AddCircle(b, 5, IM_COL32(255, 220, 90, 255), 0, 2.f);
+      if (s.tool == 0) dl->AddCircle(a, std::hypot(b.x - a.x, b.y - a.y), IM_COL32(255, 220, 90, 160), 0, 1.5f);
+    } else {
+      for (const auto& p : s.stroke)
+        dl->AddCircleFilled(toWindow(app, p), s.strokeRadius * scale, IM_COL32(255, 120, 90, 70));
+    }
+  }
+  char status[200];
+  std::snprintf(status, sizeof status, "%d x %d   %s", s.photo.cols, s.photo.rows,
+                s.job.running() ? "composing ..." : "");
+  dl->AddText(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(210, 210, 210, 255), status);
+}
+
+void drawImagePanel(StudioApp& app) {
+  ImageState& s = app.image;
+  const studio::ImageDoc& d = app.doc().image;
+  ImGui::Spacing();
+  ImGui::TextUnformatted("Input");
+  ImGui::TextDisabled("%s", d.input.empty() ? "(none)" : fs::path(d.input).filename().string().c_str());
+  ImGui::Separator();
+
+  ImGui::TextUnformatted("Importance");
+  for (std::size_t i = 0; i < d.importance.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::BulletText("%s", d.importance[i].c_str());
+    ImGui::SameLine(ImGui::GetContentRegionAvail().x - 10);
+    if (ImGui::SmallButton("x")) editRecorded(app, Action{"remove_importance", {{"index", i}}});
+    ImGui::PopID();
+  }
+  if (d.importance.empty() || std::find(d.importance.begin(), d.importance.end(), "saliency") == d.importance.end()) {
+    if (ImGui::SmallButton("+ saliency")) editRecorded(app, Action{"add_importance", {{"source", "saliency"}}});
+  }
+  if (!d.strokes.empty()) {
+    ImGui::Text("%zu painted strokes", d.strokes.size());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("remove last")) editRecorded(app, Action{"remove_stroke", {{"index", d.strokes.size() - 1}}});
+  }
+  ImGui::TextDisabled("drag on the image:");
+  ImGui::RadioButton("radial", &s.tool, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("linear", &s.tool, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("symmetric", &s.tool, 2);
+  ImGui::SameLine();
+  ImGui::RadioButton("stroke", &s.tool, 3);
+  if (s.tool == 3) {
+    ImGui::SetNextItemWidth(140);
+    ImGui::SliderFloat("radius px", &s.strokeRadius, 4, 120, "%.0f");
+    ImGui::SetNextItemWidth(140);
+    std::vector<const char*> names;
+    for (const auto& n : d.styles) names.push_back(n.c_str());
+    s.strokeStyle = std::clamp(s.strokeStyle, 0, std::max(0, static_cast<int>(names.size()) - 1));
+    ImGui::Combo("style", &s.strokeStyle, names.data(), static_cast<int>(names.size()));
+  }
+  static const char* kCombine[] = {"multiply", "min", "max", "mean"};
+  int comb = static_cast<int>(std::find(std::begin(kCombine), std::end(kCombine), d.combine) - std::begin(kCombine));
+  ImGui::SetNextItemWidth(140);
+  if (ImGui::Combo("combine", &comb, kCombine, 4) && comb < 4)
+    editRecorded(app, Action{"set_importance_options", {{"combine", kCombine[comb]}}});
+  ImGui::Separator();
+
+  // The gradient slider (§IV.B): one bar per style at its level E_i on the importance scale.
+  ImGui::TextUnformatted("Styles and levels");
+  const std::vector<float> lv = levelsOf(d);
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x, h = 30;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilledMultiColor(ImVec2(o.x, o.y + 8), ImVec2(o.x + w, o.y + h - 8), IM_COL32(20, 20, 20, 255),
+                              IM_COL32(235, 235, 235, 255), IM_COL32(235, 235, 235, 255), IM_COL32(20, 20, 20, 255));
+  ImGui::InvisibleButton("##levels", ImVec2(w, h));
+  static int dragBar = -1;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (ImGui::IsItemActivated()) {
+    dragBar = -1;
+    float best = 9;
+    for (std::size_t i = 0; i < lv.size(); ++i) {
+      const float dx = std::abs(m.x - (o.x + lv[i] * w));
+      if (dx < best) {
+        best = dx;
+        dragBar = static_cast<int>(i);
+      }
+    }
+    ++s.levelGesture;
+  }
+  if (ImGui::IsItemActive() && dragBar >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left, 1)) {
+    const float v = std::clamp((m.x - o.x) / w, 0.f, 1.f);
+    app.edit(Action{"set_level", {{"index", dragBar}, {"value", v}}}, "level#" + std::to_string(s.levelGesture));
+  }
+  if (ImGui::IsItemDeactivated() && dragBar >= 0) {
+    app.record("action", {{"action", studio::actionToJson(Action{"set_levels", {{"levels", levelsOf(app.doc().image)}}})}});
+    dragBar = -1;
+  }
+  for (std::size_t i = 0; i < lv.size(); ++i) {
+    const float x = o.x + lv[i] * w;
+    dl->AddRectFilled(ImVec2(x - 3, o.y), ImVec2(x + 3, o.y + h), IM_COL32(90, 160, 240, 255), 2);
+    char lab[8];
+    std::snprintf(lab, sizeof lab, "%zu", i);
+    dl->AddText(ImVec2(x - 3, o.y + h), IM_COL32(200, 200, 200, 255), lab);
+  }
+  ImGui::Dummy(ImVec2(w, 14));
+  for (std::size_t i = 0; i < d.styles.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i) + 1000);
+    ImGui::Text("%zu  %-12s E = %.2f", i, d.styles[i].c_str(), i < lv.size() ? lv[i] : 0.f);
+    ImGui::SameLine(ImGui::GetContentRegionAvail().x - 62);
+    ImGui::BeginDisabled(i == 0);
+    if (ImGui::SmallButton("^")) editRecorded(app, Action{"move_style", {{"from", i}, {"to", i - 1}}});
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(i + 1 >= d.styles.size());
+    if (ImGui::SmallButton("v")) editRecorded(app, Action{"move_style", {{"from", i}, {"to", i + 1}}});
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(d.styles.size() <= 1);
+    if (ImGui::SmallButton("x")) editRecorded(app, Action{"remove_style", {{"index", i}}});
+    ImGui::EndDisabled();
+    ImGui::PopID();
+  }
+  static int addIdx = 0;
+  static const std::vector<std::string> all = compose::styleNames();
+  std::vector<const char*> names;
+  for (const auto& n : all) names.push_back(n.c_str());
+  ImGui::SetNextItemWidth(140);
+  ImGui::Combo("##addstyle", &addIdx, names.data(), static_cast<int>(names.size()));
+  ImGui::SameLine();
+  if (ImGui::Button("Add style"))
+    editRecorded(app, Action{"add_style", {{"name", all[static_cast<std::size_t>(addIdx)]}, {"at", d.styles.size()}}});
+  ImGui::Separator();
+
+  ImGui::TextUnformatted("View");
+  ImGui::RadioButton("result", &s.view, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("before/after", &s.view, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("importance", &s.view, 2);
+  ImGui::SameLine();
+  ImGui::RadioButton("weights", &s.view, 3);
+  ImGui::Separator();
+
+  static char path[512] = "composed.png";
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("##exportimg", path, sizeof path);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(s.exportJob.running());
+  if (ImGui::Button("Export", ImVec2(80, 0))) {
+    app.record("export", {{"path", path}});
+    if (Status st = app.exportImage(path); !st.ok()) app.notifications.error(st.error().message);
+  }
+  ImGui::EndDisabled();
+  if (auto r = s.exportJob.result(); r && !s.exportReported && !s.exportJob.running()) {
+    s.exportReported = true;
+    if (r->ok()) app.notifications.note("exported " + s.exportPath);
+    else app.notifications.error(r->error().message);
+  }
+}
+
+}  // namespace sf::studio_app

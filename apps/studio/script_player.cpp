@@ -1,0 +1,136 @@
+// Scripts replayed (issue 14): the steps of sf/studio/script.h, one per UI frame, through the
+// same StudioApp handlers the mouse and keys use. A step that needs the worker (a click's pick,
+// wait_idle) waits without blocking: it is tried again next frame. Paths: "open" is relative to
+// the script's folder, outputs (save, export, screenshot) to the working directory.
+#include <cstdio>
+
+#include "studio_app.h"
+
+namespace sf::studio_app {
+namespace fs = std::filesystem;
+
+ScriptPlayer::ScriptPlayer(StudioApp& app, std::vector<studio::ScriptStep> steps, fs::path baseDir)
+    : app_(app), steps_(std::move(steps)), baseDir_(std::move(baseDir)) {}
+
+fs::path ScriptPlayer::resolve(const std::string& p) const {
+  fs::path q(p);
+  return q.is_absolute() ? q : baseDir_ / q;
+}
+
+bool ScriptPlayer::step() {
+  if (failed_) return false;
+  while (next_ < steps_.size()) {
+    const studio::ScriptStep& s = steps_[next_];
+    if (!runStep(s)) return true;  // waits: again next frame
+    if (failed_) return false;
+    ++next_;
+    waitFrames_ = -1;
+    dragFrame_ = -1;
+    // Steps that change what is drawn end the frame: the next step sees their effect.
+    if (s.step != "wait_idle" && s.step != "wait_frames") return true;
+  }
+  return false;
+}
+
+bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
+  const auto& a = s.args;
+  auto fail = [&](const std::string& what) {
+    std::fprintf(stderr, "stylefocus: error: %s:%d: %s: %s\n", app_.options.script.c_str(), s.line, s.step.c_str(),
+                 what.c_str());
+    failed_ = true;
+    return true;
+  };
+  auto check = [&](const Status& st) {
+    if (!st.ok()) fail(st.error().message);
+    return true;
+  };
+  // Nothing runs while a click's pick is on its way.
+  if (app_.viewport.pendingPick) return false;
+  const std::string where = "script line " + std::to_string(s.line);
+  if (s.step == "open") return check(app_.open(resolve(a.at("path").get<std::string>())));
+  if (s.step == "click") {
+    app_.click(a.at("x").get<float>(), a.at("y").get<float>(), a.value("shift", false));
+    return true;
+  }
+  if (s.step == "drag_param") {
+    const std::string key = a.at("key").get<std::string>();
+    const nlohmann::json to = a.at("to");
+    const int frames = std::max(1, a.value("frames", 10));
+    if (dragFrame_ < 0) {
+      ++gesture_;
+      dragFrame_ = 0;
+      const auto* e = style::styleParams().find(key);
+      dragFrom_ = (e && to.is_number()) ? style::styleParams().get(app_.resolvedStyle(), *e).get<double>() : 0.0;
+    }
+    ++dragFrame_;
+    nlohmann::json v = to;
+    if (to.is_number() && dragFrame_ < frames)
+      v = dragFrom_ + (to.get<double>() - dragFrom_) * static_cast<double>(dragFrame_) / frames;
+    dragParam(app_, key, v, "script-drag:" + key + "#" + std::to_string(gesture_));
+    return dragFrame_ >= frames || !to.is_number();
+  }
+  if (s.step == "action") {
+    auto act = studio::actionFromJson(a.at("action"), where);
+    if (!act) return fail(act.error().message);
+    if (!app_.edit(*act)) return fail("the action was refused (see the warning above)");
+    return true;
+  }
+  const std::string key = "script#" + std::to_string(s.line);
+  if (s.step == "orbit") {
+    app_.orbit(a.value("dx", 0.f), a.value("dy", 0.f), key);
+    return true;
+  }
+  if (s.step == "pan") {
+    app_.pan(a.value("dx", 0.f), a.value("dy", 0.f), key);
+    return true;
+  }
+  if (s.step == "zoom") {
+    app_.zoom(a.value("amount", 1.f), key);
+    return true;
+  }
+  if (s.step == "frame_all") {
+    app_.frameAll();
+    return true;
+  }
+  if (s.step == "undo") {
+    if (!app_.undo()) return fail("nothing to undo");
+    return true;
+  }
+  if (s.step == "redo") {
+    if (!app_.redo()) return fail("nothing to redo");
+    return true;
+  }
+  if (s.step == "save") return check(app_.save(a.at("path").get<std::string>()));
+  if (s.step == "export") {
+    if (!exportStarted_) {
+      if (!app_.workerIdle()) return false;
+      if (Status st = app_.exportImage(a.at("path").get<std::string>()); !st.ok()) return fail(st.error().message);
+      exportStarted_ = true;
+      return false;
+    }
+    if (app_.image.exportJob.running()) return false;
+    exportStarted_ = false;
+    if (auto r = app_.image.exportJob.result(); r && !r->ok()) return fail(r->error().message);
+    return true;
+  }
+  if (s.step == "wait_frames") {
+    if (waitFrames_ < 0) waitFrames_ = a.value("count", 1);
+    return waitFrames_-- <= 0;
+  }
+  if (s.step == "wait_idle") return app_.workerIdle();
+  if (s.step == "screenshot") {
+    // Two frames after the state settled, so that every panel has laid itself out.
+    if (!app_.workerIdle()) return false;
+    if (waitFrames_ < 0) waitFrames_ = 2;
+    if (waitFrames_-- > 0) return false;
+    return check(app_.screenshot(a.at("path").get<std::string>()));
+  }
+  if (s.step == "quit") {
+    app_.quitConfirmed = true;
+    app_.requestQuit();
+    return true;
+  }
+  return fail("unknown step");
+}
+
+}  // namespace sf::studio_app

@@ -1,0 +1,118 @@
+// The styles panel (issue 14): the built-in styles with thumbnails (each rendered once at 160×90
+// by the worker while it is otherwise idle), the current style, a style file loaded or the
+// current style (with its overrides) saved.
+#include <filesystem>
+
+#include <imgui.h>
+
+#include "studio_app.h"
+
+namespace sf::studio_app {
+using studio::Action;
+namespace {
+constexpr int kThumbW = 160, kThumbH = 90;
+int gIdleFrames = 0;
+}  // namespace
+
+void startThumbnails(StudioApp& app) {
+  Thumbnails& t = app.thumbnails;
+  for (auto& tex : t.textures) tex.release();
+  t = Thumbnails{};
+  t.names = style::builtinStyleNames();
+  t.textures.resize(t.names.size());
+  t.forModel = app.doc().scene.modelPath().string();
+}
+
+void pumpThumbnails(StudioApp& app) {
+  Thumbnails& t = app.thumbnails;
+  if (!app.scene()) return;
+  if (t.forModel != app.doc().scene.modelPath().string()) startThumbnails(app);
+  if (t.pendingId || t.next >= t.names.size()) return;
+  gIdleFrames = app.workerIdle() ? gIdleFrames + 1 : 0;
+  if (gIdleFrames < 10) return;
+  studio::Document d = app.doc();
+  d.scene.style = t.names[t.next];
+  d.scene.styleOverrides = nlohmann::json::object();
+  d.scene.animation.reset();
+  auto spec = studio::frameSpecAt(d, *app.scene(), 0, kThumbW, kThumbH);
+  if (!spec) {
+    ++t.next;
+    return;
+  }
+  studio::FrameRequest r;
+  r.id = app.viewport.nextId++;
+  r.spec = *spec;
+  t.pendingId = r.id;
+  app.worker->submit(std::move(r));
+}
+
+bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f) {
+  Thumbnails& t = app.thumbnails;
+  if (!t.pendingId) return false;
+  if (f.id != t.pendingId) {
+    if (f.id > t.pendingId) t.pendingId = 0;  // dropped for a newer viewport frame: asked again later
+    return false;
+  }
+  if (f.error.empty() && t.next < t.textures.size()) t.textures[t.next].upload(f.image);
+  ++t.next;
+  t.pendingId = 0;
+  gIdleFrames = 0;
+  return true;
+}
+
+void drawStylePanel(StudioApp& app) {
+  Thumbnails& t = app.thumbnails;
+  const std::string current = app.doc().scene.style;
+  ImGui::Spacing();
+  ImGui::Text("Current: %s", current.c_str());
+  const auto& over = app.doc().scene.styleOverrides;
+  if (!over.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(%zu overrides)", over.size());
+  }
+  ImGui::Separator();
+  const float avail = ImGui::GetContentRegionAvail().x;
+  const int cols = std::max(1, static_cast<int>(avail / (kThumbW + 12)));
+  for (std::size_t i = 0; i < t.names.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::BeginGroup();
+    const bool selected = t.names[i] == current;
+    if (selected) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    bool clicked = false;
+    if (t.textures[i].id) {
+      clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t.textures[i].id)),
+                                   ImVec2(kThumbW, kThumbH), ImVec2(0, 0), ImVec2(1, 1), 2);
+    } else {
+      clicked = ImGui::Button("rendering ...", ImVec2(kThumbW + 4, kThumbH + 4));
+    }
+    if (selected) ImGui::PopStyleColor();
+    ImGui::TextUnformatted(t.names[i].c_str());
+    ImGui::EndGroup();
+    if (clicked && !selected) {
+      Action a{"set_style", {{"name", t.names[i]}}};
+      app.record("action", {{"action", studio::actionToJson(a)}});
+      app.edit(a);
+    }
+    ImGui::PopID();
+    if ((static_cast<int>(i) + 1) % cols != 0 && i + 1 < t.names.size()) ImGui::SameLine();
+  }
+  ImGui::Separator();
+  static char path[512] = "";
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputTextWithHint("##stylepath", "style file (.json)", path, sizeof path);
+  if (ImGui::Button("Load style") && path[0]) {
+    std::error_code ec;
+    Action a{"set_style", {{"name", std::filesystem::absolute(path, ec).string()}}};
+    app.record("action", {{"action", studio::actionToJson(a)}});
+    app.edit(a);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Save current style") && path[0]) {
+    style::Style s = app.resolvedStyle();
+    s.name = std::filesystem::path(path).stem().string();
+    if (Status st = style::saveStyleFile(path, s); !st.ok()) app.notifications.error(st.error().message);
+    else app.notifications.note("saved style " + std::string(path));
+  }
+}
+
+}  // namespace sf::studio_app

@@ -1,0 +1,184 @@
+// The focus-pull timeline (issue 14; the pull is Cole et al. 2006 §3.1, its keyframes issue 13):
+// keys added at the current state, moved by dragging, deleted, eased; the playhead scrubbed or
+// played; the pull exported as MP4 or PNGs in the background with progress and cancel, through
+// sf::anim's own pull loop (renderPull) in chunks, so a cancel takes effect between chunks.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "sf/anim/pull.h"
+#include "sf/backends/open_backend.h"
+#include "sf/base/paths.h"
+#include "sf/io/scene_keyframes.h"
+#include "studio_app.h"
+
+namespace sf::studio_app {
+namespace fs = std::filesystem;
+using studio::Action;
+
+namespace {
+
+void editRecorded(StudioApp& app, const Action& a, const std::string& mergeKey = {}) {
+  app.record("action", {{"action", studio::actionToJson(a)}});
+  app.edit(a, mergeKey);
+}
+
+// The export: the whole pull, PNG chunks of the pull loop, then (for a video) one encode.
+studio::BackgroundJob::Work exportWork(const studio::Document& doc, std::shared_ptr<const scene::Scene> sc, fs::path out) {
+  return [doc, sc, out](const std::function<void(studio::BackgroundJob::Progress)>& report,
+                        const std::function<bool()>& cancelled) -> Status {
+    SF_ASSIGN(frame::RenderSetup base, frame::resolveSetup(doc.scene, *sc, {}));
+    anim::Timeline tl(*doc.scene.animation, base, *sc);
+    SF_ASSIGN(backends::Opened opened, backends::openBackend(backends::Choice::Auto));
+    frame::Renderer renderer(std::move(opened.backend));
+    renderer.setScene(*sc, {doc.scene.colourRules, cacheDir()});
+    const bool video = out.extension() == ".mp4" || out.extension() == ".mkv" || out.extension() == ".mov";
+    std::error_code ec;
+    fs::path frames = video ? fs::path(out.string() + ".frames") : out.parent_path();
+    fs::create_directories(frames, ec);
+    const std::string pattern = video ? (frames / "f_%05d.png").string() : out.string();
+    SF_ASSIGN(anim::FramePattern png, anim::FramePattern::parse(pattern, "export"));
+    const int n = tl.frameCount();
+    constexpr int kChunk = 8;
+    for (int first = 0; first < n; first += kChunk) {
+      if (cancelled()) return Error{"cancelled"};
+      anim::PullJob job;
+      job.range = {first, std::min(n - 1, first + kChunk - 1)};
+      job.runs = {job.range};
+      job.png = png;
+      auto r = anim::renderPull(renderer, tl, job, [&](const anim::PullProgress& p) {
+        report({first + p.done, n, "frame " + std::to_string(first + p.done) + "/" + std::to_string(n)});
+      });
+      if (!r) return r.error();
+    }
+    if (video) {
+      if (cancelled()) return Error{"cancelled"};
+      report({n, n, "encoding"});
+      auto enc = anim::encodeSequence(png, out, tl.fps(), 21);
+      if (!enc) return enc.error();
+      fs::remove_all(frames, ec);
+    }
+    return okStatus();
+  };
+}
+
+}  // namespace
+
+void drawTimelinePanel(StudioApp& app) {
+  TimelineState& tls = app.timeline;
+  const studio::Document& d = app.doc();
+  const auto& keys = d.scene.animation ? d.scene.animation->keys : std::vector<io::Keyframe>{};
+  const double end = std::max(5.0, keys.empty() ? 0.0 : keys.back().time + 1.0);
+
+  // Play: the playhead moves in real time (not an undo step).
+  if (tls.playing) {
+    double t = d.time + ImGui::GetIO().DeltaTime;
+    const double last = keys.empty() ? end : keys.back().time;
+    if (t > last) t = 0;
+    app.edit(Action{"set_time", {{"time", t}}});
+  }
+  if (ImGui::Button(tls.playing ? "Pause" : "Play", ImVec2(60, 0))) tls.playing = !tls.playing;
+  ImGui::SameLine();
+  if (ImGui::Button("Add key", ImVec2(80, 0))) editRecorded(app, Action{"add_key", {{"time", d.time}}});
+  ImGui::SameLine();
+  const bool sel = tls.selectedKey >= 0 && tls.selectedKey < static_cast<int>(keys.size());
+  ImGui::BeginDisabled(!sel);
+  if (ImGui::Button("Delete key", ImVec2(90, 0)) && sel) {
+    editRecorded(app, Action{"delete_key", {{"index", tls.selectedKey}}});
+    tls.selectedKey = -1;
+  }
+  ImGui::SameLine();
+  static const char* kEasings[] = {"linear", "smooth", "ease-in", "ease-out"};
+  int easing = sel ? static_cast<int>(keys[static_cast<std::size_t>(tls.selectedKey)].easing) : 0;
+  ImGui::SetNextItemWidth(100);
+  if (ImGui::Combo("##easing", &easing, kEasings, 4) && sel)
+    editRecorded(app, Action{"set_easing", {{"index", tls.selectedKey}, {"easing", kEasings[easing]}}});
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("t = %.2f s   %zu keys", d.time, keys.size());
+
+  // Export, on the right.
+  ImGui::SameLine(ImGui::GetWindowWidth() - 370);
+  static char path[256] = "pull.mp4";
+  ImGui::SetNextItemWidth(170);
+  ImGui::InputText("##exportpath", path, sizeof path);
+  ImGui::SameLine();
+  if (tls.exportJob.running()) {
+    const auto p = tls.exportJob.progress();
+    ImGui::ProgressBar(p.total ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.f, ImVec2(100, 0), p.what.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) tls.exportJob.cancel();
+  } else {
+    ImGui::BeginDisabled(keys.size() < 2 || !app.scene());
+    if (ImGui::Button("Export pull", ImVec2(100, 0))) {
+      std::error_code ec;
+      const fs::path out = fs::absolute(path, ec);
+      if (!tls.exportJob.start(exportWork(d, app.sceneShared(), out)))
+        app.notifications.error("an export is already running");
+      tls.exportPath = out.string();
+      tls.lastExportMessage.clear();
+    }
+    ImGui::EndDisabled();
+    if (auto r = tls.exportJob.result(); r && tls.lastExportMessage.empty()) {
+      tls.lastExportMessage = r->ok() ? "exported " + tls.exportPath : "export: " + r->error().message;
+      if (r->ok()) app.notifications.note(tls.lastExportMessage);
+      else app.notifications.error(tls.lastExportMessage);
+    }
+  }
+
+  // The track: the playhead and the keys (drag a key to move it, click the track to scrub).
+  ImGui::Spacing();
+  const ImVec2 o = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x - 4, h = 46;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(o, ImVec2(o.x + w, o.y + h), IM_COL32(26, 28, 31, 255), 4);
+  auto xOf = [&](double t) { return o.x + 10 + static_cast<float>(t / end) * (w - 20); };
+  auto tOf = [&](float x) { return std::clamp(static_cast<double>((x - o.x - 10) / (w - 20)) * end, 0.0, end); };
+  for (int s = 0; s <= static_cast<int>(end); ++s) {
+    const float x = xOf(s);
+    dl->AddLine(ImVec2(x, o.y + h - 10), ImVec2(x, o.y + h), IM_COL32(90, 90, 95, 255));
+    char lab[16];
+    std::snprintf(lab, sizeof lab, "%ds", s);
+    dl->AddText(ImVec2(x + 2, o.y + h - 16), IM_COL32(120, 120, 125, 255), lab);
+  }
+  ImGui::InvisibleButton("##track", ImVec2(w, h));
+  const bool trackActive = ImGui::IsItemActive();
+  static int draggingKey = -1;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  if (ImGui::IsItemActivated()) {
+    draggingKey = -1;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (std::abs(m.x - xOf(keys[i].time)) < 7 && std::abs(m.y - (o.y + 16)) < 12) {
+        draggingKey = static_cast<int>(i);
+        tls.selectedKey = draggingKey;
+        ++tls.keyGesture;
+      }
+  }
+  if (trackActive) {
+    if (draggingKey >= 0) {
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2) && draggingKey < static_cast<int>(keys.size())) {
+        const double t = std::round(tOf(m.x) * 20) / 20;  // 0.05 s steps
+        if (std::abs(t - keys[static_cast<std::size_t>(draggingKey)].time) > 1e-9) {
+          app.edit(Action{"move_key", {{"index", draggingKey}, {"time", t}}}, "key#" + std::to_string(tls.keyGesture));
+          // The moved key may change its index: follow it by time.
+          const auto& nk = app.doc().scene.animation->keys;
+          for (std::size_t i = 0; i < nk.size(); ++i)
+            if (std::abs(nk[i].time - t) < 1e-9) draggingKey = tls.selectedKey = static_cast<int>(i);
+        }
+      }
+    } else {
+      app.edit(Action{"set_time", {{"time", tOf(m.x)}}});
+    }
+  }
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const float x = xOf(keys[i].time), y = o.y + 16;
+    const ImU32 col = static_cast<int>(i) == tls.selectedKey ? IM_COL32(250, 200, 80, 255) : IM_COL32(120, 170, 230, 255);
+    dl->AddQuadFilled(ImVec2(x, y - 7), ImVec2(x + 7, y), ImVec2(x, y + 7), ImVec2(x - 7, y), col);
+  }
+  const float px = xOf(d.time);
+  dl->AddLine(ImVec2(px, o.y), ImVec2(px, o.y + h), IM_COL32(240, 90, 80, 255), 2.f);
+}
+
+}  // namespace sf::studio_app

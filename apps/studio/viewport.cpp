@@ -1,0 +1,114 @@
+// The viewport (issue 14): the newest finished worker frame as a texture, and the mouse mapped to
+// the document — left drag orbits, middle/right drag pans, the wheel zooms, a click sets the
+// focal point (shift: the focal plane; in the 2D model the image point). While d0/d1 are dragged
+// the frame is tinted by the emphasis bands of Cole et al. 2006, Figure 2.
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+#include <opencv2/imgproc.hpp>
+
+#include "studio_app.h"
+
+namespace sf::studio_app {
+
+void updateBandsOverlay(StudioApp& app) {
+  ViewportState& v = app.viewport;
+  if (v.shown.empty()) return;
+  if (v.emphasis.empty() || v.emphasis.size() != v.shown.size()) {
+    v.texture.upload(v.shown);
+    return;
+  }
+  // Three bands of E: at the focus (E = e0: f <= d0), the transition, beyond d1 (E = e1).
+  const style::Style& st = app.resolvedStyle();
+  const float e0 = st.e0, e1 = st.e1;
+  const float hiE = std::max(e0, e1), loE = std::min(e0, e1), eps = 1e-3f * std::max(1e-3f, hiE - loE);
+  cv::Mat focusBand = v.emphasis >= (e0 >= e1 ? hiE - eps : -1e9f);
+  cv::Mat farBand = v.emphasis <= (e0 >= e1 ? loE + eps : -1e9f);
+  if (e0 < e1) {
+    focusBand = v.emphasis <= loE + eps;
+    farBand = v.emphasis >= hiE - eps;
+  }
+  cv::Mat tint(v.shown.size(), CV_8UC3, cv::Scalar(40, 200, 250));  // transition: amber (BGR)
+  tint.setTo(cv::Scalar(90, 200, 60), focusBand);                     // in focus: green
+  tint.setTo(cv::Scalar(200, 110, 50), farBand);                      // out of focus: blue
+  cv::Mat out;
+  cv::addWeighted(v.shown, 0.6, tint, 0.4, 0, out);
+  v.texture.upload(out);
+}
+
+void drawViewport(StudioApp& app) {
+  ViewportState& v = app.viewport;
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  // Frames at the viewport's size (even numbers, at least 64 px).
+  const int rw = std::max(64, static_cast<int>(avail.x) & ~1), rh = std::max(64, static_cast<int>(avail.y) & ~1);
+  if (rw != v.renderW || rh != v.renderH) {
+    v.renderW = rw;
+    v.renderH = rh;
+    v.submittedVersion = 0;
+  }
+  v.x = origin.x;
+  v.y = origin.y;
+  v.w = static_cast<float>(rw);
+  v.h = static_cast<float>(rh);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
+  if (v.texture.id) {
+    dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture.id)), origin,
+                 ImVec2(origin.x + v.w, origin.y + v.h));
+  } else {
+    const char* msg = app.scene() ? "rendering ..." : "open a scene or a model (File, or drop it here)";
+    const ImVec2 ts = ImGui::CalcTextSize(msg);
+    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg);
+  }
+
+  ImGui::InvisibleButton("##viewport", ImVec2(v.w, v.h),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+  ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = ImGui::IsItemHovered();
+  if (ImGui::IsItemActivated()) {
+    ++v.orbitGesture;
+    v.dragging = false;
+  }
+  if (ImGui::IsItemActive()) {
+    const ImVec2 d = io.MouseDelta;
+    const bool moved = std::abs(ImGui::GetMouseDragDelta(ImGuiMouseButton_Left).x) + std::abs(ImGui::GetMouseDragDelta(ImGuiMouseButton_Left).y) > 3 ||
+                       ImGui::IsMouseDragging(ImGuiMouseButton_Right, 3) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 3);
+    if (moved) v.dragging = true;
+    if (v.dragging && (d.x != 0 || d.y != 0)) {
+      const std::string key = "mouse#" + std::to_string(v.orbitGesture);
+      if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        app.record("orbit", {{"dx", d.x}, {"dy", d.y}});
+        app.orbit(d.x, d.y, "orbit" + key);
+      } else {
+        app.record("pan", {{"dx", d.x}, {"dy", d.y}});
+        app.pan(d.x, d.y, "pan" + key);
+      }
+    }
+  }
+  if (ImGui::IsItemDeactivated() && !v.dragging && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    const ImVec2 m = io.MousePos;
+    app.record("click", {{"x", m.x}, {"y", m.y}, {"shift", io.KeyShift}});
+    app.click(m.x, m.y, io.KeyShift);
+  }
+  if (hovered && io.MouseWheel != 0) {
+    const float f = std::pow(1.15f, io.MouseWheel);
+    app.record("zoom", {{"amount", f}});
+    app.zoom(f, "zoom#" + std::to_string(app.history().size()));
+  }
+  // The focus point's marker and a status line.
+  const auto& fo = app.doc().scene.focus;
+  if (fo && fo->model == focus::FocusModel::Point2D) {
+    const ImVec2 c(origin.x + fo->point2d.x * v.w, origin.y + fo->point2d.y * v.h);
+    dl->AddCircle(c, 7, IM_COL32(255, 255, 255, 220), 0, 2.f);
+  }
+  char status[160];
+  const auto ws = app.worker->stats();
+  std::snprintf(status, sizeof status, "%d x %d   %.0f ms/frame%s", v.renderW, v.renderH, ws.lastMs,
+                v.bandsOverlay ? "   bands: green = in focus (f <= d0), amber = d0..d1, blue = beyond d1" : "");
+  dl->AddRectFilled(ImVec2(origin.x, origin.y + v.h - 22), ImVec2(origin.x + v.w, origin.y + v.h), IM_COL32(20, 20, 22, 170));
+  dl->AddText(ImVec2(origin.x + 8, origin.y + v.h - 19), IM_COL32(220, 220, 220, 255), status);
+}
+
+}  // namespace sf::studio_app
