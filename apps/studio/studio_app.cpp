@@ -340,7 +340,7 @@ void StudioApp::handleKeys() {
     record("frame_all");
     frameAll();
   }
-  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_Space)) timeline.playing = !timeline.playing;
+  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) timeline.playing = !timeline.playing;
 }
 
 void StudioApp::drawMenu() {
