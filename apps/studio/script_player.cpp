@@ -2,6 +2,7 @@
 // same StudioApp handlers the mouse and keys use. A step that needs the worker (a click's pick,
 // wait_idle) waits without blocking: it is tried again next frame. Paths: "open" is relative to
 // the script's folder, outputs (save, export, screenshot) to the working directory.
+#include <chrono>
 #include <cstdio>
 
 #include "studio_app.h"
@@ -21,6 +22,16 @@ bool ScriptPlayer::step() {
   if (failed_) return false;
   while (next_ < steps_.size()) {
     const studio::ScriptStep& s = steps_[next_];
+    const bool interactive = s.step == "drag_param" || s.step == "orbit" || s.step == "pan" || s.step == "zoom";
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    if (interactive && segmentStart_ < 0) {
+      segmentStart_ = now;
+      segmentFrames_ = app_.viewport.framesShown;
+    } else if (!interactive && segmentStart_ >= 0) {
+      app_.interactiveSeconds += now - segmentStart_;
+      app_.interactiveFrames += app_.viewport.framesShown - segmentFrames_;
+      segmentStart_ = -1;
+    }
     if (!runStep(s)) return true;  // waits: again next frame
     if (failed_) return false;
     ++next_;

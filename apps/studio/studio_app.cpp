@@ -514,6 +514,9 @@ void StudioApp::writeStats() {
                       {"ui_max_frame_ms", maxFrameMs},
                       {"ui_mean_frame_ms", meanMs},
                       {"frames_shown", viewport.framesShown},
+                      {"interactive_seconds", interactiveSeconds},
+                      {"interactive_frames_shown", interactiveFrames},
+                      {"interactive_fps", interactiveSeconds > 0 ? static_cast<double>(interactiveFrames) / interactiveSeconds : 0.0},
                       {"worker_rendered", ws.rendered},
                       {"worker_dropped", ws.dropped}};
   if (!options.statsFile.empty()) {

@@ -169,6 +169,10 @@ class StudioApp {
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
   std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
   double maxFrameMs = 0, sumFrameMs = 0;
+  // Scripted interaction (drag_param, orbit, pan, zoom steps in a row): its wall time and the
+  // distinct worker frames shown meanwhile (scripts/studio-bench.sh).
+  double interactiveSeconds = 0;
+  std::uint64_t interactiveFrames = 0;
   long uiFrames = 0;
   std::optional<studio::ScriptRecorder> recorder;
   void record(const std::string& step, nlohmann::json args = nlohmann::json::object());
@@ -241,6 +245,8 @@ class ScriptPlayer {
   int gesture_ = 0;
   bool failed_ = false;
   bool exportStarted_ = false;
+  double segmentStart_ = -1;
+  std::uint64_t segmentFrames_ = 0;
 };
 
 }  // namespace sf::studio_app

@@ -1,0 +1,29 @@
+# Issue 14 point 3: a session edited, then killed (SIGKILL) while it waits; restarted with the
+# same --session-dir it restores the document and the undo cursor (a redo step included), and
+# undo and redo still work.
+source "$(dirname "$0")/common.sh"
+session="$OUT/session"
+xvfb-run -a -s "-screen 0 1280x720x24" "$STUDIO" --size 1280x720 --backend cpu --session-dir "$session" \
+  --script "$DATA/kill_edit.script" > first.log 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do [[ -s edited.png ]] && break; sleep 0.5; done
+[[ -s edited.png ]] || { kill -9 $pid 2>/dev/null; fail "the first session never reached its edits"; }
+# The studio itself (xvfb-run's child), killed without warning.
+studio_pid=$(pgrep -P $pid -x stylefocus-stud || true)
+[[ -n $studio_pid ]] || { kill $pid; fail "the studio process was not found under xvfb-run ($pid)"; }
+kill -9 $studio_pid
+wait $pid 2>/dev/null || true
+[[ -s $session/session.json ]] || fail "no session was left to restore"
+studio --session-dir "$session" --script "$DATA/kill_restore.script" --dump-session restored.json || fail "the restart failed"
+"$CHECK" current restored.json > restored_doc.json
+[[ $("$CHECK" get restored.json /cursor) == 2 ]] || fail "the restored cursor is $("$CHECK" get restored.json /cursor), not 2"
+[[ $(jq '.steps | length' restored.json) == 3 ]] || fail "the restored history has $(jq '.steps | length' restored.json) steps, not 3"
+[[ $(jq -r '.scene.style' restored_doc.json) == blueprint ]] || fail "the restored style is not blueprint"
+[[ $(jq '.scene.set["focus.d1"] | . > 0.2999 and . < 0.3001' restored_doc.json) == true ]] \
+  || fail "the restored focus.d1 is $(jq '.scene.set["focus.d1"]' restored_doc.json), not 0.3"
+studio --session-dir "$session" --script "$DATA/kill_undo.script" --dump-session undone.json || fail "the undo run failed"
+"$CHECK" current undone.json > undone_doc.json
+[[ $("$CHECK" get undone.json /cursor) == 1 ]] || fail "undo after the restore left cursor $("$CHECK" get undone.json /cursor)"
+[[ $(jq -r '.scene.style' undone_doc.json) == ink-wash ]] || fail "undo after the restore did not undo the style"
+[[ $(jq '.scene.set["focus.d1"] | . > 0.2999 and . < 0.3001' undone_doc.json) == true ]] || fail "undo went too far"
+echo "ok: killed and restarted, the session came back at step 2 of 3 and undo works"
