@@ -182,7 +182,7 @@ void drawImageMode(StudioApp& app) {
       const int cut = std::clamp(static_cast<int>(s.split * static_cast<float>(shown.cols)), 0, shown.cols);
       s.photo(cv::Rect(0, 0, cut, shown.rows)).copyTo(shown(cv::Rect(0, 0, cut, shown.rows)));
     }
-    s.texture.upload(shown);
+    s.texture.upload(shown, true);
     s.shownView = s.view;
     s.shownSplit = s.split;
   }
@@ -333,7 +333,7 @@ void drawImagePanel(StudioApp& app) {
   for (std::size_t i = 0; i < lv.size(); ++i) {
     const float x = o.x + lv[i] * w;
     dl->AddRectFilled(ImVec2(x - 3, o.y), ImVec2(x + 3, o.y + h), IM_COL32(90, 160, 240, 255), 2);
-    char lab[8];
+    char lab[24];
     std::snprintf(lab, sizeof lab, "%zu", i);
     dl->AddText(ImVec2(x - 3, o.y + h), IM_COL32(200, 200, 200, 255), lab);
   }

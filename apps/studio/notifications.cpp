@@ -59,7 +59,7 @@ void applyDarkTheme() {
   s.ScrollbarSize = 12;
   ImVec4* c = s.Colors;
   c[ImGuiCol_WindowBg] = ImVec4(0.12f, 0.125f, 0.135f, 1.f);
-  c[ImGuiCol_ChildBg] = ImVec4(0.12f, 0.125f, 0.135f, 1.f);
+  c[ImGuiCol_ChildBg] = ImVec4(0, 0, 0, 0);  // drawn by nothing: the clear colour shows
   c[ImGuiCol_MenuBarBg] = ImVec4(0.09f, 0.09f, 0.10f, 1.f);
   c[ImGuiCol_FrameBg] = ImVec4(0.19f, 0.20f, 0.22f, 1.f);
   c[ImGuiCol_FrameBgHovered] = ImVec4(0.24f, 0.26f, 0.29f, 1.f);

@@ -51,10 +51,12 @@ void drawFocusSection(StudioApp& app) {
   switch (f.model) {
     case focus::FocusModel::Point3D:
     case focus::FocusModel::FocalPlane:
-      ImGui::TextDisabled("point %.2f, %.2f, %.2f   (click: point, shift-click: plane)", f.point.x, f.point.y, f.point.z);
+      ImGui::TextDisabled("point %.2f, %.2f, %.2f", f.point.x, f.point.y, f.point.z);
+      ImGui::TextDisabled("click: focal point, shift-click: focal plane");
       break;
     case focus::FocusModel::Point2D:
-      ImGui::TextDisabled("image point %.3f, %.3f   (click the viewport)", f.point2d.x, f.point2d.y);
+      ImGui::TextDisabled("image point %.3f, %.3f", f.point2d.x, f.point2d.y);
+      ImGui::TextDisabled("click the viewport to move it");
       break;
     case focus::FocusModel::Segmentation: {
       static char filter[64] = "";

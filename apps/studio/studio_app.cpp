@@ -52,12 +52,13 @@ void dropCallback(GLFWwindow*, int count, const char** paths) {
 
 }  // namespace
 
-void Texture::upload(const cv::Mat& bgr) {
+void Texture::upload(const cv::Mat& bgr, bool smooth) {
   if (bgr.empty()) return;
   if (!id) glGenTextures(1, &id);
   glBindTexture(GL_TEXTURE_2D, id);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  // Shown at its own size: nearest is exact and the cheapest on a software rasteriser.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, smooth ? GL_LINEAR : GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, smooth ? GL_LINEAR : GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -254,7 +255,7 @@ void StudioApp::zoom(float factor, const std::string& mergeKey) {
 void StudioApp::frameAll() {
   auto oc = orbitOf(*this);
   if (!oc) return;
-  oc->frameAll(*scene_);
+  oc->frameAll(*scene_, viewport.w / std::max(1.f, viewport.h));
   edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}});
 }
 
@@ -437,8 +438,10 @@ void StudioApp::layout() {
   const float side = std::clamp(W * 0.27f, 300.f, 420.f);
   const bool scene = doc().mode == studio::Mode::Scene;
   const float bottom = scene ? 150.f : 0.f;
+  // No window backgrounds: the clear colour is the panels' colour (on a software rasteriser every
+  // layer drawn over the whole window costs milliseconds).
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                 ImGuiWindowFlags_NoSavedSettings;
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBackground;
 
   ImGui::SetNextWindowPos(ImVec2(0, top));
   ImGui::SetNextWindowSize(ImVec2(side, H));
@@ -550,6 +553,9 @@ int StudioApp::run() {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   applyDarkTheme();
+  // A proportional font where Debian's DejaVu is installed; ImGui's own otherwise.
+  if (std::error_code ec; fs::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ec))
+    ImGui::GetIO().Fonts->AddFontFromFileTTF("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", 15.f);
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
@@ -632,7 +638,8 @@ int StudioApp::run() {
     glfwGetFramebufferSize(window_, &fbW, &fbH);
     frame();
     glViewport(0, 0, fbW, fbH);
-    glClearColor(0.09f, 0.09f, 0.10f, 1.f);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    glClearColor(bg.x, bg.y, bg.z, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     for (const auto& p : pendingScreenshots)

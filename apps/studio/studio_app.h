@@ -44,7 +44,7 @@ struct AppOptions {
 struct Texture {
   unsigned id = 0;
   int width = 0, height = 0;
-  void upload(const cv::Mat& bgr);
+  void upload(const cv::Mat& bgr, bool smooth = false);  // smooth: linear filtering (scaled views)
   void release();
 };
 

@@ -53,11 +53,11 @@ void drawViewport(StudioApp& app) {
   v.w = static_cast<float>(rw);
   v.h = static_cast<float>(rh);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
   if (v.texture.id) {
     dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture.id)), origin,
                  ImVec2(origin.x + v.w, origin.y + v.h));
   } else {
+    dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
     const char* msg = app.scene() ? "rendering ..." : "open a scene or a model (File, or drop it here)";
     const ImVec2 ts = ImGui::CalcTextSize(msg);
     dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg);
