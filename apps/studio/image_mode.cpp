@@ -301,6 +301,7 @@ void drawImagePanel(StudioApp& app) {
 
   // The gradient slider (§IV.B): one bar per style at its level E_i on the importance scale.
   ImGui::TextUnformatted("Styles and levels");
+  ImGui::Dummy(ImVec2(1, 12));
   const std::vector<float> lv = levelsOf(d);
   const ImVec2 o = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = 30;
@@ -335,7 +336,9 @@ void drawImagePanel(StudioApp& app) {
     dl->AddRectFilled(ImVec2(x - 3, o.y), ImVec2(x + 3, o.y + h), IM_COL32(90, 160, 240, 255), 2);
     char lab[24];
     std::snprintf(lab, sizeof lab, "%zu", i);
-    dl->AddText(ImVec2(x - 3, o.y + h), IM_COL32(200, 200, 200, 255), lab);
+    // Labels alternate below and above the bar, so that close levels stay readable.
+    const float ly = i % 2 == 0 ? o.y + h : o.y - 16;
+    dl->AddText(ImVec2(x - 3, ly), IM_COL32(200, 200, 200, 255), lab);
   }
   ImGui::Dummy(ImVec2(w, 14));
   for (std::size_t i = 0; i < d.styles.size(); ++i) {
@@ -370,7 +373,6 @@ void drawImagePanel(StudioApp& app) {
   ImGui::RadioButton("result", &s.view, 0);
   ImGui::SameLine();
   ImGui::RadioButton("before/after", &s.view, 1);
-  ImGui::SameLine();
   ImGui::RadioButton("importance", &s.view, 2);
   ImGui::SameLine();
   ImGui::RadioButton("weights", &s.view, 3);

@@ -32,6 +32,8 @@ bool ScriptPlayer::step() {
       app_.interactiveFrames += app_.viewport.framesShown - segmentFrames_;
       segmentStart_ = -1;
     }
+    if (s.step != "wait_idle" && s.step != "wait_frames" && s.step != "screenshot") bandsHold_ = false;
+    if (bandsHold_) app_.emphasisWanted = true;
     if (!runStep(s)) return true;  // waits: again next frame
     if (failed_) return false;
     ++next_;
@@ -78,7 +80,9 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
     if (to.is_number() && dragFrame_ < frames)
       v = dragFrom_ + (to.get<double>() - dragFrom_) * static_cast<double>(dragFrame_) / frames;
     dragParam(app_, key, v, "script-drag:" + key + "#" + std::to_string(gesture_));
-    return dragFrame_ >= frames || !to.is_number();
+    const bool done = dragFrame_ >= frames || !to.is_number();
+    if (done && (key == "focus.d0" || key == "focus.d1")) bandsHold_ = true;
+    return done;
   }
   if (s.step == "action") {
     auto act = studio::actionFromJson(a.at("action"), where);

@@ -195,7 +195,7 @@ void StudioApp::click(float windowX, float windowY, bool shift) {
     edit(Action{"set_focus", {{"focus", {{"model", "2d"}, {"point", {u, t}}}}}});
     return;
   }
-  auto spec = studio::frameSpecAt(doc(), *scene_, doc().time, v.renderW, v.renderH);
+  auto spec = studio::frameSpecAt(viewDocument(), *scene_, doc().time, v.renderW, v.renderH);
   if (!spec) {
     notifications.error(spec.error().message);
     return;
@@ -223,9 +223,9 @@ void StudioApp::finishPick(const studio::FinishedFrame& f) {
 
 namespace {
 // The orbit camera of the document's current view.
-std::optional<studio::OrbitCamera> orbitOf(const StudioApp& app) {
+std::optional<studio::OrbitCamera> orbitOf(StudioApp& app) {
   if (!app.scene()) return std::nullopt;
-  auto setup = studio::setupAt(app.doc(), *app.scene(), app.doc().time, app.viewport.renderW, app.viewport.renderH);
+  auto setup = studio::setupAt(app.viewDocument(), *app.scene(), app.doc().time, app.viewport.renderW, app.viewport.renderH);
   if (!setup) return std::nullopt;
   return studio::OrbitCamera::from(setup->camera);
 }
@@ -268,6 +268,26 @@ Status StudioApp::screenshot(const fs::path& path) {
   return okStatus();
 }
 
+const studio::Document& StudioApp::viewDocument() {
+  const int w = viewport.renderW, h = viewport.renderH;
+  if (viewDocVersion_ == version_ && framed_ && framed_->width == w && framed_->height == h) return viewDoc_;
+  viewDoc_ = doc();
+  viewDocVersion_ = version_;
+  const io::CameraSpec& cs = doc().scene.camera;
+  if (!cs.automatic || !scene_) return viewDoc_;
+  const std::string model = doc().scene.modelPath().string();
+  if (!framed_ || !(framed_->spec == cs) || framed_->width != w || framed_->height != h || framed_->model != model) {
+    studio::Document still = doc();
+    still.scene.animation.reset();
+    auto setup = studio::setupAt(still, *scene_, 0, w, h);
+    if (!setup) return viewDoc_;  // the error shows when the frame is asked for
+    framed_ = FramedCamera{cs, w, h, model, setup->camera};
+  }
+  viewDoc_.scene.camera.automatic = false;
+  viewDoc_.scene.camera.camera = framed_->camera;
+  return viewDoc_;
+}
+
 bool StudioApp::workerIdle() const {
   if (doc().mode == studio::Mode::Image) return imagePreviewIdle(*this);
   return !viewport.pendingPick && viewport.submittedVersion == version_ && viewport.shownId + 1 == viewport.nextId &&
@@ -302,7 +322,7 @@ void StudioApp::submitIfChanged() {
     if (!bands && !viewport.shown.empty()) viewport.texture.upload(viewport.shown);
   }
   if (viewport.submittedVersion == version_ || viewport.pendingPick) return;
-  auto spec = studio::frameSpecAt(doc(), *scene_, doc().time, viewport.renderW, viewport.renderH);
+  auto spec = studio::frameSpecAt(viewDocument(), *scene_, doc().time, viewport.renderW, viewport.renderH);
   if (!spec) {
     notifications.error(spec.error().message);
     viewport.submittedVersion = version_;
@@ -666,8 +686,10 @@ int StudioApp::run() {
       quitRequested = false;
       showQuitModal = true;
     }
-    // About 60 UI frames a second at most; input wakes it at once.
-    const double left = 1.0 / 60 - (nowSeconds() - t0);
+    // At most 60 UI frames a second, 30 while the worker renders (the UI's own drawing, on a
+    // software rasteriser, would take the worker's core); input wakes it at once.
+    const bool rendering = worker && worker->busy();
+    const double left = (rendering ? 1.0 / 30 : 1.0 / 60) - (nowSeconds() - t0);
     if (left > 0.001) glfwWaitEventsTimeout(left);
   }
 

@@ -155,6 +155,10 @@ class StudioApp {
   const style::Style& resolvedStyle();
   std::uint64_t version() const { return version_; }
   bool workerIdle() const;  // the newest submitted frame (or composition) is shown
+  // The document as the viewport draws it: an automatic camera replaced by the camera it frames
+  // at the viewport's size, found once per camera spec, size and model (the framing fits every
+  // vertex: on the city that is milliseconds the UI thread must not spend each frame).
+  const studio::Document& viewDocument();
 
   AppOptions options;
   Notifications notifications;
@@ -196,7 +200,15 @@ class StudioApp {
   std::unique_ptr<studio::Autosave> autosave_;
   std::shared_ptr<const scene::Scene> scene_;
   std::string sceneModelPath_;
-  std::uint64_t version_ = 1, styleVersion_ = 0;
+  std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0;
+  studio::Document viewDoc_;
+  struct FramedCamera {
+    io::CameraSpec spec;
+    int width = 0, height = 0;
+    std::string model;
+    scene::Camera camera;
+  };
+  std::optional<FramedCamera> framed_;
   style::Style style_;
   std::unique_ptr<class ScriptPlayer> player_;
   friend class ScriptPlayer;
@@ -245,6 +257,7 @@ class ScriptPlayer {
   int gesture_ = 0;
   bool failed_ = false;
   bool exportStarted_ = false;
+  bool bandsHold_ = false;  // after a d0/d1 drag: the band overlay stays until the next edit
   double segmentStart_ = -1;
   std::uint64_t segmentFrames_ = 0;
 };
