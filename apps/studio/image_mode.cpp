@@ -86,6 +86,12 @@ bool imagePreviewIdle(const StudioApp& app) {
   return !app.image.job.running() && app.image.previewVersion == app.version() && !app.image.exportJob.running();
 }
 
+bool exportRunning(const StudioApp& app) { return app.image.exportJob.running() || app.timeline.exportJob.running(); }
+
+std::optional<Status> exportResult(const StudioApp& app) {
+  return app.doc().mode == studio::Mode::Image ? app.image.exportJob.result() : app.timeline.exportJob.result();
+}
+
 void updateImagePreview(StudioApp& app) {
   ImageState& s = app.image;
   const studio::ImageDoc& d = app.doc().image;
@@ -143,7 +149,7 @@ void updateImagePreview(StudioApp& app) {
 }
 
 Status StudioApp::exportImage(const fs::path& path) {
-  if (doc().mode != studio::Mode::Image) return Error{"export: only Image mode exports a still (the timeline exports a pull)"};
+  if (doc().mode != studio::Mode::Image) return startPullExport(*this, path);  // Scene mode: the pull
   if (image.photo.empty()) return Error{"export: open a photo first"};
   std::error_code ec;
   const fs::path out = fs::absolute(path, ec);

@@ -123,9 +123,9 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
       exportStarted_ = true;
       return false;
     }
-    if (app_.image.exportJob.running()) return false;
+    if (exportRunning(app_)) return false;
     exportStarted_ = false;
-    if (auto r = app_.image.exportJob.result(); r && !r->ok()) return fail(r->error().message);
+    if (auto r = exportResult(app_); r && !r->ok()) return fail(r->error().message);
     return true;
   }
   if (s.step == "wait_frames") {

@@ -44,6 +44,7 @@ bool isImageFile(const fs::path& p) {
 
 StudioApp* gApp = nullptr;
 
+
 void dropCallback(GLFWwindow*, int count, const char** paths) {
   if (!gApp || count < 1) return;
   gApp->record("open", {{"path", paths[0]}});
@@ -510,10 +511,18 @@ void StudioApp::frame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   emphasisWanted = false;
+  double t = nowSeconds();
+  auto lap = [&](int part) {
+    const double n = nowSeconds();
+    partMaxMs[part] = std::max(partMaxMs[part], (n - t) * 1000.0);
+    t = n;
+  };
   pollWorker();
   if (doc().mode == studio::Mode::Image) updateImagePreview(*this);
+  lap(0);
   layout();
   handleKeys();
+  lap(1);
   if (player_ && !player_->step()) {
     const bool failed = player_->failed();
     player_.reset();
@@ -525,8 +534,10 @@ void StudioApp::frame() {
       // Taken after this frame is drawn (below); then quit.
     }
   }
+  lap(2);
   submitIfChanged();
   if (doc().mode == studio::Mode::Scene) pumpThumbnails(*this);
+  lap(3);
   ImGui::Render();
 }
 
@@ -541,7 +552,10 @@ void StudioApp::writeStats() {
                       {"interactive_frames_shown", interactiveFrames},
                       {"interactive_fps", interactiveSeconds > 0 ? static_cast<double>(interactiveFrames) / interactiveSeconds : 0.0},
                       {"worker_rendered", ws.rendered},
-                      {"worker_dropped", ws.dropped}};
+                      {"worker_dropped", ws.dropped},
+                      {"ui_max_part_ms", {{"worker_poll_and_upload", partMaxMs[0]}, {"panels", partMaxMs[1]},
+                                          {"script", partMaxMs[2]}, {"submit", partMaxMs[3]},
+                                          {"gl_draw_and_swap", partMaxMs[4]}}}};
   if (!options.statsFile.empty()) {
     if (Status st = writeFileAtomic(options.statsFile, j.dump(2) + "\n"); !st.ok())
       std::fprintf(stderr, "stylefocus: error: --stats: %s\n", st.error().message.c_str());
@@ -662,6 +676,7 @@ int StudioApp::run() {
     glClearColor(bg.x, bg.y, bg.z, 1.f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    const double tDrawn = nowSeconds();
     for (const auto& p : pendingScreenshots)
       if (Status st = saveWindowPng(p, fbW, fbH); !st.ok()) notifications.error(st.error().message);
     pendingScreenshots.clear();
@@ -677,7 +692,10 @@ int StudioApp::run() {
     }
     glfwSwapBuffers(window_);
     const double ms = (nowSeconds() - t0) * 1000.0;
-    if (uiFrames > 2) maxFrameMs = std::max(maxFrameMs, ms);  // the first frames build fonts
+    if (uiFrames > 2) {  // the first frames build fonts
+      maxFrameMs = std::max(maxFrameMs, ms);
+      partMaxMs[4] = std::max(partMaxMs[4], (nowSeconds() - tDrawn) * 1000.0);
+    }
     sumFrameMs += ms;
     ++uiFrames;
     if (scripted && !player_ && options.screenshot.empty()) quitRequested = true;

@@ -173,6 +173,7 @@ class StudioApp {
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
   std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
   double maxFrameMs = 0, sumFrameMs = 0;
+  double partMaxMs[5] = {0, 0, 0, 0, 0};  // the longest of each part of a UI frame (--stats)
   // Scripted interaction (drag_param, orbit, pan, zoom steps in a row): its wall time and the
   // distinct worker frames shown meanwhile (scripts/studio-bench.sh).
   double interactiveSeconds = 0;
@@ -224,6 +225,9 @@ void drawImageMode(StudioApp& app);                // image_mode.cpp: canvas
 void drawImagePanel(StudioApp& app);               // image_mode.cpp: sources, styles, levels
 void updateImagePreview(StudioApp& app);           // image_mode.cpp: the background composition
 bool imagePreviewIdle(const StudioApp& app);
+bool exportRunning(const StudioApp& app);                   // image_mode.cpp: either export
+std::optional<Status> exportResult(const StudioApp& app);  // the current mode's last export
+Status startPullExport(StudioApp& app, const std::filesystem::path& path);  // timeline_panel.cpp
 void applyDarkTheme();                             // notifications.cpp (with the other look)
 
 // Style thumbnails: each built-in style at 160×90, rendered in the background (style_panel.cpp).

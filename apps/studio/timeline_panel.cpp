@@ -66,6 +66,18 @@ studio::BackgroundJob::Work exportWork(const studio::Document& doc, std::shared_
 
 }  // namespace
 
+Status startPullExport(StudioApp& app, const fs::path& path) {
+  const studio::Document& d = app.doc();
+  if (!d.scene.animation || d.scene.animation->keys.size() < 2) return Error{"export: a pull needs two keys or more"};
+  if (!app.scene()) return Error{"export: no scene"};
+  std::error_code ec;
+  const fs::path out = fs::absolute(path, ec);
+  if (!app.timeline.exportJob.start(exportWork(d, app.sceneShared(), out))) return Error{"export: an export is already running"};
+  app.timeline.exportPath = out.string();
+  app.timeline.lastExportMessage.clear();
+  return okStatus();
+}
+
 void drawTimelinePanel(StudioApp& app) {
   TimelineState& tls = app.timeline;
   const studio::Document& d = app.doc();
@@ -113,12 +125,8 @@ void drawTimelinePanel(StudioApp& app) {
   } else {
     ImGui::BeginDisabled(keys.size() < 2 || !app.scene());
     if (ImGui::Button("Export pull", ImVec2(100, 0))) {
-      std::error_code ec;
-      const fs::path out = fs::absolute(path, ec);
-      if (!tls.exportJob.start(exportWork(d, app.sceneShared(), out)))
-        app.notifications.error("an export is already running");
-      tls.exportPath = out.string();
-      tls.lastExportMessage.clear();
+      app.record("export", {{"path", path}});
+      if (Status st = startPullExport(app, path); !st.ok()) app.notifications.error(st.error().message);
     }
     ImGui::EndDisabled();
     if (auto r = tls.exportJob.result(); r && tls.lastExportMessage.empty()) {
