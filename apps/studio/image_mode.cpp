@@ -349,7 +349,9 @@ void drawImagePanel(StudioApp& app) {
   ImGui::Dummy(ImVec2(w, 14));
   for (std::size_t i = 0; i < d.styles.size(); ++i) {
     ImGui::PushID(static_cast<int>(i) + 1000);
-    ImGui::Text("%zu  %-12s E = %.2f", i, d.styles[i].c_str(), i < lv.size() ? lv[i] : 0.f);
+    ImGui::Text("%zu  %s", i, d.styles[i].c_str());
+    ImGui::SameLine(130);
+    ImGui::Text("E = %.2f", i < lv.size() ? lv[i] : 0.f);
     ImGui::SameLine(ImGui::GetContentRegionAvail().x - 62);
     ImGui::BeginDisabled(i == 0);
     if (ImGui::SmallButton("^")) editRecorded(app, Action{"move_style", {{"from", i}, {"to", i - 1}}});
