@@ -46,9 +46,10 @@ run city_orbit "$CITY" orbit.script
 
 if [[ -f out/bench.json ]]; then
   jq --slurpfile h "$work/haus_drag.json" --slurpfile c "$work/city_drag.json" --slurpfile o "$work/city_orbit.json" \
-    '. + {"studio.haus_drag_fps": $h[0].interactive_fps, "studio.city_drag_fps": $c[0].interactive_fps,
-          "studio.city_orbit_fps": $o[0].interactive_fps,
-          "studio.ui_max_frame_ms": ([$h[0].ui_max_frame_ms, $c[0].ui_max_frame_ms, $o[0].ui_max_frame_ms] | max)}' \
+    '. + {"studio.haus_drag_fps": {"value": $h[0].interactive_fps, "unit": "fps"},
+          "studio.city_drag_fps": {"value": $c[0].interactive_fps, "unit": "fps"},
+          "studio.city_orbit_fps": {"value": $o[0].interactive_fps, "unit": "fps"},
+          "studio.ui_max_frame_ms": {"value": ([$h[0].ui_max_frame_ms, $c[0].ui_max_frame_ms, $o[0].ui_max_frame_ms] | max), "unit": "ms"}}' \
     out/bench.json > "$work/bench.json" && mv "$work/bench.json" out/bench.json
   echo "studio.* written to out/bench.json"
 fi
