@@ -6,7 +6,6 @@
 
 #include "model_action_handlers.h"
 #include "sf/base/params.h"
-#include "sf/base/strings.h"
 
 namespace sf::studio {
 using nlohmann::json;
@@ -25,8 +24,7 @@ const std::vector<detail::ActionHandler>& allHandlers() {
 }
 
 Error unknownType(const std::string& type) {
-  const auto near = nearestWord(type, actionTypes());
-  return Error{"unknown action \"" + type + "\"" + (near ? " (did you mean \"" + *near + "\"?)" : "")};
+  return Error{"unknown action \"" + type + "\"" + detail::didYouMean(type, actionTypes())};
 }
 
 }  // namespace
@@ -65,7 +63,8 @@ Result<Document> applyAction(const Document& d, const Action& a) {
   const auto h = std::find_if(all.begin(), all.end(), [&](const detail::ActionHandler& x) { return a.type == x.type; });
   if (h == all.end()) return unknownType(a.type);
   Document out = d;
-  SF_TRY(h->apply(out, detail::Args(a.type, a.args)));
+  static const json none = json::object();
+  SF_TRY(h->apply(out, detail::Args(a.type, a.args.is_null() ? none : a.args)));  // null: no arguments
   return out;
 }
 

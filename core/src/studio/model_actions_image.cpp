@@ -33,17 +33,25 @@ Status openImage(Document& d, const Args& a) {
 Status addImportance(Document& d, const Args& a) {
   SF_TRY(a.only({"source"}));
   SF_ASSIGN(std::string source, a.text("source"));
-  if (auto spec = importance::parseImportanceSpec(source); !spec.ok()) return a.error("source", spec.error().message);
+  if (auto spec = importance::parseImportanceSpec(source); !spec.ok()) {
+    const std::string& m = spec.error().message;  // "--importance TEXT: ...": the flag is not ours
+    const std::string flag = "--importance ";
+    return a.error("source", m.rfind(flag, 0) == 0 ? m.substr(flag.size()) : m);
+  }
   d.image.importance.push_back(source);
   return okStatus();
 }
 
-Status removeImportance(Document& d, const Args& a) {
+// {"index": i}: the i-th entry of `list` goes.
+template <class T>
+Status removeIndexed(std::vector<T>& list, const Args& a) {
   SF_TRY(a.only({"index"}));
-  SF_ASSIGN(std::size_t i, a.index("index", d.image.importance.size()));
-  eraseAt(d.image.importance, i);
+  SF_ASSIGN(std::size_t i, a.index("index", list.size()));
+  eraseAt(list, i);
   return okStatus();
 }
+
+Status removeImportance(Document& d, const Args& a) { return removeIndexed(d.image.importance, a); }
 
 Status setImportanceOptions(Document& d, const Args& a) {
   SF_TRY(a.only({"combine", "refine", "centre_prior"}));
@@ -77,12 +85,7 @@ Status addStroke(Document& d, const Args& a) {
   return okStatus();
 }
 
-Status removeStroke(Document& d, const Args& a) {
-  SF_TRY(a.only({"index"}));
-  SF_ASSIGN(std::size_t i, a.index("index", d.image.strokes.size()));
-  eraseAt(d.image.strokes, i);
-  return okStatus();
-}
+Status removeStroke(Document& d, const Args& a) { return removeIndexed(d.image.strokes, a); }
 
 Status addStyle(Document& d, const Args& a) {
   SF_TRY(a.only({"name", "at"}));

@@ -14,7 +14,6 @@
 #include "sf/importance/importance_spec.h"
 #include "sf/importance/map_io.h"
 #include "sf/importance/refine.h"
-#include "sf/io/view_text.h"
 #include "sf/style/style.h"
 
 namespace sf::studio::detail {
@@ -61,15 +60,18 @@ const ParamInfo* composeParam(const std::string& key) {
 
 }  // namespace
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& names) {
+  const auto near = nearestWord(word, names);
+  return near ? " (did you mean " + quoted(*near) + "?)" : "";
+}
+
 Status Args::only(const std::vector<std::string>& allowed) const {
   if (!j_.is_object()) return Error{what_ + ": the arguments must be an object, got " + sf::detail::shortDump(j_)};
   for (auto it = j_.begin(); it != j_.end(); ++it)
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       std::string all;
       for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-      const auto near = nearestWord(it.key(), allowed);
-      return Error{what_ + ": unknown field " + quoted(it.key()) +
-                   (near ? " (did you mean " + quoted(*near) + "?)" : "") +
+      return Error{what_ + ": unknown field " + quoted(it.key()) + didYouMean(it.key(), allowed) +
                    (all.empty() ? "; it takes none" : "; it takes " + all)};
     }
   return okStatus();
@@ -139,7 +141,8 @@ Result<json> checkedComposeValue(const std::string& key, const json& value) {
   json out;
   if (Status st = sf::detail::checkAndConvert(*it, value, out); !st.ok()) return Error{key + ": " + st.error().message};
   // Routed through the tables as `--set` is, so that the two can never disagree.
-  if (Status st = compose::setStyleParam(probe, key, out.dump()); !st.ok()) return Error{key + ": " + st.error().message};
+  const std::string text = out.is_string() ? out.get<std::string>() : out.dump();
+  if (Status st = compose::setStyleParam(probe, key, text); !st.ok()) return Error{key + ": " + st.error().message};
   return canonical(it->type, out);
 }
 
@@ -151,24 +154,13 @@ Result<io::SceneFile> parseSceneFields(const json& fields, const std::string& wh
   return s;
 }
 
-json focusJson(const io::SceneFile& s) {
-  const json j = json::parse(io::sceneFileToJson(s));
-  return j.value("focus", json());
-}
-
-json cameraJson(const io::SceneFile& s) {
-  const json j = json::parse(io::sceneFileToJson(s));
-  return j.value("camera", json());
-}
-
 Status checkSceneStyle(const std::string& name) {
   if (name.find('/') != std::string::npos || name.find(".json") != std::string::npos) return okStatus();
   const auto names = style::builtinStyleNames();
   if (std::find(names.begin(), names.end(), name) != names.end()) return okStatus();
-  const auto near = nearestWord(name, names);
   std::string all;
   for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-  return Error{"unknown style " + quoted(name) + (near ? " (did you mean " + quoted(*near) + "?)" : "") +
+  return Error{"unknown style " + quoted(name) + didYouMean(name, names) +
                "; built-in styles: " + all + "; or a .json file"};
 }
 

@@ -16,6 +16,9 @@
 
 namespace sf::studio::detail {
 
+// " (did you mean \"x\"?)" for the name nearest `word`, or "" when none is near.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& names);
+
 // An action's (or a document part's) arguments: errors read "<what>: <field>: <problem>".
 class Args {
  public:
@@ -47,9 +50,6 @@ Result<nlohmann::json> checkedComposeValue(const std::string& key, const nlohman
 // `fields` ({"focus": ...} or {"camera": ...}) read by io::parseSceneFile, as a scene file
 // holding them would be; errors start "<what>: ".
 Result<io::SceneFile> parseSceneFields(const nlohmann::json& fields, const std::string& what);
-// The scene file's JSON form of a focus or a camera (what set_focus / set_camera take).
-nlohmann::json focusJson(const io::SceneFile& s);
-nlohmann::json cameraJson(const io::SceneFile& s);
 
 // A built-in style name, or a style file's path (not read here).
 Status checkSceneStyle(const std::string& name);
