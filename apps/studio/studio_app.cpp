@@ -595,12 +595,18 @@ int StudioApp::run() {
 
   int rc = 0;
   auto choice = backends::parseChoice(options.backend);
-  auto opened = choice ? backends::openBackend(*choice) : Result<backends::Opened>(choice.error());
-  if (!opened) {
-    std::fprintf(stderr, "stylefocus: error: --backend: %s\n", opened.error().message.c_str());
+  if (!choice) {
+    std::fprintf(stderr, "stylefocus: error: --backend: %s\n", choice.error().message.c_str());
     rc = 1;
   } else {
-    worker = std::make_unique<studio::RenderWorker>(std::move(opened->backend));
+    // The backend is made on the worker thread, where it draws (a GL backend's context is then
+    // current there, never on the window's thread).
+    const backends::Choice c = *choice;
+    worker = std::make_unique<studio::RenderWorker>(studio::RenderWorker::BackendFactory(
+        [c]() -> Result<std::unique_ptr<frame::Backend>> {
+          SF_ASSIGN(backends::Opened o, backends::openBackend(c));
+          return std::move(o.backend);
+        }));
     autosave_ = std::make_unique<studio::Autosave>(options.sessionDir.empty() ? studio::defaultSessionDir()
                                                                                : fs::path(options.sessionDir));
     bool restored = false;
