@@ -34,11 +34,6 @@ struct ImagePreviewResult {
 
 namespace {
 
-void editRecorded(StudioApp& app, const Action& a, const std::string& mergeKey = {}) {
-  app.record("action", {{"action", studio::actionToJson(a)}});
-  app.edit(a, mergeKey);
-}
-
 Result<cv::Mat> readInput(const std::string& path) {
   std::string e = fs::path(path).extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -230,11 +225,11 @@ void drawImageMode(StudioApp& app) {
         char src[160];
         std::snprintf(src, sizeof src, "%s:%.4f,%.4f,%.4f,%.4f", kinds[s.tool], std::clamp(s.dragFrom.x / W, 0.f, 1.f),
                       std::clamp(s.dragFrom.y / H, 0.f, 1.f), std::clamp(s.dragTo.x / W, 0.f, 1.f), std::clamp(s.dragTo.y / H, 0.f, 1.f));
-        editRecorded(app, Action{"add_importance", {{"source", src}}});
+        app.editRecorded(Action{"add_importance", {{"source", src}}});
       } else if (s.tool == 3) {
         nlohmann::json pts = nlohmann::json::array();
         for (const auto& p : s.stroke) pts.push_back({p.x, p.y});
-        editRecorded(app, Action{"add_stroke", {{"points", pts}, {"radius_px", s.strokeRadius}, {"style", s.strokeStyle}}});
+        app.editRecorded(Action{"add_stroke", {{"points", pts}, {"radius_px", s.strokeRadius}, {"style", s.strokeStyle}}});
       }
     }
   }
@@ -270,16 +265,16 @@ void drawImagePanel(StudioApp& app) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::BulletText("%s", d.importance[i].c_str());
     ImGui::SameLine(ImGui::GetContentRegionAvail().x - 10);
-    if (ImGui::SmallButton("x")) editRecorded(app, Action{"remove_importance", {{"index", i}}});
+    if (ImGui::SmallButton("x")) app.editRecorded(Action{"remove_importance", {{"index", i}}});
     ImGui::PopID();
   }
   if (d.importance.empty() || std::find(d.importance.begin(), d.importance.end(), "saliency") == d.importance.end()) {
-    if (ImGui::SmallButton("+ saliency")) editRecorded(app, Action{"add_importance", {{"source", "saliency"}}});
+    if (ImGui::SmallButton("+ saliency")) app.editRecorded(Action{"add_importance", {{"source", "saliency"}}});
   }
   if (!d.strokes.empty()) {
     ImGui::Text("%zu painted strokes", d.strokes.size());
     ImGui::SameLine();
-    if (ImGui::SmallButton("remove last")) editRecorded(app, Action{"remove_stroke", {{"index", d.strokes.size() - 1}}});
+    if (ImGui::SmallButton("remove last")) app.editRecorded(Action{"remove_stroke", {{"index", d.strokes.size() - 1}}});
   }
   ImGui::TextDisabled("drag on the image:");
   ImGui::RadioButton("radial", &s.tool, 0);
@@ -302,7 +297,7 @@ void drawImagePanel(StudioApp& app) {
   int comb = static_cast<int>(std::find(std::begin(kCombine), std::end(kCombine), d.combine) - std::begin(kCombine));
   ImGui::SetNextItemWidth(140);
   if (ImGui::Combo("combine", &comb, kCombine, 4) && comb < 4)
-    editRecorded(app, Action{"set_importance_options", {{"combine", kCombine[comb]}}});
+    app.editRecorded(Action{"set_importance_options", {{"combine", kCombine[comb]}}});
   ImGui::Separator();
 
   // The gradient slider (§IV.B): one bar per style at its level E_i on the importance scale.
@@ -354,15 +349,15 @@ void drawImagePanel(StudioApp& app) {
     ImGui::Text("E = %.2f", i < lv.size() ? lv[i] : 0.f);
     ImGui::SameLine(ImGui::GetContentRegionAvail().x - 62);
     ImGui::BeginDisabled(i == 0);
-    if (ImGui::SmallButton("^")) editRecorded(app, Action{"move_style", {{"from", i}, {"to", i - 1}}});
+    if (ImGui::SmallButton("^")) app.editRecorded(Action{"move_style", {{"from", i}, {"to", i - 1}}});
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(i + 1 >= d.styles.size());
-    if (ImGui::SmallButton("v")) editRecorded(app, Action{"move_style", {{"from", i}, {"to", i + 1}}});
+    if (ImGui::SmallButton("v")) app.editRecorded(Action{"move_style", {{"from", i}, {"to", i + 1}}});
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::BeginDisabled(d.styles.size() <= 1);
-    if (ImGui::SmallButton("x")) editRecorded(app, Action{"remove_style", {{"index", i}}});
+    if (ImGui::SmallButton("x")) app.editRecorded(Action{"remove_style", {{"index", i}}});
     ImGui::EndDisabled();
     ImGui::PopID();
   }
@@ -374,7 +369,7 @@ void drawImagePanel(StudioApp& app) {
   ImGui::Combo("##addstyle", &addIdx, names.data(), static_cast<int>(names.size()));
   ImGui::SameLine();
   if (ImGui::Button("Add style"))
-    editRecorded(app, Action{"add_style", {{"name", all[static_cast<std::size_t>(addIdx)]}, {"at", d.styles.size()}}});
+    app.editRecorded(Action{"add_style", {{"name", all[static_cast<std::size_t>(addIdx)]}, {"at", d.styles.size()}}});
   ImGui::Separator();
 
   ImGui::TextUnformatted("View");

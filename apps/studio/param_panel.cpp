@@ -32,9 +32,7 @@ nlohmann::json focusJson(const focus::Focus& f) {
 }
 
 void editFocus(StudioApp& app, const focus::Focus& f) {
-  Action a{"set_focus", {{"focus", focusJson(f)}}};
-  app.record("action", {{"action", studio::actionToJson(a)}});
-  app.edit(a);
+  app.editRecorded(Action{"set_focus", {{"focus", focusJson(f)}}});
 }
 
 void drawFocusSection(StudioApp& app) {
@@ -105,9 +103,7 @@ int gGestureCounter = 0;
 void setParam(StudioApp& app, const Control& c, const nlohmann::json& value) {
   const bool slider = c.kind == ControlKind::Slider || c.kind == ControlKind::LogSlider || c.kind == ControlKind::IntSlider;
   if (!slider) {  // one click, one step
-    Action a{"set_param", {{"key", c.key}, {"value", value}}};
-    app.record("action", {{"action", studio::actionToJson(a)}});
-    app.edit(a);
+    app.editRecorded(Action{"set_param", {{"key", c.key}, {"value", value}}});
     return;
   }
   if (gGesture.key != c.key) gGesture = {c.key, ++gGestureCounter, 0, {}};
@@ -198,9 +194,7 @@ void drawControl(StudioApp& app, const Control& c) {
   ImGui::TableSetColumnIndex(2);
   if (app.doc().scene.styleOverrides.contains(c.key)) {
     if (ImGui::SmallButton(("x" + id).c_str())) {
-      Action a{"reset_param", {{"key", c.key}}};
-      app.record("action", {{"action", studio::actionToJson(a)}});
-      app.edit(a);
+      app.editRecorded(Action{"reset_param", {{"key", c.key}}});
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("reset %s to the style's value", c.key.c_str());
   }

@@ -175,6 +175,11 @@ bool StudioApp::edit(const Action& a, const std::string& mergeKey) {
   return true;
 }
 
+bool StudioApp::editRecorded(const Action& a) {
+  record("action", {{"action", studio::actionToJson(a)}});
+  return edit(a);
+}
+
 bool StudioApp::undo() {
   if (!history_.undo()) return false;
   changed();
@@ -395,14 +400,10 @@ void StudioApp::drawMenu() {
   if (ImGui::BeginMenu("View")) {
     const bool scene = doc().mode == studio::Mode::Scene;
     if (ImGui::MenuItem("Scene mode", nullptr, scene) && !scene) {
-      Action a{"set_mode", {{"mode", "scene"}}};
-      record("action", {{"action", studio::actionToJson(a)}});
-      edit(a);
+      editRecorded(Action{"set_mode", {{"mode", "scene"}}});
     }
     if (ImGui::MenuItem("Image mode", nullptr, !scene) && scene) {
-      Action a{"set_mode", {{"mode", "image"}}};
-      record("action", {{"action", studio::actionToJson(a)}});
-      edit(a);
+      editRecorded(Action{"set_mode", {{"mode", "image"}}});
     }
     if (ImGui::MenuItem("Frame all", "F", false, scene)) {
       record("frame_all");

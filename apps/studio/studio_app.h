@@ -136,6 +136,8 @@ class StudioApp {
   Status exportImage(const std::filesystem::path& path);  // Image mode: the composition
   // Applies an edit through the history, autosaves; errors become notifications.
   bool edit(const studio::Action& a, const std::string& mergeKey = {});
+  // edit(), recorded as an "action" step when recording (a click, a combo, a button).
+  bool editRecorded(const studio::Action& a);
   bool undo();
   bool redo();
   void click(float windowX, float windowY, bool shift);  // viewport click

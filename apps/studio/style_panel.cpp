@@ -89,9 +89,7 @@ void drawStylePanel(StudioApp& app) {
     ImGui::TextUnformatted(t.names[i].c_str());
     ImGui::EndGroup();
     if (clicked && !selected) {
-      Action a{"set_style", {{"name", t.names[i]}}};
-      app.record("action", {{"action", studio::actionToJson(a)}});
-      app.edit(a);
+      app.editRecorded(Action{"set_style", {{"name", t.names[i]}}});
     }
     ImGui::PopID();
     if ((static_cast<int>(i) + 1) % cols != 0 && i + 1 < t.names.size()) ImGui::SameLine();
@@ -102,9 +100,7 @@ void drawStylePanel(StudioApp& app) {
   ImGui::InputTextWithHint("##stylepath", "style file (.json)", path, sizeof path);
   if (ImGui::Button("Load style") && path[0]) {
     std::error_code ec;
-    Action a{"set_style", {{"name", std::filesystem::absolute(path, ec).string()}}};
-    app.record("action", {{"action", studio::actionToJson(a)}});
-    app.edit(a);
+    app.editRecorded(Action{"set_style", {{"name", std::filesystem::absolute(path, ec).string()}}});
   }
   ImGui::SameLine();
   if (ImGui::Button("Save current style") && path[0]) {

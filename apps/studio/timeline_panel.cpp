@@ -20,11 +20,6 @@ using studio::Action;
 
 namespace {
 
-void editRecorded(StudioApp& app, const Action& a, const std::string& mergeKey = {}) {
-  app.record("action", {{"action", studio::actionToJson(a)}});
-  app.edit(a, mergeKey);
-}
-
 // The export: the whole pull, PNG chunks of the pull loop, then (for a video) one encode.
 studio::BackgroundJob::Work exportWork(const studio::Document& doc, std::shared_ptr<const scene::Scene> sc, fs::path out) {
   return [doc, sc, out](const std::function<void(studio::BackgroundJob::Progress)>& report,
@@ -93,12 +88,12 @@ void drawTimelinePanel(StudioApp& app) {
   }
   if (ImGui::Button(tls.playing ? "Pause" : "Play", ImVec2(60, 0))) tls.playing = !tls.playing;
   ImGui::SameLine();
-  if (ImGui::Button("Add key", ImVec2(80, 0))) editRecorded(app, Action{"add_key", {{"time", d.time}}});
+  if (ImGui::Button("Add key", ImVec2(80, 0))) app.editRecorded(Action{"add_key", {{"time", d.time}}});
   ImGui::SameLine();
   const bool sel = tls.selectedKey >= 0 && tls.selectedKey < static_cast<int>(keys.size());
   ImGui::BeginDisabled(!sel);
   if (ImGui::Button("Delete key", ImVec2(90, 0)) && sel) {
-    editRecorded(app, Action{"delete_key", {{"index", tls.selectedKey}}});
+    app.editRecorded(Action{"delete_key", {{"index", tls.selectedKey}}});
     tls.selectedKey = -1;
   }
   ImGui::SameLine();
@@ -106,7 +101,7 @@ void drawTimelinePanel(StudioApp& app) {
   int easing = sel ? static_cast<int>(keys[static_cast<std::size_t>(tls.selectedKey)].easing) : 0;
   ImGui::SetNextItemWidth(100);
   if (ImGui::Combo("##easing", &easing, kEasings, 4) && sel)
-    editRecorded(app, Action{"set_easing", {{"index", tls.selectedKey}, {"easing", kEasings[easing]}}});
+    app.editRecorded(Action{"set_easing", {{"index", tls.selectedKey}, {"easing", kEasings[easing]}}});
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::Text("t = %.2f s   %zu keys", d.time, keys.size());
