@@ -70,9 +70,9 @@ void drawFocusSection(StudioApp& app) {
           if (!fl.empty() && n.find(fl) == std::string::npos) continue;
           if (++shown > 400) break;
           auto it = std::find_if(f.segments.begin(), f.segments.end(), [&](const auto& r) { return r.pattern == c.name; });
-          bool on = it != f.segments.end();
-          if (ImGui::Checkbox(c.name.c_str(), &on)) {
-            if (on) f.segments.push_back({c.name, 1.f});
+          const bool on = it != f.segments.end();
+          if (ImGui::Selectable(c.name.c_str(), on)) {  // highlighted: in focus; a click toggles it
+            if (!on) f.segments.push_back({c.name, 1.f});
             else f.segments.erase(it);
             editFocus(app, f);
             break;

@@ -195,7 +195,7 @@ bool StudioApp::redo() {
 void StudioApp::click(float windowX, float windowY, bool shift) {
   const ViewportState& v = viewport;
   const float u = (windowX - v.x) / v.w, t = (windowY - v.y) / v.h;
-  if (u < 0 || u > 1 || t < 0 || t > 1 || !scene_) return;
+  if (u < 0 || u > 1 || t < 0 || t > 1 || !scene_ || doc().mode != studio::Mode::Scene) return;
   const auto& f = doc().scene.focus;
   if (f && f->model == focus::FocusModel::Point2D && !shift) {
     edit(Action{"set_focus", {{"focus", {{"model", "2d"}, {"point", {u, t}}}}}});
@@ -220,6 +220,24 @@ void StudioApp::finishPick(const studio::FinishedFrame& f) {
   viewport.pendingPick.reset();
   if (!f.pick) {
     notifications.note("nothing under the cursor: the focus stays");
+    return;
+  }
+  const auto& cur = doc().scene.focus;
+  if (cur && cur->model == focus::FocusModel::Segmentation && scene_ && f.pick->component >= 0 &&
+      static_cast<std::size_t>(f.pick->component) < scene_->components.size()) {
+    // Segmentation: a click toggles the component under the cursor in focus.
+    const std::string name = scene_->components[static_cast<std::size_t>(f.pick->component)].name;
+    nlohmann::json values = nlohmann::json::array();
+    bool had = false;
+    for (const auto& r : cur->segments) {
+      if (r.pattern == name) {
+        had = true;
+        continue;
+      }
+      values.push_back({{"pattern", r.pattern}, {"value", r.value}});
+    }
+    if (!had) values.push_back({{"pattern", name}, {"value", 1.0}});
+    edit(Action{"set_focus", {{"focus", {{"model", "segment"}, {"values", values}, {"default", cur->segmentDefault}}}}});
     return;
   }
   const glm::vec3 p = f.pick->position;
