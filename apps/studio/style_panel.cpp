@@ -1,6 +1,7 @@
 // The styles panel (issue 14): the built-in styles with thumbnails (each rendered once at 160×90
 // by the worker while it is otherwise idle), the current style, a style file loaded or the
 // current style (with its overrides) saved.
+#include <algorithm>
 #include <filesystem>
 
 #include <imgui.h>
@@ -53,7 +54,7 @@ bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f) {
     if (f.id > t.pendingId) t.pendingId = 0;  // dropped for a newer viewport frame: asked again later
     return false;
   }
-  if (f.error.empty() && t.next < t.textures.size()) t.textures[t.next].upload(f.image);
+  if (f.error.empty() && t.next < t.textures.size()) t.textures[t.next].upload(f.image, true);
   ++t.next;
   t.pendingId = 0;
   gIdleFrames = 0;
@@ -71,8 +72,11 @@ void drawStylePanel(StudioApp& app) {
     ImGui::TextDisabled("(%zu overrides)", over.size());
   }
   ImGui::Separator();
-  const float avail = ImGui::GetContentRegionAvail().x;
-  const int cols = std::max(1, static_cast<int>(avail / (kThumbW + 12)));
+  // Two columns in the side panel: the 160×90 thumbnails shown a little smaller where needed.
+  const float avail = ImGui::GetContentRegionAvail().x, gap = ImGui::GetStyle().ItemSpacing.x;
+  const int cols = avail >= 2 * 110 + gap ? 2 : 1;
+  const float dispW = std::min(static_cast<float>(kThumbW), (avail - gap * static_cast<float>(cols - 1)) / static_cast<float>(cols) - 6.f);
+  const ImVec2 disp(dispW, dispW * kThumbH / kThumbW);
   for (std::size_t i = 0; i < t.names.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::BeginGroup();
@@ -81,9 +85,9 @@ void drawStylePanel(StudioApp& app) {
     bool clicked = false;
     if (t.textures[i].id) {
       clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(t.textures[i].id)),
-                                   ImVec2(kThumbW, kThumbH), ImVec2(0, 0), ImVec2(1, 1), 2);
+                                   disp, ImVec2(0, 0), ImVec2(1, 1), 2);
     } else {
-      clicked = ImGui::Button("rendering ...", ImVec2(kThumbW + 4, kThumbH + 4));
+      clicked = ImGui::Button("rendering ...", ImVec2(disp.x + 4, disp.y + 4));
     }
     if (selected) ImGui::PopStyleColor();
     ImGui::TextUnformatted(t.names[i].c_str());
