@@ -92,7 +92,15 @@ double Timeline::timeOf(int frame) const {
 Result<frame::RenderSetup> Timeline::setupAt(int frame) const {
   if (frame < 0 || frame >= frames_)
     return Error{"frame " + std::to_string(frame) + " is outside the animation's frames 0-" + std::to_string(frames_ - 1)};
-  const double t = timeOf(frame);
+  return evaluate(timeOf(frame), "frame " + std::to_string(frame));
+}
+
+Result<frame::RenderSetup> Timeline::setupAtTime(double seconds) const {
+  if (!std::isfinite(seconds)) return Error{"the time must be a finite number of seconds"};
+  return evaluate(seconds, "at " + shortestFloat(static_cast<float>(seconds)) + " s");
+}
+
+Result<frame::RenderSetup> Timeline::evaluate(double t, const std::string& where) const {
   const auto& keys = anim_.keys;
   frame::RenderSetup r = base_;
   std::vector<std::size_t> focusTrack, cameraTrack;
@@ -140,10 +148,10 @@ Result<frame::RenderSetup> Timeline::setupAt(int frame) const {
     const Bracket br = bracket(keys, track, t);
     SF_ASSIGN(nlohmann::json v, interpolateParam(e->info, keys[br.a].set[key], keys[br.b].set[key], br.u));
     if (Status st = table.set(r.style, *e, v); !st.ok())
-      return Error{"frame " + std::to_string(frame) + ": \"" + key + "\": " + st.error().message};
+      return Error{where + ": \"" + key + "\": " + st.error().message};
   }
   if (r.style.d1 < r.style.d0)
-    return Error{"frame " + std::to_string(frame) + ": focus.d1 must be >= focus.d0 (got d0 = " +
+    return Error{where + ": focus.d1 must be >= focus.d0 (got d0 = " +
                  shortestFloat(r.style.d0) + ", d1 = " + shortestFloat(r.style.d1) + ")"};
   SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, *scene_, r.camera, r.width, r.height));
   return r;

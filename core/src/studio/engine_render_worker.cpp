@@ -1,11 +1,15 @@
 // The studio's render worker and background jobs (issue 14; beyond the paper: the paper's
 // interactive rates, §4, kept by never rendering on the UI thread). One thread owns the live
 // renderer; the UI submits the newest request, a request not yet started when a newer one comes
-// is dropped, and every failure comes back as text.
+// is dropped, and every failure comes back as text. Interactive frames are drawn at one sample
+// and refined at full quality once the worker is idle; documents are resolved here.
 #include "sf/studio/render_worker.h"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
+
+#include "sf/studio/view.h"
 
 namespace sf::studio {
 
@@ -23,13 +27,21 @@ struct RenderWorker::State {
   };
   std::optional<NewScene> pendingScene;
   std::optional<FinishedFrame> finished;
+  // The newest interactive request, resolved, to draw again at full quality once idle.
+  std::optional<FrameRequest> refine;
+  bool refineNow = false;  // waitIdle: no delay
+  std::chrono::milliseconds refineDelay{250};
+  // The worker's resolver of document requests, for the scene it renders.
+  std::unique_ptr<ViewResolver> resolver;
   bool working = false, stop = false;
   std::string sceneError;  // a scene that failed to load (reported by the next frame)
   WorkerStats stats;
   std::thread thread;
 
   void loop();
-  FinishedFrame run(const FrameRequest& r);
+  // Draws r (its document resolved when it has one); `full`: at full quality (a refinement).
+  FinishedFrame run(const FrameRequest& r, bool full);
+  bool idleNow() const { return !working && !pending && !pendingScene && !refine; }
 };
 
 namespace {
@@ -46,11 +58,34 @@ std::string describe(std::exception_ptr e) {
 
 }  // namespace
 
-FinishedFrame RenderWorker::State::run(const FrameRequest& r) {
+FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
   FinishedFrame f;
   f.id = r.id;
+  f.refined = full;
+  f.spec = r.spec;
   const auto t0 = std::chrono::steady_clock::now();
   try {
+    if (r.view) {
+      if (!resolver) {
+        f.error = "no scene to render";
+        return f;
+      }
+      auto resolved = resolver->frameSpecAt(r.view->document, r.view->time, r.spec.width, r.spec.height);
+      if (!resolved) {
+        f.error = resolved.error().message;
+        return f;
+      }
+      f.spec.camera = resolved->camera;
+      f.spec.focus = std::move(resolved->focus);
+      f.spec.style = std::move(resolved->style);
+      f.spec.width = resolved->width;
+      f.spec.height = resolved->height;
+    }
+    if (full) f.spec.msaa = std::max(f.spec.msaa, kStillMsaa);
+    else if (r.interactive) {
+      f.spec.msaa = 1;
+      f.spec.fxaa = true;
+    }
     if (!renderer) {
       f.error = backendError.empty() ? "no renderer" : backendError;
       return f;
@@ -60,14 +95,14 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r) {
       return f;
     }
     if (r.pickAt) {
-      auto p = renderer->pick(r.spec, r.pickAt->x, r.pickAt->y);
+      auto p = renderer->pick(f.spec, r.pickAt->x, r.pickAt->y);
       if (!p) {
         f.error = p.error().message;
         return f;
       }
       f.pick = *p;
     }
-    auto frame = renderer->render(r.spec);
+    auto frame = renderer->render(f.spec);
     if (!frame) {
       f.error = frame.error().message;
       return f;
@@ -94,15 +129,34 @@ void RenderWorker::State::loop() {
   }
   std::unique_lock lock(mutex);
   for (;;) {
-    wake.wait(lock, [&] { return stop || pending || pendingScene; });
+    wake.wait(lock, [&] { return stop || pending || pendingScene || refine; });
     if (stop) break;
+    if (!pending && !pendingScene) {
+      // Only a refinement waits: after a moment without a newer request (at once for waitIdle).
+      if (!refineNow) wake.wait_for(lock, refineDelay, [&] { return stop || pending || pendingScene || refineNow; });
+      if (stop) break;
+      if (pending || pendingScene || !refine) continue;
+      FrameRequest q = std::move(*refine);
+      refine.reset();
+      working = true;
+      lock.unlock();
+      FinishedFrame f = run(q, true);
+      lock.lock();
+      ++stats.refined;
+      finished = std::move(f);
+      working = false;
+      if (idleNow()) idle.notify_all();
+      continue;
+    }
     working = true;
+    refine.reset();  // a newer request, or a new scene: the last frame's refinement is stale
     if (pendingScene) {
       NewScene ns = std::move(*pendingScene);
       pendingScene.reset();
       lock.unlock();
       try {
         if (ns.scene && renderer) renderer->setScene(*ns.scene, std::move(ns.options));
+        resolver = ns.scene ? std::make_unique<ViewResolver>(ns.scene) : nullptr;
       } catch (...) {
         std::lock_guard g(mutex);
         sceneError = describe(std::current_exception());
@@ -111,26 +165,33 @@ void RenderWorker::State::loop() {
       // A request submitted with the scene is taken next, so the scene applies before it.
       if (!pending) {
         working = false;
-        idle.notify_all();
+        if (idleNow()) idle.notify_all();
         continue;
       }
     }
     if (!pending) {
       working = false;
-      idle.notify_all();
+      if (idleNow()) idle.notify_all();
       continue;
     }
     FrameRequest r = std::move(*pending);
     pending.reset();
     lock.unlock();
-    FinishedFrame f = run(r);
+    FinishedFrame f = run(r, false);
     lock.lock();
     if (f.error.empty() && !sceneError.empty()) f.error = sceneError;
     ++stats.rendered;
     stats.lastMs = f.milliseconds;
+    if (r.interactive && f.error.empty() && !pending && !pendingScene) {
+      // Its refinement: the spec as drawn (resolved), without the pick.
+      FrameRequest q;
+      q.id = f.id;
+      q.spec = f.spec;
+      refine = std::move(q);
+    }
     finished = std::move(f);
     working = false;
-    if (!pending && !pendingScene) idle.notify_all();
+    if (idleNow()) idle.notify_all();
   }
   lock.unlock();
   renderer.reset();  // on the thread that drew with it
@@ -155,6 +216,7 @@ RenderWorker::~RenderWorker() {
     state_->stop = true;
     if (state_->pending) ++state_->stats.dropped;
     state_->pending.reset();
+    state_->refine.reset();
   }
   state_->wake.notify_all();
   if (state_->thread.joinable()) state_->thread.join();
@@ -187,14 +249,23 @@ std::optional<FinishedFrame> RenderWorker::takeFinished() {
 
 void RenderWorker::waitIdle() {
   std::unique_lock lock(state_->mutex);
-  state_->idle.wait(lock, [&] {
-    return state_->stop || (!state_->working && !state_->pending && !state_->pendingScene);
-  });
+  state_->refineNow = true;
+  state_->wake.notify_all();
+  state_->idle.wait(lock, [&] { return state_->stop || state_->idleNow(); });
+  state_->refineNow = false;
+}
+
+void RenderWorker::setRefineDelay(std::chrono::milliseconds d) {
+  {
+    std::lock_guard g(state_->mutex);
+    state_->refineDelay = std::max(d, std::chrono::milliseconds(0));
+  }
+  state_->wake.notify_all();
 }
 
 bool RenderWorker::busy() const {
   std::lock_guard g(state_->mutex);
-  return state_->working || state_->pending || state_->pendingScene;
+  return !state_->idleNow();
 }
 
 WorkerStats RenderWorker::stats() const {

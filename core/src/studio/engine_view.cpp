@@ -11,24 +11,89 @@
 
 namespace sf::studio {
 
+namespace {
+
+// The still `base` at time t: the pull's keys evaluated at t itself (sf/anim/timeline.h).
+Result<frame::RenderSetup> atTime(const Document& d, const scene::Scene& s, frame::RenderSetup base, double t) {
+  if (!d.scene.animation || d.scene.animation->keys.empty()) return base;
+  const anim::Timeline timeline(*d.scene.animation, std::move(base), s);
+  return timeline.setupAtTime(std::isfinite(t) ? t : 0.0);
+}
+
+bool sameFraming(const scene::FramingOptions& a, const scene::FramingOptions& b) {
+  return a.azimuthDeg == b.azimuthDeg && a.elevationDeg == b.elevationDeg && a.fovYDeg == b.fovYDeg && a.margin == b.margin;
+}
+
+}  // namespace
+
 Result<frame::RenderSetup> setupAt(const Document& d, const scene::Scene& s, double t, int width, int height) {
   frame::Overrides o;
   o.width = width;
   o.height = height;
   SF_ASSIGN(frame::RenderSetup base, frame::resolveSetup(d.scene, s, o));
-  if (!d.scene.animation || d.scene.animation->keys.empty()) return base;
-  // The pull's frame nearest t (a frame's setup is a function of its number alone).
-  const anim::Timeline timeline(*d.scene.animation, base, s);
-  const int n = timeline.frameCount();
-  const double duration = timeline.animation().durationSeconds();
-  int f = 0;
-  if (n > 1 && duration > 0 && std::isfinite(t))
-    f = static_cast<int>(std::lround(std::clamp(t / duration, 0.0, 1.0) * static_cast<double>(n - 1)));
-  return timeline.setupAt(f);
+  return atTime(d, s, std::move(base), t);
 }
 
 Result<frame::FrameSpec> frameSpecAt(const Document& d, const scene::Scene& s, double t, int width, int height) {
   SF_ASSIGN(frame::RenderSetup setup, setupAt(d, s, t, width, height));
+  return frame::frameSpecFor(setup);
+}
+
+// --- ViewResolver ----------------------------------------------------------------------------
+
+ViewResolver::ViewResolver(std::shared_ptr<const scene::Scene> s) : scene_(std::move(s)) {}
+
+Result<frame::RenderSetup> ViewResolver::resolve(const Document& d, double t, int width, int height, bool colours) {
+  // frame::resolveSetup's steps in its order, for the document's scene file at this size, with
+  // the framing and the colours kept; its errors are the same functions' errors.
+  const io::SceneFile& sf = d.scene;
+  const scene::Scene& s = *scene_;
+  if (width < 1 || height < 1 || width > io::kMaxImageSide || height > io::kMaxImageSide)
+    return studio::setupAt(d, s, t, width, height);  // its words for a bad size
+  frame::RenderSetup r;
+  r.width = width;
+  r.height = height;
+  frame::Overrides o;
+  o.width = width;
+  o.height = height;
+  SF_ASSIGN(r.style, frame::resolveStyle(sf, o));
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  if (sf.camera.automatic) {
+    if (!framed_ || framed_->aspect != aspect || !sameFraming(framed_->framing, sf.camera.framing)) {
+      framed_ = Framed{sf.camera.framing, aspect, scene::frameScene(s, aspect, sf.camera.framing)};
+      ++counts_.framings;
+    }
+    r.camera = framed_->camera;
+  } else {
+    r.camera = sf.camera.camera;
+    scene::fitClipPlanes(r.camera, s.bounds);
+  }
+  if (sf.focus) r.focus = *sf.focus;
+  else {  // no focus given: the middle of the model
+    r.focus.model = focus::FocusModel::Point3D;
+    r.focus.point = s.bounds.centre();
+  }
+  SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, s, r.camera, r.width, r.height));
+  if (colours) {
+    const style::Style& st = r.style;
+    if (!coloured_ || coloured_->source != st.colourSource || coloured_->palette != st.palette ||
+        coloured_->variation != st.paletteVariation || coloured_->rules != sf.colourRules) {
+      // What style::componentColours reads of the style: its source, palette and variation.
+      coloured_ = Coloured{st.colourSource, st.palette, st.paletteVariation, sf.colourRules,
+                           style::componentColours(s, st, sf.colourRules)};
+      ++counts_.colourings;
+    }
+    r.componentColours = coloured_->colours;
+  }
+  return atTime(d, s, std::move(r), t);
+}
+
+Result<frame::RenderSetup> ViewResolver::setupAt(const Document& d, double t, int width, int height) {
+  return resolve(d, t, width, height, true);
+}
+
+Result<frame::FrameSpec> ViewResolver::frameSpecAt(const Document& d, double t, int width, int height) {
+  SF_ASSIGN(frame::RenderSetup setup, resolve(d, t, width, height, false));
   return frame::frameSpecFor(setup);
 }
 

@@ -3,6 +3,8 @@
 // cursor, zooms and frames the model as `render` does; its JSON is the scene file's camera.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "sf/anim/timeline.h"
 #include "sf/scene/primitives.h"
 #include "sf/style/style.h"
@@ -73,7 +75,8 @@ TEST(View, FrameSpecAtAKeyframesTimeIsThePullsFrame) {
   ASSERT_TRUE(base.ok()) << base.error().message;
   const anim::Timeline timeline(*d.scene.animation, *base, s);
   ASSERT_EQ(timeline.frameCount(), 20);
-  for (const auto& [t, frame] : std::vector<std::pair<double, int>>{{0.0, 0}, {1.0, 10}, {2.0, 19}, {0.42, 4}}) {
+  for (int frame : {0, 4, 10, 19}) {
+    const double t = timeline.timeOf(frame);
     SCOPED_TRACE(t);
     auto expected = timeline.setupAt(frame);
     ASSERT_TRUE(expected.ok()) << expected.error().message;
@@ -115,6 +118,167 @@ TEST(View, WithoutKeysTheSetupIsRendersAtTheViewportsSize) {
   expectSameSetup(*got, *expected);
   // A bad size is an error, not a crash.
   EXPECT_FALSE(setupAt(d, s, 0.0, 0, 360).ok());
+}
+
+TEST(Timeline, AFramesSetupIsTheSetupAtItsTimeAndTimesBetweenFramesInterpolate) {
+  const scene::Scene s = houseLike();
+  const Document d = animatedDocument();
+  frame::Overrides o;
+  o.width = 320;
+  o.height = 200;
+  auto base = frame::resolveSetup(d.scene, s, o);
+  ASSERT_TRUE(base.ok()) << base.error().message;
+  const anim::Timeline timeline(*d.scene.animation, *base, s);
+  for (int f = 0; f < timeline.frameCount(); ++f) {
+    SCOPED_TRACE(f);
+    auto a = timeline.setupAt(f);
+    auto b = timeline.setupAtTime(timeline.timeOf(f));
+    ASSERT_TRUE(a.ok() && b.ok());
+    expectSameSetup(*a, *b);
+  }
+  // Halfway between frames 2 and 3 (both between the first two keys, linear in the eased u):
+  // d1 lies strictly between theirs, and the focus point on the segment between the keys.
+  auto f2 = timeline.setupAt(2), f3 = timeline.setupAt(3);
+  auto mid = timeline.setupAtTime(0.5 * (timeline.timeOf(2) + timeline.timeOf(3)));
+  ASSERT_TRUE(f2.ok() && f3.ok() && mid.ok());
+  EXPECT_GT(mid->style.d1, f2->style.d1);
+  EXPECT_LT(mid->style.d1, f3->style.d1);
+  const glm::vec3 p0(-2.f, 0.5f, 1.f), p1(2.5f, 2.f, 0.f);
+  const float u = glm::dot(mid->focus.point - p0, p1 - p0) / glm::dot(p1 - p0, p1 - p0);
+  EXPECT_GT(u, glm::dot(f2->focus.point - p0, p1 - p0) / glm::dot(p1 - p0, p1 - p0));
+  EXPECT_LT(u, glm::dot(f3->focus.point - p0, p1 - p0) / glm::dot(p1 - p0, p1 - p0));
+  EXPECT_LT(glm::length(glm::cross(mid->focus.point - p0, p1 - p0)), 1e-4f);
+  // The studio's setup at that time is it.
+  auto view = setupAt(d, s, 0.5 * (timeline.timeOf(2) + timeline.timeOf(3)), 320, 200);
+  ASSERT_TRUE(view.ok());
+  expectSameSetup(*view, *mid);
+  // Outside the keys: the first's and the last's values; not a number: an error.
+  auto before = timeline.setupAtTime(-3.0), after = timeline.setupAtTime(99.0);
+  ASSERT_TRUE(before.ok() && after.ok());
+  expectSameSetup(*before, *timeline.setupAt(0));
+  expectSameSetup(*after, *timeline.setupAt(timeline.frameCount() - 1));
+  EXPECT_FALSE(timeline.setupAtTime(std::numeric_limits<double>::quiet_NaN()).ok());
+}
+
+// Everything a setup holds, compared exactly.
+void expectIdenticalSetup(const frame::RenderSetup& a, const frame::RenderSetup& b) {
+  expectSameSetup(a, b);
+  EXPECT_EQ(a.camera.up, b.camera.up);
+  EXPECT_EQ(a.camera.nearPlane, b.camera.nearPlane);
+  EXPECT_EQ(a.camera.farPlane, b.camera.farPlane);
+  EXPECT_EQ(a.focusFrame.model, b.focusFrame.model);
+  EXPECT_EQ(a.focusFrame.viewDir, b.focusFrame.viewDir);
+  EXPECT_EQ(a.focusFrame.modelDiameter, b.focusFrame.modelDiameter);
+  EXPECT_EQ(a.focusFrame.imageDiameterPx, b.focusFrame.imageDiameterPx);
+  EXPECT_EQ(a.focusFrame.componentFocus, b.focusFrame.componentFocus);
+  EXPECT_EQ(a.componentColours, b.componentColours);
+}
+
+void expectIdenticalSpec(const frame::FrameSpec& a, const frame::FrameSpec& b) {
+  EXPECT_EQ(a.width, b.width);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.camera.eye, b.camera.eye);
+  EXPECT_EQ(a.camera.target, b.camera.target);
+  EXPECT_EQ(a.camera.up, b.camera.up);
+  EXPECT_EQ(a.camera.fovYDeg, b.camera.fovYDeg);
+  EXPECT_EQ(a.camera.nearPlane, b.camera.nearPlane);
+  EXPECT_EQ(a.camera.farPlane, b.camera.farPlane);
+  EXPECT_EQ(a.focus.model, b.focus.model);
+  EXPECT_EQ(a.focus.point, b.focus.point);
+  EXPECT_EQ(a.focus.pointPx, b.focus.pointPx);
+  EXPECT_EQ(a.focus.viewDir, b.focus.viewDir);
+  EXPECT_EQ(a.focus.modelDiameter, b.focus.modelDiameter);
+  EXPECT_EQ(a.focus.imageDiameterPx, b.focus.imageDiameterPx);
+  EXPECT_EQ(a.focus.componentFocus, b.focus.componentFocus);
+  EXPECT_EQ(style::styleToJson(a.style), style::styleToJson(b.style));
+  EXPECT_EQ(a.componentColours, b.componentColours);
+}
+
+TEST(ViewResolver, EqualsFrameSpecAtOverASequenceOfEditsAndFramesOnlyWhenTheFramingChanges) {
+  auto s = std::make_shared<const scene::Scene>(houseLike());
+  ViewResolver resolver(s);
+  Document d;
+  d.mode = Mode::Scene;
+  d.scene.style = "ink-wash";
+  int W = 640, H = 360;
+  auto same = [&](const char* step) {
+    SCOPED_TRACE(step);
+    auto want = setupAt(d, *s, d.time, W, H);
+    auto got = resolver.setupAt(d, d.time, W, H);
+    ASSERT_EQ(want.ok(), got.ok());
+    if (!want.ok()) {
+      EXPECT_EQ(want.error().message, got.error().message);
+      return;
+    }
+    expectIdenticalSetup(*got, *want);
+    auto wantSpec = frameSpecAt(d, *s, d.time, W, H);
+    auto gotSpec = resolver.frameSpecAt(d, d.time, W, H);
+    ASSERT_TRUE(wantSpec.ok() && gotSpec.ok());
+    expectIdenticalSpec(*gotSpec, *wantSpec);
+  };
+  same("the default");
+  EXPECT_EQ(resolver.counts().framings, 1);
+  EXPECT_EQ(resolver.counts().colourings, 1);
+  // Edits of the focus, the emphasis and the lines: nothing framed or coloured again.
+  d.scene.focus = at({1.f, 0.5f, 0.f});
+  same("focus");
+  d.scene.styleOverrides["focus.d1"] = 0.45;
+  same("d1");
+  d.scene.styleOverrides["focus.d0"] = 0.1;
+  d.scene.styleOverrides["lines.outline_width"] = 2.5;
+  same("d0 and the line width");
+  focus::Focus plane;
+  plane.model = focus::FocusModel::FocalPlane;
+  plane.point = {0.f, 1.f, 0.5f};
+  d.scene.focus = plane;
+  same("the focal plane");
+  EXPECT_EQ(resolver.counts().framings, 1);
+  EXPECT_EQ(resolver.counts().colourings, 1);
+  // A style switch (another palette: coloured again), a segmentation focus.
+  d.scene.style = "blueprint";
+  same("blueprint");
+  auto seg = focus::parseFocus("segment:tower=1,*=0.2");
+  ASSERT_TRUE(seg.ok());
+  d.scene.focus = *seg;
+  same("segmentation");
+  d.scene.styleOverrides["colour.palette"] = "earth";
+  same("the palette");
+  d.scene.colourRules = {{"tow*", {0.9f, 0.2f, 0.1f}}};
+  same("a colour rule");
+  const int colourings = resolver.counts().colourings;
+  EXPECT_GE(colourings, 2);
+  EXPECT_EQ(resolver.counts().framings, 1);
+  // The size and the framing: framed again; an explicit camera: no framing.
+  W = 500;
+  H = 500;
+  same("a square viewport");
+  d.scene.camera.framing.azimuthDeg = -50.f;
+  same("another framing direction");
+  EXPECT_EQ(resolver.counts().framings, 3);
+  d.scene.camera.automatic = false;
+  d.scene.camera.camera.eye = {5.f, 3.f, 7.f};
+  d.scene.camera.camera.target = {0.f, 0.5f, 0.f};
+  same("an explicit camera");
+  d.scene.camera.automatic = true;
+  same("automatic again");
+  EXPECT_EQ(resolver.counts().framings, 3);
+  EXPECT_EQ(resolver.counts().colourings, colourings);
+  // Keys and the playhead; errors in the same words.
+  Document a = animatedDocument();
+  a.scene.colourRules = d.scene.colourRules;
+  d.scene.animation = a.scene.animation;
+  for (double t : {0.0, 0.37, 1.0, 1.61, 9.0}) {
+    d.time = t;
+    same("the playhead");
+  }
+  d.scene.styleOverrides["focus.d1"] = 0.05;  // below d0 = 0.1
+  d.scene.animation.reset();
+  same("d1 below d0");
+  d.scene.styleOverrides["focus.d1"] = 0.45;
+  d.scene.focus = *focus::parseFocus("segment:nothing=1");
+  same("a segment pattern that matches nothing");
+  W = 0;
+  same("a bad size");
 }
 
 void expectSameCamera(const scene::Camera& a, const scene::Camera& b, float tol) {

@@ -13,6 +13,7 @@
 #include "sf/scene/camera.h"
 #include "sf/scene/primitives.h"
 #include "sf/studio/render_worker.h"
+#include "sf/studio/view.h"
 
 namespace sf::studio {
 namespace {
@@ -35,6 +36,14 @@ frame::FrameSpec specOf(const scene::Scene& s, int w, int h) {
   return spec;
 }
 
+FrameRequest request(std::uint64_t id, frame::FrameSpec spec, std::optional<glm::ivec2> pickAt) {
+  FrameRequest r;
+  r.id = id;
+  r.spec = std::move(spec);
+  r.pickAt = pickAt;
+  return r;
+}
+
 bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
@@ -50,7 +59,7 @@ TEST(RenderWorker, ItsFrameIsTheRenderersFrameByteForByte) {
 
   RenderWorker w(frame::makeCpuBackend());
   w.setScene(s);
-  w.submit({7, spec, std::nullopt});
+  w.submit(request(7, spec, std::nullopt));
   w.waitIdle();
   auto f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -67,9 +76,9 @@ TEST(RenderWorker, DropsStaleRequestsAndReturnsTheNewest) {
   RenderWorker w(frame::makeCpuBackend());
   w.setScene(s);
   const frame::FrameSpec spec = specOf(*s, 640, 360);
-  w.submit({1, spec, std::nullopt});
+  w.submit(request(1, spec, std::nullopt));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));  // let the first start (not asserted)
-  for (std::uint64_t id = 2; id <= 21; ++id) w.submit({id, spec, std::nullopt});
+  for (std::uint64_t id = 2; id <= 21; ++id) w.submit(request(id, spec, std::nullopt));
   w.waitIdle();
   const WorkerStats st = w.stats();
   EXPECT_LE(st.rendered, 3u) << "the first and at most two after it";
@@ -88,7 +97,7 @@ TEST(RenderWorker, APickReturnsThePointOnTheBox) {
   const int W = 200, H = 120;
   const frame::FrameSpec spec = specOf(*s, W, H);
   const glm::ivec2 px{W / 2 + 7, H / 2 - 5};
-  w.submit({3, spec, px});
+  w.submit(request(3, spec, px));
   w.waitIdle();
   auto f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -111,7 +120,7 @@ TEST(RenderWorker, APickReturnsThePointOnTheBox) {
       << "pick " << f->pick->position.x << "," << f->pick->position.y << "," << f->pick->position.z << " hit " << hit.x
       << "," << hit.y << "," << hit.z;
   // The background: no pick, and the frame still comes.
-  w.submit({4, spec, glm::ivec2{0, 0}});
+  w.submit(request(4, spec, glm::ivec2{0, 0}));
   w.waitIdle();
   f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -123,7 +132,7 @@ TEST(RenderWorker, APickReturnsThePointOnTheBox) {
 TEST(RenderWorker, ErrorsComeBackAsText) {
   RenderWorker w(frame::makeCpuBackend());
   frame::FrameSpec spec;
-  w.submit({1, spec, std::nullopt});  // no scene yet
+  w.submit(request(1, spec, std::nullopt));  // no scene yet
   w.waitIdle();
   auto f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -132,7 +141,7 @@ TEST(RenderWorker, ErrorsComeBackAsText) {
   w.setScene(s);
   spec = specOf(*s, 64, 64);
   spec.width = 0;  // refused by the renderer
-  w.submit({2, spec, std::nullopt});
+  w.submit(request(2, spec, std::nullopt));
   w.waitIdle();
   f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -141,7 +150,7 @@ TEST(RenderWorker, ErrorsComeBackAsText) {
   EXPECT_TRUE(f->image.empty());
   // And the next good request renders.
   spec.width = 64;
-  w.submit({3, spec, glm::ivec2{5000, 5000}});  // a pick outside the image
+  w.submit(request(3, spec, glm::ivec2{5000, 5000}));  // a pick outside the image
   w.waitIdle();
   f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -163,7 +172,7 @@ TEST(RenderWorker, ABackendMadeOnTheWorkerThreadDrawsTheSameFrame) {
     return frame::makeCpuBackend();
   }));
   w.setScene(s);
-  w.submit({1, spec, std::nullopt});
+  w.submit(request(1, spec, std::nullopt));
   w.waitIdle();
   auto f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -175,7 +184,7 @@ TEST(RenderWorker, ABackendMadeOnTheWorkerThreadDrawsTheSameFrame) {
     return Error{"no GL context"};
   }));
   none.setScene(s);
-  none.submit({2, spec, std::nullopt});
+  none.submit(request(2, spec, std::nullopt));
   none.waitIdle();
   f = none.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -194,9 +203,9 @@ TEST(RenderWorker, SetSceneTakesEffectBeforeTheNextRequest) {
   ASSERT_TRUE(expected.ok());
   RenderWorker w(frame::makeCpuBackend());
   w.setScene(box);
-  w.submit({1, spec, std::nullopt});
+  w.submit(request(1, spec, std::nullopt));
   w.setScene(other);
-  w.submit({2, spec, std::nullopt});
+  w.submit(request(2, spec, std::nullopt));
   w.waitIdle();
   auto f = w.takeFinished();
   ASSERT_TRUE(f.has_value());
@@ -204,13 +213,149 @@ TEST(RenderWorker, SetSceneTakesEffectBeforeTheNextRequest) {
   EXPECT_TRUE(sameBytes(f->image, expected->image));
 }
 
+cv::Mat renderedAt(const scene::Scene& s, frame::FrameSpec spec, int msaa, bool fxaa) {
+  spec.msaa = msaa;
+  spec.fxaa = fxaa;
+  frame::Renderer r(frame::makeCpuBackend());
+  r.setScene(s);
+  auto f = r.render(spec);
+  EXPECT_TRUE(f.ok()) << f.error().message;
+  return f.ok() ? f->image.clone() : cv::Mat();
+}
+
+// Polls (the refinement waits far longer than this takes) until a frame is finished.
+std::optional<FinishedFrame> nextFinished(RenderWorker& w) {
+  for (int i = 0; i < 20000; ++i) {
+    if (auto f = w.takeFinished()) return f;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return std::nullopt;
+}
+
+TEST(RenderWorker, AnInteractiveFrameIsDrawnAtOneSampleThenRefinedToTheStill) {
+  auto s = boxScene();
+  frame::FrameSpec spec = specOf(*s, 240, 160);
+  spec.msaa = 1;
+  spec.fxaa = false;  // the interactive flag sets FXAA
+  const cv::Mat quick = renderedAt(*s, spec, 1, true), still = renderedAt(*s, spec, kStillMsaa, false);
+  ASSERT_FALSE(sameBytes(quick, still)) << "the test needs the two qualities to differ";
+  RenderWorker w(frame::makeCpuBackend());
+  w.setRefineDelay(std::chrono::seconds(60));  // refined only when waitIdle asks
+  w.setScene(s);
+  FrameRequest r = request(5, spec, std::nullopt);
+  r.interactive = true;
+  w.submit(r);
+  auto f = nextFinished(w);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 5u);
+  EXPECT_FALSE(f->refined);
+  EXPECT_EQ(f->spec.msaa, 1);
+  EXPECT_TRUE(sameBytes(f->image, quick));
+  EXPECT_TRUE(w.busy()) << "its refinement is due";
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 5u);
+  EXPECT_TRUE(f->refined);
+  EXPECT_EQ(f->spec.msaa, kStillMsaa);
+  EXPECT_TRUE(sameBytes(f->image, still));
+  EXPECT_FALSE(w.busy());
+  EXPECT_EQ(w.stats().rendered, 1u);
+  EXPECT_EQ(w.stats().refined, 1u);
+  // A request that is not interactive is drawn as asked and not refined.
+  w.submit(request(6, spec, std::nullopt));
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->refined);
+  EXPECT_TRUE(sameBytes(f->image, renderedAt(*s, spec, 1, false)));
+  EXPECT_EQ(w.stats().refined, 1u);
+}
+
+TEST(RenderWorker, ANewerRequestSupersedesTheRefinementAndAShortDelayRefinesUnasked) {
+  auto s = boxScene();
+  const frame::FrameSpec spec = specOf(*s, 160, 90);
+  RenderWorker w(frame::makeCpuBackend());
+  w.setRefineDelay(std::chrono::seconds(60));
+  w.setScene(s);
+  FrameRequest r = request(1, spec, std::nullopt);
+  r.interactive = true;
+  w.submit(r);
+  ASSERT_TRUE(nextFinished(w).has_value());
+  w.submit(request(2, spec, std::nullopt));
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->id, 2u);
+  EXPECT_FALSE(f->refined);
+  EXPECT_EQ(w.stats().refined, 0u);
+  // With no delay the worker refines by itself (nobody waits for it).
+  w.setRefineDelay(std::chrono::milliseconds(0));
+  r.id = 3;
+  w.submit(r);
+  std::optional<FinishedFrame> last;
+  for (int i = 0; i < 20000 && !(last && last->refined); ++i) {
+    if (auto g = w.takeFinished()) last = std::move(g);
+    else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(last.has_value());
+  EXPECT_TRUE(last->refined);
+  EXPECT_EQ(last->id, 3u);
+}
+
+TEST(RenderWorker, ADocumentIsResolvedOnTheWorkerAsFrameSpecAtResolvesIt) {
+  auto s = boxScene();
+  Document d;
+  d.mode = Mode::Scene;
+  d.scene.style = "ink-wash";
+  focus::Focus f0;
+  f0.model = focus::FocusModel::Point3D;
+  f0.point = {0.5f, 0.5f, 1.f};
+  d.scene.focus = f0;
+  d.scene.styleOverrides["focus.d1"] = 0.35;
+  auto want = frameSpecAt(d, *s, 0, 200, 120);
+  ASSERT_TRUE(want.ok()) << want.error().message;
+  want->readEmphasis = true;
+  RenderWorker w(frame::makeCpuBackend());
+  w.setScene(s);
+  FrameRequest r;
+  r.id = 9;
+  r.spec.width = 200;
+  r.spec.height = 120;
+  r.spec.readEmphasis = true;  // kept
+  r.view = ViewOfDocument{d, 0.0};
+  w.submit(r);
+  w.waitIdle();
+  auto f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->error.empty()) << f->error;
+  EXPECT_EQ(f->spec.camera.eye, want->camera.eye);
+  EXPECT_EQ(f->spec.focus.point, want->focus.point);
+  EXPECT_EQ(style::styleToJson(f->spec.style), style::styleToJson(want->style));
+  frame::Renderer direct(frame::makeCpuBackend());
+  direct.setScene(*s);
+  auto expected = direct.render(*want);
+  ASSERT_TRUE(expected.ok());
+  EXPECT_TRUE(sameBytes(f->image, expected->image));
+  EXPECT_TRUE(sameBytes(f->emphasis, expected->emphasis));
+  // A document that does not resolve: its error as text.
+  d.scene.styleOverrides["focus.d0"] = 0.5;
+  r.id = 10;
+  r.view = ViewOfDocument{d, 0.0};
+  w.submit(r);
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_NE(f->error.find("focus.d1 must be >= focus.d0"), std::string::npos) << f->error;
+}
+
 TEST(RenderWorker, DestructionMidRenderIsClean) {
   auto s = boxScene();
   for (int k = 0; k < 3; ++k) {
     RenderWorker w(frame::makeCpuBackend());
     w.setScene(s);
-    w.submit({1, specOf(*s, 960, 540), std::nullopt});
-    w.submit({2, specOf(*s, 960, 540), std::nullopt});
+    w.submit(request(1, specOf(*s, 960, 540), std::nullopt));
+    w.submit(request(2, specOf(*s, 960, 540), std::nullopt));
     if (k == 1) std::this_thread::sleep_for(std::chrono::milliseconds(30));
   }  // each destroyed while it works: joined, nothing leaked (the sanitizer build checks)
   SUCCEED();

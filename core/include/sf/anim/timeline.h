@@ -9,9 +9,11 @@
 //   camera: an orbit about the target — the target linearly, the eye's distance geometrically and
 //     its azimuth (the shorter way round) and elevation about the up axis linearly, the field of
 //     view linearly — so that the view never flips (the elevation is kept within ±89°).
-// A frame's setup is a function of its number alone.
+// A frame's setup is a function of its number alone: the setup at its time (setupAtTime), which
+// the studio also evaluates between frames, so that scrubbing is smooth.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "sf/base/result.h"
@@ -37,10 +39,17 @@ class Timeline {
   double fps() const { return anim_.fps; }
   // The time of a frame: the first at 0, the last at the last key's time.
   double timeOf(int frame) const;
+  // setupAtTime(timeOf(frame)), its errors naming the frame.
   Result<frame::RenderSetup> setupAt(int frame) const;
+  // The setup at any time in seconds (before the first key: the first keys' values; after the
+  // last: the last's). Fails for a time that is not a finite number.
+  Result<frame::RenderSetup> setupAtTime(double seconds) const;
   const io::Animation& animation() const { return anim_; }
 
  private:
+  // The setup at time t; `where` begins its errors ("frame 12", "at 0.5 s").
+  Result<frame::RenderSetup> evaluate(double t, const std::string& where) const;
+
   io::Animation anim_;
   frame::RenderSetup base_;
   const scene::Scene* scene_;

@@ -3,9 +3,15 @@
 // arrives is dropped (stale). The worker owns the live renderer (sf/frame/renderer.h) — made once
 // with the backend chosen once (sf/backends/open_backend.h) — so every frame is the one the
 // command line would render, and its caches make a focus drag cheap.
+//   Interactive requests (a drag) are drawn at one sample with FXAA; once the worker has had
+// nothing newer for a moment, it draws the last of them again at full quality (the command
+// line's still default), so the picture that stays is the still's. A request may also carry the
+// document instead of a resolved spec: the worker resolves it (view.h's ViewResolver, on the
+// worker), so that the UI thread never frames the model.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -18,14 +24,30 @@
 
 #include "sf/base/result.h"
 #include "sf/frame/renderer.h"
+#include "sf/studio/document.h"
 
 namespace sf::studio {
+
+// The samples of full quality: `stylefocus render`'s default for stills (--msaa 4).
+constexpr int kStillMsaa = 4;
+
+// The document at a time, for the worker to resolve (ViewResolver::frameSpecAt) at the request's
+// spec.width × spec.height; the spec's camera, focus, style and size are replaced by the
+// resolved ones, its other fields (msaa, lines, readEmphasis, ...) kept.
+struct ViewOfDocument {
+  Document document;
+  double time = 0;
+};
 
 struct FrameRequest {
   std::uint64_t id = 0;           // the UI's counter; the result carries it back
   frame::FrameSpec spec;
   // Set: the request also picks the model point under this pixel (a click), before rendering.
   std::optional<glm::ivec2> pickAt;
+  // Drawn at msaa 1 + FXAA (a drag); the worker refines the newest such frame once idle.
+  bool interactive = false;
+  // Set: the worker resolves the spec from the document (see ViewOfDocument).
+  std::optional<ViewOfDocument> view;
 };
 
 struct FinishedFrame {
@@ -33,12 +55,17 @@ struct FinishedFrame {
   cv::Mat image;                  // CV_8UC3 BGR, spec.width × spec.height
   cv::Mat emphasis;               // CV_32F when the spec asked for it (band overlay)
   std::optional<frame::Pick> pick;  // for a request with pickAt, on the model
-  double milliseconds = 0;        // render time on the worker
+  double milliseconds = 0;        // render time on the worker (with resolving a document)
   std::string error;              // non-empty: the render failed (shown as a notification)
+  // The full-quality frame of an interactive request (the same id, the same spec at
+  // max(msaa, kStillMsaa)); false: the request as asked (interactive: msaa 1 + FXAA).
+  bool refined = false;
+  frame::FrameSpec spec;          // what was drawn (a document's resolved camera, focus, style)
 };
 
 struct WorkerStats {
-  std::uint64_t rendered = 0, dropped = 0;
+  std::uint64_t rendered = 0, dropped = 0;  // requests drawn (refinements not counted) and dropped
+  std::uint64_t refined = 0;                // full-quality frames drawn after interactive ones
   double lastMs = 0;
 };
 
@@ -60,8 +87,12 @@ class RenderWorker {
   void submit(FrameRequest r);
   // The newest finished frame since the last call, if any. Never blocks.
   std::optional<FinishedFrame> takeFinished();
-  // Blocks until everything submitted so far is finished (scripts' wait_idle; tests).
+  // Blocks until everything submitted so far is finished, the refinement of an interactive
+  // frame included, which it starts at once (scripts' wait_idle; tests).
   void waitIdle();
+  // How long the worker waits, idle, after an interactive frame before refining it (default
+  // 250 ms: a drag's next request usually comes sooner, and a refinement cannot be stopped).
+  void setRefineDelay(std::chrono::milliseconds d);
   bool busy() const;
   WorkerStats stats() const;
 

@@ -4,20 +4,68 @@
 // mouse drives. No GL.
 #pragma once
 
+#include <memory>
+#include <optional>
+
 #include "sf/base/result.h"
 #include "sf/frame/frame_setup.h"
 #include "sf/frame/frame_spec.h"
 #include "sf/io/scene_file.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/scene.h"
+#include "sf/style/palette.h"
 #include "sf/studio/document.h"
 
 namespace sf::studio {
 
-// The setup of the document's scene at time t (its animation's keys applied when it has any),
-// at `width` × `height` (the viewport's size; the document's own size for exports).
+// The setup of the document's scene at time t in seconds (its animation's keys applied when it
+// has any, at t itself — between frames too, so that scrubbing is smooth; a t that is not finite
+// is 0), at `width` × `height` (the viewport's size; the document's own size for exports).
+// Resolves everything afresh (the automatic framing fits every vertex): a reference and one-off
+// calls; the viewport uses a ViewResolver.
 Result<frame::RenderSetup> setupAt(const Document& d, const scene::Scene& s, double t, int width, int height);
 Result<frame::FrameSpec> frameSpecAt(const Document& d, const scene::Scene& s, double t, int width, int height);
+
+// setupAt and frameSpecAt with what depends only on the model kept between calls: the automatic
+// framing (kept per framing options and aspect ratio) and the component colours (per palette,
+// colour source, variation and colour rules). An edit of a focus, emphasis or line parameter then
+// costs no framing and no colouring; the results equal the free functions' exactly (the tests
+// compare them over a sequence of edits). Not thread-safe: one per thread (the UI's, the
+// worker's).
+class ViewResolver {
+ public:
+  // The scene every call resolves against.
+  explicit ViewResolver(std::shared_ptr<const scene::Scene> s);
+  Result<frame::RenderSetup> setupAt(const Document& d, double t, int width, int height);
+  // Without component colours (a frame spec has none: the renderer derives them).
+  Result<frame::FrameSpec> frameSpecAt(const Document& d, double t, int width, int height);
+  const scene::Scene& scene() const { return *scene_; }
+  const std::shared_ptr<const scene::Scene>& sharedScene() const { return scene_; }
+  // What was computed, not kept (tests): automatic framings and component colourings.
+  struct Counts {
+    int framings = 0, colourings = 0;
+  };
+  Counts counts() const { return counts_; }
+
+ private:
+  Result<frame::RenderSetup> resolve(const Document& d, double t, int width, int height, bool colours);
+  std::shared_ptr<const scene::Scene> scene_;
+  struct Framed {
+    scene::FramingOptions framing;
+    float aspect = 0;
+    scene::Camera camera;
+  };
+  std::optional<Framed> framed_;
+  struct Coloured {
+    style::ColourSource source;
+    style::Palette palette;
+    float variation = 0;
+    std::vector<style::ColourRule> rules;
+    std::vector<glm::vec3> colours;
+  };
+  std::optional<Coloured> coloured_;
+  Counts counts_;
+};
 
 // The camera the mouse moves: an orbit about a target (azimuth about the scene's up, elevation
 // kept within ±89°, so it never flips), pan in the view plane, zoom towards the target.
