@@ -2,7 +2,7 @@
 # Each area lists its cases in bench/<area>.cmake (appending to SF_BENCH_SOURCES).
 # The frame cases draw through sf::backends (the GL backend where the build has one).
 set(SF_BENCH_SOURCES bench_main.cpp bench_support.cpp frame_bench.cpp)
-foreach(area scene render lines compose pull)
+foreach(area scene render lines compose pull studio)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

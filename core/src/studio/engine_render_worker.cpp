@@ -109,6 +109,9 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
     }
     // Copies: the renderer may draw its next frame into the buffers it keeps.
     f.image = frame->image.clone();
+    f.colourMs = frame->colourMs;
+    f.linesMs = frame->linesMs;
+    f.compositeMs = frame->compositeMs;
     if (!frame->emphasis.empty()) f.emphasis = frame->emphasis.clone();
   } catch (...) {
     f.error = describe(std::current_exception());

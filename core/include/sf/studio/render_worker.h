@@ -56,6 +56,8 @@ struct FinishedFrame {
   cv::Mat emphasis;               // CV_32F when the spec asked for it (band overlay)
   std::optional<frame::Pick> pick;  // for a request with pickAt, on the model
   double milliseconds = 0;        // render time on the worker (with resolving a document)
+  // The renderer's parts of it (frame::Frame's colourMs, linesMs, compositeMs).
+  double colourMs = 0, linesMs = 0, compositeMs = 0;
   std::string error;              // non-empty: the render failed (shown as a notification)
   // The full-quality frame of an interactive request (the same id, the same spec at
   // max(msaa, kStillMsaa)); false: the request as asked (interactive: msaa 1 + FXAA).

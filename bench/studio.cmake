@@ -1,0 +1,1 @@
+list(APPEND SF_BENCH_SOURCES studio_bench.cpp)
