@@ -37,6 +37,7 @@ struct Series {
 struct Run {
   Series frame, setup;  // the worker's frame ms; the UI thread's resolve ms
   Series colour, lines, composite;  // the renderer's parts of the frame
+  double afterRefineMs = -1;        // a drag's frame after the worker refined the last one
   std::string error;
 };
 
@@ -109,6 +110,12 @@ Run drag(Viewport& v, studio::Document d) {
     d.scene.styleOverrides["focus.d1"] = 0.15 + 0.45 * i / (kSteps - 1);
     if (!v.frame(d, run)) break;
   }
+  // A pause (the worker refines the last frame at full quality), then the drag goes on.
+  v.worker.waitIdle();
+  (void)v.worker.takeFinished();
+  Run after;
+  d.scene.styleOverrides["focus.d1"] = 0.5;
+  if (v.frame(d, after)) run.afterRefineMs = after.frame.ms.front();
   return run;
 }
 
@@ -139,7 +146,9 @@ void report(bench::Reporter& r, const std::string& key, const Run& run, const st
            target + "; " + what + ": frame mean " + std::to_string(mean) + " ms, p95 " + std::to_string(run.frame.p95()) +
                " ms over " + std::to_string(run.frame.ms.size()) + " (colour " + std::to_string(run.colour.mean()) + " + lines " +
                std::to_string(run.lines.mean()) + " + composite " + std::to_string(run.composite.mean()) +
-               " ms; 1280x720, msaa 1 + FXAA) [" + backend + " backend]");
+               " ms; 1280x720, msaa 1 + FXAA" +
+               (run.afterRefineMs >= 0 ? "; after a refinement " + std::to_string(run.afterRefineMs) + " ms" : std::string()) +
+               ") [" + backend + " backend]");
 }
 
 Result<std::shared_ptr<const scene::Scene>> load(const fs::path& p) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <string_view>
 
 #include "sf/studio/view.h"
 
@@ -33,6 +34,15 @@ struct RenderWorker::State {
   std::chrono::milliseconds refineDelay{250};
   // The worker's resolver of document requests, for the scene it renders.
   std::unique_ptr<ViewResolver> resolver;
+  // Refinements draw on a renderer of their own where the live one is the CPU's (no context to
+  // share a thread with), so that the live renderer keeps its one-sample view — the next drag
+  // frame then redraws no visibility and takes no line samples. A GL backend's context is current
+  // on this thread: there the live renderer refines.
+  std::unique_ptr<frame::Renderer> refiner;
+  std::shared_ptr<const scene::Scene> scene;
+  frame::SceneOptions sceneOptions;
+  bool refinerScene = false;  // the refiner has `scene`
+  frame::Renderer* rendererFor(bool full);
   bool working = false, stop = false;
   std::string sceneError;  // a scene that failed to load (reported by the next frame)
   WorkerStats stats;
@@ -57,6 +67,16 @@ std::string describe(std::exception_ptr e) {
 }
 
 }  // namespace
+
+frame::Renderer* RenderWorker::State::rendererFor(bool full) {
+  if (!full || !renderer || std::string_view(renderer->backend().name()) != "cpu" || !scene) return renderer.get();
+  if (!refiner) refiner = std::make_unique<frame::Renderer>(frame::makeCpuBackend());
+  if (!refinerScene) {
+    refiner->setScene(*scene, sceneOptions);
+    refinerScene = true;
+  }
+  return refiner.get();
+}
 
 FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
   FinishedFrame f;
@@ -90,19 +110,20 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
       f.error = backendError.empty() ? "no renderer" : backendError;
       return f;
     }
-    if (!renderer->hasScene()) {
+    frame::Renderer* const drawer = rendererFor(full);
+    if (!drawer->hasScene()) {
       f.error = "no scene to render";
       return f;
     }
     if (r.pickAt) {
-      auto p = renderer->pick(f.spec, r.pickAt->x, r.pickAt->y);
+      auto p = drawer->pick(f.spec, r.pickAt->x, r.pickAt->y);
       if (!p) {
         f.error = p.error().message;
         return f;
       }
       f.pick = *p;
     }
-    auto frame = renderer->render(f.spec);
+    auto frame = drawer->render(f.spec);
     if (!frame) {
       f.error = frame.error().message;
       return f;
@@ -158,6 +179,9 @@ void RenderWorker::State::loop() {
       pendingScene.reset();
       lock.unlock();
       try {
+        scene = ns.scene;
+        sceneOptions = ns.options;
+        refinerScene = false;
         if (ns.scene && renderer) renderer->setScene(*ns.scene, std::move(ns.options));
         resolver = ns.scene ? std::make_unique<ViewResolver>(ns.scene) : nullptr;
       } catch (...) {
@@ -197,6 +221,7 @@ void RenderWorker::State::loop() {
     if (idleNow()) idle.notify_all();
   }
   lock.unlock();
+  refiner.reset();
   renderer.reset();  // on the thread that drew with it
   lock.lock();
   working = false;
