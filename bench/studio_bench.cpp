@@ -38,6 +38,7 @@ struct Run {
   Series frame, setup;  // the worker's frame ms; the UI thread's resolve ms
   Series colour, lines, composite;  // the renderer's parts of the frame
   double afterRefineMs = -1;        // a drag's frame after the worker refined the last one
+  double firstSetupMs = -1;         // the warm-up's resolve: the automatic framing and colours
   std::string error;
 };
 
@@ -106,6 +107,7 @@ Result<studio::Document> documentFor(const fs::path& model) {
 Run drag(Viewport& v, studio::Document d) {
   Run run, warm;
   if (!v.frame(d, warm)) return warm;
+  run.firstSetupMs = warm.setup.ms.front();
   for (int i = 0; i < kSteps; ++i) {
     d.scene.styleOverrides["focus.d1"] = 0.15 + 0.45 * i / (kSteps - 1);
     if (!v.frame(d, run)) break;
@@ -160,12 +162,17 @@ Result<std::shared_ptr<const scene::Scene>> load(const fs::path& p) {
 
 void reportSetup(bench::Reporter& r, const std::string& key, const std::vector<const Run*>& runs, const std::string& what) {
   Series setup;
-  for (const Run* run : runs) setup.ms.insert(setup.ms.end(), run->setup.ms.begin(), run->setup.ms.end());
+  double first = -1;
+  for (const Run* run : runs) {
+    setup.ms.insert(setup.ms.end(), run->setup.ms.begin(), run->setup.ms.end());
+    first = std::max(first, run->firstSetupMs);
+  }
   if (setup.ms.empty()) return;
   r.report(key, setup.mean(), "ms",
            "target well under 1: the UI thread's ViewResolver::frameSpecAt per edit, " + what + " (p95 " +
                std::to_string(setup.p95()) + ", max " + std::to_string(setup.max()) + " ms over " +
-               std::to_string(setup.ms.size()) + ")");
+               std::to_string(setup.ms.size()) + "; the first, which frames the model: " + std::to_string(first) +
+               " ms, on the worker for a FrameRequest::view)");
 }
 
 SF_BENCH("studio_fzk") {

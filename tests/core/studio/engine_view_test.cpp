@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <tuple>
 
 #include "sf/anim/timeline.h"
 #include "sf/scene/primitives.h"
@@ -160,38 +161,31 @@ TEST(Timeline, AFramesSetupIsTheSetupAtItsTimeAndTimesBetweenFramesInterpolate) 
   EXPECT_FALSE(timeline.setupAtTime(std::numeric_limits<double>::quiet_NaN()).ok());
 }
 
-// Everything a setup holds, compared exactly.
-void expectIdenticalSetup(const frame::RenderSetup& a, const frame::RenderSetup& b) {
-  expectSameSetup(a, b);
-  EXPECT_EQ(a.camera.up, b.camera.up);
-  EXPECT_EQ(a.camera.nearPlane, b.camera.nearPlane);
-  EXPECT_EQ(a.camera.farPlane, b.camera.farPlane);
-  EXPECT_EQ(a.focusFrame.model, b.focusFrame.model);
-  EXPECT_EQ(a.focusFrame.viewDir, b.focusFrame.viewDir);
-  EXPECT_EQ(a.focusFrame.modelDiameter, b.focusFrame.modelDiameter);
-  EXPECT_EQ(a.focusFrame.imageDiameterPx, b.focusFrame.imageDiameterPx);
-  EXPECT_EQ(a.focusFrame.componentFocus, b.focusFrame.componentFocus);
-  EXPECT_EQ(a.componentColours, b.componentColours);
+// Everything a camera, a focus frame, a setup and a spec hold, compared exactly.
+void expectIdentical(const scene::Camera& a, const scene::Camera& b) {
+  EXPECT_TRUE(std::tie(a.eye, a.target, a.up, a.fovYDeg, a.nearPlane, a.farPlane) ==
+              std::tie(b.eye, b.target, b.up, b.fovYDeg, b.nearPlane, b.farPlane));
+}
+
+void expectIdentical(const focus::FocusFrame& a, const focus::FocusFrame& b) {
+  EXPECT_TRUE(std::tie(a.model, a.point, a.pointPx, a.viewDir, a.modelDiameter, a.imageDiameterPx, a.componentFocus) ==
+              std::tie(b.model, b.point, b.pointPx, b.viewDir, b.modelDiameter, b.imageDiameterPx, b.componentFocus));
 }
 
 void expectIdenticalSpec(const frame::FrameSpec& a, const frame::FrameSpec& b) {
   EXPECT_EQ(a.width, b.width);
   EXPECT_EQ(a.height, b.height);
-  EXPECT_EQ(a.camera.eye, b.camera.eye);
-  EXPECT_EQ(a.camera.target, b.camera.target);
-  EXPECT_EQ(a.camera.up, b.camera.up);
-  EXPECT_EQ(a.camera.fovYDeg, b.camera.fovYDeg);
-  EXPECT_EQ(a.camera.nearPlane, b.camera.nearPlane);
-  EXPECT_EQ(a.camera.farPlane, b.camera.farPlane);
-  EXPECT_EQ(a.focus.model, b.focus.model);
-  EXPECT_EQ(a.focus.point, b.focus.point);
-  EXPECT_EQ(a.focus.pointPx, b.focus.pointPx);
-  EXPECT_EQ(a.focus.viewDir, b.focus.viewDir);
-  EXPECT_EQ(a.focus.modelDiameter, b.focus.modelDiameter);
-  EXPECT_EQ(a.focus.imageDiameterPx, b.focus.imageDiameterPx);
-  EXPECT_EQ(a.focus.componentFocus, b.focus.componentFocus);
+  expectIdentical(a.camera, b.camera);
+  expectIdentical(a.focus, b.focus);
   EXPECT_EQ(style::styleToJson(a.style), style::styleToJson(b.style));
   EXPECT_EQ(a.componentColours, b.componentColours);
+}
+
+// The spec's parts (camera, focus frame, style, size), the focus and the colours.
+void expectIdenticalSetup(const frame::RenderSetup& a, const frame::RenderSetup& b) {
+  EXPECT_EQ(a.focus, b.focus);
+  EXPECT_EQ(a.componentColours, b.componentColours);
+  expectIdenticalSpec(frame::frameSpecFor(a), frame::frameSpecFor(b));
 }
 
 TEST(ViewResolver, EqualsFrameSpecAtOverASequenceOfEditsAndFramesOnlyWhenTheFramingChanges) {
