@@ -201,4 +201,14 @@ SF_BENCH("studio_city") {
   const Run orb = orbit(v, *d);
   report(r, "studio.city_orbit_fps", orb, "target >= 6", "the city orbited", v.backendName);
   reportSetup(r, "studio.setup_ms", {&dr, &orb}, "the city dragged and orbited");
+  // For comparison: the free frameSpecAt, which resolves everything afresh (frame::resolveSetup).
+  Series fresh;
+  for (int i = 0; i < 10; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto spec = studio::frameSpecAt(*d, **s, 0, kW, kH);
+    fresh.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!spec) return r.skip("studio.setup_uncached_ms", spec.error().message);
+  }
+  r.report("studio.setup_uncached_ms", fresh.mean(), "ms",
+           "the city: studio::frameSpecAt without the resolver, per edit (max " + std::to_string(fresh.max()) + " ms over 10)");
 }
