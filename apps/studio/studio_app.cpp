@@ -117,6 +117,7 @@ Status StudioApp::loadSceneModel() {
   if (!model) return model.error();
   for (const auto& w : model->warnings) notifications.note(w);
   scene_ = std::make_shared<const scene::Scene>(std::move(*model));
+  resolver_ = std::make_unique<studio::ViewResolver>(scene_);
   sceneModelPath_ = path;
   worker->setScene(scene_, {doc().scene.colourRules, cacheDir()});
   return okStatus();
@@ -201,7 +202,7 @@ void StudioApp::click(float windowX, float windowY, bool shift) {
     edit(Action{"set_focus", {{"focus", {{"model", "2d"}, {"point", {u, t}}}}}});
     return;
   }
-  auto spec = studio::frameSpecAt(viewDocument(), *scene_, doc().time, v.renderW, v.renderH);
+  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, v.renderW, v.renderH);
   if (!spec) {
     notifications.error(spec.error().message);
     return;
@@ -346,7 +347,7 @@ void StudioApp::submitIfChanged() {
     if (!bands && !viewport.shown.empty()) viewport.texture.upload(viewport.shown);
   }
   if (viewport.submittedVersion == version_ || viewport.pendingPick) return;
-  auto spec = studio::frameSpecAt(viewDocument(), *scene_, doc().time, viewport.renderW, viewport.renderH);
+  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
   if (!spec) {
     notifications.error(spec.error().message);
     viewport.submittedVersion = version_;
@@ -356,6 +357,9 @@ void StudioApp::submitIfChanged() {
   studio::FrameRequest r;
   r.id = viewport.nextId++;
   r.spec = std::move(*spec);
+  // One sample + FXAA while the user works (the benchmarks' interactive setting); the worker
+  // draws the still's samples once it has been idle a moment.
+  r.interactive = true;
   worker->submit(std::move(r));
   viewport.submittedVersion = version_;
 }

@@ -202,6 +202,7 @@ class StudioApp {
   studio::History history_;
   std::unique_ptr<studio::Autosave> autosave_;
   std::shared_ptr<const scene::Scene> scene_;
+  std::unique_ptr<studio::ViewResolver> resolver_;  // scene_'s setups, framing and colours kept
   std::string sceneModelPath_;
   std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0;
   studio::Document viewDoc_;
