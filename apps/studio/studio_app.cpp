@@ -12,6 +12,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <opencv2/imgproc.hpp>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
@@ -55,19 +56,28 @@ void dropCallback(GLFWwindow*, int count, const char** paths) {
 
 void Texture::upload(const cv::Mat& bgr, bool smooth) {
   if (bgr.empty()) return;
-  if (!id) glGenTextures(1, &id);
+  const bool fresh = !id;
+  if (fresh) glGenTextures(1, &id);
   glBindTexture(GL_TEXTURE_2D, id);
   // Shown at its own size: nearest is exact and the cheapest on a software rasteriser.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, smooth ? GL_LINEAR : GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, smooth ? GL_LINEAR : GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  cv::Mat c = bgr.isContinuous() ? bgr : bgr.clone();
+  // BGRA bytes into RGBA8 storage: the layout drivers keep textures in (Mesa's B8G8R8A8), so the
+  // upload is a copy, not a per-texel conversion; the storage is reused while the size holds.
+  if (bgr.channels() == 4)
+    bgr.copyTo(staging_);
+  else
+    cv::cvtColor(bgr, staging_, cv::COLOR_BGR2BGRA);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, c.cols, c.rows, 0, GL_BGR, GL_UNSIGNED_BYTE, c.data);
-  width = c.cols;
-  height = c.rows;
+  if (fresh || staging_.cols != width || staging_.rows != height)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, staging_.cols, staging_.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, staging_.data);
+  else
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, staging_.cols, staging_.rows, GL_BGRA, GL_UNSIGNED_BYTE, staging_.data);
+  width = staging_.cols;
+  height = staging_.rows;
 }
 
 void Texture::release() {

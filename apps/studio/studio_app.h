@@ -46,6 +46,9 @@ struct Texture {
   int width = 0, height = 0;
   void upload(const cv::Mat& bgr, bool smooth = false);  // smooth: linear filtering (scaled views)
   void release();
+
+ private:
+  cv::Mat staging_;  // the BGRA copy uploaded
 };
 
 // Notifications: errors and notes shown in the corner for a few seconds, never a crash.
