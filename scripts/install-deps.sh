@@ -16,6 +16,8 @@ PKGS=(
   xvfb xauth
   librsvg2-bin   # rsvg-convert: cli.LinesSvgMatchesLinesLayer renders the --lines-svg output
   parallel       # GNU parallel: cli.PullShardsChunksResumeAndSlurm runs the docs' render-farm recipe
+  jq             # scripts/studio-bench.sh (make bench) reads the studio's --stats JSON
+  fonts-dejavu-core  # stylefocus-studio's UI font (ImGui's built-in one otherwise)
 )
 
 # --list: print the package names, one a line (scripts/check-deps.sh reads them).
