@@ -9,15 +9,10 @@ rm -rf "$WORK"; mkdir -p "$WORK"
 scene=$DATA/pull/house_pull.json
 common=(--backend cpu --msaa 1 -q)
 fail=0
+. "$(dirname "$0")/mp4_probe.sh"
 "$SF" pull "$scene" "${common[@]}" -o "$WORK/pull.mp4" --crf 30 || { echo "FAIL: pull to mp4 exited $?"; exit 1; }
-n=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$WORK/pull.mp4")
-rate=$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$WORK/pull.mp4")
-codec=$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$WORK/pull.mp4")
-dur=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$WORK/pull.mp4")
-[ "$n" = 12 ] || { echo "FAIL: the mp4 has $n frames, not 12"; fail=1; }
-[ "$rate" = "6/1" ] || { echo "FAIL: the mp4's rate is $rate, not 6/1"; fail=1; }
-[ "$codec" = h264 ] || { echo "FAIL: the mp4's codec is $codec"; fail=1; }
-awk -v d="$dur" 'BEGIN { exit !(d > 1.95 && d < 2.05) }' || { echo "FAIL: the mp4 lasts $dur s, not 2"; fail=1; }
+check_mp4 "$WORK/pull.mp4" 12 6/1 2 || fail=1
+n=$mp4_frames rate=$mp4_rate dur=$mp4_seconds
 
 "$SF" pull "$scene" "${common[@]}" -o "$WORK/seq/f_%05d.png" --svg "$WORK/svg/f_%05d.svg" ||
   { echo "FAIL: pull to png exited $?"; exit 1; }

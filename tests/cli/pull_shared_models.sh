@@ -11,6 +11,7 @@ SF=$1; MODELS=$2; WORK=$3
 rm -rf "$WORK"; mkdir -p "$WORK"
 common=(--backend cpu --msaa 1 -q --size 960x540 --seconds 5 --fps 24)
 fail=0
+. "$(dirname "$0")/mp4_probe.sh"
 for model in architecture/dpix_fallingwater.dae architecture/0ad_napata_city_247k.obj; do
   path=$MODELS/$model; name=$(basename "${model%.*}")
   [ -f "$path" ] || { echo "SKIP: $path is absent"; exit 77; }
@@ -23,14 +24,8 @@ for model in architecture/dpix_fallingwater.dae architecture/0ad_napata_city_247
   read -r from to <<<"$ends"
   pull=("$SF" pull "$path" "${common[@]}" --from "$from" --to "$to")
   "${pull[@]}" -o "$WORK/$name.mp4" --crf 28 || { echo "FAIL: $name: pull to mp4 exited $?"; fail=1; continue; }
-  n=$(ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames -of csv=p=0 "$WORK/$name.mp4")
-  rate=$(ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 "$WORK/$name.mp4")
-  codec=$(ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of csv=p=0 "$WORK/$name.mp4")
-  dur=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$WORK/$name.mp4")
-  [ "$n" = 120 ] || { echo "FAIL: $name.mp4 has $n frames, not 120"; fail=1; }
-  [ "$rate" = "24/1" ] || { echo "FAIL: $name.mp4's rate is $rate, not 24/1"; fail=1; }
-  [ "$codec" = h264 ] || { echo "FAIL: $name.mp4's codec is $codec"; fail=1; }
-  awk -v d="$dur" 'BEGIN { exit !(d > 4.95 && d < 5.05) }' || { echo "FAIL: $name.mp4 lasts $dur s, not 5"; fail=1; }
+  check_mp4 "$WORK/$name.mp4" 120 24/1 5 || fail=1
+  n=$mp4_frames rate=$mp4_rate dur=$mp4_seconds
   "${pull[@]}" -o "$WORK/$name/f_%05d.png" || { echo "FAIL: $name: pull to png exited $?"; fail=1; continue; }
   count=$(ls "$WORK/$name" | wc -l)
   [ "$count" = 120 ] || { echo "FAIL: $name: $count PNGs, not 120"; fail=1; }
