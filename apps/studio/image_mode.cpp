@@ -20,6 +20,7 @@
 #include "sf/compose/styles.h"
 #include "sf/io/image_io.h"
 #include "sf/studio/image_job.h"
+#include "sf/video/video_compose.h"
 #include "studio_app.h"
 
 namespace sf::studio_app {
@@ -35,9 +36,7 @@ struct ImagePreviewResult {
 namespace {
 
 Result<cv::Mat> readInput(const std::string& path) {
-  std::string e = fs::path(path).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (e == ".avi" || e == ".mp4" || e == ".mov" || e == ".mkv") {
+  if (video::looksLikeVideo(path)) {
     cv::VideoCapture cap(path);
     cv::Mat f;
     if (!cap.isOpened() || !cap.read(f) || f.empty()) return Error{path + ": no frame could be read from the video"};

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "sf/io/scene_file.h"
 #include "sf/studio/controls.h"
 #include "studio_app.h"
 
@@ -17,22 +18,8 @@ using studio::ControlKind;
 
 namespace {
 
-nlohmann::json focusJson(const focus::Focus& f) {
-  switch (f.model) {
-    case focus::FocusModel::Point3D: return {{"model", "3d"}, {"point", {f.point.x, f.point.y, f.point.z}}};
-    case focus::FocusModel::FocalPlane: return {{"model", "plane"}, {"point", {f.point.x, f.point.y, f.point.z}}};
-    case focus::FocusModel::Point2D: return {{"model", "2d"}, {"point", {f.point2d.x, f.point2d.y}}};
-    case focus::FocusModel::Segmentation: {
-      nlohmann::json values = nlohmann::json::array();
-      for (const auto& r : f.segments) values.push_back({{"pattern", r.pattern}, {"value", r.value}});
-      return {{"model", "segment"}, {"values", values}, {"default", f.segmentDefault}};
-    }
-  }
-  return {};
-}
-
 void editFocus(StudioApp& app, const focus::Focus& f) {
-  app.editRecorded(Action{"set_focus", {{"focus", focusJson(f)}}});
+  app.editRecorded(Action{"set_focus", {{"focus", io::focusToJson(f)}}});
 }
 
 void drawFocusSection(StudioApp& app) {

@@ -19,9 +19,12 @@
 #include "sf/backends/open_backend.h"
 #include "sf/base/atomic_file.h"
 #include "sf/base/paths.h"
+#include "sf/base/strings.h"
 #include "sf/frame/frame_setup.h"
+#include "sf/io/output_set.h"
 #include "sf/io/scene_file.h"
 #include "sf/scene/load_model.h"
+#include "sf/video/video_compose.h"
 
 namespace sf::studio_app {
 namespace fs = std::filesystem;
@@ -35,12 +38,12 @@ double nowSeconds() {
   return std::chrono::duration<double>(clock::now() - t0).count();
 }
 
+// A photo or a video opens Image mode; anything else is a scene or a model.
 bool isImageFile(const fs::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (const char* x : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".avi", ".mp4", ".mov", ".mkv"})
-    if (e == x) return true;
-  return false;
+  const std::string e = toLower(p.extension().string());
+  return video::looksLikeVideo(p) ||
+         std::find(std::begin(io::kImageOutputExtensions), std::end(io::kImageOutputExtensions), e) !=
+             std::end(io::kImageOutputExtensions);
 }
 
 StudioApp* gApp = nullptr;
@@ -314,7 +317,7 @@ const studio::Document& StudioApp::viewDocument() {
   if (!framed_ || !(framed_->spec == cs) || framed_->width != w || framed_->height != h || framed_->model != model) {
     studio::Document still = doc();
     still.scene.animation.reset();
-    auto setup = studio::setupAt(still, *scene_, 0, w, h);
+    auto setup = resolver_->setupAt(still, 0, w, h);
     if (!setup) return viewDoc_;  // the error shows when the frame is asked for
     framed_ = FramedCamera{cs, w, h, model, setup->camera};
   }

@@ -1,7 +1,7 @@
 // The focus-pull timeline (issue 14; the pull is Cole et al. 2006 §3.1, its keyframes issue 13):
 // keys added at the current state, moved by dragging, deleted, eased; the playhead scrubbed or
 // played; the pull exported as MP4 or PNGs in the background with progress and cancel, through
-// sf::anim's own pull loop (renderPull) in chunks, so a cancel takes effect between chunks.
+// sf::anim's own pull loop (renderPull), which asks before each frame whether it was cancelled.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "sf/backends/open_backend.h"
 #include "sf/base/paths.h"
 #include "sf/io/scene_keyframes.h"
+#include "sf/video/video_compose.h"
 #include "studio_app.h"
 
 namespace sf::studio_app {
@@ -20,7 +21,8 @@ using studio::Action;
 
 namespace {
 
-// The export: the whole pull, PNG chunks of the pull loop, then (for a video) one encode.
+// The export: the pull loop of `stylefocus pull` on a renderer of its own, straight to the video
+// or the PNG sequence, asked before each frame whether it was cancelled.
 studio::BackgroundJob::Work exportWork(const studio::Document& doc, std::shared_ptr<const scene::Scene> sc, fs::path out) {
   return [doc, sc, out](const std::function<void(studio::BackgroundJob::Progress)>& report,
                         const std::function<bool()>& cancelled) -> Status {
@@ -29,32 +31,20 @@ studio::BackgroundJob::Work exportWork(const studio::Document& doc, std::shared_
     SF_ASSIGN(backends::Opened opened, backends::openBackend(backends::Choice::Auto));
     frame::Renderer renderer(std::move(opened.backend));
     renderer.setScene(*sc, {doc.scene.colourRules, cacheDir()});
-    const bool video = out.extension() == ".mp4" || out.extension() == ".mkv" || out.extension() == ".mov";
-    std::error_code ec;
-    fs::path frames = video ? fs::path(out.string() + ".frames") : out.parent_path();
-    fs::create_directories(frames, ec);
-    const std::string pattern = video ? (frames / "f_%05d.png").string() : out.string();
-    SF_ASSIGN(anim::FramePattern png, anim::FramePattern::parse(pattern, "export"));
-    const int n = tl.frameCount();
-    constexpr int kChunk = 8;
-    for (int first = 0; first < n; first += kChunk) {
-      if (cancelled()) return Error{"cancelled"};
-      anim::PullJob job;
-      job.range = {first, std::min(n - 1, first + kChunk - 1)};
-      job.runs = {job.range};
+    anim::PullJob job;
+    job.range = {0, tl.frameCount() - 1};
+    job.runs = {job.range};
+    job.cancelled = cancelled;
+    if (video::looksLikeVideo(out)) {
+      job.video = out;
+    } else {
+      SF_ASSIGN(anim::FramePattern png, anim::FramePattern::parse(out.string(), "export"));
       job.png = png;
-      auto r = anim::renderPull(renderer, tl, job, [&](const anim::PullProgress& p) {
-        report({first + p.done, n, "frame " + std::to_string(first + p.done) + "/" + std::to_string(n)});
-      });
-      if (!r) return r.error();
     }
-    if (video) {
-      if (cancelled()) return Error{"cancelled"};
-      report({n, n, "encoding"});
-      auto enc = anim::encodeSequence(png, out, tl.fps(), 21);
-      if (!enc) return enc.error();
-      fs::remove_all(frames, ec);
-    }
+    auto r = anim::renderPull(renderer, tl, job, [&](const anim::PullProgress& p) {
+      report({p.done, p.total, "frame " + std::to_string(p.done) + "/" + std::to_string(p.total)});
+    });
+    if (!r) return r.error();
     return okStatus();
   };
 }

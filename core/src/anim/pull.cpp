@@ -207,6 +207,7 @@ Result<PullReport> renderPull(frame::Renderer& renderer, const Timeline& tl, con
   auto drawFrames = [&]() -> Status {
     for (const FrameRange& run : job.runs) {
       for (int f = run.first; f <= run.last; ++f) {
+        if (job.cancelled && job.cancelled()) return Error{"cancelled"};
         if (job.resume && frameDone(job, f)) {
           ++rep.skipped;
           ++done;

@@ -279,6 +279,22 @@ Result<SceneFile> loadSceneFile(const fs::path& path) {
   return parseSceneFile(text, path.string(), path.parent_path());
 }
 
+json focusToJson(const focus::Focus& f) {
+  json fj;
+  fj["model"] = focus::focusModelName(f.model);
+  switch (f.model) {
+    case focus::FocusModel::Point3D:
+    case focus::FocusModel::FocalPlane: fj["point"] = v3(f.point); break;
+    case focus::FocusModel::Point2D: fj["point"] = {f.point2d.x, f.point2d.y}; break;
+    case focus::FocusModel::Segmentation:
+      fj["values"] = json::array();
+      for (const auto& r : f.segments) fj["values"].push_back({{"pattern", r.pattern}, {"value", r.value}});
+      fj["default"] = f.segmentDefault;
+      break;
+  }
+  return fj;
+}
+
 std::string sceneFileToJson(const SceneFile& s) {
   json j;
   j["format"] = "stylefocus-scene";
@@ -299,22 +315,7 @@ std::string sceneFileToJson(const SceneFile& s) {
   }
   if (s.lightAzimuthDeg) j["light"]["azimuth_deg"] = *s.lightAzimuthDeg;
   if (s.lightElevationDeg) j["light"]["elevation_deg"] = *s.lightElevationDeg;
-  if (s.focus) {
-    const auto& f = *s.focus;
-    json fj;
-    fj["model"] = focus::focusModelName(f.model);
-    switch (f.model) {
-      case focus::FocusModel::Point3D:
-      case focus::FocusModel::FocalPlane: fj["point"] = v3(f.point); break;
-      case focus::FocusModel::Point2D: fj["point"] = {f.point2d.x, f.point2d.y}; break;
-      case focus::FocusModel::Segmentation:
-        fj["values"] = json::array();
-        for (const auto& r : f.segments) fj["values"].push_back({{"pattern", r.pattern}, {"value", r.value}});
-        fj["default"] = f.segmentDefault;
-        break;
-    }
-    j["focus"] = fj;
-  }
+  if (s.focus) j["focus"] = focusToJson(*s.focus);
   j["style"] = s.style;
   if (!s.styleOverrides.empty()) j["set"] = s.styleOverrides;
   if (!s.colourRules.empty()) {

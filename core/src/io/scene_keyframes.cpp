@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "sf/base/params.h"
+#include "sf/io/scene_file.h"
 #include "sf/io/view_text.h"
 #include "sf/style/style.h"
 
@@ -235,13 +236,7 @@ json animationToJson(const Animation& a) {
     json kj;
     kj["time"] = k.time;
     kj["easing"] = easingName(k.easing);
-    if (k.focus) {
-      kj["focus"]["model"] = focus::focusModelName(k.focus->model);
-      if (k.focus->model == focus::FocusModel::Point2D)
-        kj["focus"]["point"] = {k.focus->point2d.x, k.focus->point2d.y};
-      else
-        kj["focus"]["point"] = v3(k.focus->point);
-    }
+    if (k.focus) kj["focus"] = focusToJson(*k.focus);  // keys hold 3d, plane or 2d
     if (!k.set.empty()) kj["set"] = k.set;
     if (k.camera) {
       kj["camera"] = {{"eye", v3(k.camera->eye)}, {"target", v3(k.camera->target)}};

@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <iterator>
+#include <string>
+#include <vector>
 
 #include "sf/base/paths.h"
 #include "sf/io/image_io.h"
@@ -170,4 +173,33 @@ TEST(PullDeterminism, AResumedRunSkipsWrittenFramesAndCompletesTheRest) {
     std::snprintf(name, sizeof name, "f_%05d.png", f);
     EXPECT_TRUE(bytesOf(sequential() / name) == bytesOf(dir / name)) << name;
   }
+}
+
+TEST(PullJob, CancelledMidRunStopsWithoutWritingAVideoAndKeepsWholeFrames) {
+  const fs::path dir = test::freshDir("pull_cancel");
+  int asked = 0;
+  for (const bool video : {false, true}) {
+    anim::PullJob job;
+    job.range = {0, kFrames - 1};
+    job.runs = {job.range};
+    job.msaa = 1;
+    if (video)
+      job.video = dir / "pull.mp4";
+    else
+      job.png = *anim::FramePattern::parse((dir / "f_%05d.png").string(), "-o");
+    asked = 0;
+    job.cancelled = [&] { return ++asked > 3; };  // three frames, then cancel
+    frame::Renderer r(frame::makeCpuBackend());
+    r.setScene(house());
+    auto rep = anim::renderPull(r, timeline(), job);
+    ASSERT_FALSE(rep.ok());
+    EXPECT_EQ(rep.error().message, "cancelled");
+    EXPECT_EQ(asked, 4);
+  }
+  EXPECT_FALSE(fs::exists(dir / "pull.mp4"));
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"f_00000.png", "f_00001.png", "f_00002.png"}));
+  for (const auto& f : files) EXPECT_TRUE(bytesOf(sequential() / f) == bytesOf(dir / f)) << f;
 }

@@ -68,6 +68,9 @@ struct PullJob {
   int msaa = 4;
   bool lines = true;
   bool resume = false;                    // skip frames whose files all exist
+  // Asked before each frame (the studio's export): true stops the job with the error
+  // "cancelled"; a video is then not written at all, and every image written is whole.
+  std::function<bool()> cancelled;
 };
 
 struct PullProgress {
