@@ -31,6 +31,9 @@ namespace fs = std::filesystem;
 using studio::Action;
 
 namespace {
+// The renders' niceness below the UI (sf/base/thread_priority.h): on a machine of few cores the UI
+// thread then gets one the moment it wants it, and the renders have the rest.
+constexpr int kWorkerNice = 10;
 
 double nowSeconds() {
   using clock = std::chrono::steady_clock;
@@ -68,19 +71,23 @@ void Texture::upload(const cv::Mat& bgr, bool smooth) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   // BGRA bytes into RGBA8 storage: the layout drivers keep textures in (Mesa's B8G8R8A8), so the
-  // upload is a copy, not a per-texel conversion; the storage is reused while the size holds.
-  if (bgr.channels() == 4)
-    bgr.copyTo(staging_);
-  else
-    cv::cvtColor(bgr, staging_, cv::COLOR_BGR2BGRA);
+  // upload is a copy, not a per-texel conversion; the storage is reused while the size holds. The
+  // worker's display (BGRA) is uploaded as it is; anything else is converted first, into a buffer
+  // of the texture's own.
+  const cv::Mat* src = &bgr;
+  if (bgr.channels() != 4 || !bgr.isContinuous()) {
+    if (bgr.channels() == 4) bgr.copyTo(converted_);
+    else cv::cvtColor(bgr, converted_, cv::COLOR_BGR2BGRA);
+    src = &converted_;
+  }
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-  if (fresh || staging_.cols != width || staging_.rows != height)
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, staging_.cols, staging_.rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, staging_.data);
+  if (fresh || src->cols != width || src->rows != height)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, src->cols, src->rows, 0, GL_BGRA, GL_UNSIGNED_BYTE, src->data);
   else
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, staging_.cols, staging_.rows, GL_BGRA, GL_UNSIGNED_BYTE, staging_.data);
-  width = staging_.cols;
-  height = staging_.rows;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, src->cols, src->rows, GL_BGRA, GL_UNSIGNED_BYTE, src->data);
+  width = src->cols;
+  height = src->rows;
 }
 
 void Texture::release() {
@@ -342,9 +349,9 @@ void StudioApp::pollWorker() {
   if (!f->error.empty()) notifications.error(f->error);
   if (!f->image.empty()) {
     viewport.shown = f->image;
-    viewport.emphasis = f->emphasis;
-    viewport.texture.upload(viewport.bandsOverlay ? cv::Mat() : f->image);
-    if (viewport.bandsOverlay) updateBandsOverlay(*this);
+    // The worker made the display (BGRA, tinted where asked): a frame asked with the bands that
+    // comes after they were let go shows untinted.
+    viewport.texture.upload(f->bands == viewport.bandsOverlay && !f->display.empty() ? f->display : f->image);
     ++viewport.framesShown;
   }
   viewport.shownId = f->id;
@@ -366,10 +373,10 @@ void StudioApp::submitIfChanged() {
     viewport.submittedVersion = version_;
     return;
   }
-  spec->readEmphasis = bands;
   studio::FrameRequest r;
   r.id = viewport.nextId++;
   r.spec = std::move(*spec);
+  r.bands = bands;
   // One sample + FXAA while the user works (the benchmarks' interactive setting); the worker
   // draws the still's samples once it has been idle a moment.
   r.interactive = true;
@@ -642,7 +649,10 @@ int StudioApp::run() {
         [c]() -> Result<std::unique_ptr<frame::Backend>> {
           SF_ASSIGN(backends::Opened o, backends::openBackend(c));
           return std::move(o.backend);
-        }));
+        }),
+        studio::RenderWorker::Options{kWorkerNice});
+    // A finished frame wakes the UI from its wait for events: it is shown at once.
+    worker->setOnFinished([] { glfwPostEmptyEvent(); });
     autosave_ = std::make_unique<studio::Autosave>(options.sessionDir.empty() ? studio::defaultSessionDir()
                                                                                : fs::path(options.sessionDir));
     bool restored = false;
@@ -746,11 +756,15 @@ int StudioApp::run() {
       quitRequested = false;
       showQuitModal = true;
     }
-    // At most 60 UI frames a second, 30 while the worker renders (the UI's own drawing, on a
-    // software rasteriser, would take the worker's core); input wakes it at once.
+    // At most 60 UI frames a second. While the worker renders, the UI draws when there is
+    // something new to show — input, or the worker's next frame, which wakes it — and at least 30
+    // times a second (progress, the scripts' steps); otherwise its own drawing, on a software
+    // rasteriser, would take the worker's cores for nothing.
     const bool rendering = worker && worker->busy();
     const double left = (rendering ? 1.0 / 30 : 1.0 / 60) - (nowSeconds() - t0);
     if (left > 0.001) glfwWaitEventsTimeout(left);
+    if (const double early = 1.0 / 60 - (nowSeconds() - t0); early > 0.001)
+      std::this_thread::sleep_for(std::chrono::duration<double>(early));
   }
 
   if (!options.dumpSession.empty()) {

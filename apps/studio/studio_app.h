@@ -48,7 +48,7 @@ struct Texture {
   void release();
 
  private:
-  cv::Mat staging_;  // the BGRA copy uploaded
+  cv::Mat converted_;  // a BGR image (or a strided BGRA one) as the BGRA uploaded
 };
 
 // Notifications: errors and notes shown in the corner for a few seconds, never a crash.
@@ -70,7 +70,6 @@ struct ViewportState {
   int renderW = 640, renderH = 360;  // the frame size requested from the worker
   Texture texture;
   cv::Mat shown;                     // the newest finished frame (BGR)
-  cv::Mat emphasis;                  // its E when asked for (band overlay)
   std::uint64_t nextId = 1, shownId = 0, submittedVersion = 0;
   bool bandsOverlay = false;         // d0/d1 being dragged: tint by E bands
   std::uint64_t framesShown = 0;     // distinct worker frames displayed
@@ -223,7 +222,6 @@ class StudioApp {
 
 // --- panels (one file each) ---
 void drawViewport(StudioApp& app);                 // viewport.cpp
-void updateBandsOverlay(StudioApp& app);           // viewport.cpp: tint by E bands
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawStylePanel(StudioApp& app);               // style_panel.cpp
 void drawTimelinePanel(StudioApp& app);            // timeline_panel.cpp

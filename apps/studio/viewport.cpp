@@ -1,41 +1,17 @@
 // The viewport (issue 14): the newest finished worker frame as a texture, and the mouse mapped to
 // the document — left drag orbits, middle/right drag pans, the wheel zooms, a click sets the
 // focal point (shift: the focal plane; in the 2D model the image point). While d0/d1 are dragged
-// the frame is tinted by the emphasis bands of Cole et al. 2006, Figure 2.
+// the frame is tinted by the emphasis bands of Cole et al. 2006, Figure 2 (drawn by the worker,
+// sf/studio/bands.h).
 #include <algorithm>
 #include <cmath>
 
+#include <epoxy/gl.h>
 #include <imgui.h>
-#include <opencv2/imgproc.hpp>
 
 #include "studio_app.h"
 
 namespace sf::studio_app {
-
-void updateBandsOverlay(StudioApp& app) {
-  ViewportState& v = app.viewport;
-  if (v.shown.empty()) return;
-  if (v.emphasis.empty() || v.emphasis.size() != v.shown.size()) {
-    v.texture.upload(v.shown);
-    return;
-  }
-  // Three bands of E: at the focus (E = e0: f <= d0), the transition, beyond d1 (E = e1).
-  const style::Style& st = app.resolvedStyle();
-  const float e0 = st.e0, e1 = st.e1;
-  const float hiE = std::max(e0, e1), loE = std::min(e0, e1), eps = 1e-3f * std::max(1e-3f, hiE - loE);
-  cv::Mat focusBand = v.emphasis >= (e0 >= e1 ? hiE - eps : -1e9f);
-  cv::Mat farBand = v.emphasis <= (e0 >= e1 ? loE + eps : -1e9f);
-  if (e0 < e1) {
-    focusBand = v.emphasis <= loE + eps;
-    farBand = v.emphasis >= hiE - eps;
-  }
-  cv::Mat tint(v.shown.size(), CV_8UC3, cv::Scalar(40, 200, 250));  // transition: amber (BGR)
-  tint.setTo(cv::Scalar(90, 200, 60), focusBand);                     // in focus: green
-  tint.setTo(cv::Scalar(200, 110, 50), farBand);                      // out of focus: blue
-  cv::Mat out;
-  cv::addWeighted(v.shown, 0.6, tint, 0.4, 0, out);
-  v.texture.upload(out);
-}
 
 void drawViewport(StudioApp& app) {
   ViewportState& v = app.viewport;
@@ -54,8 +30,12 @@ void drawViewport(StudioApp& app) {
   v.h = static_cast<float>(rh);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   if (v.texture.id) {
+    // The frame is opaque: drawn without blending (on a software rasteriser, a read of every
+    // pixel under it saved), then ImGui's own state back.
+    dl->AddCallback([](const ImDrawList*, const ImDrawCmd*) { glDisable(GL_BLEND); }, nullptr);
     dl->AddImage(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(v.texture.id)), origin,
                  ImVec2(origin.x + v.w, origin.y + v.h));
+    dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   } else {
     dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
     const char* msg = app.scene() ? "rendering ..." : "open a scene or a model (File, or drop it here)";

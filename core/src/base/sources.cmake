@@ -8,5 +8,6 @@ list(APPEND SF_CORE_SOURCES
   base/params_doc.cpp
   base/paths.cpp
   base/srgb.cpp
+  base/thread_priority.cpp
   base/strings.cpp
 )

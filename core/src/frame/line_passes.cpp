@@ -95,6 +95,7 @@ void sampleView(const lines::FeatureLines& fl, const ActivePaths& active, const 
 
 void testVisibility(Backend& b, const View& v, LineView& lv) {
   const lines::ScreenSamples& smp = *lv.samples;
+  lv.order = {};  // new samples and visibility: a new draw order
   auto t = Clock::now();
   // Each sample against the polygons' depth (the colour pass's, with its slope-scaled offset):
   // lines do not hide lines (Cole & Finkelstein 2010), so converging and near-coincident paths
@@ -305,22 +306,27 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
   std::vector<std::uint8_t> frameKinds(meta.kinds.size(), 0);  // kSilhouette: a static path on this view's silhouette
   for (std::size_t p = 0; p < sil.staticOnSilhouette.size() && p < active.ofAll.size(); ++p)
     if (active.ofAll[p] != ~0u) frameKinds[active.ofAll[p]] = sil.staticOnSilhouette[p];
-  {
+  const int rule = static_cast<int>(st.linePriority);
+  if (lv.order.rule != rule) {
     lines::PriorityOptions po;
     po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
-                                                     : lines::PriorityRule::Length3d;
-    out.priority = lines::computePriority(meta, po, frameKinds);
+                                                                       : lines::PriorityRule::Length3d;
+    lv.order.priority = lines::computePriority(meta, po, frameKinds);
+    std::vector<std::uint32_t> visiblePaths;
+    for (std::size_t p = 0; p < smp.pathCount(); ++p)
+      for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1]; ++i)
+        if (out.visible[i]) {
+          visiblePaths.push_back(static_cast<std::uint32_t>(p));
+          break;
+        }
+    const std::vector<float>& pr = lv.order.priority;
+    std::stable_sort(visiblePaths.begin(), visiblePaths.end(),
+                     [&](std::uint32_t a, std::uint32_t c) { return pr[a] < pr[c]; });
+    lv.order.drawOrder = std::move(visiblePaths);
+    lv.order.rule = rule;
   }
-  std::vector<std::uint32_t> visiblePaths;
-  for (std::size_t p = 0; p < smp.pathCount(); ++p)
-    for (std::uint32_t i = smp.pathSampleStart[p]; i < smp.pathSampleStart[p + 1]; ++i)
-      if (out.visible[i]) {
-        visiblePaths.push_back(static_cast<std::uint32_t>(p));
-        break;
-      }
-  std::stable_sort(visiblePaths.begin(), visiblePaths.end(),
-                   [&](std::uint32_t a, std::uint32_t c) { return out.priority[a] < out.priority[c]; });
-  out.drawOrder = std::move(visiblePaths);
+  out.priority = lv.order.priority;
+  out.drawOrder = lv.order.drawOrder;
   const std::vector<lines::IdCapsule> segs = priorityCapsules(smp, out);
   out.prioritySegments = segs.size();
   const IdBuffer pri = b.drawPriorityBuffer(segs);

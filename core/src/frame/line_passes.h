@@ -35,6 +35,15 @@ struct LineView {
   std::size_t depthVisible = 0;        // samples the depth test passed, before the filter
   lines::RunFilterCounts visibilityFilter;
   double silhouetteMs = 0, sampleMs = 0, visibilityMs = 0;
+  // The paths' priority and draw order (visible paths, lowest first) under a priority rule: a
+  // function of the view alone, kept for the next frame of this view (dragging a focus parameter
+  // then sorts nothing). Filled by drawLines.
+  struct Order {
+    int rule = -1;
+    std::vector<float> priority;
+    std::vector<std::uint32_t> drawOrder;
+  };
+  mutable Order order;
 };
 
 // Step 1: this view's silhouettes and every path's screen samples (no backend: may run on

@@ -62,15 +62,15 @@ void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
   };
   detail::drawInRowBands(ids.rows, capsules, rowsOf, [&](const IdCapsule& c, int y0, int y1) {
     const float r = std::max(c.ra, c.rb);
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min(c.a.x, c.b.x) - r - 0.5f)));
-    const int x1 = std::min(ids.cols - 1, static_cast<int>(std::floor(std::max(c.a.x, c.b.x) + r - 0.5f)));
     const glm::vec2 d = c.b - c.a;
     const float dd = glm::dot(d, d);
     const float inv = dd > 0.f ? 1.f / dd : 0.f;
     const auto id = static_cast<std::int32_t>(c.id);
+    const detail::CapsuleSpans spans(c.a, c.b, r, ids.cols);
     for (int y = y0; y <= y1; ++y) {
       auto* row = ids.ptr<std::int32_t>(y);
       const float cy = static_cast<float>(y) + 0.5f;
+      const auto [x0, x1] = spans.at(y);
       for (int x = x0; x <= x1; ++x) {
         const glm::vec2 p(static_cast<float>(x) + 0.5f, cy);
         const float t = std::clamp(glm::dot(p - c.a, d) * inv, 0.f, 1.f);

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <tbb/parallel_for.h>
 
 namespace sf::lines::detail {
@@ -45,5 +47,75 @@ void drawInRowBands(int height, std::span<const Item> items, Rows&& rowsOf, Draw
     }
   });
 }
+
+// The columns of row y whose pixel centres (x + 0.5, y + 0.5) may lie within `reach` of the
+// segment a-b, clipped to [0, width); x0 > x1 where none can. The capsule of that radius is convex,
+// so it meets the row's centre line in one interval: the hull of what its two end disks and its
+// slab give, widened by a hair against rounding — a rasteriser still tests each pixel exactly and
+// only skips the ones no test would keep (most of a long diagonal segment's bounding box).
+inline std::pair<int, int> capsuleColumns(glm::vec2 a, glm::vec2 b, float reach, int y, int width) {
+  const float cy = static_cast<float>(y) + 0.5f;
+  float lo = INFINITY, hi = -INFINITY;
+  for (const glm::vec2 p : {a, b}) {
+    const float dy = cy - p.y;
+    if (std::abs(dy) > reach) continue;
+    const float h = std::sqrt(std::max(reach * reach - dy * dy, 0.f));
+    lo = std::min(lo, p.x - h);
+    hi = std::max(hi, p.x + h);
+  }
+  const glm::vec2 d = b - a;
+  const float L2 = glm::dot(d, d);
+  if (L2 > 1e-12f) {
+    // Along: 0 <= (c - a) . d <= L2; across: |(c - a) . n| <= reach, n the unit normal.
+    const float ey = cy - a.y;
+    float sl = -INFINITY, sh = INFINITY;
+    if (d.x != 0.f) {
+      const float k0 = -d.y * ey;  // (x - a.x) d.x + ey d.y in [0, L2]
+      const float u0 = k0 / d.x, u1 = (k0 + L2) / d.x;
+      sl = std::max(sl, a.x + std::min(u0, u1));
+      sh = std::min(sh, a.x + std::max(u0, u1));
+    } else if (ey * d.y < 0.f || ey * d.y > L2) {
+      sl = INFINITY;
+    }
+    const float len = std::sqrt(L2);
+    const glm::vec2 n(-d.y / len, d.x / len);
+    if (n.x != 0.f) {
+      const float w0 = (-reach - n.y * ey) / n.x, w1 = (reach - n.y * ey) / n.x;
+      sl = std::max(sl, a.x + std::min(w0, w1));
+      sh = std::min(sh, a.x + std::max(w0, w1));
+    } else if (std::abs(n.y * ey) > reach) {
+      sl = INFINITY;
+    }
+    if (sl <= sh) {
+      lo = std::min(lo, sl);
+      hi = std::max(hi, sh);
+    }
+  }
+  if (!(lo <= hi)) return {0, -1};
+  const float pad = 0.01f + 1e-5f * (std::abs(a.x) + std::abs(b.x) + reach);
+  return {std::max(0, static_cast<int>(std::ceil(lo - 0.5f - pad))),
+          std::min(width - 1, static_cast<int>(std::floor(hi - 0.5f + pad)))};
+}
+
+// The columns each row of a capsule is drawn over: its bounding box's, or, for a long diagonal
+// capsule whose box is mostly empty, capsuleColumns row by row (its square roots pay only there:
+// on FZK-Haus's long creases the priority buffer draws in 60 % of the time, on the city's short
+// wide capsules it would be slower).
+class CapsuleSpans {
+ public:
+  CapsuleSpans(glm::vec2 a, glm::vec2 b, float reach, int width)
+      : a_(a), b_(b), reach_(reach), width_(width),
+        perRow_(std::min(std::abs(b.x - a.x), std::abs(b.y - a.y)) > 2.f * reach),
+        box_(std::max(0, static_cast<int>(std::ceil(std::min(a.x, b.x) - reach - 0.5f))),
+             std::min(width - 1, static_cast<int>(std::floor(std::max(a.x, b.x) + reach - 0.5f)))) {}
+  std::pair<int, int> at(int y) const { return perRow_ ? capsuleColumns(a_, b_, reach_, y, width_) : box_; }
+
+ private:
+  glm::vec2 a_, b_;
+  float reach_;
+  int width_;
+  bool perRow_;
+  std::pair<int, int> box_;
+};
 
 }  // namespace sf::lines::detail

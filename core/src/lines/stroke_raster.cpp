@@ -69,8 +69,6 @@ void drawStrokes(cv::Mat& coverage, std::span<const StrokePoint> points, std::sp
                                static_cast<int>(std::floor(std::max(s.a.p.y, s.b.p.y) + s.reach - 0.5f)));
   };
   detail::drawInRowBands(coverage.rows, std::span<const Segment>(segs), rowsOf, [&](const Segment& s, int y0, int y1) {
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min(s.a.p.x, s.b.p.x) - s.reach - 0.5f)));
-    const int x1 = std::min(coverage.cols - 1, static_cast<int>(std::floor(std::max(s.a.p.x, s.b.p.x) + s.reach - 0.5f)));
     const glm::vec2 d = s.b.p - s.a.p;
     const float len2 = glm::dot(d, d);
     const float len = std::sqrt(len2);
@@ -78,8 +76,10 @@ void drawStrokes(cv::Mat& coverage, std::span<const StrokePoint> points, std::sp
     const int level = strokeTextureLevel(s0.cols, s0.rows, look.periodPx, s.a.halfWidth);
     const cv::Mat& ts = look.strong->levels[static_cast<std::size_t>(std::min<int>(level, static_cast<int>(look.strong->levels.size()) - 1))];
     const cv::Mat& tw = look.weak->levels[static_cast<std::size_t>(std::min<int>(level, static_cast<int>(look.weak->levels.size()) - 1))];
+    const detail::CapsuleSpans spans(s.a.p, s.b.p, s.reach, coverage.cols);
     for (int y = y0; y <= y1; ++y) {
       auto* row = coverage.ptr<std::uint8_t>(y);
+      const auto [x0, x1] = spans.at(y);
       for (int x = x0; x <= x1; ++x) {
         const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
         const float u = len2 > 0.f ? glm::dot(c - s.a.p, d) / len2 : 0.f;
@@ -94,7 +94,10 @@ void drawStrokes(cv::Mat& coverage, std::span<const StrokePoint> points, std::sp
         const float arc = s.a.arcPx + (s.b.arcPx - s.a.arcPx) * u;
         const float st = arc / look.periodPx, tt = std::clamp(across / hwc * 0.5f + 0.5f, 0.f, 1.f);
         const float mix = std::clamp(s.a.textureMix + (s.b.textureMix - s.a.textureMix) * t, 0.f, 1.f);
-        const float tex = sampleBilinear(ts, st, tt) * (1.f - mix) + sampleBilinear(tw, st, tt) * mix;
+        // One texture where the mix is all one (the same value: x * 1 + y * 0 = x).
+        const float tex = mix == 0.f   ? sampleBilinear(ts, st, tt)
+                          : mix == 1.f ? sampleBilinear(tw, st, tt)
+                                       : sampleBilinear(ts, st, tt) * (1.f - mix) + sampleBilinear(tw, st, tt) * mix;
         const float alpha = s.a.alpha + (s.b.alpha - s.a.alpha) * t;
         const int v = static_cast<int>(std::lround(std::clamp(cov * alpha * tex, 0.f, 1.f) * 255.f));
         row[x] = static_cast<std::uint8_t>(std::max<int>(row[x], v));

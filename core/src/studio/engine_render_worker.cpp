@@ -10,6 +10,8 @@
 #include <exception>
 #include <string_view>
 
+#include "sf/base/thread_priority.h"
+#include "sf/studio/bands.h"
 #include "sf/studio/view.h"
 
 namespace sf::studio {
@@ -46,6 +48,9 @@ struct RenderWorker::State {
   bool working = false, stop = false;
   std::string sceneError;  // a scene that failed to load (reported by the next frame)
   WorkerStats stats;
+  Options options;
+  std::unique_ptr<BackgroundTbbThreads> backgroundTbb;
+  std::function<void()> onFinished;  // under `mutex`
   std::thread thread;
 
   void loop();
@@ -101,6 +106,7 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
       f.spec.width = resolved->width;
       f.spec.height = resolved->height;
     }
+    if (r.bands) f.spec.readEmphasis = true;
     if (full) f.spec.msaa = std::max(f.spec.msaa, kStillMsaa);
     else if (r.interactive) {
       f.spec.msaa = 1;
@@ -134,6 +140,9 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
     f.linesMs = frame->linesMs;
     f.compositeMs = frame->compositeMs;
     if (!frame->emphasis.empty()) f.emphasis = frame->emphasis.clone();
+    f.bands = r.bands;
+    f.display = r.bands ? tintByEmphasisBands(f.image, f.emphasis, f.spec.style.e0, f.spec.style.e1)
+                        : tintByEmphasisBands(f.image, cv::Mat(), 0.f, 1.f);
   } catch (...) {
     f.error = describe(std::current_exception());
   }
@@ -142,6 +151,8 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
 }
 
 void RenderWorker::State::loop() {
+  // Before the backend: the threads it starts (a GL driver's) inherit this thread's priority.
+  if (options.backgroundNice > 0) lowerThisThreadPriority(options.backgroundNice);
   if (make) {
     try {
       auto b = make();
@@ -170,6 +181,7 @@ void RenderWorker::State::loop() {
       finished = std::move(f);
       working = false;
       if (idleNow()) idle.notify_all();
+      if (onFinished) onFinished();
       continue;
     }
     working = true;
@@ -214,11 +226,13 @@ void RenderWorker::State::loop() {
       FrameRequest q;
       q.id = f.id;
       q.spec = f.spec;
+      q.bands = r.bands;
       refine = std::move(q);
     }
     finished = std::move(f);
     working = false;
     if (idleNow()) idle.notify_all();
+    if (onFinished) onFinished();
   }
   lock.unlock();
   refiner.reset();
@@ -233,9 +247,18 @@ RenderWorker::RenderWorker(std::unique_ptr<frame::Backend> backend) : state_(std
   state_->thread = std::thread([s = state_.get()] { s->loop(); });
 }
 
-RenderWorker::RenderWorker(BackendFactory make) : state_(std::make_unique<State>()) {
+RenderWorker::RenderWorker(BackendFactory make) : RenderWorker(std::move(make), Options{}) {}
+
+RenderWorker::RenderWorker(BackendFactory make, Options options) : state_(std::make_unique<State>()) {
   state_->make = std::move(make);
+  state_->options = options;
+  if (options.backgroundNice > 0) state_->backgroundTbb = std::make_unique<BackgroundTbbThreads>(options.backgroundNice);
   state_->thread = std::thread([s = state_.get()] { s->loop(); });
+}
+
+void RenderWorker::setOnFinished(std::function<void()> f) {
+  std::lock_guard g(state_->mutex);
+  state_->onFinished = std::move(f);
 }
 
 RenderWorker::~RenderWorker() {

@@ -2,6 +2,7 @@
 // against the plain definition (capsules drawn one after another, a pixel taken when its centre
 // lies inside), and lines::drawDepthTestedLines for what a 1-px line must be — gap-free, one pixel
 // per major-axis step, on the line, hidden behind nearer depth, nearest wins.
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -22,6 +23,18 @@ bool inside(const lines::IdCapsule& c, int x, int y, float* tOut) {
   return glm::dot(q, q) <= rr * rr;
 }
 
+// The plain definition: each capsule in turn over every pixel of the image.
+cv::Mat drawnOneByOne(const std::vector<lines::IdCapsule>& caps, int W, int H) {
+  cv::Mat ids = cv::Mat::zeros(H, W, CV_32SC1);
+  for (const auto& c : caps)
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        float t;
+        if (inside(c, x, y, &t)) ids.at<std::int32_t>(y, x) = static_cast<std::int32_t>(c.id);
+      }
+  return ids;
+}
+
 std::vector<lines::IdCapsule> randomCapsules(int n, int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> X(-10.f, static_cast<float>(w) + 10.f), Y(-10.f, static_cast<float>(h) + 10.f),
@@ -39,17 +52,42 @@ std::vector<lines::IdCapsule> randomCapsules(int n, int w, int h, unsigned seed)
 TEST(IdRaster, BandedCapsulesEqualDrawingThemInOrder) {
   const int W = 160, H = 150;  // not a multiple of the 32-row band
   auto caps = randomCapsules(400, W, H, 7);
-  cv::Mat want = cv::Mat::zeros(H, W, CV_32SC1);
-  for (const auto& c : caps)
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        float t;
-        if (inside(c, x, y, &t)) want.at<std::int32_t>(y, x) = static_cast<std::int32_t>(c.id);
-      }
+  const cv::Mat want = drawnOneByOne(caps, W, H);
   cv::Mat got = cv::Mat::zeros(H, W, CV_32SC1);
   lines::drawCapsules(got, caps);
   EXPECT_EQ(cv::countNonZero(want != got), 0);
   EXPECT_GT(cv::countNonZero(got), W * H / 2);  // the test draws something
+}
+
+// Each row is drawn over the columns its capsule can reach only (detail::capsuleColumns): on the
+// shapes where an interval could come out too short — axis-aligned segments, segments shorter
+// than a pixel, pixel centres exactly on the edge, radii below a pixel, long diagonals, tapers —
+// the result still equals testing every pixel.
+TEST(IdRaster, RowSpansLeaveOutNoPixelTheCapsuleCovers) {
+  const int W = 96, H = 90;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> X(-8.f, W + 8.f), Y(-8.f, H + 8.f), L(-90.f, 90.f), R(0.05f, 5.f), U(0.f, 1.f);
+  for (int round = 0; round < 6; ++round) {
+    std::vector<lines::IdCapsule> caps;
+    for (int k = 0; k < 300; ++k) {
+      glm::vec2 a(X(rng), Y(rng));
+      if (k % 3 == 0) a = glm::round(a) + glm::vec2(0.5f * (k % 2));  // on pixel edges or centres
+      glm::vec2 b = a + glm::vec2(L(rng), L(rng));
+      switch (k % 6) {
+        case 0: b.x = a.x; break;                                // vertical
+        case 1: b.y = a.y; break;                                // horizontal
+        case 2: b = a + glm::vec2(1e-4f, -2e-4f); break;         // shorter than a pixel
+        case 3: b = a + glm::vec2(L(rng)) * glm::vec2(1.f, U(rng) < 0.5f ? 1.f : -1.f); break;  // 45 degrees
+        default: break;
+      }
+      const float ra = k % 5 == 0 ? std::round(R(rng)) + 0.5f : R(rng);  // radii reaching exact centres
+      caps.push_back({a, b, ra, k % 4 == 0 ? ra : R(rng), static_cast<std::uint32_t>(k + 1)});
+    }
+    const cv::Mat want = drawnOneByOne(caps, W, H);
+    cv::Mat got = cv::Mat::zeros(H, W, CV_32SC1);
+    lines::drawCapsules(got, caps);
+    EXPECT_EQ(cv::countNonZero(want != got), 0) << "round " << round;
+  }
 }
 
 TEST(IdRaster, OnePixelLinesAreGapFreeAndOnTheLine) {

@@ -10,8 +10,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <opencv2/imgproc.hpp>
+
+#include "sf/base/thread_priority.h"
 #include "sf/scene/camera.h"
 #include "sf/scene/primitives.h"
+#include "sf/studio/bands.h"
 #include "sf/studio/render_worker.h"
 #include "sf/studio/view.h"
 
@@ -189,6 +193,53 @@ TEST(RenderWorker, ABackendMadeOnTheWorkerThreadDrawsTheSameFrame) {
   f = none.takeFinished();
   ASSERT_TRUE(f.has_value());
   EXPECT_NE(f->error.find("no GL context"), std::string::npos) << f->error;
+}
+
+// The display a viewport uploads is made on the worker: the image as BGRA, or — asked with the
+// bands — its tint by the emphasis bands of the frame's own E; each finished frame calls the
+// wake-up; a background worker (the studio's) runs below the caller's priority, on the thread its
+// backend is made on.
+TEST(RenderWorker, MakesTheDisplayWithOrWithoutTheBandsAndWakesTheCallerPerFrame) {
+  auto s = boxScene();
+  frame::FrameSpec spec = specOf(*s, 120, 80);
+  spec.style.d0 = 0.2f;
+  spec.style.d1 = 0.6f;
+  std::atomic<int> woken{0}, niceness{-100};
+  const int mine = thisThreadNiceness();
+  RenderWorker w(RenderWorker::BackendFactory([&]() -> Result<std::unique_ptr<frame::Backend>> {
+                   niceness = thisThreadNiceness();
+                   return frame::makeCpuBackend();
+                 }),
+                 RenderWorker::Options{3});
+  w.setOnFinished([&] { ++woken; });
+  w.setScene(s);
+  w.submit(request(1, spec, std::nullopt));
+  w.waitIdle();
+  auto plain = w.takeFinished();
+  ASSERT_TRUE(plain.has_value());
+  ASSERT_TRUE(plain->error.empty()) << plain->error;
+  EXPECT_FALSE(plain->bands);
+  cv::Mat bgra;
+  cv::cvtColor(plain->image, bgra, cv::COLOR_BGR2BGRA);
+  EXPECT_TRUE(sameBytes(plain->display, bgra));
+  EXPECT_TRUE(plain->emphasis.empty()) << "E is read only when asked for";
+
+  FrameRequest banded = request(2, spec, std::nullopt);
+  banded.bands = true;
+  w.submit(banded);
+  w.waitIdle();
+  auto tinted = w.takeFinished();
+  ASSERT_TRUE(tinted.has_value());
+  EXPECT_TRUE(tinted->bands);
+  ASSERT_FALSE(tinted->emphasis.empty()) << "the bands read the frame's E";
+  EXPECT_TRUE(sameBytes(tinted->image, plain->image)) << "the image itself stays untinted";
+  EXPECT_TRUE(sameBytes(tinted->display, tintByEmphasisBands(tinted->image, tinted->emphasis, spec.style.e0, spec.style.e1)));
+  EXPECT_FALSE(sameBytes(tinted->display, plain->display));
+  EXPECT_EQ(woken.load(), 2);
+#if defined(__linux__)
+  EXPECT_EQ(niceness.load(), std::min(19, mine + 3)) << "the backend is made after the worker lowered itself";
+  EXPECT_EQ(thisThreadNiceness(), mine);
+#endif
 }
 
 TEST(RenderWorker, SetSceneTakesEffectBeforeTheNextRequest) {

@@ -48,12 +48,19 @@ struct FrameRequest {
   bool interactive = false;
   // Set: the worker resolves the spec from the document (see ViewOfDocument).
   std::optional<ViewOfDocument> view;
+  // The display tinted by the emphasis bands of Figure 2 (sf/studio/bands.h; the spec's E is
+  // read for it), while d0 or d1 is dragged.
+  bool bands = false;
 };
 
 struct FinishedFrame {
   std::uint64_t id = 0;
   cv::Mat image;                  // CV_8UC3 BGR, spec.width × spec.height
-  cv::Mat emphasis;               // CV_32F when the spec asked for it (band overlay)
+  cv::Mat emphasis;               // CV_32F when the spec asked for it (or the request's bands)
+  // What a viewport shows, made on the worker so the UI thread only uploads it: the image as
+  // BGRA (CV_8UC4), tinted by the emphasis bands where the request asked for them.
+  cv::Mat display;
+  bool bands = false;             // the display is tinted by the bands
   std::optional<frame::Pick> pick;  // for a request with pickAt, on the model
   double milliseconds = 0;        // render time on the worker (with resolving a document)
   // The renderer's parts of it (frame::Frame's colourMs, linesMs, compositeMs).
@@ -79,6 +86,13 @@ class RenderWorker {
   // is then current on the thread that draws with it. A failure is every frame's error.
   using BackendFactory = std::function<Result<std::unique_ptr<frame::Backend>>()>;
   explicit RenderWorker(BackendFactory make);
+  // Below the UI (the studio, on a shared machine): the worker thread, and TBB's threads with it
+  // (sf/base/thread_priority.h), run `nice` steps lower, so the UI thread is never kept waiting
+  // by a render. Called before the worker thread starts its backend.
+  struct Options {
+    int backgroundNice = 0;
+  };
+  RenderWorker(BackendFactory make, Options options);
   ~RenderWorker();  // finishes the frame in progress, drops the rest, joins
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
@@ -95,6 +109,9 @@ class RenderWorker {
   // How long the worker waits, idle, after an interactive frame before refining it (default
   // 250 ms: a drag's next request usually comes sooner, and a refinement cannot be stopped).
   void setRefineDelay(std::chrono::milliseconds d);
+  // Called on the worker thread each time a frame is finished (e.g. to wake a UI waiting on
+  // its events: glfwPostEmptyEvent). Set it before submitting.
+  void setOnFinished(std::function<void()> f);
   bool busy() const;
   WorkerStats stats() const;
 
