@@ -60,7 +60,20 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
   // Nothing runs while a click's pick is on its way.
   if (app_.viewport.pendingPick) return false;
   const std::string where = "script line " + std::to_string(s.line);
-  if (s.step == "open") return check(app_.open(resolve(a.at("path").get<std::string>())));
+  if (s.step == "open") {
+    // Opened once, then waited for: the model loads off the UI thread; its error fails the step.
+    if (!openIssued_) {
+      openIssued_ = true;
+      if (Status st = app_.open(resolve(a.at("path").get<std::string>())); !st.ok()) {
+        openIssued_ = false;
+        return fail(st.error().message);
+      }
+    }
+    if (!app_.modelLoading().empty()) return false;
+    openIssued_ = false;
+    if (auto e = app_.takeLoadError()) return fail(e->message);
+    return true;
+  }
   if (s.step == "click") {
     app_.click(a.at("x").get<float>(), a.at("y").get<float>(), a.value("shift", false));
     return true;

@@ -130,17 +130,43 @@ void StudioApp::changed() {
 Status StudioApp::loadSceneModel() {
   if (doc().mode != studio::Mode::Scene) return okStatus();
   const std::string path = doc().scene.modelPath().string();
-  if (path == sceneModelPath_ && scene_) return okStatus();
+  if ((path == sceneModelPath_ && scene_) || path == loader_.loadingPath()) return okStatus();
+  // Seconds for a large model: on a thread of its own (the UI keeps drawing, "loading ..."). Until
+  // it arrives nothing is drawn, picked or framed on the model that was open.
   scene::LoadOptions lo;
   lo.upAxis = doc().scene.up;
-  auto model = scene::loadModel(path, lo);
-  if (!model) return model.error();
-  for (const auto& w : model->warnings) notifications.note(w);
-  scene_ = std::make_shared<const scene::Scene>(std::move(*model));
-  resolver_ = std::make_unique<studio::ViewResolver>(scene_);
-  sceneModelPath_ = path;
-  worker->setScene(scene_, {doc().scene.colourRules, cacheDir()});
+  loader_.start(path, lo);
+  scene_.reset();
+  resolver_.reset();
+  sceneModelPath_.clear();
+  viewport.texture.release();
+  viewport.shown.release();
   return okStatus();
+}
+
+void StudioApp::pollModelLoad() {
+  auto r = loader_.take();
+  if (!r) return;
+  if (!r->ok()) {
+    loadError_ = r->error();
+    if (player_) return;  // the script's "open" step reports it
+    if (options.screenshot.empty()) {
+      notifications.error(r->error().message);
+      return;
+    }
+    // Nobody at the window (a --screenshot run): the error and a non-zero exit, no picture.
+    std::fprintf(stderr, "stylefocus: error: %s\n", r->error().message.c_str());
+    exitCode_ = 1;
+    quitConfirmed = true;
+    quitRequested = true;
+    return;
+  }
+  for (const auto& w : (*r)->scene->warnings) notifications.note(w);
+  scene_ = (*r)->scene;
+  resolver_ = std::make_unique<studio::ViewResolver>(scene_);
+  sceneModelPath_ = (*r)->path;
+  worker->setScene(scene_, {doc().scene.colourRules, cacheDir()});
+  viewport.submittedVersion = 0;
 }
 
 Status StudioApp::open(const fs::path& path) {
@@ -335,6 +361,7 @@ const studio::Document& StudioApp::viewDocument() {
 
 bool StudioApp::workerIdle() const {
   if (doc().mode == studio::Mode::Image) return imagePreviewIdle(*this);
+  if (loader_.loading()) return false;
   return !viewport.pendingPick && viewport.submittedVersion == version_ && viewport.shownId + 1 == viewport.nextId &&
          !worker->busy();
 }
@@ -560,6 +587,7 @@ void StudioApp::frame() {
     partMaxMs[part] = std::max(partMaxMs[part], (n - t) * 1000.0);
     t = n;
   };
+  pollModelLoad();
   pollWorker();
   if (doc().mode == studio::Mode::Image) updateImagePreview(*this);
   lap(0);
@@ -571,6 +599,7 @@ void StudioApp::frame() {
     player_.reset();
     if (failed) {
       std::fprintf(stderr, "stylefocus: error: studio: the script failed\n");
+      exitCode_ = 1;
       quitConfirmed = true;
       quitRequested = true;
     } else if (!options.screenshot.empty()) {
@@ -787,7 +816,7 @@ int StudioApp::run() {
   ImGui::DestroyContext();
   glfwDestroyWindow(window_);
   glfwTerminate();
-  return rc;
+  return rc != 0 ? rc : exitCode_;
 }
 
 }  // namespace sf::studio_app

@@ -20,6 +20,7 @@
 #include "sf/studio/actions.h"
 #include "sf/studio/autosave.h"
 #include "sf/studio/history.h"
+#include "sf/studio/model_loader.h"
 #include "sf/studio/render_worker.h"
 #include "sf/studio/script.h"
 #include "sf/studio/view.h"
@@ -153,7 +154,11 @@ class StudioApp {
   // --- shared state (the panels read and edit it) ---
   const studio::Document& doc() const { return history_.current(); }
   studio::History& history() { return history_; }
-  const scene::Scene* scene() const { return scene_.get(); }
+  const scene::Scene* scene() const { return scene_.get(); }  // null while a model loads
+  // The model being loaded off the UI thread (sf/studio/model_loader.h), empty when none.
+  std::string modelLoading() const { return loader_.loadingPath(); }
+  // The error of the last model load that failed, once (scripts' "open" steps report it).
+  std::optional<Error> takeLoadError() { return std::exchange(loadError_, std::nullopt); }
   std::shared_ptr<const scene::Scene> sceneShared() const { return scene_; }
   // The document's style with its overrides (cached per document version).
   const style::Style& resolvedStyle();
@@ -192,7 +197,8 @@ class StudioApp {
   void pollWorker();
   void submitIfChanged();
   void changed();          // after any document change
-  Status loadSceneModel();  // the document's model into scene_ and the worker
+  Status loadSceneModel();  // starts loading the document's model (a new one: scene_ is null until it arrives)
+  void pollModelLoad();     // a finished load into scene_ and the worker
   void finishPick(const studio::FinishedFrame& f);
   void handleMouse();
   void handleKeys();
@@ -206,6 +212,9 @@ class StudioApp {
   std::shared_ptr<const scene::Scene> scene_;
   std::unique_ptr<studio::ViewResolver> resolver_;  // scene_'s setups, framing and colours kept
   std::string sceneModelPath_;
+  studio::ModelLoader loader_;
+  std::optional<Error> loadError_;
+  int exitCode_ = 0;  // 1: a script failed, or a --screenshot run's model did not load
   std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0;
   studio::Document viewDoc_;
   struct FramedCamera {
@@ -266,6 +275,7 @@ class ScriptPlayer {
   bool failed_ = false;
   bool exportStarted_ = false;
   bool bandsHold_ = false;  // after a d0/d1 drag: the band overlay stays until the next edit
+  bool openIssued_ = false;  // an "open" step waits for its model
   double segmentStart_ = -1;
   std::uint64_t segmentFrames_ = 0;
 };

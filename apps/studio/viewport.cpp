@@ -5,6 +5,8 @@
 // sf/studio/bands.h).
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include <epoxy/gl.h>
 #include <imgui.h>
@@ -38,9 +40,13 @@ void drawViewport(StudioApp& app) {
     dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
   } else {
     dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
-    const char* msg = app.scene() ? "rendering ..." : "open a scene or a model (File, or drop it here)";
-    const ImVec2 ts = ImGui::CalcTextSize(msg);
-    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg);
+    const std::string loading = app.modelLoading();
+    const std::string msg = !loading.empty() ? "loading " + std::filesystem::path(loading).filename().string() + " ..."
+                            : app.scene()    ? std::string("rendering ...")
+                                             : std::string("open a scene or a model (File, or drop it here)");
+    const ImVec2 ts = ImGui::CalcTextSize(msg.c_str());
+    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255),
+                msg.c_str());
   }
 
   ImGui::InvisibleButton("##viewport", ImVec2(v.w, v.h),

@@ -1,0 +1,55 @@
+// A model loaded off the UI thread (issue 14: the UI never waits on long work). Opening the city
+// (247k triangles: an import, the up-axis inference, the feature lines) takes seconds; the studio
+// starts the load here and keeps drawing, showing "loading ..." until the scene arrives. The
+// newest load wins: a result for a path no longer wanted is dropped when it finishes.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sf/base/result.h"
+#include "sf/scene/load_model.h"
+#include "sf/scene/scene.h"
+
+namespace sf::studio {
+
+class ModelLoader {
+ public:
+  struct Loaded {
+    std::string path;
+    std::shared_ptr<const scene::Scene> scene;
+  };
+  ModelLoader() = default;
+  ~ModelLoader();  // waits for the loads still running (an import cannot be stopped midway)
+  ModelLoader(const ModelLoader&) = delete;
+  ModelLoader& operator=(const ModelLoader&) = delete;
+
+  // Starts loading `path` on a thread of its own; a load started earlier is superseded.
+  void start(const std::string& path, const scene::LoadOptions& options = {});
+  // The path of the newest load while it runs, else empty.
+  std::string loadingPath() const;
+  bool loading() const { return !loadingPath().empty(); }
+  // The newest load's outcome, once, when it has finished (an error names the file). Never blocks.
+  std::optional<Result<Loaded>> take();
+
+ private:
+  struct Shared {
+    std::mutex mutex;
+    std::uint64_t newest = 0;
+    std::string loadingPath;
+    std::optional<Result<Loaded>> done;
+  };
+  std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
+  struct Job {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> finished;
+  };
+  std::vector<Job> jobs_;
+};
+
+}  // namespace sf::studio

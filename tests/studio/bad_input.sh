@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Bad input to the studio (ground rules: one clear error line naming the file, a non-zero exit,
+# nothing half-written): a model that does not load, given on the command line to a --screenshot
+# run (it loads off the UI thread: the error arrives later, and still ends the run), and a script
+# whose "open" names such a model (the step fails, the script fails, the exit is non-zero).
+source "$(dirname "$0")/common.sh"
+printf 'v 0 0 0\nthis is not an OBJ line\nf 1 2 9\n' > broken.obj
+printf 'solid nothing\nendsolid\n' > empty.stl
+
+set +e
+studio broken.obj --no-restore --session-dir "$OUT/s1" --screenshot shot.png > out1.log 2>&1
+rc=$?
+set -e
+[[ $rc -ne 0 ]] || fail "a model that does not load: exit 0"
+grep -q "broken.obj" out1.log || { cat out1.log >&2; fail "the error does not name broken.obj"; }
+[[ $(wc -l < out1.log) -eq 1 ]] || { cat out1.log >&2; fail "not one line: the error alone"; }
+[[ ! -e shot.png ]] || fail "a screenshot was written for a model that did not load"
+
+printf '{"step": "open", "path": "%s"}\n{"step": "wait_idle"}\n{"step": "quit"}\n' "$OUT/empty.stl" > open_bad.script
+set +e
+studio --no-restore --session-dir "$OUT/s2" --script open_bad.script > out2.log 2>&1
+rc=$?
+set -e
+[[ $rc -ne 0 ]] || { cat out2.log >&2; fail "a script whose open fails: exit 0"; }
+grep -q "open_bad.script:1: open: .*empty.stl" out2.log || { cat out2.log >&2; fail "the error does not name the script line and the model"; }
+echo "PASS: bad models end a non-interactive run with one error naming the file and a non-zero exit"
