@@ -27,6 +27,15 @@ void addCommonOptions(CLI::App* cmd) {
                   "Refuse to decode images larger than this many pixels, e.g. 300M (default 268M = 16384x16384)");
 }
 
+void addEncoderOptions(CLI::App* cmd, video::EncoderSettings& e) {
+  cmd->add_option("--crf", e.crf,
+                  "Video quality: H.264's constant rate factor, 0..51 (0 lossless, 18 near transparent, 28 small)")
+      ->capture_default_str();
+  std::string presets;
+  for (const auto& p : video::x264Presets()) presets += (presets.empty() ? "" : ", ") + p;
+  cmd->add_option("--preset", e.preset, "Video encoding speed against file size: " + presets)->capture_default_str();
+}
+
 Status applyCommonOptions() {
   const CommonOptions& o = commonOptions();
   InputLimits l = inputLimits();

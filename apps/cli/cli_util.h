@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "sf/base/result.h"
+#include "sf/video/video_compose.h"
 
 namespace sf::cli {
 
@@ -23,6 +24,9 @@ CommonOptions& commonOptions();
 void addCommonOptions(CLI::App* cmd);
 // Applies them to the library's limits; the error names the option.
 Status applyCommonOptions();
+
+// `--crf` and `--preset` on a subcommand that writes video (checked by video::checkEncoderSettings).
+void addEncoderOptions(CLI::App* cmd, video::EncoderSettings& e);
 
 // `--up AXIS` on a subcommand: x, y or z, "-z" for a model stored upside down.
 CLI::Option* addUpOption(CLI::App* cmd, std::string& up, const std::string& help);

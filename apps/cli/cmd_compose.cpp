@@ -24,7 +24,7 @@ struct ComposeArgs {
   std::string normals, depth;
   std::string temporal = "flow";
   float temporalAlpha = 0.3f;
-  int crf = 21;
+  video::EncoderSettings encoder;
 };
 
 // Every output, declared before any work (a video goes to a video container only).
@@ -54,7 +54,7 @@ int run(const ComposeArgs& a) {
     return fail("--temporal-alpha: must lie in (0, 1]");
   auto temporal = video::parseTemporalMode(a.temporal);
   if (!temporal) return fail(Error::at("--temporal", temporal.error().message));
-  if (a.crf < 0 || a.crf > 51) return fail("--crf " + std::to_string(a.crf) + ": must lie in [0, 51]");
+  if (Status st = video::checkEncoderSettings(a.encoder); !st.ok()) return fail(st.error());
   // Styles, levels, parameters, importance.
   auto job = compose::parseComposeJob(a.job);
   if (!job) return fail(job.error());
@@ -67,7 +67,7 @@ int run(const ComposeArgs& a) {
     vo.compose = opt;
     vo.temporal = *temporal;
     vo.temporalAlpha = a.temporalAlpha;
-    vo.encoder.crf = a.crf;
+    vo.encoder = a.encoder;
     vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(job->importance, frame, job->context); };
     std::unique_ptr<Progress> progress;
     vo.progress = [&](long done, long total) {
@@ -183,9 +183,7 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--temporal-alpha", args->temporalAlpha,
                   "video: weight of the current frame's map in its moving average (1 = no smoothing)")->capture_default_str();
-  cmd->add_option("--crf", args->crf,
-                  "video: H.264 quality, libx264's constant rate factor (0 lossless, 18 near transparent, 28 small)")
-      ->capture_default_str();
+  addEncoderOptions(cmd, args->encoder);
   cmd->callback([args, &exitCode] { exitCode = run(*args); });
 }
 

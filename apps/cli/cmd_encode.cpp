@@ -12,7 +12,7 @@ namespace {
 struct EncodeArgs {
   std::string input, output;
   double fps = 24;
-  int crf = 21;
+  video::EncoderSettings encoder;
 };
 
 int runEncode(const EncodeArgs& a) {
@@ -21,8 +21,8 @@ int runEncode(const EncodeArgs& a) {
   if (!p) return fail(p.error());
   if (Status st = video::checkVideoOutput(a.output); !st.ok()) return fail(st.error());
   if (!(a.fps > 0 && a.fps <= 1000)) return fail("--fps must lie in (0, 1000]");
-  if (a.crf < 0 || a.crf > 51) return fail("--crf must lie in 0..51");
-  auto rep = anim::encodeSequence(*p, a.output, a.fps, a.crf);
+  if (Status st = video::checkEncoderSettings(a.encoder); !st.ok()) return fail(st.error());
+  auto rep = anim::encodeSequence(*p, a.output, a.fps, a.encoder);
   if (!rep) return fail(rep.error());
   if (!commonOptions().quiet) {
     std::fprintf(stderr, "encode: frames %d-%d at %g fps (%s)\n", rep->first, rep->first + rep->frames - 1, a.fps,
@@ -40,7 +40,7 @@ void addEncodeCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("input", a->input, "The sequence, printf style: 'frames/f_%05d.png'")->required();
   cmd->add_option("-o,--output", a->output, "Output video (.mp4: H.264)")->required();
   cmd->add_option("--fps", a->fps, "Frames per second (default 24)");
-  cmd->add_option("--crf", a->crf, "H.264 constant rate factor, 0..51 (default 21)");
+  addEncoderOptions(cmd, a->encoder);
   cmd->callback([a, &exitCode] { exitCode = runEncode(*a); });
 }
 

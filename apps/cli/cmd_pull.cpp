@@ -22,7 +22,8 @@ namespace {
 struct PullArgs {
   PullSceneArgs scene;
   std::string output, svg, shard;
-  int chunk = 0, crf = 21;
+  int chunk = 0;
+  video::EncoderSettings encoder;
   bool resume = false, noLines = false;
 };
 
@@ -67,7 +68,7 @@ int runPull(const PullArgs& a) {
     if (p->at(0).extension() != ".svg") return fail("--svg " + a.svg + ": give a .svg sequence, e.g. 'lines/f_%05d.svg'");
     job.svg = *p;
   }
-  if (a.crf < 0 || a.crf > 51) return fail("--crf must lie in 0..51");
+  if (Status st = video::checkEncoderSettings(a.encoder); !st.ok()) return fail(st.error());
   if (a.chunk < 0) return fail("--chunk must be at least 1 frame");
   auto pull = loadPullScene(a.scene);
   if (!pull) return fail(pull.error());
@@ -89,7 +90,7 @@ int runPull(const PullArgs& a) {
   if (job.video && shard.count > 1)
     return fail("--shard writes part of the frames: give -o 'frames/f_%05d.png' and assemble them with `stylefocus encode`");
   job.runs = anim::framesOf(job.range, shard, a.chunk);
-  job.crf = a.crf;
+  job.encoder = a.encoder;
   job.msaa = a.scene.msaa;
   job.lines = !a.noLines && base.style.linesEnabled;
   job.resume = a.resume;
@@ -133,7 +134,7 @@ void addPullCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--shard", a->shard, "Shard I/N of the frames (0-based; default from SLURM_ARRAY_TASK_ID/COUNT)");
   cmd->add_option("--chunk", a->chunk, "Split the frames into chunks of K (shards take every N-th chunk)");
   cmd->add_flag("--resume", a->resume, "Skip frames whose files are already written");
-  cmd->add_option("--crf", a->crf, "Video quality: H.264 constant rate factor, 0..51 (default 21)");
+  addEncoderOptions(cmd, a->encoder);
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines");
   cmd->callback([a, &exitCode] { exitCode = runPull(*a); });
 }

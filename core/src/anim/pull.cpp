@@ -259,9 +259,7 @@ Result<PullReport> renderPull(frame::Renderer& renderer, const Timeline& tl, con
     timing.frames = total;
     const Status written = produceFileAtomic(*job.video, [&](const fs::path& tmp) -> Status {
       enc = Encoder(new video::VideoEncoder);
-      video::EncoderSettings es;
-      es.crf = job.crf;
-      SF_TRY(quietly([&] { return enc->open(tmp, cv::Size(s0.width, s0.height), timing, fs::path(), es); }));
+      SF_TRY(quietly([&] { return enc->open(tmp, cv::Size(s0.width, s0.height), timing, fs::path(), job.encoder); }));
       SF_TRY(drawFrames());
       SF_TRY(quietly([&] { return enc->finish(); }));
       rep.codec = enc->codecName();
@@ -276,7 +274,8 @@ Result<PullReport> renderPull(frame::Renderer& renderer, const Timeline& tl, con
   return rep;
 }
 
-Result<EncodeReport> encodeSequence(const FramePattern& in, const fs::path& out, double fps, int crf) {
+Result<EncodeReport> encodeSequence(const FramePattern& in, const fs::path& out, double fps,
+                                    const video::EncoderSettings& encoder) {
   const std::vector<int> frames = in.existing();
   if (frames.empty()) return Error{"encode: no frames named like " + in.text()};
   for (std::size_t i = 1; i < frames.size(); ++i)
@@ -293,9 +292,7 @@ Result<EncodeReport> encodeSequence(const FramePattern& in, const fs::path& out,
   const Status written = produceFileAtomic(out, [&](const fs::path& tmp) -> Status {
     Encoder owner(new video::VideoEncoder);
     video::VideoEncoder& enc = *owner;
-    video::EncoderSettings es;
-    es.crf = crf;
-    SF_TRY(quietly([&] { return enc.open(tmp, first.size(), timing, fs::path(), es); }));
+    SF_TRY(quietly([&] { return enc.open(tmp, first.size(), timing, fs::path(), encoder); }));
     int64_t pts = 0;
     for (int f : frames) {
       SF_ASSIGN(cv::Mat img, f == frames.front() ? Result<cv::Mat>(first) : io::readBgr8(in.at(f), "frame"));

@@ -32,6 +32,23 @@ bool looksLikeVideo(const fs::path& path) {
 
 std::string videoExtensionList() { return ".mp4, .m4v, .mov, .avi, .mkv, .webm, .mpg, .mpeg, .wmv, .flv, .ogv, .ts"; }
 
+const std::vector<std::string>& x264Presets() {
+  static const std::vector<std::string> p = {"ultrafast", "superfast", "veryfast", "faster", "fast",
+                                             "medium",    "slow",      "slower",   "veryslow", "placebo"};
+  return p;
+}
+
+Status checkEncoderSettings(const EncoderSettings& e) {
+  if (e.crf < 0 || e.crf > 51) return Error{"--crf " + std::to_string(e.crf) + ": must lie in 0..51"};
+  const auto& p = x264Presets();
+  if (std::find(p.begin(), p.end(), e.preset) == p.end()) {
+    std::string list;
+    for (const auto& n : p) list += (list.empty() ? "" : ", ") + n;
+    return Error{"--preset \"" + e.preset + "\": expected one of " + list};
+  }
+  return okStatus();
+}
+
 Status checkVideoOutput(const fs::path& output) {
   if (!looksLikeVideo(output))
     return Error::at(output.string(), "the input is a video: give a video output (" + videoExtensionList() + ")");

@@ -38,6 +38,9 @@ bad out_compose_fails_late "no such file"           -- compose "$P" -o '$OUT/exi
 bad video_to_png          "give a video output"     -- compose '$GEN/cli_clip.mp4' -o '$OUT/frames.png'
 bad video_unknown_container "give a video output"   -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.xyz'
 bad video_importance_out  "apply to images, not video" -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --importance-out '$OUT/i.png'
+bad video_crf_out_of_range "--crf 60: must lie in 0..51" -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --crf 60
+bad pull_unknown_preset   '--preset "quick": expected one of ultrafast' -- pull "$T" --from 2d:0.2,0.5 --to 2d:0.8,0.5 --seconds 0.5 --fps 4 -o '$OUT/a.mp4' --preset quick
+bad encode_unknown_preset '--preset "fastest"'      -- encode '$OUT/f_%05d.png' -o '$OUT/a.mp4' --preset fastest
 bad image_to_video        "give an image output"    -- compose "$P" -o '$OUT/a.mp4'
 bad video_bad_temporal    '--temporal: unknown temporal smoothing "optical" (flow|ema|none)' -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --temporal optical
 

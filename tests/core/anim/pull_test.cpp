@@ -5,6 +5,7 @@
 #include "sf/anim/pull.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -202,4 +203,39 @@ TEST(PullJob, CancelledMidRunStopsWithoutWritingAVideoAndKeepsWholeFrames) {
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"f_00000.png", "f_00001.png", "f_00002.png"}));
   for (const auto& f : files) EXPECT_TRUE(bytesOf(sequential() / f) == bytesOf(dir / f)) << f;
+}
+
+// The encoder's settings are checked before any work (the CLI's --crf and --preset), and every
+// preset named in x264Presets() is one libx264 knows: each encodes the same frames, and the
+// slowest spends more effort for no larger a file than the fastest.
+TEST(Encode, EveryListedPresetEncodesAndBadSettingsAreNamed) {
+  video::EncoderSettings e;
+  EXPECT_TRUE(video::checkEncoderSettings(e).ok());
+  e.crf = 52;
+  EXPECT_NE(video::checkEncoderSettings(e).error().message.find("--crf 52"), std::string::npos);
+  e.crf = -1;
+  EXPECT_FALSE(video::checkEncoderSettings(e).ok());
+  e.crf = 21;
+  e.preset = "quick";
+  EXPECT_NE(video::checkEncoderSettings(e).error().message.find("--preset \"quick\""), std::string::npos);
+
+  const fs::path dir = test::freshDir("encode_presets");
+  for (int f = 0; f < 6; ++f) {
+    cv::Mat img(72, 96, CV_8UC3, cv::Scalar(40, 90, 160));
+    cv::circle(img, {16 + 12 * f, 36}, 10, cv::Scalar(240, 240, 240), -1);
+    ASSERT_TRUE(io::writeImage(dir / ("f_" + std::to_string(10000 + f).substr(1) + ".png"), img).ok());
+  }
+  const auto in = *anim::FramePattern::parse((dir / "f_%04d.png").string(), "encode");
+  std::map<std::string, std::uintmax_t> sizes;
+  for (const auto& p : video::x264Presets()) {
+    video::EncoderSettings s;
+    s.preset = p;
+    ASSERT_TRUE(video::checkEncoderSettings(s).ok()) << p;
+    const fs::path out = dir / (p + ".mp4");
+    auto rep = anim::encodeSequence(in, out, 6, s);
+    ASSERT_TRUE(rep.ok()) << p << ": " << rep.error().message;
+    EXPECT_EQ(rep->frames, 6) << p;
+    sizes[p] = fs::file_size(out);
+  }
+  EXPECT_LE(sizes["veryslow"], sizes["ultrafast"]);
 }

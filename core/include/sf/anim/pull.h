@@ -18,6 +18,7 @@
 #include "sf/anim/timeline.h"
 #include "sf/base/result.h"
 #include "sf/frame/renderer.h"
+#include "sf/video/video_compose.h"
 
 namespace sf::anim {
 
@@ -64,7 +65,7 @@ struct PullJob {
   std::vector<FrameRange> runs;           // filled by the caller from framesOf
   std::optional<std::filesystem::path> video;  // .mp4 etc.
   std::optional<FramePattern> png, svg;
-  int crf = 21;
+  video::EncoderSettings encoder;         // the video's quality and speed
   int msaa = 4;
   bool lines = true;
   bool resume = false;                    // skip frames whose files all exist
@@ -101,6 +102,7 @@ struct EncodeReport {
   int frames = 0, first = 0;
   std::string codec;
 };
-Result<EncodeReport> encodeSequence(const FramePattern& in, const std::filesystem::path& out, double fps, int crf);
+Result<EncodeReport> encodeSequence(const FramePattern& in, const std::filesystem::path& out, double fps,
+                                    const video::EncoderSettings& encoder = {});
 
 }  // namespace sf::anim

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -30,8 +31,12 @@ Status checkVideoOutput(const std::filesystem::path& output);
 // hold it (.mp4 .m4v .mov .mkv .avi .flv .ts .mpg ...); .webm gets VP9 and .ogv Theora.
 struct EncoderSettings {
   int crf = 21;                  // libx264's constant rate factor (18 near lossless, 28 small)
-  std::string preset = "medium"; // libx264's preset
+  std::string preset = "medium"; // libx264's preset: slower ones give smaller files
 };
+// libx264's presets, fastest first.
+const std::vector<std::string>& x264Presets();
+// crf within 0..51, a preset of x264Presets(); the error names the option (--crf, --preset).
+Status checkEncoderSettings(const EncoderSettings& e);
 
 struct VideoComposeOptions {
   compose::ComposeOptions compose;
