@@ -63,12 +63,10 @@ int run(const ComposeArgs& a) {
   // Video.
   if (isVideo) {
     if (!a.normals.empty() || !a.depth.empty()) return fail("--normals/--depth apply to images, not video");
-    video::VideoComposeOptions vo;
-    vo.compose = opt;
+    video::VideoComposeOptions vo = video::videoOptionsFor(*job);
     vo.temporal = *temporal;
     vo.temporalAlpha = a.temporalAlpha;
     vo.encoder = a.encoder;
-    vo.importance = [&](const cv::Mat& frame, int) { return importance::frameImportance(job->importance, frame, job->context); };
     std::unique_ptr<Progress> progress;
     vo.progress = [&](long done, long total) {
       if (!progress) progress = std::make_unique<Progress>("compose", total);

@@ -149,7 +149,22 @@ Status StudioApp::exportImage(const fs::path& path) {
   const fs::path out = fs::absolute(path, ec);
   const studio::ImageDoc d = doc().image;
   const cv::Mat photo = image.photo;
-  if (!image.exportJob.start([d, photo, out](const auto& report, const auto&) -> Status {
+  const bool wholeVideo = video::looksLikeVideo(d.input) && video::looksLikeVideo(out);
+  if (wholeVideo) SF_TRY(video::checkVideoOutput(out));
+  // A video to a video: every frame, as `stylefocus compose` composes it (the same job, the same
+  // defaults); anything else: the picture shown (a video's first frame) as an image.
+  if (!image.exportJob.start([d, photo, out, wholeVideo](const auto& report, const auto& cancelled) -> Status {
+        if (wholeVideo) {
+          SF_ASSIGN(compose::ComposeJobText text, studio::jobTextFor(d, strokesFileFor(out)));
+          SF_ASSIGN(compose::ComposeJob job, compose::parseComposeJob(text));
+          video::VideoComposeOptions vo = video::videoOptionsFor(job);
+          vo.progress = [&](long done, long total) {
+            report({static_cast<int>(done), static_cast<int>(total), "frame " + std::to_string(done) + "/" + std::to_string(total)});
+          };
+          vo.cancelled = cancelled;
+          SF_TRY(video::composeVideo(d.input, out, vo));
+          return okStatus();
+        }
         report({0, 1, "exporting"});
         SF_ASSIGN(compose::ComposeOutput r, composeDoc(d, photo, strokesFileFor(out)));
         return io::writeImage(out, r.image);

@@ -12,3 +12,27 @@ echo "stylefocus ${args[*]}"
 "$SF" "${args[@]}" -q || fail "stylefocus compose refused the studio's settings"
 cmp composed.png cli.png || fail "the studio's export differs from stylefocus compose"
 echo "ok: the studio's export equals stylefocus compose byte for byte"
+
+# A video in image mode: the export to a video composes every frame, as `stylefocus compose` does
+# on the same video with the same settings — byte for byte.
+command -v ffmpeg >/dev/null || { echo "SKIP (video part): ffmpeg is not installed"; exit 0; }
+ffmpeg -loglevel quiet -y -f lavfi -i testsrc=size=96x64:rate=6 -t 1 -pix_fmt yuv420p clip.mp4 || fail "ffmpeg made no clip"
+cat > video.script <<'SCRIPT'
+{"step": "open", "path": "clip.mp4"}
+{"step": "wait_idle"}
+{"step": "action", "action": {"type": "remove_importance", "args": {"index": 0}}}
+{"step": "action", "action": {"type": "add_importance", "args": {"source": "radial:0.5,0.5,0.9,0.5"}}}
+{"step": "wait_idle"}
+{"step": "export", "path": "composed.mp4"}
+{"step": "quit"}
+SCRIPT
+studio --no-restore --session-dir "$OUT/session-video" --script video.script --dump-session video_session.json \
+  || fail "the studio exited with $? on the video"
+[[ -s composed.mp4 ]] || fail "the studio exported no video"
+[[ $(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 composed.mp4) == 6 ]] \
+  || fail "the exported video does not hold the clip's 6 frames"
+mapfile -t args < <("$CHECK" compose-args video_session.json cli.mp4 cli_video.strokes.json)
+echo "stylefocus ${args[*]}"
+"$SF" "${args[@]}" -q || fail "stylefocus compose refused the studio's video settings"
+cmp composed.mp4 cli.mp4 || fail "the studio's video export differs from stylefocus compose"
+echo "ok: the studio's video export equals stylefocus compose byte for byte"

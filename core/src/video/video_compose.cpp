@@ -57,6 +57,14 @@ Status checkVideoOutput(const fs::path& output) {
   return okStatus();
 }
 
+VideoComposeOptions videoOptionsFor(const compose::ComposeJob& job) {
+  VideoComposeOptions vo;
+  vo.compose = job.options;
+  auto j = std::make_shared<const compose::ComposeJob>(job);
+  vo.importance = [j](const cv::Mat& frame, int) { return importance::frameImportance(j->importance, frame, j->context); };
+  return vo;
+}
+
 Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
                                  const VideoComposeOptions& o) {
   if (!o.importance) return Error{"video: no importance source given"};
@@ -109,6 +117,7 @@ Result<VideoReport> composeVideo(const fs::path& input, const fs::path& output,
     std::unique_ptr<VideoEncoder, decltype(closeQuietly)> enc(new VideoEncoder, closeQuietly);
     while (readFrame()) {
       if (frame.empty()) break;
+      if (o.cancelled && o.cancelled()) return Error{"cancelled"};
       const int index = rep.frames;
       // The frame's time in the input (OpenCV's position is its pts, from the stream's start).
       const double ms = cap.get(cv::CAP_PROP_POS_MSEC);

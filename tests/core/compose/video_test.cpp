@@ -1,4 +1,5 @@
 // Video composition: temporal smoothing of the importance map, audio kept, clear errors.
+#include "sf/compose/compose_job.h"
 #include "sf/video/video_compose.h"
 
 #include <chrono>
@@ -105,6 +106,34 @@ TEST(Video, AVideoWithoutFramesIsAnErrorAndLeavesNoOutput) {
   auto missing = video::composeVideo(dir / "missing.mp4", out, options(1.f));
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("missing.mp4"), std::string::npos);
+}
+
+// Cancelled midway (the studio's export): the error says so, and nothing is written; a job's
+// video options (videoOptionsFor) compose what the job composes on an image, frame by frame.
+TEST(Video, ACancelledComposeWritesNothingAndAJobsOptionsComposeAsItsImage) {
+  const fs::path dir = test::outputDir();
+  const fs::path in = silentClip(dir, 8), out = dir / "cancelled.mp4";
+  fs::remove(out);
+  compose::ComposeJobText text;
+  text.importance = {"radial:0.5,0.5,0.9,0.5"};
+  auto job = compose::parseComposeJob(text);
+  ASSERT_TRUE(job.ok()) << job.error().message;
+  video::VideoComposeOptions o = video::videoOptionsFor(*job);
+  int asked = 0;
+  o.cancelled = [&] { return ++asked > 3; };
+  auto rep = video::composeVideo(in, out, o);
+  ASSERT_FALSE(rep.ok());
+  EXPECT_EQ(rep.error().message, "cancelled");
+  EXPECT_EQ(asked, 4);
+  EXPECT_FALSE(fs::exists(out)) << "no partial output";
+  // Each frame's importance is the job's on that frame.
+  cv::Mat frame(48, 64, CV_8UC3, cv::Scalar(20, 120, 200));
+  auto fromOptions = o.importance(frame, 0);
+  compose::StyleInput si;
+  si.image = frame;
+  auto fromJob = compose::runComposeJob(*job, si);
+  ASSERT_TRUE(fromOptions.ok() && fromJob.ok());
+  EXPECT_EQ(cv::norm(*fromOptions, fromJob->importance, cv::NORM_INF), 0);
 }
 
 TEST(Video, OutputKeepsTheAudioStream) {

@@ -14,6 +14,7 @@
 
 #include "sf/base/result.h"
 #include "sf/compose/compose.h"
+#include "sf/compose/compose_job.h"
 #include "sf/video/temporal.h"
 
 namespace sf::video {
@@ -47,7 +48,14 @@ struct VideoComposeOptions {
   // The importance map of one frame (CV_32F in [0, 1], the frame's size). Required.
   std::function<Result<cv::Mat>(const cv::Mat& frame, int index)> importance;
   std::function<void(long done, long total)> progress;  // optional
+  // Asked before each frame (optional): true stops with the error "cancelled", nothing written.
+  std::function<bool()> cancelled;
 };
+
+// The options that compose a video as `job` composes an image — its styles, levels and settings,
+// and its importance sources run on each frame — with the other fields at their defaults: what
+// `stylefocus compose` and the studio's image mode both run on a video.
+VideoComposeOptions videoOptionsFor(const compose::ComposeJob& job);
 
 struct VideoReport {
   int frames = 0;
