@@ -151,6 +151,15 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
 }
 
 void RenderWorker::State::loop() {
+  std::unique_lock lock(mutex, std::defer_lock);
+  // The wake-up after a finished frame, called without the lock (it may ask the worker anything).
+  auto notifyFinished = [&] {
+    if (!onFinished) return;
+    const std::function<void()> f = onFinished;
+    lock.unlock();
+    f();
+    lock.lock();
+  };
   // Before the backend: the threads it starts (a GL driver's) inherit this thread's priority.
   if (options.backgroundNice > 0) lowerThisThreadPriority(options.backgroundNice);
   if (make) {
@@ -162,7 +171,7 @@ void RenderWorker::State::loop() {
       backendError = "no renderer: " + describe(std::current_exception());
     }
   }
-  std::unique_lock lock(mutex);
+  lock.lock();
   for (;;) {
     wake.wait(lock, [&] { return stop || pending || pendingScene || refine; });
     if (stop) break;
@@ -181,7 +190,7 @@ void RenderWorker::State::loop() {
       finished = std::move(f);
       working = false;
       if (idleNow()) idle.notify_all();
-      if (onFinished) onFinished();
+      notifyFinished();
       continue;
     }
     working = true;
@@ -232,7 +241,7 @@ void RenderWorker::State::loop() {
     finished = std::move(f);
     working = false;
     if (idleNow()) idle.notify_all();
-    if (onFinished) onFinished();
+    notifyFinished();
   }
   lock.unlock();
   refiner.reset();

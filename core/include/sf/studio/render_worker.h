@@ -109,8 +109,8 @@ class RenderWorker {
   // How long the worker waits, idle, after an interactive frame before refining it (default
   // 250 ms: a drag's next request usually comes sooner, and a refinement cannot be stopped).
   void setRefineDelay(std::chrono::milliseconds d);
-  // Called on the worker thread each time a frame is finished (e.g. to wake a UI waiting on
-  // its events: glfwPostEmptyEvent). Set it before submitting.
+  // Called on the worker thread each time a frame is finished, without the worker's lock (e.g.
+  // to wake a UI waiting on its events: glfwPostEmptyEvent). Set it before submitting.
   void setOnFinished(std::function<void()> f);
   bool busy() const;
   WorkerStats stats() const;
