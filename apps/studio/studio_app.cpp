@@ -374,7 +374,7 @@ void StudioApp::pollWorker() {
     return;
   }
   if (!f->error.empty()) notifications.error(f->error);
-  if (!f->image.empty()) {
+  if (!f->image.empty() && !loader_.loading()) {  // a frame of the model being replaced: dropped
     viewport.shown = f->image;
     // The worker made the display (BGRA, tinted where asked): a frame asked with the bands that
     // comes after they were let go shows untinted.
