@@ -46,6 +46,7 @@ struct RenderWorker::State {
   bool refinerScene = false;  // the refiner has `scene`
   frame::Renderer* rendererFor(bool full);
   bool working = false, stop = false;
+  bool notifying = false;  // onFinished runs (without the lock)
   std::string sceneError;  // a scene that failed to load (reported by the next frame)
   WorkerStats stats;
   Options options;
@@ -56,7 +57,7 @@ struct RenderWorker::State {
   void loop();
   // Draws r (its document resolved when it has one); `full`: at full quality (a refinement).
   FinishedFrame run(const FrameRequest& r, bool full);
-  bool idleNow() const { return !working && !pending && !pendingScene && !refine; }
+  bool idleNow() const { return !working && !notifying && !pending && !pendingScene && !refine; }
 };
 
 namespace {
@@ -153,12 +154,16 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
 void RenderWorker::State::loop() {
   std::unique_lock lock(mutex, std::defer_lock);
   // The wake-up after a finished frame, called without the lock (it may ask the worker anything).
+  // Idle (waitIdle) only once it has returned.
   auto notifyFinished = [&] {
     if (!onFinished) return;
     const std::function<void()> f = onFinished;
+    notifying = true;
     lock.unlock();
     f();
     lock.lock();
+    notifying = false;
+    if (idleNow()) idle.notify_all();
   };
   // Before the backend: the threads it starts (a GL driver's) inherit this thread's priority.
   if (options.backgroundNice > 0) lowerThisThreadPriority(options.backgroundNice);
