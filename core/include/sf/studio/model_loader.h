@@ -1,7 +1,8 @@
-// A model loaded off the UI thread (issue 14: the UI never waits on long work). Opening the city
-// (247k triangles: an import, the up-axis inference, the feature lines) takes seconds; the studio
-// starts the load here and keeps drawing, showing "loading ..." until the scene arrives. The
-// newest load wins: a result for a path no longer wanted is dropped when it finishes.
+// A model loaded off the UI thread (issue 14: the UI never waits on long work). Loading the city
+// uncached (247k triangles: the isolated import, the up-axis inference, the processed-scene
+// cache) takes seconds; the studio starts the load here and keeps drawing, showing "loading ..."
+// until the scene arrives (its feature lines are then the render worker's work). The newest load
+// wins: a result for a path no longer wanted is dropped when it finishes.
 #pragma once
 
 #include <atomic>
