@@ -148,9 +148,11 @@ void StudioApp::pollModelLoad() {
   auto r = loader_.take();
   if (!r) return;
   if (!r->ok()) {
-    loadError_ = r->error();
-    if (player_) return;  // the script's "open" step reports it
-    if (options.screenshot.empty()) {
+    if (player_ && player_->waitingForOpen()) {  // the script's "open" step reports it
+      loadError_ = r->error();
+      return;
+    }
+    if (options.screenshot.empty() || player_) {
       notifications.error(r->error().message);
       return;
     }

@@ -260,6 +260,7 @@ class ScriptPlayer {
   // Runs what this frame allows; false when the script has finished.
   bool step();
   bool failed() const { return failed_; }
+  bool waitingForOpen() const { return openIssued_; }  // an "open" step reports the load's error
 
  private:
   bool runStep(const studio::ScriptStep& s);  // false: wait (call again next frame)

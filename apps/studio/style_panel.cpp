@@ -35,14 +35,13 @@ void pumpThumbnails(StudioApp& app) {
   d.scene.style = t.names[t.next];
   d.scene.styleOverrides = nlohmann::json::object();
   d.scene.animation.reset();
-  auto spec = studio::frameSpecAt(d, *app.scene(), 0, kThumbW, kThumbH);
-  if (!spec) {
-    ++t.next;
-    return;
-  }
+  // Resolved on the worker (framing the model is milliseconds on the city); a style that does
+  // not resolve comes back as an error and is skipped.
   studio::FrameRequest r;
   r.id = app.viewport.nextId++;
-  r.spec = *spec;
+  r.spec.width = kThumbW;
+  r.spec.height = kThumbH;
+  r.view = studio::ViewOfDocument{std::move(d), 0};
   t.pendingId = r.id;
   app.worker->submit(std::move(r));
 }
@@ -54,7 +53,7 @@ bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f) {
     if (f.id > t.pendingId) t.pendingId = 0;  // dropped for a newer viewport frame: asked again later
     return false;
   }
-  if (f.error.empty() && t.next < t.textures.size()) t.textures[t.next].upload(f.image, true);
+  if (f.error.empty() && t.next < t.textures.size()) t.textures[t.next].upload(f.display.empty() ? f.image : f.display, true);
   ++t.next;
   t.pendingId = 0;
   gIdleFrames = 0;

@@ -10,6 +10,8 @@
 #include <exception>
 #include <string_view>
 
+#include <opencv2/imgproc.hpp>
+
 #include "sf/base/thread_priority.h"
 #include "sf/studio/bands.h"
 #include "sf/studio/view.h"
@@ -142,8 +144,8 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
     f.compositeMs = frame->compositeMs;
     if (!frame->emphasis.empty()) f.emphasis = frame->emphasis.clone();
     f.bands = r.bands;
-    f.display = r.bands ? tintByEmphasisBands(f.image, f.emphasis, f.spec.style.e0, f.spec.style.e1)
-                        : tintByEmphasisBands(f.image, cv::Mat(), 0.f, 1.f);
+    if (r.bands) f.display = tintByEmphasisBands(f.image, f.emphasis, f.spec.style.e0, f.spec.style.e1);
+    else cv::cvtColor(f.image, f.display, cv::COLOR_BGR2BGRA);
   } catch (...) {
     f.error = describe(std::current_exception());
   }
