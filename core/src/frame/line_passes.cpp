@@ -127,14 +127,12 @@ namespace {
 // about width / spacing times.
 std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, const LineResult& out) {
   const std::size_t N = smp.size();
-  std::vector<lines::IdCapsule> segs;
-  segs.reserve(N / 8);
   auto radius = [&](std::uint32_t i) { return 0.5f * std::max(out.priorityWidthPx[i], 1.f); };
   auto joined = [&](std::uint32_t i) {  // sample i and i + 1 form a drawn segment
     return i + 1 < N && !(smp.flags[i + 1] & lines::kSampleBreakBefore) && out.visible[i] && out.visible[i + 1] &&
            smp.pathId[i + 1] == smp.pathId[i];
   };
-  for (std::uint32_t p : out.drawOrder) {
+  auto build = [&](std::uint32_t p, std::vector<lines::IdCapsule>& segs) {
     const std::uint32_t b = smp.pathSampleStart[p], e = smp.pathSampleStart[p + 1];
     std::uint32_t i = b;
     while (i + 1 < e) {
@@ -162,6 +160,27 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
       segs.push_back({smp.pixel[i], smp.pixel[j], radius(i), radius(j), smp.firstPathId + p});
       i = j;
     }
+  };
+  // Built in the samples' (memory) order, blocks of paths in parallel, then gathered in the draw
+  // order: the draw order visits the paths scattered through the sample arrays.
+  constexpr std::size_t kBlock = 1024;  // paths
+  const std::size_t paths = smp.pathCount(), blocks = (paths + kBlock - 1) / kBlock;
+  std::vector<std::vector<lines::IdCapsule>> parts(blocks);
+  std::vector<std::uint32_t> begin(paths), end(paths);  // path p's capsules in parts[p / kBlock]
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t k) {
+    for (std::size_t p = k * kBlock; p < std::min(paths, (k + 1) * kBlock); ++p) {
+      begin[p] = static_cast<std::uint32_t>(parts[k].size());
+      build(static_cast<std::uint32_t>(p), parts[k]);
+      end[p] = static_cast<std::uint32_t>(parts[k].size());
+    }
+  });
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  std::vector<lines::IdCapsule> segs;
+  segs.reserve(total);
+  for (std::uint32_t p : out.drawOrder) {
+    const auto& part = parts[p / kBlock];
+    segs.insert(segs.end(), part.begin() + begin[p], part.begin() + end[p]);
   }
   return segs;
 }

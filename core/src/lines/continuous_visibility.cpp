@@ -5,6 +5,7 @@
 #include "sf/lines/continuous_visibility.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -53,35 +54,49 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
                                         std::span<const std::uint8_t> closable, const RunFilterOptions& opt) {
   SF_CHECK_EQ(flags.size(), s.size());
   SF_CHECK(closable.empty() || closable.size() == s.size());
-  RunFilterCounts n;
-  for (std::size_t p = 0; p < s.pathCount(); ++p) {
-    const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
-    // 1. Gaps: from each set sample, the next set sample of the same stretch.
-    std::uint32_t last = e;  // the last set sample seen in this stretch (e: none)
-    for (std::uint32_t i = b; i < e; ++i) {
-      if (s.flags[i] & kSampleBreakBefore) last = e;
-      if (!flags[i]) continue;
-      if (last != e && i > last + 1 && s.arcPx[i] - s.arcPx[last] <= opt.maxGapPx + kArcTolerancePx) {
-        bool ok = true;
-        for (std::uint32_t k = last + 1; k < i && ok; ++k) ok = closable.empty() || closable[k];
-        if (ok) {
-          std::fill(flags.begin() + last + 1, flags.begin() + i, std::uint8_t{1});
-          ++n.gapsClosed;
+  // Paths are independent: blocks of them in parallel, the counts summed.
+  std::atomic<std::size_t> gapsClosed{0}, runsDropped{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.pathCount(), 1024), [&](const auto& range) {
+    std::size_t closed = 0;
+    for (std::size_t p = range.begin(); p < range.end(); ++p) {
+      const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+      // 1. Gaps: from each set sample, the next set sample of the same stretch.
+      std::uint32_t last = e;  // the last set sample seen in this stretch (e: none)
+      for (std::uint32_t i = b; i < e; ++i) {
+        if (s.flags[i] & kSampleBreakBefore) last = e;
+        if (!flags[i]) continue;
+        if (last != e && i > last + 1 && s.arcPx[i] - s.arcPx[last] <= opt.maxGapPx + kArcTolerancePx) {
+          bool ok = true;
+          for (std::uint32_t k = last + 1; k < i && ok; ++k) ok = closable.empty() || closable[k];
+          if (ok) {
+            std::fill(flags.begin() + last + 1, flags.begin() + i, std::uint8_t{1});
+            ++closed;
+          }
         }
+        last = i;
       }
-      last = i;
     }
-  }
+    gapsClosed += closed;
+  });
   // 2. Slivers: runs of set samples (split at breaks) shorter than minRunPx, unless the run is its
   // whole path.
-  for (const SampleRun& run : visibleRuns(s, flags, 1)) {
-    const std::uint32_t p = run.pathId - s.firstPathId;
-    const bool wholePath = run.first == s.pathSampleStart[p] && run.last + 1 == s.pathSampleStart[p + 1];
-    if (s.arcPx[run.last] - s.arcPx[run.first] < opt.minRunPx - kArcTolerancePx && !wholePath) {
-      std::fill(flags.begin() + run.first, flags.begin() + run.last + 1, std::uint8_t{0});
-      ++n.runsDropped;
+  const std::vector<SampleRun> runs = visibleRuns(s, flags, 1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), 4096), [&](const auto& range) {
+    std::size_t dropped = 0;
+    for (std::size_t k = range.begin(); k < range.end(); ++k) {
+      const SampleRun& run = runs[k];
+      const std::uint32_t p = run.pathId - s.firstPathId;
+      const bool wholePath = run.first == s.pathSampleStart[p] && run.last + 1 == s.pathSampleStart[p + 1];
+      if (s.arcPx[run.last] - s.arcPx[run.first] < opt.minRunPx - kArcTolerancePx && !wholePath) {
+        std::fill(flags.begin() + run.first, flags.begin() + run.last + 1, std::uint8_t{0});
+        ++dropped;
+      }
     }
-  }
+    runsDropped += dropped;
+  });
+  RunFilterCounts n;
+  n.gapsClosed = gapsClosed.load();
+  n.runsDropped = runsDropped.load();
   return n;
 }
 

@@ -67,16 +67,23 @@ void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
     const float inv = dd > 0.f ? 1.f / dd : 0.f;
     const auto id = static_cast<std::int32_t>(c.id);
     const detail::CapsuleSpans spans(c.a, c.b, r, ids.cols);
+    const float dr = c.rb - c.ra;
     for (int y = y0; y <= y1; ++y) {
-      auto* row = ids.ptr<std::int32_t>(y);
-      const float cy = static_cast<float>(y) + 0.5f;
+      std::int32_t* __restrict row = ids.ptr<std::int32_t>(y);
+      const float cy = static_cast<float>(y) + 0.5f, ey = cy - c.a.y;
       const auto [x0, x1] = spans.at(y);
+      // drawCapsule's test without branches (selects for the clamp and the store), so that the
+      // compiler vectorises the row (-fno-trapping-math, sources.cmake): the operations of
+      // glm::dot and std::clamp in their order, the same pixels.
       for (int x = x0; x <= x1; ++x) {
-        const glm::vec2 p(static_cast<float>(x) + 0.5f, cy);
-        const float t = std::clamp(glm::dot(p - c.a, d) * inv, 0.f, 1.f);
-        const glm::vec2 q = c.a + d * t - p;
-        const float rr = c.ra + (c.rb - c.ra) * t;
-        if (glm::dot(q, q) <= rr * rr) row[x] = id;
+        const float px = static_cast<float>(x) + 0.5f;
+        float t = ((px - c.a.x) * d.x + ey * d.y) * inv;
+        t = t < 0.f ? 0.f : t;
+        t = 1.f < t ? 1.f : t;
+        const float qx = (c.a.x + d.x * t) - px, qy = (c.a.y + d.y * t) - cy;
+        const float rr = c.ra + dr * t;
+        const std::int32_t in = -static_cast<std::int32_t>(qx * qx + qy * qy <= rr * rr);
+        row[x] = (row[x] & ~in) | (id & in);
       }
     }
   });

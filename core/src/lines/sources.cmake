@@ -12,3 +12,8 @@ list(APPEND SF_CORE_SOURCES
   lines/temporal_visibility.cpp
   lines/visibility.cpp
 )
+# The priority buffer's pixel test and the degree of visibility's window are written without
+# branches; without trapping maths the compiler vectorises them (as colour/sources.cmake says of
+# the composite kernels).
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/id_raster.cpp ${CMAKE_CURRENT_LIST_DIR}/visibility.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-fvect-cost-model=dynamic>")

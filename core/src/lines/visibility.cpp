@@ -47,24 +47,73 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageVi
 }
 
 namespace {
-// Calls fn(first, last) for each maximal run of consecutive flagged samples of one path.
+constexpr std::size_t kPathBlock = 1024;  // paths per parallel task
+
+// Calls fn(first, last) for each maximal run of consecutive flagged samples of path p.
 template <class Fn>
-void forEachRun(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
-  for (std::size_t p = 0; p < s.pathCount(); ++p) {
-    const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
-    std::uint32_t i = b;
-    while (i < e) {
-      if (!flagged[i]) {
-        ++i;
-        continue;
-      }
-      std::uint32_t j = i;
-      while (j + 1 < e && flagged[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
-      fn(i, j);
-      i = j + 1;
+void forEachRunOf(const ScreenSamples& s, std::size_t p, std::span<const std::uint8_t> flagged, Fn&& fn) {
+  const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+  std::uint32_t i = b;
+  while (i < e) {
+    if (!flagged[i]) {
+      ++i;
+      continue;
     }
+    std::uint32_t j = i;
+    while (j + 1 < e && flagged[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
+    fn(i, j);
+    i = j + 1;
   }
 }
+
+// The same for every path, in path order.
+template <class Fn>
+void forEachRun(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
+  for (std::size_t p = 0; p < s.pathCount(); ++p) forEachRunOf(s, p, flagged, fn);
+}
+
+// The same, blocks of paths in parallel: fn must touch only its own run's samples.
+template <class Fn>
+void forEachRunParallel(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.pathCount(), kPathBlock), [&](const auto& r) {
+    for (std::size_t p = r.begin(); p < r.end(); ++p) forEachRunOf(s, p, flagged, fn);
+  });
+}
+
+// The expected count of a whole w x w window (inside the image) in one flat loop over its
+// pixels, without branches, so that the compiler vectorises it (-fno-trapping-math,
+// sources.cmake): its divisions dominate the row-by-row loop. The same operations as that loop
+// (glm::dot, std::clamp) on the same pixel centres — x0 + dx + 0.5 is exact for an image's
+// integers — so the same count.
+class WindowTest {
+ public:
+  explicit WindowTest(int w) : w_(w) {
+    for (int y = 0; y < w; ++y)
+      for (int x = 0; x < w; ++x) {
+        dx_.push_back(static_cast<float>(x));
+        dy_.push_back(static_cast<float>(y));
+      }
+  }
+  bool whole(int cols, int rows) const { return cols == w_ && rows == w_; }
+  int expected(float x0, float y0, glm::vec2 c0, glm::vec2 seg, float segLen2, float r2) const {
+    int n = 0;
+    const float* __restrict dx = dx_.data();
+    const float* __restrict dy = dy_.data();
+    for (std::size_t i = 0; i < dx_.size(); ++i) {
+      const float cx = (x0 + dx[i]) + 0.5f, cy = (y0 + dy[i]) + 0.5f;
+      float t = ((cx - c0.x) * seg.x + (cy - c0.y) * seg.y) / segLen2;
+      t = t < 0.f ? 0.f : t;
+      t = 1.f < t ? 1.f : t;
+      const float qx = (c0.x + seg.x * t) - cx, qy = (c0.y + seg.y * t) - cy;
+      n += qx * qx + qy * qy <= r2 ? 1 : 0;
+    }
+    return n;
+  }
+
+ private:
+  int w_;
+  std::vector<float> dx_, dy_;
+};
 }  // namespace
 
 std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const std::uint8_t> visible,
@@ -75,7 +124,7 @@ std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const st
   SF_CHECK(opt.windowPx >= 1 && opt.windowPx % 2 == 1);
   // Each visible sample's run, as the arc interval the priority pass drew.
   std::vector<std::uint32_t> runFirst(s.size(), 0), runLast(s.size(), 0);
-  forEachRun(s, visible, [&](std::uint32_t a, std::uint32_t b) {
+  forEachRunParallel(s, visible, [&](std::uint32_t a, std::uint32_t b) {
     for (std::uint32_t i = a; i <= b; ++i) {
       runFirst[i] = a;
       runLast[i] = b;
@@ -83,6 +132,7 @@ std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const st
   });
   std::vector<float> v(s.size(), 0.f);
   const int half = opt.windowPx / 2;
+  const WindowTest window(opt.windowPx);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.size(), 4096), [&](const auto& range) {
     for (std::size_t i = range.begin(); i < range.end(); ++i) {
       if (!visible[i]) continue;
@@ -112,13 +162,17 @@ std::vector<float> degreeOfVisibility(const ScreenSamples& s, std::span<const st
       for (int y = y0; y <= y1; ++y)
         for (int x = x0; x <= x1; ++x) count += pri.at(x, y) == id ? 1 : 0;
       if (count == 0) continue;  // v = 0 whatever the expected count (at least 1)
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
-          const float t = segLen2 > 0.f ? std::clamp(glm::dot(c - c0, seg) / segLen2, 0.f, 1.f) : 0.f;
-          const glm::vec2 q = c0 + seg * t - c;
-          expected += glm::dot(q, q) <= r2 ? 1 : 0;
-        }
+      if (window.whole(x1 - x0 + 1, y1 - y0 + 1) && segLen2 > 0.f) {
+        expected = window.expected(static_cast<float>(x0), static_cast<float>(y0), c0, seg, segLen2, r2);
+      } else {  // clipped by the image's edge, or a run of zero length
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+            const float t = segLen2 > 0.f ? std::clamp(glm::dot(c - c0, seg) / segLen2, 0.f, 1.f) : 0.f;
+            const glm::vec2 q = c0 + seg * t - c;
+            expected += glm::dot(q, q) <= r2 ? 1 : 0;
+          }
+      }
       if (expected == 0) expected = 1;  // a thin line between pixel centres: one pixel
       v[i] = std::min(1.f, static_cast<float>(count) / static_cast<float>(expected));
     }
@@ -168,10 +222,20 @@ void PathHysteresis::apply(const ScreenSamples& s, std::span<float> v) {
 std::vector<SampleRun> visibleRuns(const ScreenSamples& s, std::span<const std::uint8_t> drawable,
                                    int minSamples) {
   SF_CHECK_EQ(drawable.size(), s.size());
-  std::vector<SampleRun> runs;
-  forEachRun(s, drawable, [&](std::uint32_t a, std::uint32_t b) {
-    if (static_cast<int>(b - a + 1) >= minSamples) runs.push_back({a, b, s.pathId[a]});
+  // Blocks of paths in parallel, joined in path order.
+  const std::size_t blocks = (s.pathCount() + kPathBlock - 1) / kPathBlock;
+  std::vector<std::vector<SampleRun>> parts(blocks);
+  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t k) {
+    for (std::size_t p = k * kPathBlock; p < std::min(s.pathCount(), (k + 1) * kPathBlock); ++p)
+      forEachRunOf(s, p, drawable, [&](std::uint32_t a, std::uint32_t b) {
+        if (static_cast<int>(b - a + 1) >= minSamples) parts[k].push_back({a, b, s.pathId[a]});
+      });
   });
+  std::size_t total = 0;
+  for (const auto& part : parts) total += part.size();
+  std::vector<SampleRun> runs;
+  runs.reserve(total);
+  for (const auto& part : parts) runs.insert(runs.end(), part.begin(), part.end());
   return runs;
 }
 
