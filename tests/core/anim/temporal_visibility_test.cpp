@@ -52,6 +52,7 @@ TEST(TemporalVisibility, TheStateIsAFunctionOfTheLastWindowOfFramesAlone) {
   // A run from frame 0, and runs that start anywhere later with a look-back of window - 1 frames:
   // from the first written frame on, the same v, bit for bit.
   lines::TemporalVisibility all;
+  all.maxStep = rate;
   std::vector<std::vector<float>> seq;
   for (auto v : frames) {
     all.apply(s, 2, kVisible, v);
@@ -59,6 +60,7 @@ TEST(TemporalVisibility, TheStateIsAFunctionOfTheLastWindowOfFramesAlone) {
   }
   for (int start = 1; start < 40; ++start) {
     lines::TemporalVisibility part;
+    part.maxStep = rate;
     for (int g = std::max(0, start - lines::TemporalVisibility::lookBackFrames(rate)); g < start; ++g) {
       auto v = frames[static_cast<std::size_t>(g)];
       part.apply(s, 2, kVisible, v);
@@ -73,6 +75,7 @@ TEST(TemporalVisibility, TheStateIsAFunctionOfTheLastWindowOfFramesAlone) {
 
 TEST(TemporalVisibility, PathsPastTheStaticOnesAreLeftAlone) {
   lines::TemporalVisibility h;
+  h.maxStep = 0.25f;  // a window of 4 frames
   const auto s = twoPaths();
   auto v = frameOf(1.f, 1.f);
   h.apply(s, 1, kVisible, v);
@@ -85,6 +88,7 @@ TEST(TemporalVisibility, PathsPastTheStaticOnesAreLeftAlone) {
 
 TEST(TemporalVisibility, APathThinnedAwayFadesOutOverItsVisibleSamples) {
   lines::TemporalVisibility h;
+  h.maxStep = 0.25f;  // a window of 4 frames
   const auto s = twoPaths();
   auto v = frameOf(1.f, 1.f);
   h.apply(s, 2, kVisible, v);
@@ -185,6 +189,7 @@ TEST(TemporalVisibility, WithAMovingCameraEachPathsMeanIsLowPassedAndItsSamplesS
   // The samples change from frame to frame (a moving camera): per path, each path's samples are
   // scaled so that their mean is the window's mean of the path's means.
   lines::TemporalVisibility h;
+  h.maxStep = 0.25f;  // a window of 4 frames
   lines::ScreenSamples a = twoPaths(), b;
   b.pathSampleStart = {0, 2, 6};  // other samples: path 0 has two, path 1 four
   b.pixel.assign(6, glm::vec2(0.f));

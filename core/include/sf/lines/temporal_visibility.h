@@ -37,7 +37,7 @@ namespace sf::lines {
 
 struct TemporalVisibility {
   std::vector<float> state;  // per static path, after the last apply (the low-pass of its mean v)
-  float maxStep = 0.25f;     // lines.temporal_rate: sets the window, K = ceil(1 / maxStep) frames
+  float maxStep = 0.084f;    // lines.temporal_rate: sets the window, K = ceil(1 / maxStep) frames
   // What line_passes draws: v > the frame spec's minVisibility (default 0.05; a test keeps the
   // two equal). The band: half the width of the hysteresis around it.
   float drawThreshold = 0.05f;

@@ -110,8 +110,8 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     "the w x w window that measures each sample's degree of visibility (§3.3); 1: the binary test")  \
   X(bool, lineHysteresis, "lines.hysteresis", true, 0, 0, "", kLines,                               \
     "remember each path's visibility between frames to stop popping (beyond the paper)")            \
-  X(float, lineTemporalRate, "lines.temporal_rate", 0.25f, 0.01f, 1, "/frame", kLines.soft(0.05, 1).log(), \
-    "with lines.hysteresis, the most a path's visibility changes per frame: it settles within ceil(1/rate) frames") \
+  X(float, lineTemporalRate, "lines.temporal_rate", 0.084f, 0.01f, 1, "/frame", kLines.soft(0.05, 1).log(), \
+    "with lines.hysteresis, the most a path's visibility changes per frame: it settles within ceil(1/rate) frames (12, half a second at 24 fps)") \
   X(Transfer, lineDensity, "line_density", Transfer(0.f, 1.f, 9.f, 1.5f), 0.5, 24, "px",            \
     kLineEffects.soft(0.5, 16).log(),                                                               \
     "density: a line's width in the priority buffer; wide where emphasis is low thins neighbours")  \
