@@ -88,33 +88,50 @@ class CpuBackend final : public Backend {
       return okStatus();
     }
     // One pass per sample position (the view rays through it), the premultiplied layers averaged:
-    // what GL's multisample resolve does, shaded per sample. Only the parts asked for.
-    cv::Mat sumColour, sumE;
-    if (colourToo) sumColour = cv::Mat(H, W, CV_32SC4, cv::Scalar::all(0));
-    if (emphasisToo) sumE = cv::Mat(H, W, CV_32FC2, cv::Scalar::all(0));
+    // what GL's multisample resolve does, shaded per sample. Only the parts asked for. The sums
+    // and the average are kept buffers, written in parallel (the first sample's pass writes them):
+    // fresh ones cost a serial clear and page faults per frame, at 4 samples a fifth of a pull's.
+    if (colourToo) sumColour_.create(H, W, CV_32SC4);
+    if (emphasisToo) sumE_.create(H, W, CV_32FC2);
     for (std::size_t k = 0; k < pattern.size(); ++k) {
       ss.samplePosition = pattern[k];
       shading_->shade(*scene_, sampleVis_[k], ss, sampleLayers_[k], what);
       const colour::ShadedLayers& L = sampleLayers_[k];
+      const bool first = k == 0;
       tbb::parallel_for(0, H, [&](int y) {
         const cv::Vec4b* c = L.sharp.ptr<cv::Vec4b>(y);
         if (colourToo) {
-          cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
-          for (int x = 0; x < W; ++x) sc[x] += cv::Vec4i(c[x][0], c[x][1], c[x][2], c[x][3]);
+          cv::Vec4i* sc = sumColour_.ptr<cv::Vec4i>(y);
+          for (int x = 0; x < W; ++x) {
+            const cv::Vec4i v(c[x][0], c[x][1], c[x][2], c[x][3]);
+            sc[x] = first ? v : sc[x] + v;
+          }
         }
         if (emphasisToo) {
           const float* e = L.emphasisTimesCoverage.ptr<float>(y);
-          cv::Vec2f* se = sumE.ptr<cv::Vec2f>(y);
-          for (int x = 0; x < W; ++x) se[x] += cv::Vec2f(e[x], c[x][3] ? 1.f : 0.f);
+          cv::Vec2f* se = sumE_.ptr<cv::Vec2f>(y);
+          for (int x = 0; x < W; ++x) {
+            const cv::Vec2f v(e[x], c[x][3] ? 1.f : 0.f);
+            se[x] = first ? cv::Vec2f(0.f, 0.f) + v : se[x] + v;  // 0 + v, as from a cleared sum
+          }
         }
       });
     }
     const int n = static_cast<int>(pattern.size());
-    if (emphasisToo) emphasis_ = sumE * (1.0 / n);
+    const float inv = static_cast<float>(1.0 / n);  // 1/2 or 1/4: exact
+    if (emphasisToo) {
+      meanE_.create(H, W, CV_32FC2);
+      tbb::parallel_for(0, H, [&](int y) {
+        const float* se = sumE_.ptr<float>(y);
+        float* d = meanE_.ptr<float>(y);
+        for (int x = 0; x < 2 * W; ++x) d[x] = se[x] * inv;
+      });
+      emphasis_ = meanE_;
+    }
     if (colourToo) {
       sharp_.create(H, W, CV_8UC4);
       tbb::parallel_for(0, H, [&](int y) {
-        const cv::Vec4i* sc = sumColour.ptr<cv::Vec4i>(y);
+        const cv::Vec4i* sc = sumColour_.ptr<cv::Vec4i>(y);
         cv::Vec4b* d = sharp_.ptr<cv::Vec4b>(y);
         for (int x = 0; x < W; ++x)
           for (int c = 0; c < 4; ++c) d[x][c] = static_cast<uchar>((sc[x][c] + n / 2) / n);
@@ -192,6 +209,7 @@ class CpuBackend final : public Backend {
   colour::ShadedLayers centreLayers_;
   std::vector<colour::ShadedLayers> sampleLayers_;
   cv::Mat sharp_, emphasis_;  // stage 2's result: CV_8UC4, and CV_32F (one sample) or CV_32FC2
+  cv::Mat sumColour_, sumE_, meanE_;  // the samples' sums and the emphasis's mean (samples > 1)
   colour::ColourComposite composite_;
   std::vector<lines::StrokeTexture> textures_;
 };
