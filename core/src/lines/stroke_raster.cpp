@@ -37,7 +37,10 @@ float sampleBilinear(const cv::Mat& m, float s, float t) {
   const float u = s * static_cast<float>(m.cols) - 0.5f, v = t * static_cast<float>(m.rows) - 0.5f;
   const float fu = std::floor(u), fv = std::floor(v);
   const float au = u - fu, av = v - fv;
-  auto col = [&](int x) { return ((x % m.cols) + m.cols) % m.cols; };
+  // Repeat: a mask for the power-of-two widths of the mip levels (the same column for every x,
+  // negative ones too, without the two divisions), a modulo otherwise.
+  const bool pow2 = (m.cols & (m.cols - 1)) == 0;
+  auto col = [&](int x) { return pow2 ? x & (m.cols - 1) : ((x % m.cols) + m.cols) % m.cols; };
   auto row = [&](int y) { return std::clamp(y, 0, m.rows - 1); };
   const int x0 = col(static_cast<int>(fu)), x1 = col(static_cast<int>(fu) + 1);
   const int y0 = row(static_cast<int>(fv)), y1 = row(static_cast<int>(fv) + 1);
