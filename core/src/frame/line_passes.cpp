@@ -24,6 +24,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "../lines/path_blocks.h"
 #include "sf/base/pixel_scale.h"
 #include "sf/lines/continuous_visibility.h"
 #include "sf/lines/priority.h"
@@ -161,14 +162,14 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
       i = j;
     }
   };
-  // Built in the samples' (memory) order, blocks of paths in parallel, then gathered in the draw
-  // order: the draw order visits the paths scattered through the sample arrays.
-  constexpr std::size_t kBlock = 1024;  // paths
-  const std::size_t paths = smp.pathCount(), blocks = (paths + kBlock - 1) / kBlock;
-  std::vector<std::vector<lines::IdCapsule>> parts(blocks);
-  std::vector<std::uint32_t> begin(paths), end(paths);  // path p's capsules in parts[p / kBlock]
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t k) {
-    for (std::size_t p = k * kBlock; p < std::min(paths, (k + 1) * kBlock); ++p) {
+  // Built in the samples' (memory) order, by blocks of paths (in parallel on a large frame,
+  // path_blocks.h), then gathered in the draw order: the draw order visits the paths scattered
+  // through the sample arrays.
+  const std::size_t paths = smp.pathCount();
+  std::vector<std::vector<lines::IdCapsule>> parts(lines::detail::pathBlocks(smp));
+  std::vector<std::uint32_t> begin(paths), end(paths);  // path p's capsules in parts[p / kPathBlock]
+  lines::detail::forEachPathBlock(smp, [&](std::size_t k, std::size_t first, std::size_t last) {
+    for (std::size_t p = first; p < last; ++p) {
       begin[p] = static_cast<std::uint32_t>(parts[k].size());
       build(static_cast<std::uint32_t>(p), parts[k]);
       end[p] = static_cast<std::uint32_t>(parts[k].size());
@@ -179,7 +180,7 @@ std::vector<lines::IdCapsule> priorityCapsules(const lines::ScreenSamples& smp, 
   std::vector<lines::IdCapsule> segs;
   segs.reserve(total);
   for (std::uint32_t p : out.drawOrder) {
-    const auto& part = parts[p / kBlock];
+    const auto& part = parts[p / lines::detail::kPathBlock];
     segs.insert(segs.end(), part.begin() + begin[p], part.begin() + end[p]);
   }
   return segs;

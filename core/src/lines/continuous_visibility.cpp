@@ -11,6 +11,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "path_blocks.h"
 #include "sf/base/check.h"
 #include "sf/lines/visibility.h"
 
@@ -54,11 +55,11 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
                                         std::span<const std::uint8_t> closable, const RunFilterOptions& opt) {
   SF_CHECK_EQ(flags.size(), s.size());
   SF_CHECK(closable.empty() || closable.size() == s.size());
-  // Paths are independent: blocks of them in parallel, the counts summed.
+  // Paths are independent: blocks of them (in parallel on a large frame), the counts summed.
   std::atomic<std::size_t> gapsClosed{0}, runsDropped{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.pathCount(), 1024), [&](const auto& range) {
+  detail::forEachPathBlock(s, [&](std::size_t, std::size_t pathFirst, std::size_t pathEnd) {
     std::size_t closed = 0;
-    for (std::size_t p = range.begin(); p < range.end(); ++p) {
+    for (std::size_t p = pathFirst; p < pathEnd; ++p) {
       const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
       // 1. Gaps: from each set sample, the next set sample of the same stretch.
       std::uint32_t last = e;  // the last set sample seen in this stretch (e: none)
@@ -81,7 +82,8 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
   // 2. Slivers: runs of set samples (split at breaks) shorter than minRunPx, unless the run is its
   // whole path.
   const std::vector<SampleRun> runs = visibleRuns(s, flags, 1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), 4096), [&](const auto& range) {
+  const std::size_t grain = s.size() < detail::kParallelSamples ? runs.size() + 1 : 4096;  // one task on a small frame
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), grain), [&](const auto& range) {
     std::size_t dropped = 0;
     for (std::size_t k = range.begin(); k < range.end(); ++k) {
       const SampleRun& run = runs[k];

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <tbb/parallel_for.h>
 
+#include "path_blocks.h"
 #include "sf/base/check.h"
 
 namespace sf::lines {
@@ -47,8 +48,6 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageVi
 }
 
 namespace {
-constexpr std::size_t kPathBlock = 1024;  // paths per parallel task
-
 // Calls fn(first, last) for each maximal run of consecutive flagged samples of path p.
 template <class Fn>
 void forEachRunOf(const ScreenSamples& s, std::size_t p, std::span<const std::uint8_t> flagged, Fn&& fn) {
@@ -72,11 +71,12 @@ void forEachRun(const ScreenSamples& s, std::span<const std::uint8_t> flagged, F
   for (std::size_t p = 0; p < s.pathCount(); ++p) forEachRunOf(s, p, flagged, fn);
 }
 
-// The same, blocks of paths in parallel: fn must touch only its own run's samples.
+// The same, blocks of paths in parallel on a large frame (path_blocks.h): fn must touch only its
+// own run's samples.
 template <class Fn>
 void forEachRunParallel(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, s.pathCount(), kPathBlock), [&](const auto& r) {
-    for (std::size_t p = r.begin(); p < r.end(); ++p) forEachRunOf(s, p, flagged, fn);
+  detail::forEachPathBlock(s, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t p = first; p < last; ++p) forEachRunOf(s, p, flagged, fn);
   });
 }
 
@@ -222,11 +222,10 @@ void PathHysteresis::apply(const ScreenSamples& s, std::span<float> v) {
 std::vector<SampleRun> visibleRuns(const ScreenSamples& s, std::span<const std::uint8_t> drawable,
                                    int minSamples) {
   SF_CHECK_EQ(drawable.size(), s.size());
-  // Blocks of paths in parallel, joined in path order.
-  const std::size_t blocks = (s.pathCount() + kPathBlock - 1) / kPathBlock;
-  std::vector<std::vector<SampleRun>> parts(blocks);
-  tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t k) {
-    for (std::size_t p = k * kPathBlock; p < std::min(s.pathCount(), (k + 1) * kPathBlock); ++p)
+  // Blocks of paths (in parallel on a large frame), joined in path order.
+  std::vector<std::vector<SampleRun>> parts(detail::pathBlocks(s));
+  detail::forEachPathBlock(s, [&](std::size_t k, std::size_t first, std::size_t last) {
+    for (std::size_t p = first; p < last; ++p)
       forEachRunOf(s, p, drawable, [&](std::uint32_t a, std::uint32_t b) {
         if (static_cast<int>(b - a + 1) >= minSamples) parts[k].push_back({a, b, s.pathId[a]});
       });
