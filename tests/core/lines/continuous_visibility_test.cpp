@@ -2,10 +2,13 @@
 // samples against the polygons' depth in their 2 x 2 footprint, and the filter of the visibility
 // bits along a path (gaps closed only where only just hidden, slivers dropped), on synthetic
 // depth images and hand-set bits with known answers.
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "lines_test_util.h"
 #include "sf/lines/continuous_visibility.h"
+#include "sf/lines/visibility.h"
 
 namespace sf::lines {
 namespace {
@@ -102,4 +105,66 @@ TEST(RunFilter, KeepsAShortPathWholeAndNeverBridgesABreak) {
 }
 
 }  // namespace
+}  // namespace sf::lines
+
+namespace sf::lines {
+
+// On a frame large enough for the per-path passes to run over blocks of paths in parallel
+// (path_blocks.h: 262,144 samples or more), the run filter and the runs equal what each path gives
+// on its own (a frame of one path, which runs on one thread), in path order.
+TEST(RunFilter, ALargeFrameFiltersEachPathAsItWouldAlone) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> U(0.f, 1.f);
+  ScreenSamples s;
+  std::vector<std::uint8_t> flags, closable;
+  for (int p = 0; s.size() < 300000; ++p) {
+    const int n = 1 + static_cast<int>(U(rng) * 40.f);
+    float arc = 0.f;
+    for (int k = 0; k < n; ++k) {
+      s.pixel.push_back(glm::vec2(static_cast<float>(k), static_cast<float>(p % 500)));
+      s.arcPx.push_back(arc);
+      arc += 0.5f + 3.f * U(rng);
+      s.pathId.push_back(s.firstPathId + static_cast<std::uint32_t>(p));
+      s.flags.push_back(k == 0 || U(rng) < 0.05f ? kSampleBreakBefore : 0);
+      flags.push_back(U(rng) < 0.6f ? 1 : 0);
+      closable.push_back(U(rng) < 0.8f ? 1 : 0);
+    }
+    s.pathSampleStart.push_back(static_cast<std::uint32_t>(s.size()));
+  }
+  ASSERT_GE(s.size(), 262144u);
+  const RunFilterOptions opt;
+  std::vector<std::uint8_t> whole = flags;
+  const RunFilterCounts n = closeGapsAndDropSlivers(s, whole, closable, opt);
+  const std::vector<SampleRun> runs = visibleRuns(s, whole, 2);
+
+  RunFilterCounts sum;
+  std::vector<SampleRun> want;
+  for (std::size_t p = 0; p < s.pathCount(); ++p) {
+    const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+    ScreenSamples one;  // path p alone, keeping its id
+    one.firstPathId = s.firstPathId + static_cast<std::uint32_t>(p);
+    one.pixel.assign(s.pixel.begin() + b, s.pixel.begin() + e);
+    one.arcPx.assign(s.arcPx.begin() + b, s.arcPx.begin() + e);
+    one.pathId.assign(s.pathId.begin() + b, s.pathId.begin() + e);
+    one.flags.assign(s.flags.begin() + b, s.flags.begin() + e);
+    one.pathSampleStart = {0, e - b};
+    std::vector<std::uint8_t> f(flags.begin() + b, flags.begin() + e), c(closable.begin() + b, closable.begin() + e);
+    const RunFilterCounts k = closeGapsAndDropSlivers(one, f, c, opt);
+    sum.gapsClosed += k.gapsClosed;
+    sum.runsDropped += k.runsDropped;
+    for (std::uint32_t i = 0; i < e - b; ++i) ASSERT_EQ(whole[b + i], f[i]) << "path " << p << " sample " << i;
+    for (const SampleRun& r : visibleRuns(one, f, 2)) want.push_back({b + r.first, b + r.last, r.pathId});
+  }
+  EXPECT_EQ(n.gapsClosed, sum.gapsClosed);
+  EXPECT_EQ(n.runsDropped, sum.runsDropped);
+  EXPECT_GT(n.gapsClosed, 1000u);
+  EXPECT_GT(n.runsDropped, 1000u);
+  ASSERT_EQ(runs.size(), want.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    EXPECT_EQ(runs[k].first, want[k].first) << k;
+    EXPECT_EQ(runs[k].last, want[k].last) << k;
+    EXPECT_EQ(runs[k].pathId, want[k].pathId) << k;
+  }
+}
+
 }  // namespace sf::lines

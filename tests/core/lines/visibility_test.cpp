@@ -1,5 +1,8 @@
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -125,4 +128,104 @@ TEST(VisibleRuns, SplitWhereVisibilityDrops) {
 }
 
 }  // namespace
+}  // namespace sf::lines
+
+namespace sf::lines {
+namespace {
+// The degree of visibility as the paper states it, one window pixel at a time: the count of the
+// path's id in the w x w window over the pixels a straight capsule through the sample along its
+// run would cover (the reference for the vectorised window of visibility.cpp).
+std::vector<float> degreeOneByOne(const ScreenSamples& s, const std::vector<std::uint8_t>& visible,
+                                  const std::vector<float>& widthPx, const IdImageView& pri, const DensityOptions& opt) {
+  std::vector<float> v(s.size(), 0.f);
+  const int half = opt.windowPx / 2;
+  for (std::size_t p = 0; p < s.pathCount(); ++p)
+    for (std::uint32_t i = s.pathSampleStart[p]; i < s.pathSampleStart[p + 1]; ++i) {
+      if (!visible[i]) continue;
+      std::uint32_t a = i, b = i;  // the sample's visible run
+      while (a > s.pathSampleStart[p] && visible[a - 1] && !(s.flags[a] & kSampleBreakBefore)) --a;
+      while (b + 1 < s.pathSampleStart[p + 1] && visible[b + 1] && !(s.flags[b + 1] & kSampleBreakBefore)) ++b;
+      if (a == b) continue;
+      const std::size_t i0 = i > a ? i - 1 : i, i1 = i < b ? i + 1 : i;
+      glm::vec2 d = s.pixel[i1] - s.pixel[i0];
+      const float dl = glm::length(d);
+      d = dl > 0.f ? d / dl : glm::vec2(1.f, 0.f);
+      const glm::vec2 c0 = s.pixel[i] - d * (s.arcPx[i] - s.arcPx[a]), seg = d * (s.arcPx[b] - s.arcPx[a]);
+      const float segLen2 = glm::dot(seg, seg);
+      const float r = std::max(0.5f * std::max(widthPx[i], opt.minWidthPx) - opt.edgeTolerancePx, 0.f);
+      const int px = static_cast<int>(std::floor(s.pixel[i].x)), py = static_cast<int>(std::floor(s.pixel[i].y));
+      int count = 0, expected = 0;
+      for (int y = std::max(0, py - half); y <= std::min(pri.height - 1, py + half); ++y)
+        for (int x = std::max(0, px - half); x <= std::min(pri.width - 1, px + half); ++x) {
+          count += pri.at(x, y) == s.pathId[i] ? 1 : 0;
+          const glm::vec2 c(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f);
+          const float t = segLen2 > 0.f ? std::clamp(glm::dot(c - c0, seg) / segLen2, 0.f, 1.f) : 0.f;
+          const glm::vec2 q = c0 + seg * t - c;
+          expected += glm::dot(q, q) <= r * r ? 1 : 0;
+        }
+      if (count == 0) continue;
+      v[i] = std::min(1.f, static_cast<float>(count) / static_cast<float>(std::max(expected, 1)));
+    }
+  return v;
+}
+}  // namespace
+
+TEST(DegreeOfVisibility, EqualsTheWindowCountedPixelByPixelInsideAndAtTheImagesEdge) {
+  const int W = 120, H = 80;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> X(-3.f, W + 3.f), Y(-3.f, H + 3.f), A(0.f, 6.2832f), Wd(0.5f, 9.f), U(0.f, 1.f);
+  ScreenSamples s;
+  std::vector<std::uint8_t> visible;
+  std::vector<float> width;
+  for (int p = 0; p < 400; ++p) {  // short straight paths, some along the image's edges
+    glm::vec2 at(X(rng), Y(rng));
+    if (p % 7 == 0) at.x = 0.5f + U(rng);
+    if (p % 11 == 0) at.y = H - 1.f - U(rng);
+    const float a = A(rng);
+    const glm::vec2 dir(std::cos(a), std::sin(a));
+    const int n = 2 + p % 9;
+    for (int k = 0; k < n; ++k) {
+      s.pixel.push_back(at + dir * (2.f * static_cast<float>(k)));
+      s.arcPx.push_back(2.f * static_cast<float>(k));
+      s.pathId.push_back(s.firstPathId + static_cast<std::uint32_t>(p));
+      s.flags.push_back(k == 0 || (k == 4 && p % 3 == 0) ? kSampleBreakBefore : 0);
+      s.depth.push_back(1.f);
+      s.world.push_back(glm::vec3(0.f));
+      visible.push_back(U(rng) < 0.85f ? 1 : 0);
+      width.push_back(k % 3 == 0 ? std::round(Wd(rng)) : Wd(rng));
+    }
+    s.pathSampleStart.push_back(static_cast<std::uint32_t>(s.pixel.size()));
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {  // outside the image: not visible (as the item test leaves them)
+    const glm::vec2 q = s.pixel[i];
+    if (q.x < 0.f || q.y < 0.f || q.x >= static_cast<float>(W) || q.y >= static_cast<float>(H)) visible[i] = 0;
+  }
+  // A priority buffer: the paths drawn at their widths, in their order, then a fifth of its pixels
+  // scattered with other ids.
+  cv::Mat pri = cv::Mat::zeros(H, W, CV_32SC1);
+  std::vector<IdCapsule> caps;
+  for (std::size_t p = 0; p < s.pathCount(); ++p)
+    for (std::uint32_t i = s.pathSampleStart[p]; i + 1 < s.pathSampleStart[p + 1]; ++i)
+      caps.push_back({s.pixel[i], s.pixel[i + 1], 0.5f * width[i], 0.5f * width[i + 1], s.pathId[i]});
+  drawCapsules(pri, caps);
+  std::uniform_int_distribution<int> id(0, 460);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      if (U(rng) < 0.2f) pri.at<std::int32_t>(y, x) = id(rng);
+  for (int w : {5, 3, 7, 1}) {
+    DensityOptions opt;
+    opt.windowPx = w;
+    const std::vector<float> want = degreeOneByOne(s, visible, width, viewOf(pri), opt);
+    const std::vector<float> got = degreeOfVisibility(s, visible, width, viewOf(pri), opt);
+    ASSERT_EQ(got.size(), want.size());
+    int differ = 0, nonZero = 0;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      differ += got[i] != want[i] ? 1 : 0;
+      nonZero += got[i] > 0.f ? 1 : 0;
+    }
+    EXPECT_EQ(differ, 0) << "window " << w;
+    EXPECT_GT(nonZero, 100) << "window " << w << ": too few samples see their own id to test anything";
+  }
+}
+
 }  // namespace sf::lines
