@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sf/base/frame_memory.h"
 #include "sf/io/view_text.h"
 #include "studio_app.h"
 
@@ -42,6 +43,8 @@ int main(int argc, char** argv) {
   }
   o.width = wh->first;
   o.height = wh->second;
+  // Frames of megabytes go back and forth between the worker and the UI many times a second.
+  sf::keepFrameBuffersInTheHeap();
   try {
     sf::studio_app::StudioApp studio(std::move(o));
     return studio.run();

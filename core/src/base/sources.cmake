@@ -8,6 +8,7 @@ list(APPEND SF_CORE_SOURCES
   base/params_doc.cpp
   base/paths.cpp
   base/srgb.cpp
+  base/frame_memory.cpp
   base/thread_priority.cpp
   base/strings.cpp
 )
