@@ -52,6 +52,21 @@ closure=$(dpkg-query -W -f='${Package}\t${db:Status-Status}\t${Depends}, ${Pre-D
 missing=0; checked=0
 while IFS= read -r f; do
   [ -e "$f" ] || continue
+  if [ -d "$f" ]; then
+    # A folder (an include directory) may belong to many packages, listed in no set order
+    # (/usr/include: base-files first on a fresh root, a -dev package here): it is there when
+    # any of them is installed.
+    owners=$(dpkg-query -S "$f" 2>/dev/null | grep -F ": $f" | head -1 | sed -E 's/: [^:]*$//' | tr ',' '\n' |
+      sed -E 's/^ +//; s/:.*$//') || true
+    if [ -n "$owners" ]; then
+      checked=$((checked+1))
+      if ! grep -qxF -f <(printf '%s\n' $owners) <<<"$closure"; then
+        echo "check-deps: the build uses $f, from the Debian package '$(head -1 <<<"$owners")', which scripts/install-deps.sh does not install"
+        missing=$((missing+1))
+      fi
+      continue
+    fi
+  fi
   owner=$(dpkg-query -S "$f" 2>/dev/null | head -1 | cut -d: -f1 | cut -d, -f1) || true
   [ -n "$owner" ] || owner=$(dpkg-query -S "$(readlink -f "$f")" 2>/dev/null | head -1 | cut -d: -f1 | cut -d, -f1) || true
   [ -n "$owner" ] || continue   # a folder many packages share (/usr/include), or not from a package
