@@ -13,7 +13,6 @@
 
 #include "path_blocks.h"
 #include "sf/base/check.h"
-#include "sf/lines/visibility.h"
 
 namespace sf::lines {
 
@@ -58,7 +57,7 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
   // Paths are independent: blocks of them (in parallel on a large frame), the counts summed.
   std::atomic<std::size_t> gapsClosed{0}, runsDropped{0};
   detail::forEachPathBlock(s, [&](std::size_t, std::size_t pathFirst, std::size_t pathEnd) {
-    std::size_t closed = 0;
+    std::size_t closed = 0, dropped = 0;
     for (std::size_t p = pathFirst; p < pathEnd; ++p) {
       const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
       // 1. Gaps: from each set sample, the next set sample of the same stretch.
@@ -76,24 +75,17 @@ RunFilterCounts closeGapsAndDropSlivers(const ScreenSamples& s, std::span<std::u
         }
         last = i;
       }
+      // 2. Slivers: the path's runs of set samples (split at breaks) shorter than minRunPx,
+      // unless the run is the whole path.
+      detail::forEachRunOf(s, p, flags, [&](std::uint32_t first, std::uint32_t lastSet) {
+        const bool wholePath = first == b && lastSet + 1 == e;
+        if (s.arcPx[lastSet] - s.arcPx[first] < opt.minRunPx - kArcTolerancePx && !wholePath) {
+          std::fill(flags.begin() + first, flags.begin() + lastSet + 1, std::uint8_t{0});
+          ++dropped;
+        }
+      });
     }
     gapsClosed += closed;
-  });
-  // 2. Slivers: runs of set samples (split at breaks) shorter than minRunPx, unless the run is its
-  // whole path.
-  const std::vector<SampleRun> runs = visibleRuns(s, flags, 1);
-  const std::size_t grain = s.size() < detail::kParallelSamples ? runs.size() + 1 : 4096;  // one task on a small frame
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, runs.size(), grain), [&](const auto& range) {
-    std::size_t dropped = 0;
-    for (std::size_t k = range.begin(); k < range.end(); ++k) {
-      const SampleRun& run = runs[k];
-      const std::uint32_t p = run.pathId - s.firstPathId;
-      const bool wholePath = run.first == s.pathSampleStart[p] && run.last + 1 == s.pathSampleStart[p + 1];
-      if (s.arcPx[run.last] - s.arcPx[run.first] < opt.minRunPx - kArcTolerancePx && !wholePath) {
-        std::fill(flags.begin() + run.first, flags.begin() + run.last + 1, std::uint8_t{0});
-        ++dropped;
-      }
-    }
     runsDropped += dropped;
   });
   RunFilterCounts n;

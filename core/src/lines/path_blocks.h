@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include <tbb/parallel_for.h>
 
@@ -18,6 +20,24 @@ inline constexpr std::size_t kPathBlock = 1024;            // paths per block
 inline constexpr std::size_t kParallelSamples = 1u << 18;  // frames with fewer run on one thread
 
 inline std::size_t pathBlocks(const ScreenSamples& s) { return (s.pathCount() + kPathBlock - 1) / kPathBlock; }
+
+// Calls fn(first, last) for each maximal run of consecutive flagged samples of path p (split
+// where a sample is not joined to the one before it).
+template <class Fn>
+void forEachRunOf(const ScreenSamples& s, std::size_t p, std::span<const std::uint8_t> flagged, Fn&& fn) {
+  const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
+  std::uint32_t i = b;
+  while (i < e) {
+    if (!flagged[i]) {
+      ++i;
+      continue;
+    }
+    std::uint32_t j = i;
+    while (j + 1 < e && flagged[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
+    fn(i, j);
+    i = j + 1;
+  }
+}
 
 // body(k, first, last): block k, its paths [first, last). Blocks run in any order, in parallel
 // on a large frame; each must touch only what its own paths own.

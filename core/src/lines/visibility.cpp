@@ -48,24 +48,9 @@ std::vector<std::uint8_t> testItemBuffer(const ScreenSamples& s, const IdImageVi
 }
 
 namespace {
-// Calls fn(first, last) for each maximal run of consecutive flagged samples of path p.
-template <class Fn>
-void forEachRunOf(const ScreenSamples& s, std::size_t p, std::span<const std::uint8_t> flagged, Fn&& fn) {
-  const std::uint32_t b = s.pathSampleStart[p], e = s.pathSampleStart[p + 1];
-  std::uint32_t i = b;
-  while (i < e) {
-    if (!flagged[i]) {
-      ++i;
-      continue;
-    }
-    std::uint32_t j = i;
-    while (j + 1 < e && flagged[j + 1] && !(s.flags[j + 1] & kSampleBreakBefore)) ++j;
-    fn(i, j);
-    i = j + 1;
-  }
-}
+using detail::forEachRunOf;
 
-// The same for every path, in path order.
+// forEachRunOf (path_blocks.h) for every path, in path order.
 template <class Fn>
 void forEachRun(const ScreenSamples& s, std::span<const std::uint8_t> flagged, Fn&& fn) {
   for (std::size_t p = 0; p < s.pathCount(); ++p) forEachRunOf(s, p, flagged, fn);
