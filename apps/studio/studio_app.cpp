@@ -362,6 +362,7 @@ const studio::Document& StudioApp::viewDocument() {
 }
 
 bool StudioApp::workerIdle() const {
+  if (autosave_ && !autosave_->idle()) return false;
   if (doc().mode == studio::Mode::Image) return imagePreviewIdle(*this);
   if (loader_.loading()) return false;
   return !viewport.pendingPick && viewport.submittedVersion == version_ && viewport.shownId + 1 == viewport.nextId &&
@@ -591,6 +592,8 @@ void StudioApp::frame() {
   };
   pollModelLoad();
   pollWorker();
+  if (autosave_)
+    if (Status st = autosave_->takeError(); !st.ok()) notifications.error(st.error().message);
   if (doc().mode == studio::Mode::Image) updateImagePreview(*this);
   lap(0);
   layout();

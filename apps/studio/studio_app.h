@@ -163,7 +163,7 @@ class StudioApp {
   // The document's style with its overrides (cached per document version).
   const style::Style& resolvedStyle();
   std::uint64_t version() const { return version_; }
-  bool workerIdle() const;  // the newest submitted frame (or composition) is shown
+  bool workerIdle() const;  // the newest submitted frame (or composition) is shown, the session written
   // The document as the viewport draws it: an automatic camera replaced by the camera it frames
   // at the viewport's size, found once per camera spec, size and model (the framing fits every
   // vertex: on the city that is milliseconds the UI thread must not spend each frame).

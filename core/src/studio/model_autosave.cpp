@@ -1,6 +1,6 @@
 // The autosaved session (issue 14; beyond the papers): History::toJson written atomically
-// (temp file + rename) when it changed, restored on the next start, a damaged file kept aside
-// as session.json.damaged.
+// (temp file + rename) when it changed, on a thread of its own, the newest session only;
+// restored on the next start, a damaged file kept aside as session.json.damaged.
 #include "sf/studio/autosave.h"
 
 #include <cstdlib>
@@ -21,14 +21,70 @@ fs::path defaultSessionDir() {
 
 Autosave::Autosave(fs::path dir) : dir_(std::move(dir)) {}
 
+Autosave::~Autosave() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
+  if (writer_.joinable()) writer_.join();
+}
+
 fs::path Autosave::sessionFile() const { return dir_ / "session.json"; }
+
+Status Autosave::takeError() {
+  std::lock_guard lock(mutex_);
+  return takeErrorLocked();
+}
+
+Status Autosave::takeErrorLocked() {
+  if (!error_) return okStatus();
+  Error e = std::move(*error_);
+  error_.reset();
+  return e;
+}
 
 Status Autosave::save(const History& h) {
   std::string text = h.toJson().dump() + "\n";
-  if (text == lastText_) return okStatus();  // unchanged: not written again
-  SF_TRY(writeFileAtomic(sessionFile(), text));
-  lastText_ = std::move(text);
-  return okStatus();
+  std::lock_guard lock(mutex_);
+  Status earlier = takeErrorLocked();
+  if (text == lastText_) return earlier;  // unchanged: not written again
+  lastText_ = text;
+  pending_ = std::move(text);  // replaces one still waiting: only the newest is written
+  if (!writer_.joinable()) writer_ = std::thread([this] { writeLoop(); });
+  wake_.notify_one();
+  return earlier;
+}
+
+void Autosave::writeLoop() {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return pending_ || stop_; });
+    if (!pending_) return;  // stopped with nothing left
+    std::string text = std::move(*pending_);
+    pending_.reset();
+    writing_ = true;
+    lock.unlock();
+    Status st = writeFileAtomic(sessionFile(), text);
+    lock.lock();
+    writing_ = false;
+    if (!st.ok()) {
+      error_ = st.error();
+      lastText_.clear();  // the file does not hold it: the next save writes again
+    }
+    done_.notify_all();
+  }
+}
+
+bool Autosave::idle() const {
+  std::lock_guard lock(mutex_);
+  return !pending_ && !writing_;
+}
+
+Status Autosave::flush() {
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [&] { return !pending_ && !writing_; });
+  return takeErrorLocked();
 }
 
 Result<std::optional<History>> Autosave::restore() {
@@ -43,7 +99,9 @@ Result<std::optional<History>> Autosave::restore() {
   } else if (auto h = History::fromJson(*j, file.string()); !h.ok()) {
     damage = h.error();
   } else {
-    lastText_ = h->toJson().dump() + "\n";
+    std::string held = h->toJson().dump() + "\n";  // counts as written
+    std::lock_guard lock(mutex_);
+    lastText_ = std::move(held);
     return std::optional<History>(std::move(*h));
   }
   fs::path kept = file;
@@ -54,6 +112,10 @@ Result<std::optional<History>> Autosave::restore() {
 }
 
 Status Autosave::clear() {
+  std::unique_lock lock(mutex_);
+  pending_.reset();
+  done_.wait(lock, [&] { return !writing_; });  // a write on its way would bring the file back
+  error_.reset();
   std::error_code ec;
   fs::remove(sessionFile(), ec);
   lastText_.clear();

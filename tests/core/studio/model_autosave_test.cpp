@@ -1,6 +1,10 @@
 // The autosave: a session left by a "killed" studio (the object dropped without clear) comes
-// back whole; an unchanged history is not written again; a damaged file is named and kept aside.
+// back whole; an unchanged history is not written again; a damaged file is named and kept aside;
+// the writes happen on the autosave's thread, the newest session wins, and their errors reach
+// the caller.
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -58,13 +62,17 @@ TEST(StudioAutosave, AnUnchangedHistoryIsNotWrittenAgain) {
   Autosave a(dir);
   History h = editedHistory();
   ASSERT_TRUE(a.save(h).ok());
+  ASSERT_TRUE(a.flush().ok());
   // Marked old: a rewrite would give it the time of now.
   const auto old = fs::file_time_type::clock::now() - std::chrono::hours(24);
   fs::last_write_time(a.sessionFile(), old);
   ASSERT_TRUE(a.save(h).ok());
+  EXPECT_TRUE(a.idle());  // nothing was handed over
+  ASSERT_TRUE(a.flush().ok());
   EXPECT_EQ(fs::last_write_time(a.sessionFile()), old);
   ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d0"}, {"value", 0.1}})).ok());
   ASSERT_TRUE(a.save(h).ok());
+  ASSERT_TRUE(a.flush().ok());
   EXPECT_GT(fs::last_write_time(a.sessionFile()), old);
   auto text = readFileText(a.sessionFile());
   ASSERT_TRUE(text.ok());
@@ -75,7 +83,79 @@ TEST(StudioAutosave, AnUnchangedHistoryIsNotWrittenAgain) {
   auto back = b.restore();
   ASSERT_TRUE(back.ok() && *back);
   ASSERT_TRUE(b.save(**back).ok());
+  ASSERT_TRUE(b.flush().ok());
   EXPECT_EQ(fs::last_write_time(b.sessionFile()), old);
+}
+
+TEST(StudioAutosave, ADragOfManyEditsEndsWithTheNewestSessionOnDisk) {
+  const fs::path dir = sf::test::freshDir("studio_autosave_drag");
+  History h(startDoc());
+  {
+    Autosave a(dir);
+    // A slider drag: one merged step, its value replaced at every event, a save after each (the
+    // studio's changed()). The writer may skip the values in between, never the last.
+    for (int i = 1; i <= 200; ++i) {
+      ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d1"}, {"value", 0.2 + 0.003 * i}}), "drag:focus.d1#1").ok());
+      ASSERT_TRUE(a.save(h).ok());
+    }
+    ASSERT_TRUE(h.apply(act("set_style", {{"name", "chalk"}})).ok());
+    ASSERT_TRUE(a.save(h).ok());
+    ASSERT_TRUE(a.flush().ok());
+    EXPECT_TRUE(a.idle());
+    auto text = readFileText(a.sessionFile());
+    ASSERT_TRUE(text.ok());
+    EXPECT_EQ(json::parse(*text), h.toJson());
+    ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d0"}, {"value", 0.05}})).ok());
+    ASSERT_TRUE(a.save(h).ok());
+  }  // dropped right after a save: what waits is still written
+  auto back = Autosave(dir).restore();
+  ASSERT_TRUE(back.ok() && *back);
+  EXPECT_EQ((*back)->current(), h.current());
+  EXPECT_EQ((*back)->size(), 3u);
+  // No temp file was left beside it.
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "session.json");
+}
+
+TEST(StudioAutosave, AWriteThatFailsIsReportedNamingTheFileAndTriedAgain) {
+  const fs::path dir = sf::test::freshDir("studio_autosave_fails");
+  // The session folder's place is taken by a file: every write fails.
+  ASSERT_TRUE(writeFileAtomic(dir / "blocked", std::string("x")).ok());
+  Autosave a(dir / "blocked");
+  History h = editedHistory();
+  ASSERT_TRUE(a.save(h).ok());  // handed over: the write fails later, on the writer
+  Status st = a.flush();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("blocked"), std::string::npos) << st.error().message;
+  EXPECT_TRUE(a.takeError().ok());  // reported once
+  // The same history again is not "unchanged": the file never held it.
+  ASSERT_TRUE(a.save(h).ok());
+  EXPECT_FALSE(a.flush().ok());
+  // An error not yet fetched comes with the next save.
+  ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d0"}, {"value", 0.1}})).ok());
+  ASSERT_TRUE(a.save(h).ok());
+  for (int i = 0; i < 1000 && !a.idle(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d0"}, {"value", 0.2}})).ok());
+  Status next = a.save(h);
+  EXPECT_FALSE(next.ok());
+  (void)a.flush();
+}
+
+TEST(StudioAutosave, AClearedSessionStaysClearedThoughWritesWereOnTheirWay) {
+  const fs::path dir = sf::test::freshDir("studio_autosave_clear");
+  History h(startDoc());
+  for (int round = 0; round < 20; ++round) {
+    Autosave a(dir);
+    for (int i = 0; i < 5; ++i) {
+      ASSERT_TRUE(h.apply(act("set_param", {{"key", "focus.d1"}, {"value", 0.3 + 0.01 * (round + i)}})).ok());
+      ASSERT_TRUE(a.save(h).ok());
+    }
+    ASSERT_TRUE(a.clear().ok());
+    EXPECT_TRUE(a.idle());
+    EXPECT_FALSE(fs::exists(a.sessionFile())) << "round " << round;
+  }
+  auto after = Autosave(dir).restore();
+  ASSERT_TRUE(after.ok());
+  EXPECT_FALSE(*after);
 }
 
 TEST(StudioAutosave, ADamagedSessionIsNamedAndKeptAside) {
