@@ -36,6 +36,43 @@ const ShadingNormals& SceneShading::autoNormals(const scene::Scene& s, float cre
   return auto_;
 }
 
+// The Emphasis part of shade() on kept points: E from the focus model at each covered pixel's
+// point, the same floats as the loop below computes (the point found the same way, the
+// component from the provoking vertex, read only where the focus model asks for it).
+void SceneShading::emphasisFromPoints(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec,
+                                      ShadedLayers& out) const {
+  const int W = vis.width, H = vis.height;
+  const scene::Mesh& m = s.mesh;
+  const style::Style& st = spec.style;
+  const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+  const focus::FocusFrame& ff = spec.focus;
+  const bool perComponent = ff.model == focus::FocusModel::Segmentation;
+  out.emphasisTimesCoverage.create(H, W, CV_32F);
+  if (spec.aux) out.exactEmphasis.create(H, W, CV_32F);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y) {
+      float* eTc = out.emphasisTimesCoverage.ptr<float>(y);
+      float* exact = spec.aux ? out.exactEmphasis.ptr<float>(y) : nullptr;
+      const glm::vec3* pts = out.points.ptr<glm::vec3>(y);
+      const std::uint32_t* tri = vis.triangle.data() + vis.at(0, y);
+      const float cy = static_cast<float>(y) + spec.samplePosition.y;
+      for (int x = 0; x < W; ++x) {
+        if (tri[x] == 0) {
+          eTc[x] = 0.f;
+          if (exact) exact[x] = nan;
+          continue;
+        }
+        const std::uint32_t comp = perComponent ? m.componentOfVertex[m.indices[3 * (tri[x] - 1) + 2]] : 0;
+        const float cx = static_cast<float>(x) + spec.samplePosition.x;
+        const float E = focus::emphasis(focus::focusValue(ff, pts[x], glm::vec2(cx, cy), comp), ep);
+        eTc[x] = E;
+        if (exact) exact[x] = E;
+      }
+    }
+  });
+}
+
 void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec, ShadedLayers& out,
                          ShadeParts parts) const {
   const int W = vis.width, H = vis.height;
@@ -75,6 +112,19 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
                          (emphasis && (ff.model == focus::FocusModel::FocalPlane || ff.model == focus::FocusModel::Point3D));
   const std::size_t ncomp = spec.componentColours.size();
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  const ShadedLayers::Rays rays{cam.eye, d00, dx, dy, spec.samplePosition, W, H};
+  // Emphasis alone on the points a Colour shade of these rays kept: no vertex is gathered.
+  if (!colour && !out.points.empty() && out.pointsRays == rays) {
+    emphasisFromPoints(s, vis, spec, out);
+    return;
+  }
+  const bool keepPoints = colour && spec.keepPoints;
+  if (keepPoints) {
+    out.points.create(H, W, CV_32FC3);
+    out.pointsRays = rays;
+  } else if (colour) {
+    out.points.release();  // of another view now
+  }
 
   tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y) {
@@ -83,6 +133,7 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
       float* exact = auxEmphasis ? out.exactEmphasis.ptr<float>(y) : nullptr;
       auto* pos = auxColour ? out.positions.ptr<cv::Vec3f>(y) : nullptr;
       std::int32_t* ids = auxColour ? out.ids.ptr<std::int32_t>(y) : nullptr;
+      auto* kept = keepPoints ? out.points.ptr<glm::vec3>(y) : nullptr;
       const std::uint32_t* tri = vis.triangle.data() + vis.at(0, y);
       const float cy = static_cast<float>(y) + spec.samplePosition.y;
       for (int x = 0; x < W; ++x) {
@@ -94,6 +145,7 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
             pos[x] = cv::Vec3f(0, 0, 0);
             ids[x] = 0;
           }
+          if (kept) kept[x] = glm::vec3(0.f);
           continue;
         }
         const std::size_t t = tri[x] - 1;
@@ -109,6 +161,7 @@ void SceneShading::shade(const scene::Scene& s, const VisibilityBuffer& vis, con
           return std::abs(denom) > 1e-12f ? cam.eye + d * (glm::dot(a - cam.eye, n) / denom) : fallback;
         };
         const glm::vec3 p = needPoint ? pointAt(cx, cy, c) : c;
+        if (kept) kept[x] = needPoint ? p : pointAt(cx, cy, c);  // the point, whatever this shade needed
         if (colour) {
           // Barycentric weights of a point of the plane (GL's perspective-correct interpolation).
           const float area = glm::dot(glm::cross(b - a, c - a), n);

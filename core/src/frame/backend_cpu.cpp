@@ -20,6 +20,10 @@ namespace sf::frame {
 namespace {
 
 constexpr int kTextureLength = 256, kTextureAcross = 32;
+// The shades keep each pixel's point for the focus-only frames that follow (12 bytes a pixel and
+// sample: 11 MB for 1280x720, 44 MB with 4 samples) up to this much; a larger frame gathers
+// the vertices again in each of them.
+constexpr double kKeptPointsBytes = 64e6;
 
 // The standard 2x and 4x sample positions (GL's, y up: (0.75, 0.75) (0.25, 0.25), and (0.375,
 // 0.125) (0.875, 0.375) (0.125, 0.625) (0.625, 0.875)), here within the pixel from its top-left,
@@ -48,6 +52,8 @@ class CpuBackend final : public Backend {
     scene_ = std::move(s);
     shading_ = std::make_unique<colour::SceneShading>(*scene_);
     haveVisibility_ = false;
+    centreLayers_.points.release();  // points of the old scene's triangles
+    for (auto& l : sampleLayers_) l.points.release();
   }
 
   int samplesFor(int msaa) const override { return msaa <= 1 ? 1 : msaa == 2 ? 2 : 4; }
@@ -81,6 +87,7 @@ class CpuBackend final : public Backend {
     if (emphasisToo) ++counts_.emphasisShades;
     const auto& pattern = samplePattern(view_.samples);
     const int W = view_.width, H = view_.height;
+    ss.keepPoints = 12.0 * W * H * static_cast<double>(std::max<std::size_t>(pattern.size(), 1)) <= kKeptPointsBytes;
     if (pattern.empty()) {
       shading_->shade(*scene_, centre_, ss, centreLayers_, what);
       sharp_ = centreLayers_.sharp;

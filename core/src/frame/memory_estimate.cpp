@@ -15,6 +15,9 @@ constexpr double kPerTriangle = 800;        // mesh, feature edges, GL copies, c
 constexpr double kPerPixelColour = 32;      // one-sample colour pass: layers, pyramid, composite
 constexpr double kPerPixelPerSample = 3;    // each further sample pass (accumulated, not kept)
 constexpr double kPerPixelLines = 16;       // item, priority and density buffers, strokes
+// The CPU backend's kept points (backend_cpu.cpp): 12 bytes a pixel and sample, up to 64 MB; a
+// live renderer (pull, studio) holds them; measured after the fits above, so added to them.
+constexpr double kKeptPointsPerPixelPerSample = 12, kKeptPointsMax = 64e6;
 constexpr double kComposeBase = 120e6;
 constexpr double kComposePerPixel = 12;     // importance, saliency, output
 constexpr double kComposePerPixelPerStyle = 4;   // each style's image and weight
@@ -23,7 +26,10 @@ constexpr double kComposePerPixelPerStyle = 4;   // each style's image and weigh
 std::uint64_t estimateFrameBytes(int width, int height, int msaa, std::size_t triangles, bool lines) {
   const double px = static_cast<double>(std::max(width, 0)) * static_cast<double>(std::max(height, 0));
   double perPixel = kPerPixelColour + kPerPixelPerSample * std::max(msaa - 1, 0) + (lines ? kPerPixelLines : 0);
-  return static_cast<std::uint64_t>(kMargin * (kFrameBase + static_cast<double>(triangles) * kPerTriangle + px * perPixel));
+  const int samples = msaa <= 1 ? 1 : msaa == 2 ? 2 : 4;  // the backends' samplesFor
+  const double keptPoints = kKeptPointsPerPixelPerSample * px * samples;
+  const double kept = keptPoints <= kKeptPointsMax ? keptPoints : 0;  // beyond the budget none are kept
+  return static_cast<std::uint64_t>(kMargin * (kFrameBase + static_cast<double>(triangles) * kPerTriangle + px * perPixel + kept));
 }
 
 std::uint64_t estimateComposeBytes(int width, int height, int styles) {

@@ -31,6 +31,11 @@ struct ShadeSpec {
   style::Style style;
   std::vector<glm::vec3> componentColours;  // one per component
   bool aux = false;  // also fill positions, ids and exactEmphasis
+  // A Colour shade also keeps each pixel's point in ShadedLayers::points, for the Emphasis-only
+  // shades of the same view that may follow (a focus drag or pull with the camera fixed): they
+  // then read 12 bytes a pixel instead of gathering the triangle's vertices. The caller weighs
+  // the memory (sf/frame's CPU backend keeps them up to a budget).
+  bool keepPoints = false;
   // Where in each pixel (from its top-left corner, in pixels) the view rays pass: the centre, or
   // a sample position for a multisampled frame (whose visibility buffer was rasterised with the
   // projection shifted to match).
@@ -43,6 +48,16 @@ struct ShadedLayers {
   cv::Mat exactEmphasis;          // aux, CV_32F: E, NaN on the background
   cv::Mat positions;              // aux, CV_32FC3: world position, 0 on the background
   cv::Mat ids;                    // aux, CV_32S: component + 1, 0 on the background
+  // ShadeSpec::keepPoints: CV_32FC3, where each covered pixel's view ray meets its triangle's
+  // plane (what the focus models measure), and the view rays they were found with. An
+  // Emphasis-only shade uses them when its rays are these, and gathers the vertices otherwise.
+  cv::Mat points;
+  struct Rays {
+    glm::vec3 eye{0.f}, d00{0.f}, dx{0.f}, dy{0.f};
+    glm::vec2 sample{-1.f};
+    int width = 0, height = 0;
+    bool operator==(const Rays&) const = default;
+  } pointsRays;
 };
 
 // The parts of ShadedLayers that SceneShading::shade computes. Colour: sharp (the lit colour and
@@ -72,6 +87,8 @@ class SceneShading {
   // shading.normals = auto: the per-corner normals for the crease angle they were made for, made
   // on first use (shade() is called from one thread at a time; the lock makes that safe anyway).
   const ShadingNormals& autoNormals(const scene::Scene& s, float creaseAngleDeg) const;
+  void emphasisFromPoints(const scene::Scene& s, const VisibilityBuffer& vis, const ShadeSpec& spec,
+                          ShadedLayers& out) const;
 
   std::vector<glm::vec3> faceNormal_;  // per triangle: unit normal (the vertex normal if degenerate)
   mutable std::mutex autoMutex_;
