@@ -62,13 +62,19 @@ struct ColourComposite::Impl {
   float gScale = 0.f;
   int gW = 0, gH = 0;
   cv::Mat paperG;  // CV_32F in [0, 1]
+  // The sharp level after FXAA (c0's 4 planes per row, W x H), kept for runs that promise the
+  // same sharp image (a focus change, the camera fixed): FXAA reads only the sharp colour.
+  std::vector<float> fxaaC0;
+  bool fxaaC0Valid = false;  // holds the last run's sharp image at this size
   tbb::enumerable_thread_specific<BandScratch> scratch;
 
   void prepareGeometry(int w, int h);
   const cv::Mat* paperFor(const style::Style& st, int w, int h);
   void buildLevels(const cv::Mat& sharp, const cv::Mat& emphasis, bool colour);
+  // fxaa: None, Compute (c0 with FXAA, kept in fxaaC0 when `keep`), Kept (c0 read from fxaaC0).
+  enum class Fxaa { None, Compute, Kept };
   void compositeBand(int y0, int y1, const cv::Mat& sharp, const cv::Mat& emphasis, bool blurs,
-                     bool fxaa, const ShadeParams& P, const cv::Mat* paper, cv::Mat& out);
+                     Fxaa fxaa, bool keep, const ShadeParams& P, const cv::Mat* paper, cv::Mat& out);
 };
 
 void ColourComposite::Impl::prepareGeometry(int w, int h) {
@@ -76,6 +82,7 @@ void ColourComposite::Impl::prepareGeometry(int w, int h) {
   W = w;
   H = h;
   colourLevels = false;
+  fxaaC0Valid = false;
   plan = planBlurLevels(h);
   for (int k = 1; k <= kBlurLevels; ++k)
     kernels::prepareLevelSampler(sampler[k], plan.level[k], k == kBlurLevels, w, h);
@@ -139,7 +146,7 @@ void ColourComposite::Impl::buildLevels(const cv::Mat& sharp, const cv::Mat& emp
 
 // GL's stage 3 for the output rows [y0, y1).
 void ColourComposite::Impl::compositeBand(int y0, int y1, const cv::Mat& sharp,
-                                          const cv::Mat& emphasis, bool blurs, bool fxaa,
+                                          const cv::Mat& emphasis, bool blurs, Fxaa fxaa, bool keep,
                                           const ShadeParams& P, const cv::Mat* paper,
                                           cv::Mat& out) {
   BandScratch& S = scratch.local();
@@ -166,7 +173,7 @@ void ColourComposite::Impl::compositeBand(int y0, int y1, const cv::Mat& sharp,
   // FXAA's luma rows y0 - 1 .. y1 (clamped), each padded by one texel at both ends.
   const std::size_t lstride = n + 2;
   float* luma = nullptr;
-  if (fxaa) {
+  if (fxaa == Fxaa::Compute) {
     luma = grow(S.luma, lstride * sz(y1 - y0 + 2));
     for (int r = y0 - 1; r <= y1; ++r)
       kernels::fxaaLumaRow(sharp.ptr<u8>(std::clamp(r, 0, h - 1)), w,
@@ -180,14 +187,21 @@ void ColourComposite::Impl::compositeBand(int y0, int y1, const cv::Mat& sharp,
   const bool e2 = emphasis.type() == CV_32FC2;
 
   for (int y = y0; y < y1; ++y) {
-    // c0: the sharp texel, or FXAA.
+    // c0: the sharp texel, or FXAA (computed, and kept for the next run; or the kept row).
     const u8* sp = sharp.ptr<u8>(y);
-    kernels::sharpRowPlanes(sp, w, c0);
-    if (fxaa) {
-      const float* Ln = luma + lstride * sz(y - y0) + 1;  // row y - 1
-      const float* Lc = Ln + lstride;
-      const float* Ls = Lc + lstride;
-      kernels::fxaaRow(sharp, y, Ln, Lc, Ls, edge, c0);
+    const float* c0row = c0;
+    if (fxaa == Fxaa::Kept) {
+      c0row = fxaaC0.data() + 4 * n * sz(y);
+    } else {
+      float* dst = keep ? fxaaC0.data() + 4 * n * sz(y) : c0;
+      kernels::sharpRowPlanes(sp, w, dst);
+      if (fxaa == Fxaa::Compute) {
+        const float* Ln = luma + lstride * sz(y - y0) + 1;  // row y - 1
+        const float* Lc = Ln + lstride;
+        const float* Ls = Lc + lstride;
+        kernels::fxaaRow(sharp, y, Ln, Lc, Ls, edge, dst);
+      }
+      c0row = dst;
     }
     // E * coverage here, and the emphasis Ebg reads (the sharp one when nothing blurs).
     const float* e0 = e0buf;
@@ -214,7 +228,7 @@ void ColourComposite::Impl::compositeBand(int y0, int y1, const cv::Mat& sharp,
       }
       e3 = L[kBlurLevels] + 4 * n;
     }
-    kernels::compositeRow(w, P, blurs, c0, L, e3, e0, paper ? paper->ptr<float>(y) : nullptr,
+    kernels::compositeRow(w, P, blurs, c0row, L, e3, e0, paper ? paper->ptr<float>(y) : nullptr,
                           planes, out.ptr<u8>(y));
   }
 }
@@ -249,6 +263,15 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
   P.background = st.background;
   P.weakest = std::min(st.e0, st.e1);
   P.paperOpacity = st.paperOpacity;
+  // FXAA's output kept for the next run of the same sharp image, up to kKeptFxaaBytes.
+  using Fxaa = Impl::Fxaa;
+  const bool keepFxaa = o.fxaa && 16.0 * W * H <= kKeptFxaaBytes;
+  const Fxaa fxaa = !o.fxaa                                     ? Fxaa::None
+                    : keepFxaa && o.sameColour && I.fxaaC0Valid ? Fxaa::Kept
+                                                                : Fxaa::Compute;
+  const bool keep = keepFxaa && fxaa == Fxaa::Compute;
+  if (keep) I.fxaaC0.resize(4 * sz(W) * sz(H));
+  if (!keepFxaa) std::vector<float>().swap(I.fxaaC0);
   out.create(H, W, CV_8UC3);
   constexpr int kBand = 24;
   const int bands = (H + kBand - 1) / kBand;
@@ -256,11 +279,13 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
       tbb::blocked_range<int>(0, bands, 1),
       [&](const tbb::blocked_range<int>& br) {
         for (int b = br.begin(); b < br.end(); ++b)
-          I.compositeBand(b * kBand, std::min(H, (b + 1) * kBand), sharp, emphasis, blurs, o.fxaa,
-                          P, paper, out);
+          I.compositeBand(b * kBand, std::min(H, (b + 1) * kBand), sharp, emphasis, blurs, fxaa,
+                          keep, P, paper, out);
       },
       tbb::simple_partitioner());
+  I.fxaaC0Valid = keepFxaa;
   const auto t2 = std::chrono::steady_clock::now();
+  timings_.fxaaKept = fxaa == Fxaa::Kept;
   timings_.levelsMs = msBetween(t0, t1);
   timings_.compositeMs = msBetween(t1, t2);
   timings_.totalMs = msBetween(t0, t2);

@@ -18,6 +18,9 @@ constexpr double kPerPixelLines = 16;       // item, priority and density buffer
 // The CPU backend's kept points (backend_cpu.cpp): 12 bytes a pixel and sample, up to 64 MB; a
 // live renderer (pull, studio) holds them; measured after the fits above, so added to them.
 constexpr double kKeptPointsPerPixelPerSample = 12, kKeptPointsMax = 64e6;
+// The CPU composite's kept FXAA output (sf/colour/colour_composite.h): 16 bytes a pixel at one
+// sample, up to kKeptFxaaBytes (48 MB).
+constexpr double kKeptFxaaPerPixel = 16, kKeptFxaaMax = 48e6;
 constexpr double kComposeBase = 120e6;
 constexpr double kComposePerPixel = 12;     // importance, saliency, output
 constexpr double kComposePerPixelPerStyle = 4;   // each style's image and weight
@@ -28,7 +31,8 @@ std::uint64_t estimateFrameBytes(int width, int height, int msaa, std::size_t tr
   double perPixel = kPerPixelColour + kPerPixelPerSample * std::max(msaa - 1, 0) + (lines ? kPerPixelLines : 0);
   const int samples = msaa <= 1 ? 1 : msaa == 2 ? 2 : 4;  // the backends' samplesFor
   const double keptPoints = kKeptPointsPerPixelPerSample * px * samples;
-  const double kept = keptPoints <= kKeptPointsMax ? keptPoints : 0;  // beyond the budget none are kept
+  double kept = keptPoints <= kKeptPointsMax ? keptPoints : 0;  // beyond the budget none are kept
+  if (samples == 1 && kKeptFxaaPerPixel * px <= kKeptFxaaMax) kept += kKeptFxaaPerPixel * px;
   return static_cast<std::uint64_t>(kMargin * (kFrameBase + static_cast<double>(triangles) * kPerTriangle + px * perPixel + kept));
 }
 

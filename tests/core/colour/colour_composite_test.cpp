@@ -216,7 +216,7 @@ TEST(ColourComposite, EmphasisWithCoverageChannelEqualsCoverageFromAlpha) {
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
-TEST(ColourComposite, SameColourKeepsTheColourLevelsAndGivesAFullRunsOutput) {
+TEST(ColourComposite, SameColourKeepsTheColourLevelsAndFxaaAndGivesAFullRunsOutput) {
   // A focus change: one sharp image, the emphasis of another focus (E falls off from focusX).
   auto refocus = [](const cv::Mat& sharp, float focusX, bool coverageChannel) {
     cv::Mat ec(sharp.size(), CV_32F), cov(sharp.size(), CV_32F);
@@ -243,24 +243,26 @@ TEST(ColourComposite, SameColourKeepsTheColourLevelsAndGivesAFullRunsOutput) {
     bool flipped;  // another sharp image
     float focusX;
     bool blur, fxaa, sameColour;
-    bool kept;  // the colour levels are expected to be kept
+    bool kept;      // the colour levels are expected to be kept
+    bool fxaaKept;  // FXAA's output is expected to be the last run's
   };
   const Step steps[] = {
-      {1280, 720, false, 0.2f, true, true, true, false},   // the first run: nothing to keep
-      {1280, 720, false, 0.5f, true, true, true, true},    // refocused
-      {1280, 720, false, 0.8f, true, false, true, true},   // without FXAA
-      {640, 360, false, 0.1f, true, true, true, false},    // a new size
-      {640, 360, false, 0.3f, true, true, true, true},
-      {640, 360, false, 0.9f, false, true, true, false},   // no blur: no levels
-      {640, 360, false, 0.4f, true, true, true, true},     // the same colour since the levels
-      {640, 360, true, 0.4f, false, true, false, false},   // another image, without blur
-      {640, 360, true, 0.6f, true, false, true, false},    // the levels are the first image's
-      {640, 360, true, 0.7f, true, false, true, true},
-      {1280, 720, false, 0.5f, true, true, true, false},   // the 720p levels were replaced
-      {1283, 723, false, 0.3f, true, false, false, false}, // odd sizes: no 2x2 boxes
-      {1283, 723, false, 0.6f, true, true, true, true},
-      {360, 180, true, 0.2f, true, true, false, false},    // every level at full resolution
-      {360, 180, true, 0.7f, true, true, true, true},
+      {1280, 720, false, 0.2f, true, true, true, false, false},   // the first run: nothing to keep
+      {1280, 720, false, 0.5f, true, true, true, true, true},     // refocused
+      {1280, 720, false, 0.8f, true, false, true, true, false},   // without FXAA
+      {640, 360, false, 0.1f, true, true, true, false, false},    // a new size
+      {640, 360, false, 0.3f, true, true, true, true, true},
+      {640, 360, false, 0.9f, false, true, true, false, true},    // no blur: no levels, FXAA kept
+      {640, 360, false, 0.4f, true, true, true, true, true},      // the same colour since the levels
+      {640, 360, true, 0.4f, false, true, false, false, false},   // another image, without blur
+      {640, 360, true, 0.6f, true, false, true, false, false},    // the levels are the first image's
+      {640, 360, true, 0.7f, true, false, true, true, false},
+      {1280, 720, false, 0.5f, true, true, true, false, false},   // the 720p levels were replaced
+      {1283, 723, false, 0.3f, true, false, false, false, false}, // odd sizes: no 2x2 boxes
+      {1283, 723, false, 0.6f, true, true, true, true, false},    // FXAA: none since the last size
+      {1283, 723, false, 0.2f, true, true, true, true, true},
+      {360, 180, true, 0.2f, true, true, false, false, false},    // every level at full resolution
+      {360, 180, true, 0.7f, true, true, true, true, true},
   };
   colour::ColourComposite live;
   int i = 0;
@@ -277,6 +279,7 @@ TEST(ColourComposite, SameColourKeepsTheColourLevelsAndGivesAFullRunsOutput) {
     cv::Mat out;
     live.run(sharp, emphasis, st, o, out);
     EXPECT_EQ(live.timings().colourLevelsKept, s.kept) << "step " << i;
+    EXPECT_EQ(live.timings().fxaaKept, s.fxaaKept) << "step " << i;
     o.sameColour = false;
     const cv::Mat full = colour::ColourComposite().run(sharp, emphasis, st, o);
     EXPECT_EQ(cv::norm(out, full, cv::NORM_INF), 0.0) << "step " << i;

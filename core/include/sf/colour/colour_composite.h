@@ -38,15 +38,21 @@ struct CompositeOptions {
   // fixed changes the emphasis alone): the colour levels of the blur pyramid are kept and only its
   // emphasis levels and the composite are computed. The output is the full run's, byte for byte.
   // Without colour levels of this size from before (the first run, a change of size, a run
-  // without blur since a run that did not promise it), the run is a full one.
+  // without blur since a run that did not promise it), the run is a full one. FXAA's output is
+  // kept the same way (up to kKeptFxaaBytes, 16 bytes a pixel) and not computed again.
   bool sameColour = false;
 };
+
+// The most memory a ColourComposite keeps FXAA's output in: 48 MB, 3 million pixels (1080p's
+// 2 million fit); a larger frame computes FXAA in every run.
+constexpr double kKeptFxaaBytes = 48e6;
 
 struct CompositeTimings {
   double levelsMs = 0;     // the blur pyramid (GL's stage 2)
   double compositeMs = 0;  // the composite, paper included (GL's stage 3)
   double totalMs = 0;
   bool colourLevelsKept = false;  // the pyramid's colour levels were the last run's
+  bool fxaaKept = false;          // the sharp level after FXAA was the last run's
 };
 
 // Reusable: keeps its level buffers, per-size tables, row scratch and the paper texture (and its
