@@ -35,15 +35,9 @@
 #include <opencv2/core.hpp>
 #include <tbb/enumerable_thread_specific.h>
 
+#include "../base/simd_clones.h"
 #include "sf/colour/blur_levels.h"
 
-// Templates are inlined into cloned non-template wrappers (Clang clones no templates).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && \
-    !defined(SF_NO_SIMD_CLONES) && (!defined(__clang__) || __clang_major__ >= 14)
-#define SF_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SF_SIMD_CLONES
-#endif
 #if defined(__GNUC__)
 #define SF_KERNEL inline __attribute__((always_inline))
 #else

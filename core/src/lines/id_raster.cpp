@@ -5,6 +5,7 @@
 #include <cmath>
 
 
+#include "../base/simd_clones.h"
 #include "sf/base/check.h"
 #include "sf/lines/id_image.h"
 #include "row_bands.h"
@@ -50,6 +51,35 @@ void drawCapsule(cv::Mat& ids, cv::Mat* depth, glm::vec2 a, glm::vec2 b, float r
     }
   }
 }
+
+// Rows y0..y1 of capsule c: drawCapsule's test without branches (selects for the clamp and the
+// store), so that the compiler vectorises the row (-fno-trapping-math, sources.cmake) — eight
+// pixels a step with AVX2: the operations of glm::dot and std::clamp in their order, the same
+// pixels.
+SF_SIMD_CLONES void drawCapsuleRows(cv::Mat& ids, const IdCapsule& c, int y0, int y1) {
+  const float r = std::max(c.ra, c.rb);
+  const glm::vec2 d = c.b - c.a;
+  const float dd = glm::dot(d, d);
+  const float inv = dd > 0.f ? 1.f / dd : 0.f;
+  const auto id = static_cast<std::int32_t>(c.id);
+  const detail::CapsuleSpans spans(c.a, c.b, r, ids.cols);
+  const float dr = c.rb - c.ra;
+  for (int y = y0; y <= y1; ++y) {
+    std::int32_t* __restrict row = ids.ptr<std::int32_t>(y);
+    const float cy = static_cast<float>(y) + 0.5f, ey = cy - c.a.y;
+    const auto [x0, x1] = spans.at(y);
+    for (int x = x0; x <= x1; ++x) {
+      const float px = static_cast<float>(x) + 0.5f;
+      float t = ((px - c.a.x) * d.x + ey * d.y) * inv;
+      t = t < 0.f ? 0.f : t;
+      t = 1.f < t ? 1.f : t;
+      const float qx = (c.a.x + d.x * t) - px, qy = (c.a.y + d.y * t) - cy;
+      const float rr = c.ra + dr * t;
+      const std::int32_t in = -static_cast<std::int32_t>(qx * qx + qy * qy <= rr * rr);
+      row[x] = (row[x] & ~in) | (id & in);
+    }
+  }
+}
 }  // namespace
 
 void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
@@ -60,33 +90,8 @@ void drawCapsules(cv::Mat& ids, std::span<const IdCapsule> capsules) {
     return std::pair<int, int>(static_cast<int>(std::ceil(std::min(c.a.y, c.b.y) - r - 0.5f)),
                                static_cast<int>(std::floor(std::max(c.a.y, c.b.y) + r - 0.5f)));
   };
-  detail::drawInRowBands(ids.rows, capsules, rowsOf, [&](const IdCapsule& c, int y0, int y1) {
-    const float r = std::max(c.ra, c.rb);
-    const glm::vec2 d = c.b - c.a;
-    const float dd = glm::dot(d, d);
-    const float inv = dd > 0.f ? 1.f / dd : 0.f;
-    const auto id = static_cast<std::int32_t>(c.id);
-    const detail::CapsuleSpans spans(c.a, c.b, r, ids.cols);
-    const float dr = c.rb - c.ra;
-    for (int y = y0; y <= y1; ++y) {
-      std::int32_t* __restrict row = ids.ptr<std::int32_t>(y);
-      const float cy = static_cast<float>(y) + 0.5f, ey = cy - c.a.y;
-      const auto [x0, x1] = spans.at(y);
-      // drawCapsule's test without branches (selects for the clamp and the store), so that the
-      // compiler vectorises the row (-fno-trapping-math, sources.cmake): the operations of
-      // glm::dot and std::clamp in their order, the same pixels.
-      for (int x = x0; x <= x1; ++x) {
-        const float px = static_cast<float>(x) + 0.5f;
-        float t = ((px - c.a.x) * d.x + ey * d.y) * inv;
-        t = t < 0.f ? 0.f : t;
-        t = 1.f < t ? 1.f : t;
-        const float qx = (c.a.x + d.x * t) - px, qy = (c.a.y + d.y * t) - cy;
-        const float rr = c.ra + dr * t;
-        const std::int32_t in = -static_cast<std::int32_t>(qx * qx + qy * qy <= rr * rr);
-        row[x] = (row[x] & ~in) | (id & in);
-      }
-    }
-  });
+  detail::drawInRowBands(ids.rows, capsules, rowsOf,
+                         [&](const IdCapsule& c, int y0, int y1) { drawCapsuleRows(ids, c, y0, y1); });
 }
 
 void drawDepthTestedLines(cv::Mat& ids, cv::Mat& depth, std::span<const DepthLine> lines) {
