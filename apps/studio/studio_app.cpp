@@ -145,6 +145,9 @@ Status StudioApp::loadSceneModel() {
 }
 
 void StudioApp::pollModelLoad() {
+  // The viewport's framing comes with the model, made on the load's thread.
+  if (loader_.loading() && viewport.renderH > 0)
+    loader_.frameFor(doc().scene.camera.framing, static_cast<float>(viewport.renderW) / static_cast<float>(viewport.renderH));
   auto r = loader_.take();
   if (!r) return;
   if (!r->ok()) {
@@ -166,6 +169,7 @@ void StudioApp::pollModelLoad() {
   for (const auto& w : (*r)->scene->warnings) notifications.note(w);
   scene_ = (*r)->scene;
   resolver_ = std::make_unique<studio::ViewResolver>(scene_);
+  if ((*r)->framing) resolver_->adopt(*(*r)->framing);
   sceneModelPath_ = (*r)->path;
   worker->setScene(scene_, {doc().scene.colourRules, cacheDir()});
   viewport.submittedVersion = 0;

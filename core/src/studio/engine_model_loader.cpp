@@ -29,8 +29,18 @@ void ModelLoader::start(const std::string& path, const scene::LoadOptions& optio
     Result<Loaded> r = Error{path + ": not loaded"};
     try {
       auto model = scene::loadModel(path, options);
-      if (model) r = Loaded{path, std::make_shared<const scene::Scene>(std::move(*model))};
-      else r = model.error();
+      if (model) {
+        Loaded l{path, std::make_shared<const scene::Scene>(std::move(*model)), std::nullopt};
+        std::optional<std::pair<scene::FramingOptions, float>> want;
+        {
+          std::lock_guard g(s->mutex);
+          want = s->framing;
+        }
+        if (want && want->second > 0.f) l.framing = ViewResolver::frame(*l.scene, want->first, want->second);
+        r = std::move(l);
+      } else {
+        r = model.error();
+      }
     } catch (const std::exception& e) {
       r = Error::at(path, std::string("cannot load: ") + e.what());
     } catch (...) {
@@ -46,6 +56,11 @@ void ModelLoader::start(const std::string& path, const scene::LoadOptions& optio
     *finished = true;
   });
   jobs_.push_back({std::move(t), std::move(finished)});
+}
+
+void ModelLoader::frameFor(const scene::FramingOptions& options, float aspect) {
+  std::lock_guard g(shared_->mutex);
+  shared_->framing = std::pair(options, aspect);
 }
 
 std::string ModelLoader::loadingPath() const {

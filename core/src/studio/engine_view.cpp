@@ -43,6 +43,10 @@ Result<frame::FrameSpec> frameSpecAt(const Document& d, const scene::Scene& s, d
 
 ViewResolver::ViewResolver(std::shared_ptr<const scene::Scene> s) : scene_(std::move(s)) {}
 
+ViewResolver::Framing ViewResolver::frame(const scene::Scene& s, const scene::FramingOptions& options, float aspect) {
+  return Framing{options, aspect, scene::frameScene(s, aspect, options)};
+}
+
 Result<frame::RenderSetup> ViewResolver::resolve(const Document& d, double t, int width, int height, bool colours) {
   // frame::resolveSetup's steps in its order, for the document's scene file at this size, with
   // the framing and the colours kept; its errors are the same functions' errors.
@@ -59,8 +63,8 @@ Result<frame::RenderSetup> ViewResolver::resolve(const Document& d, double t, in
   SF_ASSIGN(r.style, frame::resolveStyle(sf, o));
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   if (sf.camera.automatic) {
-    if (!framed_ || framed_->aspect != aspect || !sameFraming(framed_->framing, sf.camera.framing)) {
-      framed_ = Framed{sf.camera.framing, aspect, scene::frameScene(s, aspect, sf.camera.framing)};
+    if (!framed_ || framed_->aspect != aspect || !sameFraming(framed_->options, sf.camera.framing)) {
+      framed_ = frame(s, sf.camera.framing, aspect);
       ++counts_.framings;
     }
     r.camera = framed_->camera;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "sf/studio/document.h"
 #include "sf/studio/model_loader.h"
 #include "test_support.h"
 
@@ -75,6 +76,37 @@ TEST(ModelLoader, TheNewestLoadWins) {
     ModelLoader gone;
     gone.start(a.string(), uncached());
   }
+}
+
+TEST(ModelLoader, ALoadComesWithTheViewportsFramingAndAResolverThatAdoptsItFramesNothing) {
+  const auto obj = test::writeFile("model_loader", "framed.obj", std::string(kTetrahedron) + "v 3 0 1\nf 2 5 4\n");
+  scene::FramingOptions options;
+  options.azimuthDeg = 20.f;
+  ModelLoader l;
+  l.frameFor(options, 1.0f);
+  l.start(obj.string(), uncached());
+  l.frameFor(options, 934.f / 546.f);  // the newest counts (the viewport laid out meanwhile)
+  auto r = waitFor(l);
+  ASSERT_TRUE(r.has_value() && r->ok());
+  ASSERT_TRUE((*r)->framing.has_value());
+  EXPECT_EQ((*r)->framing->aspect, 934.f / 546.f);
+  Document d;
+  d.mode = Mode::Scene;
+  d.scene.model = obj.string();
+  d.scene.camera.framing = options;
+  // The same spec as a resolver that frames it itself, and no framing of its own.
+  ViewResolver adopted((*r)->scene), own((*r)->scene);
+  adopted.adopt(*(*r)->framing);
+  auto a = adopted.frameSpecAt(d, 0, 934, 546);
+  auto b = own.frameSpecAt(d, 0, 934, 546);
+  ASSERT_TRUE(a.ok() && b.ok()) << (a.ok() ? b.error().message : a.error().message);
+  EXPECT_EQ(adopted.counts().framings, 0);
+  EXPECT_EQ(own.counts().framings, 1);
+  EXPECT_EQ(a->camera.eye, b->camera.eye);
+  EXPECT_EQ(a->camera.target, b->camera.target);
+  // Another aspect ratio is framed anew.
+  ASSERT_TRUE(adopted.frameSpecAt(d, 0, 500, 500).ok());
+  EXPECT_EQ(adopted.counts().framings, 1);
 }
 
 }  // namespace

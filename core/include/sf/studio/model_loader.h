@@ -11,11 +11,13 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "sf/base/result.h"
 #include "sf/scene/load_model.h"
 #include "sf/scene/scene.h"
+#include "sf/studio/view.h"
 
 namespace sf::studio {
 
@@ -24,6 +26,7 @@ class ModelLoader {
   struct Loaded {
     std::string path;
     std::shared_ptr<const scene::Scene> scene;
+    std::optional<ViewResolver::Framing> framing;  // frameFor's, made after the load
   };
   ModelLoader() = default;
   ~ModelLoader();  // waits for the loads still running (an import cannot be stopped midway)
@@ -37,6 +40,10 @@ class ModelLoader {
   bool loading() const { return !loadingPath().empty(); }
   // The newest load's outcome, once, when it has finished (an error names the file). Never blocks.
   std::optional<Result<Loaded>> take();
+  // The automatic framing a load should come with (the viewport's options and aspect ratio, as
+  // they stand when the model has loaded): made on the load's thread. May be called at any time;
+  // the newest call counts.
+  void frameFor(const scene::FramingOptions& options, float aspect);
 
  private:
   struct Shared {
@@ -44,6 +51,7 @@ class ModelLoader {
     std::uint64_t newest = 0;
     std::string loadingPath;
     std::optional<Result<Loaded>> done;
+    std::optional<std::pair<scene::FramingOptions, float>> framing;  // frameFor's
   };
   std::shared_ptr<Shared> shared_ = std::make_shared<Shared>();
   struct Job {

@@ -39,6 +39,17 @@ class ViewResolver {
   Result<frame::RenderSetup> setupAt(const Document& d, double t, int width, int height);
   // Without component colours (a frame spec has none: the renderer derives them).
   Result<frame::FrameSpec> frameSpecAt(const Document& d, double t, int width, int height);
+  // An automatic framing of the scene (scene::frameScene for these options and aspect ratio),
+  // made where it costs the UI nothing: a ModelLoader makes the viewport's after the load, and
+  // the UI's resolver adopts it, so that its first frame (the city: 6 ms) frames nothing.
+  struct Framing {
+    scene::FramingOptions options;
+    float aspect = 0;
+    scene::Camera camera;
+  };
+  static Framing frame(const scene::Scene& s, const scene::FramingOptions& options, float aspect);
+  // Used while a document's framing options and the aspect ratio are the framing's own.
+  void adopt(Framing f) { framed_ = std::move(f); }
   const scene::Scene& scene() const { return *scene_; }
   const std::shared_ptr<const scene::Scene>& sharedScene() const { return scene_; }
   // What was computed, not kept (tests): automatic framings and component colourings.
@@ -50,12 +61,7 @@ class ViewResolver {
  private:
   Result<frame::RenderSetup> resolve(const Document& d, double t, int width, int height, bool colours);
   std::shared_ptr<const scene::Scene> scene_;
-  struct Framed {
-    scene::FramingOptions framing;
-    float aspect = 0;
-    scene::Camera camera;
-  };
-  std::optional<Framed> framed_;
+  std::optional<Framing> framed_;
   struct Coloured {
     style::ColourSource source;
     style::Palette palette;
