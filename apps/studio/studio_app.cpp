@@ -298,39 +298,39 @@ void StudioApp::finishPick(const studio::FinishedFrame& f) {
   edit(Action{"set_focus", {{"focus", {{"model", model}, {"point", {p.x, p.y, p.z}}}}}});
 }
 
-namespace {
-// The orbit camera of the document's current view.
-std::optional<studio::OrbitCamera> orbitOf(StudioApp& app) {
-  if (!app.scene()) return std::nullopt;
-  auto setup = studio::setupAt(app.viewDocument(), *app.scene(), app.doc().time, app.viewport.renderW, app.viewport.renderH);
-  if (!setup) return std::nullopt;
-  return studio::OrbitCamera::from(setup->camera);
+// The orbit camera of the document's current view: through the resolver, which keeps the
+// framing (the free studio::setupAt frames the model and colours its components at each call:
+// 2-8 ms on the city, at every step of an orbit).
+std::optional<studio::OrbitCamera> StudioApp::orbitCamera() {
+  if (!scene_ || !resolver_) return std::nullopt;
+  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
+  if (!spec) return std::nullopt;
+  return studio::OrbitCamera::from(spec->camera);
 }
-}  // namespace
 
 void StudioApp::orbit(float dx, float dy, const std::string& mergeKey) {
-  auto oc = orbitOf(*this);
+  auto oc = orbitCamera();
   if (!oc) return;
   oc->orbit(dx, dy, static_cast<int>(viewport.h));
   edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
 }
 
 void StudioApp::pan(float dx, float dy, const std::string& mergeKey) {
-  auto oc = orbitOf(*this);
+  auto oc = orbitCamera();
   if (!oc) return;
   oc->pan(dx, dy, static_cast<int>(viewport.h));
   edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
 }
 
 void StudioApp::zoom(float factor, const std::string& mergeKey) {
-  auto oc = orbitOf(*this);
+  auto oc = orbitCamera();
   if (!oc) return;
   oc->zoom(factor);
   edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}}, mergeKey);
 }
 
 void StudioApp::frameAll() {
-  auto oc = orbitOf(*this);
+  auto oc = orbitCamera();
   if (!oc) return;
   oc->frameAll(*scene_, viewport.w / std::max(1.f, viewport.h));
   edit(Action{"set_camera", {{"camera", studio::cameraJson(oc->camera(*scene_))}}});

@@ -210,6 +210,7 @@ class StudioApp {
   studio::History history_;
   std::unique_ptr<studio::Autosave> autosave_;
   std::shared_ptr<const scene::Scene> scene_;
+  std::optional<studio::OrbitCamera> orbitCamera();
   std::unique_ptr<studio::ViewResolver> resolver_;  // scene_'s setups, framing and colours kept
   std::string sceneModelPath_;
   studio::ModelLoader loader_;

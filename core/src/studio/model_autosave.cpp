@@ -45,7 +45,7 @@ Status Autosave::takeErrorLocked() {
 }
 
 Status Autosave::save(const History& h) {
-  std::string text = h.toJson().dump() + "\n";
+  std::string text = h.toJsonText() + "\n";
   std::lock_guard lock(mutex_);
   Status earlier = takeErrorLocked();
   if (text == lastText_) return earlier;  // unchanged: not written again
@@ -99,7 +99,7 @@ Result<std::optional<History>> Autosave::restore() {
   } else if (auto h = History::fromJson(*j, file.string()); !h.ok()) {
     damage = h.error();
   } else {
-    std::string held = h->toJson().dump() + "\n";  // counts as written
+    std::string held = h->toJsonText() + "\n";  // counts as written
     std::lock_guard lock(mutex_);
     lastText_ = std::move(held);
     return std::optional<History>(std::move(*h));

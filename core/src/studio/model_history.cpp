@@ -34,6 +34,7 @@ Document History::docAt(std::size_t steps) const {
 void History::dropRedo() {
   actions_.resize(cursor_);
   mergeKeys_.resize(cursor_);
+  if (stepText_.size() > cursor_) stepText_.resize(cursor_);
   checkpoints_.resize(cursor_ / kCheckpointEvery + 1);
   if (savedAt_ > static_cast<long>(cursor_)) savedAt_ = -1;  // the saved state is gone
 }
@@ -53,6 +54,7 @@ Status History::apply(const Action& a, const std::string& mergeKey) {
   else mergeBase_ = std::move(base);
   if (merge) {
     actions_[cursor_ - 1] = a;
+    if (stepText_.size() >= cursor_) stepText_.resize(cursor_ - 1);
     if (savedAt_ == static_cast<long>(cursor_)) savedAt_ = -1;
     if (cursor_ % kCheckpointEvery == 0) checkpoints_.back() = next;
   } else {
@@ -98,6 +100,26 @@ json History::toJson() const {
           {"cursor", cursor_},
           {"saved_at", savedAt_},
           {"time", current_.time}};
+}
+
+std::string History::toJsonText() const {
+  // The keys in nlohmann's order (sorted), no spaces: what dump() writes.
+  if (initialText_.empty()) initialText_ = documentToJson(initial_).dump();
+  for (std::size_t i = stepText_.size(); i < actions_.size(); ++i)
+    stepText_.push_back(json{{"action", actionToJson(actions_[i])}, {"merge_key", mergeKeys_[i]}}.dump());
+  std::size_t size = initialText_.size() + 160;
+  for (const auto& t : stepText_) size += t.size() + 1;
+  std::string out;
+  out.reserve(size);
+  out += "{\"cursor\":" + json(cursor_).dump() + ",\"format\":" + json(kFormat).dump() + ",\"initial\":";
+  out += initialText_;
+  out += ",\"saved_at\":" + json(savedAt_).dump() + ",\"steps\":[";
+  for (std::size_t i = 0; i < stepText_.size(); ++i) {
+    if (i) out += ',';
+    out += stepText_[i];
+  }
+  out += "],\"time\":" + json(current_.time).dump() + ",\"version\":1}";
+  return out;
 }
 
 Result<History> History::fromJson(const json& j, const std::string& where) {

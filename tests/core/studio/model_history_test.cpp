@@ -178,6 +178,46 @@ TEST(StudioHistory, JsonRoundTripIsExactAtEveryCursor) {
   EXPECT_EQ(h.cursor(), 0u);
 }
 
+// The autosave's text: toJson().dump() byte for byte after every kind of change — new steps, a
+// drag's merged events replacing the last step, undo and redo, a new edit dropping the redo
+// steps (whose kept texts must go), the playhead, the saved mark, a copy, a reset.
+TEST(StudioHistory, TheKeptStepTextsGiveToJsonsTextAfterEveryChange) {
+  History h(startDoc());
+  auto same = [&](const std::string& what) { EXPECT_EQ(h.toJsonText(), h.toJson().dump()) << what; };
+  same("the start");
+  for (int i = 0; i < 30; ++i) {
+    ASSERT_TRUE(h.apply(edit(i), i % 4 == 0 ? "drag#" + std::to_string(i / 8) : "").ok());
+    same("edit " + std::to_string(i));
+  }
+  for (int k = 1; k <= 5; ++k) {  // a drag: one step, its value replaced
+    ASSERT_TRUE(h.apply(setD1(0.1 * k), "drag:focus.d1#9").ok());
+    same("drag event " + std::to_string(k));
+  }
+  for (int k = 0; k < 6; ++k) {
+    ASSERT_TRUE(h.undo());
+    same("undo " + std::to_string(k));
+  }
+  ASSERT_TRUE(h.redo());
+  same("redo");
+  ASSERT_TRUE(h.apply(setD1(0.77)).ok());  // drops the redo steps, whose texts were kept
+  same("an edit after undo");
+  ASSERT_TRUE(h.apply(setD1(0.78), "drag:focus.d1#10").ok());
+  ASSERT_TRUE(h.apply(setD1(0.79), "drag:focus.d1#10").ok());
+  same("a drag after it");
+  ASSERT_TRUE(h.apply(act("set_time", {{"time", 1.25}})).ok());
+  h.markSaved();
+  same("the playhead and the saved mark");
+  const History copy = h;
+  EXPECT_EQ(copy.toJsonText(), h.toJson().dump()) << "a copy";
+  h.reset(startDoc());
+  same("a reset");
+  ASSERT_TRUE(h.apply(edit(3)).ok());
+  same("an edit after the reset");
+  auto back = History::fromJson(json::parse(h.toJsonText()), "session.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  expectSameHistory(*back, h);
+}
+
 TEST(StudioHistory, DamagedJsonIsAnErrorNamingTheStep) {
   History h(startDoc());
   ASSERT_TRUE(h.apply(setD1(0.2)).ok());

@@ -42,6 +42,9 @@ class History {
 
   // The whole history (initial document, steps, cursor, saved mark) for the autosave.
   nlohmann::json toJson() const;
+  // toJson().dump(), byte for byte, from each step's text kept since it was first written: an
+  // edit serialises its own step, not the whole history (a day's session has thousands).
+  std::string toJsonText() const;
   static Result<History> fromJson(const nlohmann::json& j, const std::string& where);
 
  private:  // (the implementation's to choose)
@@ -59,6 +62,10 @@ class History {
   std::optional<Document> mergeBase_;
   std::size_t cursor_ = 0;
   long savedAt_ = 0;  // cursor at the last save (-1: none)
+  // toJsonText's: the initial document's text, and each step's while it stands (a merge replaces
+  // the last step, dropping the redo steps drops theirs).
+  mutable std::string initialText_;
+  mutable std::vector<std::string> stepText_;
 };
 
 }  // namespace sf::studio
