@@ -200,6 +200,7 @@ class StudioApp {
   Status loadSceneModel();  // starts loading the document's model (a new one: scene_ is null until it arrives)
   void pollModelLoad();     // a finished load into scene_ and the worker
   void finishPick(const studio::FinishedFrame& f);
+  std::optional<studio::OrbitCamera> orbitCamera();  // of the current view, for orbit/pan/zoom
   void handleMouse();
   void handleKeys();
   void drawMenu();
@@ -210,7 +211,6 @@ class StudioApp {
   studio::History history_;
   std::unique_ptr<studio::Autosave> autosave_;
   std::shared_ptr<const scene::Scene> scene_;
-  std::optional<studio::OrbitCamera> orbitCamera();
   std::unique_ptr<studio::ViewResolver> resolver_;  // scene_'s setups, framing and colours kept
   std::string sceneModelPath_;
   studio::ModelLoader loader_;

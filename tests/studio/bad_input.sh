@@ -13,7 +13,10 @@ rc=$?
 set -e
 [[ $rc -ne 0 ]] || fail "a model that does not load: exit 0"
 grep -q "broken.obj" out1.log || { cat out1.log >&2; fail "the error does not name broken.obj"; }
-[[ $(wc -l < out1.log) -eq 1 ]] || { cat out1.log >&2; fail "not one line: the error alone"; }
+# The studio's lines: xvfb-run's own (now and then "problem while cleaning up temporary
+# directory", when its Xvfb is still going down as the studio exits at once) are not the studio's.
+grep -v '^xvfb-run: ' out1.log > studio1.log || true
+[[ $(wc -l < studio1.log) -eq 1 ]] || { cat out1.log >&2; fail "not one line: the error alone"; }
 [[ ! -e shot.png ]] || fail "a screenshot was written for a model that did not load"
 
 printf '{"step": "open", "path": "%s"}\n{"step": "wait_idle"}\n{"step": "quit"}\n' "$OUT/empty.stl" > open_bad.script

@@ -64,6 +64,7 @@ struct ColourComposite::Impl {
   cv::Mat paperG;  // CV_32F in [0, 1]
   // The sharp level after FXAA (c0's 4 planes per row, W x H), kept for runs that promise the
   // same sharp image (a focus change, the camera fixed): FXAA reads only the sharp colour.
+  static constexpr std::size_t kFxaaBytesPerPixel = 4 * sizeof(float);
   std::vector<float> fxaaC0;
   bool fxaaC0Valid = false;  // holds the last run's sharp image at this size
   tbb::enumerable_thread_specific<BandScratch> scratch;
@@ -265,7 +266,7 @@ void ColourComposite::run(const cv::Mat& sharp, const cv::Mat& emphasis, const s
   P.paperOpacity = st.paperOpacity;
   // FXAA's output kept for the next run of the same sharp image, up to kKeptFxaaBytes.
   using Fxaa = Impl::Fxaa;
-  const bool keepFxaa = o.fxaa && 16.0 * W * H <= kKeptFxaaBytes;
+  const bool keepFxaa = o.fxaa && static_cast<double>(Impl::kFxaaBytesPerPixel) * W * H <= kKeptFxaaBytes;
   const Fxaa fxaa = !o.fxaa                                     ? Fxaa::None
                     : keepFxaa && o.sameColour && I.fxaaC0Valid ? Fxaa::Kept
                                                                 : Fxaa::Compute;

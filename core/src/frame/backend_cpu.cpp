@@ -20,10 +20,6 @@ namespace sf::frame {
 namespace {
 
 constexpr int kTextureLength = 256, kTextureAcross = 32;
-// The shades keep each pixel's point for the focus-only frames that follow (12 bytes a pixel and
-// sample: 11 MB for 1280x720, 44 MB with 4 samples) up to this much; a larger frame gathers
-// the vertices again in each of them.
-constexpr double kKeptPointsBytes = 64e6;
 
 // The standard 2x and 4x sample positions (GL's, y up: (0.75, 0.75) (0.25, 0.25), and (0.375,
 // 0.125) (0.875, 0.375) (0.125, 0.625) (0.625, 0.875)), here within the pixel from its top-left,
@@ -87,7 +83,9 @@ class CpuBackend final : public Backend {
     if (emphasisToo) ++counts_.emphasisShades;
     const auto& pattern = samplePattern(view_.samples);
     const int W = view_.width, H = view_.height;
-    ss.keepPoints = 12.0 * W * H * static_cast<double>(std::max<std::size_t>(pattern.size(), 1)) <= kKeptPointsBytes;
+    // Focus-only frames keep each pixel's point for the next ones, up to a budget.
+    ss.keepPoints = static_cast<double>(sizeof(glm::vec3)) * W * H * static_cast<double>(std::max<std::size_t>(pattern.size(), 1)) <=
+                    colour::kKeptPointsBytes;
     if (pattern.empty()) {
       shading_->shade(*scene_, centre_, ss, centreLayers_, what);
       sharp_ = centreLayers_.sharp;

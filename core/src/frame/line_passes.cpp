@@ -23,7 +23,6 @@
 #include <utility>
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include "../lines/path_blocks.h"
 #include "sf/base/pixel_scale.h"
@@ -291,34 +290,7 @@ void strokePoints(const lines::ScreenSamples& smp, const style::Style& st, float
   }
 }
 
-}  // namespace
 
-namespace {
-// The paths with a visible sample, lowest priority first, equal priorities in path order: a
-// stable sort's order, as one sort of (priority, path) keys — a total order, so its result is
-// the same on any number of threads (both cores on a large frame).
-std::vector<std::uint32_t> drawOrderOf(const lines::ScreenSamples& smp, std::span<const std::uint8_t> visible,
-                                       std::span<const float> priority) {
-  struct Key {
-    float priority;
-    std::uint32_t path;
-  };
-  std::vector<Key> keys;
-  for (std::size_t p = 0; p < smp.pathCount(); ++p) {
-    const auto* first = visible.data() + smp.pathSampleStart[p];
-    const auto* last = visible.data() + smp.pathSampleStart[p + 1];
-    if (std::find_if(first, last, [](std::uint8_t v) { return v != 0; }) != last)
-      keys.push_back({priority[p], static_cast<std::uint32_t>(p)});
-  }
-  auto lower = [](const Key& a, const Key& c) {
-    return a.priority < c.priority || (!(c.priority < a.priority) && a.path < c.path);
-  };
-  if (smp.size() < lines::detail::kParallelSamples) std::sort(keys.begin(), keys.end(), lower);
-  else tbb::parallel_sort(keys.begin(), keys.end(), lower);
-  std::vector<std::uint32_t> order(keys.size());
-  for (std::size_t i = 0; i < keys.size(); ++i) order[i] = keys[i].path;
-  return order;
-}
 }  // namespace
 
 void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const FrameSpec& spec,
@@ -361,7 +333,12 @@ void drawLines(Backend& b, const LineView& lv, const ActivePaths& active, const 
     po.rule = st.linePriority == style::LinePriority::SilhouettesFirst ? lines::PriorityRule::SilhouettesBoundariesFirst
                                                                        : lines::PriorityRule::Length3d;
     lv.order.priority = lines::computePriority(meta, po, frameKinds);
-    lv.order.drawOrder = drawOrderOf(smp, out.visible, lv.order.priority);
+    std::vector<std::uint32_t> visiblePaths;
+    for (std::size_t p = 0; p < smp.pathCount(); ++p) {
+      const auto first = out.visible.begin() + smp.pathSampleStart[p], last = out.visible.begin() + smp.pathSampleStart[p + 1];
+      if (std::find(first, last, std::uint8_t{1}) != last) visiblePaths.push_back(static_cast<std::uint32_t>(p));
+    }
+    lv.order.drawOrder = lines::drawOrderLowToHigh(lv.order.priority, visiblePaths);
     lv.order.rule = rule;
   }
   out.priority = lv.order.priority;

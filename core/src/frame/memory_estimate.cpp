@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "sf/colour/colour_composite.h"
+#include "sf/colour/shade_layers.h"
+
 namespace sf::frame {
 
 namespace {
@@ -15,12 +18,11 @@ constexpr double kPerTriangle = 800;        // mesh, feature edges, GL copies, c
 constexpr double kPerPixelColour = 32;      // one-sample colour pass: layers, pyramid, composite
 constexpr double kPerPixelPerSample = 3;    // each further sample pass (accumulated, not kept)
 constexpr double kPerPixelLines = 16;       // item, priority and density buffers, strokes
-// The CPU backend's kept points (backend_cpu.cpp): 12 bytes a pixel and sample, up to 64 MB; a
-// live renderer (pull, studio) holds them; measured after the fits above, so added to them.
-constexpr double kKeptPointsPerPixelPerSample = 12, kKeptPointsMax = 64e6;
-// The CPU composite's kept FXAA output (sf/colour/colour_composite.h): 16 bytes a pixel at one
-// sample, up to kKeptFxaaBytes (48 MB).
-constexpr double kKeptFxaaPerPixel = 16, kKeptFxaaMax = 48e6;
+// What a live renderer (pull, studio) keeps for focus-only frames, measured after the fits above
+// and so added to them: the CPU shading's points (12 bytes a pixel and sample, up to
+// colour::kKeptPointsBytes) and the CPU composite's FXAA output (16 bytes a pixel at one sample,
+// up to colour::kKeptFxaaBytes).
+constexpr double kKeptPointsPerPixelPerSample = 12, kKeptFxaaPerPixel = 16;
 constexpr double kComposeBase = 120e6;
 constexpr double kComposePerPixel = 12;     // importance, saliency, output
 constexpr double kComposePerPixelPerStyle = 4;   // each style's image and weight
@@ -31,8 +33,8 @@ std::uint64_t estimateFrameBytes(int width, int height, int msaa, std::size_t tr
   double perPixel = kPerPixelColour + kPerPixelPerSample * std::max(msaa - 1, 0) + (lines ? kPerPixelLines : 0);
   const int samples = msaa <= 1 ? 1 : msaa == 2 ? 2 : 4;  // the backends' samplesFor
   const double keptPoints = kKeptPointsPerPixelPerSample * px * samples;
-  double kept = keptPoints <= kKeptPointsMax ? keptPoints : 0;  // beyond the budget none are kept
-  if (samples == 1 && kKeptFxaaPerPixel * px <= kKeptFxaaMax) kept += kKeptFxaaPerPixel * px;
+  double kept = keptPoints <= colour::kKeptPointsBytes ? keptPoints : 0;  // beyond the budget none are kept
+  if (samples == 1 && kKeptFxaaPerPixel * px <= colour::kKeptFxaaBytes) kept += kKeptFxaaPerPixel * px;
   return static_cast<std::uint64_t>(kMargin * (kFrameBase + static_cast<double>(triangles) * kPerTriangle + px * perPixel + kept));
 }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include <tbb/parallel_sort.h>
+
 #include "sf/base/check.h"
 
 namespace sf::lines {
@@ -25,12 +27,30 @@ std::vector<float> computePriority(const LinePaths& paths, const PriorityOptions
   return p;
 }
 
-std::vector<std::uint32_t> drawOrderLowToHigh(std::span<const float> priority) {
-  std::vector<std::uint32_t> order(priority.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return priority[a] < priority[b]; });
+std::vector<std::uint32_t> drawOrderLowToHigh(std::span<const float> priority, std::span<const std::uint32_t> paths) {
+  struct Key {
+    float priority;
+    std::uint32_t path;
+  };
+  std::vector<Key> keys(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    SF_CHECK_LT(paths[i], priority.size());
+    keys[i] = {priority[paths[i]], paths[i]};
+  }
+  auto lower = [](const Key& a, const Key& b) {
+    return a.priority < b.priority || (!(b.priority < a.priority) && a.path < b.path);
+  };
+  if (keys.size() < kParallelDrawOrder) std::sort(keys.begin(), keys.end(), lower);
+  else tbb::parallel_sort(keys.begin(), keys.end(), lower);
+  std::vector<std::uint32_t> order(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) order[i] = keys[i].path;
   return order;
+}
+
+std::vector<std::uint32_t> drawOrderLowToHigh(std::span<const float> priority) {
+  std::vector<std::uint32_t> all(priority.size());
+  std::iota(all.begin(), all.end(), 0u);
+  return drawOrderLowToHigh(priority, all);
 }
 
 }  // namespace sf::lines

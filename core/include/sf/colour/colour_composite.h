@@ -39,7 +39,8 @@ struct CompositeOptions {
   // emphasis levels and the composite are computed. The output is the full run's, byte for byte.
   // Without colour levels of this size from before (the first run, a change of size, a run
   // without blur since a run that did not promise it), the run is a full one. FXAA's output is
-  // kept the same way (up to kKeptFxaaBytes, 16 bytes a pixel) and not computed again.
+  // kept the same way (up to kKeptFxaaBytes, 16 bytes a pixel: every run with FXAA writes it, a
+  // full one too, ~5 % of a 720p composite) and not computed again.
   bool sameColour = false;
 };
 

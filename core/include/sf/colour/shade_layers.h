@@ -25,6 +25,10 @@
 
 namespace sf::colour {
 
+// The most memory the CPU backend keeps points in (12 bytes a pixel and sample: 1280x720 with 4
+// samples is 44 MB); a larger frame gathers the vertices in each focus-only shade.
+constexpr double kKeptPointsBytes = 64e6;
+
 struct ShadeSpec {
   scene::Camera camera;
   focus::FocusFrame focus;
@@ -34,7 +38,7 @@ struct ShadeSpec {
   // A Colour shade also keeps each pixel's point in ShadedLayers::points, for the Emphasis-only
   // shades of the same view that may follow (a focus drag or pull with the camera fixed): they
   // then read 12 bytes a pixel instead of gathering the triangle's vertices. The caller weighs
-  // the memory (sf/frame's CPU backend keeps them up to a budget).
+  // the memory (sf/frame's CPU backend keeps them up to kKeptPointsBytes).
   bool keepPoints = false;
   // Where in each pixel (from its top-left corner, in pixels) the view rays pass: the centre, or
   // a sample position for a multisampled frame (whose visibility buffer was rasterised with the

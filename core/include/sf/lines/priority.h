@@ -26,7 +26,11 @@ std::vector<float> computePriority(const LinePaths& paths, const PriorityOptions
                                    std::span<const std::uint8_t> frameKinds = {});
 
 // Path indices sorted by ascending priority (ties: lower index first) — the draw order of the
-// priority buffer.
+// priority buffer. One sort of (priority, path) keys: a total order, so the result is the same on
+// any number of threads (both cores from kParallelDrawOrder paths on; a small frame's stay on one).
 std::vector<std::uint32_t> drawOrderLowToHigh(std::span<const float> priority);
+// The same for some of the paths (a frame's visible ones): `paths` in that order.
+std::vector<std::uint32_t> drawOrderLowToHigh(std::span<const float> priority, std::span<const std::uint32_t> paths);
+inline constexpr std::size_t kParallelDrawOrder = std::size_t{1} << 15;
 
 }  // namespace sf::lines
