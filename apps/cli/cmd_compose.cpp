@@ -11,6 +11,7 @@
 #include "sf/importance/importance_spec.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
+#include "sf/video/frame_reader.h"
 #include "sf/video/video_compose.h"
 
 namespace sf::cli {
@@ -24,6 +25,7 @@ struct ComposeArgs {
   std::string normals, depth;
   std::string temporal = "flow";
   float temporalAlpha = 0.3f;
+  long frame = -1;  // a video's one frame, composed into an image (-1: the whole video)
   video::EncoderSettings encoder;
 };
 
@@ -32,15 +34,24 @@ Status declareOutputs(const ComposeArgs& a, bool isVideo, io::OutputSet& out) {
   if (isVideo) {
     if (!a.importanceOut.empty() || !a.levelsOut.empty())
       return Error{"--importance-out and --levels-out apply to images, not video"};
-    if (Status st = video::checkVideoOutput(a.output); !st.ok()) return Error{"-o " + st.error().message};
+    if (Status st = video::checkVideoOutput(a.output); !st.ok())
+      return Error{"-o " + st.error().message + (video::looksLikeVideo(a.output) ? "" : "; or --frame N composes one frame into an image")};
     return out.declare("-o", a.output, {});
   }
   if (video::looksLikeVideo(a.output))
-    return Error{"-o " + a.output + ": the input is an image; give an image output (.png, .jpg, ...)"};
+    return Error{"-o " + a.output + ": " + (a.frame >= 0 ? "--frame composes one frame" : "the input is an image") +
+                 "; give an image output (.png, .jpg, ...)"};
   SF_TRY(out.declare("-o", a.output, io::kImageOutputExtensions));
   if (!a.importanceOut.empty()) SF_TRY(out.declare("--importance-out", a.importanceOut, {".png", ".exr", ".pfm"}));
   if (!a.levelsOut.empty()) SF_TRY(out.declare("--levels-out", a.levelsOut, io::kImageOutputExtensions));
   return okStatus();
+}
+
+// The picture composed as an image: the input image, or the video's frame --frame.
+Result<cv::Mat> readPicture(const ComposeArgs& a, bool isVideo) {
+  if (!isVideo) return io::readBgr8(a.input, "input");
+  SF_ASSIGN(auto reader, video::FrameReader::open(a.input));
+  return reader->read(a.frame);
 }
 
 int run(const ComposeArgs& a) {
@@ -48,8 +59,10 @@ int run(const ComposeArgs& a) {
   const bool quiet = commonOptions().quiet;
   if (Status st = checkInputFile(a.input); !st.ok()) return fail(st.error());
   const bool isVideo = video::looksLikeVideo(a.input);
+  if (a.frame >= 0 && !isVideo) return fail("--frame " + std::to_string(a.frame) + ": applies to a video input, not " + a.input);
+  const bool wholeVideo = isVideo && a.frame < 0;
   io::OutputSet outputs;
-  if (Status st = declareOutputs(a, isVideo, outputs); !st.ok()) return fail(st.error());
+  if (Status st = declareOutputs(a, wholeVideo, outputs); !st.ok()) return fail(st.error());
   if (!std::isfinite(a.temporalAlpha) || a.temporalAlpha <= 0.f || a.temporalAlpha > 1.f)
     return fail("--temporal-alpha: must lie in (0, 1]");
   auto temporal = video::parseTemporalMode(a.temporal);
@@ -61,7 +74,7 @@ int run(const ComposeArgs& a) {
   const compose::ComposeOptions& opt = job->options;
 
   // Video.
-  if (isVideo) {
+  if (wholeVideo) {
     if (!a.normals.empty() || !a.depth.empty()) return fail("--normals/--depth apply to images, not video");
     video::VideoComposeOptions vo = video::videoOptionsFor(*job);
     vo.temporal = *temporal;
@@ -98,9 +111,9 @@ int run(const ComposeArgs& a) {
     return 0;
   }
 
-  // Image (or a render's layers).
+  // Image (or a render's layers, or a video's one frame).
   compose::StyleInput in;
-  auto img = io::readBgr8(a.input, "input");
+  auto img = readPicture(a, isVideo);
   if (!img) return fail(img.error());
   in.image = *img;
   if (!a.normals.empty()) {
@@ -160,6 +173,7 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       "  stylefocus compose photo.jpg -o out.png --importance saliency --importance radial:0.5,0.5,1,1 \\\n"
       "      --refine cbf --importance-out map.png --set lines.xdog=true\n"
       "  stylefocus compose clip.mp4 -o styled.mp4 --styles enhance,original,desaturate,bilateral,lines\n"
+      "  stylefocus compose clip.mp4 --frame 120 -o frame120.png\n"
       "  stylefocus compose render.png --normals normals.png --depth depth.exr -o out.png \\\n"
       "      --importance map:emphasis.pfm");
   cmd->add_option("input", args->input, "image or video to compose")->required();
@@ -181,6 +195,10 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       ->capture_default_str();
   cmd->add_option("--temporal-alpha", args->temporalAlpha,
                   "video: weight of the current frame's map in its moving average (1 = no smoothing)")->capture_default_str();
+  cmd->add_option("--frame", args->frame,
+                  "video: compose frame N (from 0) alone into an image, as stylefocus-studio previews and exports it "
+                  "(without the smoothing over time)")
+      ->check(CLI::NonNegativeNumber);
   addEncoderOptions(cmd, args->encoder);
   cmd->callback([args, &exitCode] { exitCode = run(*args); });
 }

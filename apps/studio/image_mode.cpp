@@ -1,4 +1,4 @@
-// Image mode (issue 14; Chen et al. §IV.B): a photo (or a video's first frame), its importance —
+// Image mode (issue 14; Chen et al. §IV.B): a photo (or a video's frame, scrubbed or played), its importance —
 // saliency, radial/linear/symmetric gradients dragged by their two points, strokes painted with
 // a radius and a style — the gradient slider whose bars set the levels E_i, the styles added,
 // removed, reordered; a before/after split, the importance map and the weights; the export. The
@@ -13,7 +13,6 @@
 
 #include <imgui.h>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "sf/compose/compose_job.h"
 #include "sf/compose/levels.h"
@@ -30,19 +29,31 @@ using studio::Action;
 struct ImagePreviewResult {
   std::mutex mutex;
   cv::Mat image, importance, weights;
+  cv::Mat input;   // a video's frame the job read (empty: the photo it was given)
+  long frame = 0;
   std::uint64_t version = 0;
 };
 
 namespace {
 
-Result<cv::Mat> readInput(const std::string& path) {
+// The input opened: a photo, or a video's reader and its first frame.
+Status openInput(ImageState& s, const std::string& path) {
+  s.reader.reset();
+  s.photoFrame = 0;
+  s.playing = false;
   if (video::looksLikeVideo(path)) {
-    cv::VideoCapture cap(path);
-    cv::Mat f;
-    if (!cap.isOpened() || !cap.read(f) || f.empty()) return Error{path + ": no frame could be read from the video"};
-    return f;
+    SF_ASSIGN(std::unique_ptr<video::FrameReader> r, video::FrameReader::open(path));
+    SF_ASSIGN(s.photo, r->read(0));
+    s.reader = std::move(r);
+    return okStatus();
   }
-  return io::readBgr8(path, "input");
+  SF_ASSIGN(s.photo, io::readBgr8(path, "input"));
+  return okStatus();
+}
+
+// The video's frame at the playhead (0 for a photo).
+long frameShown(const StudioApp& app) {
+  return app.image.reader ? app.image.reader->frameAt(app.doc().time) : 0;
 }
 
 fs::path strokesFileFor(const fs::path& out) { return out.parent_path() / (out.stem().string() + ".strokes.json"); }
@@ -91,15 +102,16 @@ void updateImagePreview(StudioApp& app) {
   const studio::ImageDoc& d = app.doc().image;
   if (d.input.empty()) return;
   if (s.photoPath != d.input) {
-    auto img = readInput(d.input);
     s.photoPath = d.input;
     s.previewVersion = 0;
-    if (!img) {
-      app.notifications.error(img.error().message);
+    s.pending.reset();  // a job still composing the previous input writes to its own result
+    s.preview = s.importance = s.weights = cv::Mat();
+    s.shownView = -1;  // the new input shows at once, before its composition
+    if (Status st = openInput(s, d.input); !st.ok()) {
+      app.notifications.error(st.error().message);
       s.photo = cv::Mat();
       return;
     }
-    s.photo = *img;
   }
   if (s.photo.empty()) return;
   if (!s.pending) s.pending = std::make_shared<ImagePreviewResult>();
@@ -113,6 +125,10 @@ void updateImagePreview(StudioApp& app) {
       s.weights = s.pending->weights;
       s.previewVersion = s.pending->version;
       s.shownView = -1;
+      if (!s.pending->input.empty()) {
+        s.photo = s.pending->input;
+        s.photoFrame = s.pending->frame;
+      }
     }
   }
   // The document changed: compose again (the newest state only; never waits).
@@ -120,14 +136,30 @@ void updateImagePreview(StudioApp& app) {
     s.wantedVersion = app.version();
     auto out = s.pending;
     const studio::ImageDoc doc = d;
-    const cv::Mat photo = s.photo;
+    cv::Mat photo = s.photo;
     const std::uint64_t v = app.version();
     const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
-    s.job.start([out, doc, photo, v, strokes](const auto& report, const auto&) -> Status {
+    // A video's frame other than the one held is read by the job (a seek may decode many).
+    const long frame = frameShown(app);
+    std::shared_ptr<video::FrameReader> reader = frame != s.photoFrame ? s.reader : nullptr;
+    s.job.start([out, doc, photo, v, strokes, reader, frame](const auto& report, const auto&) mutable -> Status {
       report({0, 1, "composing"});
+      cv::Mat input;
+      if (reader) {
+        auto f = reader->read(frame);
+        if (!f) {
+          std::lock_guard lock(out->mutex);
+          out->version = v;
+          out->image = photo;
+          return f.error();
+        }
+        input = photo = *f;
+      }
       auto r = composeDoc(doc, photo, strokes);
       std::lock_guard lock(out->mutex);
       out->version = v;
+      out->input = input;
+      out->frame = frame;
       if (!r) {
         out->image = photo;
         return r.error();
@@ -149,11 +181,14 @@ Status StudioApp::exportImage(const fs::path& path) {
   const fs::path out = fs::absolute(path, ec);
   const studio::ImageDoc d = doc().image;
   const cv::Mat photo = image.photo;
-  const bool wholeVideo = video::looksLikeVideo(d.input) && video::looksLikeVideo(out);
+  const bool isVideo = image.reader != nullptr;
+  const bool wholeVideo = isVideo && video::looksLikeVideo(out);
   if (wholeVideo) SF_TRY(video::checkVideoOutput(out));
+  const long frame = frameShown(*this);
   // A video to a video: every frame, as `stylefocus compose` composes it (the same job, the same
-  // defaults); anything else: the picture shown (a video's first frame) as an image.
-  if (!image.exportJob.start([d, photo, out, wholeVideo](const auto& report, const auto& cancelled) -> Status {
+  // defaults); anything else: the picture at the playhead as an image — a video's frame as
+  // `stylefocus compose VIDEO --frame N` composes it, read by the export's own reader.
+  if (!image.exportJob.start([d, photo, out, isVideo, wholeVideo, frame](const auto& report, const auto& cancelled) -> Status {
         if (wholeVideo) {
           SF_ASSIGN(compose::ComposeJobText text, studio::jobTextFor(d, strokesFileFor(out)));
           SF_ASSIGN(compose::ComposeJob job, compose::parseComposeJob(text));
@@ -166,7 +201,12 @@ Status StudioApp::exportImage(const fs::path& path) {
           return okStatus();
         }
         report({0, 1, "exporting"});
-        SF_ASSIGN(compose::ComposeOutput r, composeDoc(d, photo, strokesFileFor(out)));
+        cv::Mat picture = photo;
+        if (isVideo) {
+          SF_ASSIGN(std::unique_ptr<video::FrameReader> reader, video::FrameReader::open(d.input));
+          SF_ASSIGN(picture, reader->read(frame));
+        }
+        SF_ASSIGN(compose::ComposeOutput r, composeDoc(d, picture, strokesFileFor(out)));
         return io::writeImage(out, r.image);
       }))
     return Error{"export: an export is already running"};
@@ -261,7 +301,9 @@ void drawImageMode(StudioApp& app) {
     }
   }
   char status[200];
-  std::snprintf(status, sizeof status, "%d x %d   %s", s.photo.cols, s.photo.rows,
+  char frameText[64] = "";
+  if (s.reader) std::snprintf(frameText, sizeof frameText, "   frame %ld of %ld", s.photoFrame, s.reader->frameCount());
+  std::snprintf(status, sizeof status, "%d x %d%s   %s", s.photo.cols, s.photo.rows, frameText,
                 s.job.running() ? "composing ..." : "");
   dl->AddText(ImVec2(origin.x + 8, origin.y + avail.y - 20), IM_COL32(210, 210, 210, 255), status);
 }
@@ -410,6 +452,35 @@ void drawImagePanel(StudioApp& app) {
     if (r->ok()) app.notifications.note("exported " + s.exportPath);
     else app.notifications.error(r->error().message);
   }
+}
+
+bool imageIsVideo(const StudioApp& app) { return app.doc().mode == studio::Mode::Image && app.image.reader != nullptr; }
+
+// A video's frames: play (the playhead moves in real time and the preview shows the newest frame
+// composed, the ones between dropped) or scrub; the playhead is the document's time, as the
+// pull's (set_time, not an undo step).
+void drawVideoBar(StudioApp& app) {
+  ImageState& s = app.image;
+  if (!s.reader) return;
+  const video::FrameReader& v = *s.reader;
+  const double end = v.duration();
+  if (s.playing) {
+    double t = app.doc().time + ImGui::GetIO().DeltaTime;
+    if (t >= end) t = 0;
+    app.edit(Action{"set_time", {{"time", t}}});
+  }
+  if (ImGui::Button(s.playing ? "Pause" : "Play", ImVec2(60, 0))) s.playing = !s.playing;
+  ImGui::SameLine();
+  int f = static_cast<int>(frameShown(app));
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 250);
+  if (ImGui::SliderInt("##frame", &f, 0, static_cast<int>(v.frameCount() - 1), "frame %d")) {
+    s.playing = false;
+    app.edit(Action{"set_time", {{"time", v.timeOf(f)}}});
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit())
+    app.record("action", {{"action", studio::actionToJson(Action{"set_time", {{"time", app.doc().time}}})}});
+  ImGui::SameLine();
+  ImGui::Text("%.2f / %.2f s   %ld frames at %.3g fps", app.doc().time, end, v.frameCount(), v.fps());
 }
 
 }  // namespace sf::studio_app

@@ -535,7 +535,8 @@ void StudioApp::layout() {
   const float top = mv->WorkPos.y, W = mv->WorkSize.x, H = mv->WorkSize.y;
   const float side = std::clamp(W * 0.27f, 300.f, 420.f);
   const bool scene = doc().mode == studio::Mode::Scene;
-  const float bottom = scene ? 150.f : 0.f;
+  const bool video = imageIsVideo(*this);
+  const float bottom = scene ? 150.f : video ? 44.f : 0.f;
   // No window backgrounds: the clear colour is the panels' colour (on a software rasteriser every
   // layer drawn over the whole window costs milliseconds).
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
@@ -577,6 +578,11 @@ void StudioApp::layout() {
     ImGui::SetNextWindowPos(ImVec2(side, top + H - bottom));
     ImGui::SetNextWindowSize(ImVec2(W - side, bottom));
     if (ImGui::Begin("Timeline", nullptr, fixed | ImGuiWindowFlags_NoTitleBar)) drawTimelinePanel(*this);
+    ImGui::End();
+  } else if (video) {
+    ImGui::SetNextWindowPos(ImVec2(side, top + H - bottom));
+    ImGui::SetNextWindowSize(ImVec2(W - side, bottom));
+    if (ImGui::Begin("Video", nullptr, fixed | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) drawVideoBar(*this);
     ImGui::End();
   }
   notifications.draw(W - 12, top + H - bottom - 12);

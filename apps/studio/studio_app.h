@@ -24,6 +24,7 @@
 #include "sf/studio/render_worker.h"
 #include "sf/studio/script.h"
 #include "sf/studio/view.h"
+#include "sf/video/frame_reader.h"
 
 struct GLFWwindow;
 
@@ -85,8 +86,13 @@ struct ViewportState {
 
 // Image mode's preview (the composition of the photo, made on a background job) and canvas tools.
 struct ImageState {
-  cv::Mat photo;                 // BGR, the input
+  cv::Mat photo;                 // BGR, the input (a video's frame photoFrame)
   std::string photoPath;
+  // A video input: its frames, read by the preview job only (one runs at a time); the UI asks
+  // only for its count and times, fixed when it opened.
+  std::shared_ptr<video::FrameReader> reader;
+  long photoFrame = 0;
+  bool playing = false;
   cv::Mat preview, importance;   // the last composition of the document
   cv::Mat weights;               // per-style weights, coloured
   std::uint64_t previewVersion = 0, wantedVersion = 0;
@@ -237,6 +243,8 @@ void drawStylePanel(StudioApp& app);               // style_panel.cpp
 void drawTimelinePanel(StudioApp& app);            // timeline_panel.cpp
 void drawImageMode(StudioApp& app);                // image_mode.cpp: canvas
 void drawImagePanel(StudioApp& app);               // image_mode.cpp: sources, styles, levels
+void drawVideoBar(StudioApp& app);                 // image_mode.cpp: a video's frames, scrubbed or played
+bool imageIsVideo(const StudioApp& app);
 void updateImagePreview(StudioApp& app);           // image_mode.cpp: the background composition
 bool imagePreviewIdle(const StudioApp& app);
 bool exportRunning(const StudioApp& app);                   // image_mode.cpp: either export

@@ -27,6 +27,7 @@ Status openImage(Document& d, const Args& a) {
   if (!std::filesystem::path(path).is_absolute()) return a.error("path", "must be an absolute path, got \"" + path + "\"");
   d.image.input = path;
   d.mode = Mode::Image;
+  d.time = 0;  // a video opens at its first frame
   return okStatus();
 }
 

@@ -2,6 +2,7 @@
 #include "encoder.h"
 
 #include "av_error.h"
+#include "av_input.h"
 
 #include <vector>
 
@@ -20,18 +21,14 @@ namespace sf::video {
 namespace fs = std::filesystem;
 
 Result<InputTiming> probeInputTiming(const fs::path& input) {
-  AVFormatContext* ctx = nullptr;
-  int r = avformat_open_input(&ctx, input.string().c_str(), nullptr, nullptr);
-  if (r < 0) return Error::at(input.string(), "cannot open as a video: " + avError(r));
-  struct Close {
-    AVFormatContext** c;
-    ~Close() { avformat_close_input(c); }
-  } close{&ctx};
-  r = avformat_find_stream_info(ctx, nullptr);
-  if (r < 0) return Error::at(input.string(), "cannot read stream info: " + avError(r));
-  const int i = av_find_best_stream(ctx, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-  if (i < 0) return Error::at(input.string(), "has no video stream");
-  AVStream* s = ctx->streams[i];
+  AvInput in;
+  SF_TRY(in.open(input, "cannot open as a video"));
+  SF_ASSIGN(const int i, in.videoStream());
+  return streamTiming(in.ctx, i);
+}
+
+InputTiming streamTiming(AVFormatContext* ctx, int stream) {
+  AVStream* s = ctx->streams[stream];
   InputTiming t;
   if (s->time_base.num > 0 && s->time_base.den > 0) t.timeBase = s->time_base;
   const AVRational fr = av_guess_frame_rate(ctx, s, nullptr);

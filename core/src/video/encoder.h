@@ -15,6 +15,8 @@ extern "C" {
 #include <libavutil/rational.h>
 }
 
+struct AVFormatContext;
+
 namespace sf::video {
 
 // The input's first video stream as libavformat sees it.
@@ -24,6 +26,8 @@ struct InputTiming {
   long frames = 0;              // as the container states it (0 when unknown)
 };
 Result<InputTiming> probeInputTiming(const std::filesystem::path& input);
+// The same for stream `stream` of an input already open.
+InputTiming streamTiming(AVFormatContext* ctx, int stream);
 
 // The video codec written to a container: H.264 where it can hold it, else the container's own
 // (VP9 for .webm, Theora for .ogv). The name of the encoder, or an error naming the container.

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "av_error.h"
+#include "av_input.h"
 #include "sf/video/video_compose.h"
 
 extern "C" {
@@ -15,25 +15,9 @@ namespace sf::video {
 
 namespace fs = std::filesystem;
 
-namespace {
-struct InputCtx {
-  AVFormatContext* ctx = nullptr;
-  ~InputCtx() {
-    if (ctx) avformat_close_input(&ctx);
-  }
-};
-Status openInput(const fs::path& p, InputCtx& in) {
-  int r = avformat_open_input(&in.ctx, p.string().c_str(), nullptr, nullptr);
-  if (r < 0) return Error::at(p.string(), "cannot open: " + avError(r));
-  r = avformat_find_stream_info(in.ctx, nullptr);
-  if (r < 0) return Error::at(p.string(), "cannot read stream info: " + avError(r));
-  return okStatus();
-}
-}  // namespace
-
 Result<StreamInfo> probeStreams(const fs::path& path) {
-  InputCtx in;
-  SF_TRY(openInput(path, in));
+  AvInput in;
+  SF_TRY(in.open(path));
   StreamInfo info;
   for (unsigned i = 0; i < in.ctx->nb_streams; ++i) {
     const auto type = in.ctx->streams[i]->codecpar->codec_type;

@@ -39,6 +39,11 @@ bad video_to_png          "give a video output"     -- compose '$GEN/cli_clip.mp
 bad video_unknown_container "give a video output"   -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.xyz'
 bad video_importance_out  "apply to images, not video" -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --importance-out '$OUT/i.png'
 bad video_crf_out_of_range "--crf 60: must lie in 0..51" -- compose '$GEN/cli_clip.mp4' -o '$OUT/a.mp4' --crf 60
+# One frame of a video (--frame N) into an image: a frame the video holds, an image output.
+bad frame_on_photo        "--frame 2: applies to a video input" -- compose "$P" --frame 2 -o '$OUT/a.png'
+bad frame_past_end        "cli_clip.mp4: frame 99: outside the video (frames 0..4)" -- compose '$GEN/cli_clip.mp4' --frame 99 -o '$OUT/existing.png'
+bad frame_to_video        "--frame composes one frame; give an image output" -- compose '$GEN/cli_clip.mp4' --frame 1 -o '$OUT/a.mp4'
+bad frame_negative        "--frame"                 -- compose '$GEN/cli_clip.mp4' --frame -1 -o '$OUT/a.png'
 bad pull_unknown_preset   '--preset "quick": expected one of ultrafast' -- pull "$T" --from 2d:0.2,0.5 --to 2d:0.8,0.5 --seconds 0.5 --fps 4 -o '$OUT/a.mp4' --preset quick
 bad encode_unknown_preset '--preset "fastest"'      -- encode '$OUT/f_%05d.png' -o '$OUT/a.mp4' --preset fastest
 bad image_to_video        "give an image output"    -- compose "$P" -o '$OUT/a.mp4'
@@ -69,6 +74,7 @@ mkdir -p "$WORK/good"
 good ok_upper_case_extension -- render "$DATA/two_triangles.obj" -o "$WORK/good/OUT.JPG" --size 64x48 -q
 good ok_compose_quiet        -- compose "$GEN/cli_photo.png" -o "$WORK/good/c.webp" -q --styles original,desaturate
 good ok_video_quiet          -- compose "$GEN/cli_clip.mp4" -o "$WORK/good/c.mkv" -q --styles original,desaturate
+good ok_video_frame          -- compose "$GEN/cli_clip.mp4" --frame 4 -o "$WORK/good/f4.png" -q --styles original,desaturate
 good ok_overview             --
 good ok_help_render          -- help render
 good ok_render_help          -- render help

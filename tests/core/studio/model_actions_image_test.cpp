@@ -22,6 +22,16 @@ TEST(StudioImageActions, OpenImageSwitchesToImageMode) {
   EXPECT_EQ(d.image.input, "/photos/tree.jpg");
 }
 
+TEST(StudioImageActions, AVideoOpensAtItsFirstFrame) {
+  // The playhead is a video's time in Image mode: a pull's playhead left at 2.5 s would open a
+  // video at 2.5 s.
+  const Document pulled = applied(startDoc(), act("set_time", {{"time", 2.5}}));
+  ASSERT_EQ(pulled.time, 2.5);
+  const Document d = applied(pulled, act("open_image", {{"path", "/videos/clip.mp4"}}));
+  EXPECT_EQ(d.time, 0);
+  EXPECT_EQ(applied(d, act("set_time", {{"time", 0.5}})).time, 0.5);
+}
+
 TEST(StudioImageActions, SetParamInImageModeUsesTheComposeTables) {
   const Document d = applied(imageDoc(), act("set_param", {{"key", "lines.sigma_px"}, {"value", 2}}));
   EXPECT_EQ(d.image.set.at("lines.sigma_px"), json(2.0));

@@ -10,7 +10,8 @@
 //   "set_style"      {"name": "blueprint"}                 built-in name or style file (Scene)
 //   "set_focus"      {"focus": <scene-file focus JSON>}    model and point (Scene)
 //   "set_camera"     {"camera": <scene-file camera JSON>}  orbit, pan, zoom, frame-all (Scene)
-//   "set_time"       {"time": 1.5}                         the playhead (not undoable: see History)
+//   "set_time"       {"time": 1.5}                         the playhead (not undoable: see History):
+//                                                         the pull's time, or a video's in Image mode
 //   "add_key"        {"time": t}                           a keyframe of the current focus, camera
 //                                                         and overridden parameters at t (replaces
 //                                                         a key at the same time)
@@ -19,7 +20,7 @@
 //   "set_easing"     {"index": i, "easing": "smooth"}
 //   "set_mode"       {"mode": "image"}
 //   "open_image"     {"path": ...}                         Image mode's input (absolute path);
-//                                                         switches to Image mode
+//                                                         switches to Image mode, playhead at 0
 //   "add_importance" {"source": "radial:0.5,0.5,0.9,0.5"}  "remove_importance" {"index": i}
 //   "set_importance_options" {"combine": "min", "refine": "cbf", "centre_prior": 0.3}  (any of them)
 //   "add_stroke"     {"points": [[x,y],...], "radius_px": r, "style": i}   "remove_stroke" {"index": i}
