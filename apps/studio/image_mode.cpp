@@ -28,27 +28,48 @@ using studio::Action;
 
 struct ImagePreviewResult {
   std::mutex mutex;
-  cv::Mat image, importance, weights;
-  cv::Mat input;   // a video's frame the job read (empty: the photo it was given)
-  long frame = 0;
+  cv::Mat shownPhoto, image, importance, weights;  // at the canvas's size (ImageState)
+  cv::Mat input;   // the picture the job read (empty: the one it was given)
+  long frame = 0;  // a video's frame that picture is
+  bool opened = false;                          // the job opened the input (or failed to)
+  std::shared_ptr<video::FrameReader> reader;   // a video it opened
   std::uint64_t version = 0;
 };
 
 namespace {
 
-// The input opened: a photo, or a video's reader and its first frame.
-Status openInput(ImageState& s, const std::string& path) {
-  s.reader.reset();
-  s.photoFrame = 0;
-  s.playing = false;
+// An input opened: a photo, or a video's reader and its first frame (on the preview's job: a
+// 2560-pixel JPEG takes tens of milliseconds to decode, a video's index longer).
+struct OpenedInput {
+  cv::Mat picture;
+  std::shared_ptr<video::FrameReader> reader;
+};
+Result<OpenedInput> openInput(const std::string& path) {
+  OpenedInput o;
   if (video::looksLikeVideo(path)) {
     SF_ASSIGN(std::unique_ptr<video::FrameReader> r, video::FrameReader::open(path));
-    SF_ASSIGN(s.photo, r->read(0));
-    s.reader = std::move(r);
-    return okStatus();
+    SF_ASSIGN(o.picture, r->read(0));
+    o.reader = std::move(r);
+    return o;
   }
-  SF_ASSIGN(s.photo, io::readBgr8(path, "input"));
-  return okStatus();
+  SF_ASSIGN(o.picture, io::readBgr8(path, "input"));
+  return o;
+}
+
+// A BGR or grey picture as the canvas shows it: shrunk to fit `longSide` pixels (INTER_AREA)
+// and in BGRA, the layout a texture upload copies as it is.
+cv::Mat fitted(const cv::Mat& m, int longSide) {
+  if (m.empty()) return m;
+  const int l = std::max(m.cols, m.rows);
+  cv::Mat small = m;
+  if (l > longSide) {
+    const double k = static_cast<double>(longSide) / l;
+    cv::resize(m, small, cv::Size(std::max(1, static_cast<int>(std::lround(m.cols * k))), std::max(1, static_cast<int>(std::lround(m.rows * k)))),
+               0, 0, cv::INTER_AREA);
+  }
+  cv::Mat out;
+  cv::cvtColor(small, out, small.channels() == 1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
+  return out;
 }
 
 // The video's frame at the playhead (0 for a photo).
@@ -102,73 +123,106 @@ void updateImagePreview(StudioApp& app) {
   const studio::ImageDoc& d = app.doc().image;
   if (d.input.empty()) return;
   if (s.photoPath != d.input) {
+    // A new input: the preview's job opens it (a job still composing the previous input writes
+    // to its own result, which is not shown).
     s.photoPath = d.input;
-    s.previewVersion = 0;
-    s.pending.reset();  // a job still composing the previous input writes to its own result
-    s.preview = s.importance = s.weights = cv::Mat();
-    s.shownView = -1;  // the new input shows at once, before its composition
-    if (Status st = openInput(s, d.input); !st.ok()) {
-      app.notifications.error(st.error().message);
-      s.photo = cv::Mat();
-      return;
-    }
+    s.previewVersion = s.wantedVersion = 0;
+    s.pending.reset();
+    s.photo = s.shownPhoto = s.preview = s.importance = s.weights = cv::Mat();
+    s.reader.reset();
+    s.photoFrame = 0;
+    s.playing = false;
+    s.opening = true;
+    s.shownView = -1;
   }
-  if (s.photo.empty()) return;
   if (!s.pending) s.pending = std::make_shared<ImagePreviewResult>();
   // A finished composition: show it.
   if (!s.job.running() && s.job.result()) {
     std::lock_guard lock(s.pending->mutex);
     if (s.pending->version && s.pending->version != s.previewVersion) {
       if (!s.job.result()->ok()) app.notifications.error(s.job.result()->error().message);
+      if (s.pending->opened) {
+        s.opening = false;
+        s.reader = s.pending->reader;
+        const cv::Mat& p = s.pending->input;
+        if (!p.empty()) {
+          std::string what = "opened " + fs::path(s.photoPath).filename().string() + " (" + std::to_string(p.cols) + " x " +
+                             std::to_string(p.rows);
+          if (s.reader) what += ", " + std::to_string(s.reader->frameCount()) + " frames";
+          app.notifications.note(what + ")");
+        }
+      }
+      if (!s.pending->input.empty()) {
+        s.photo = s.pending->input;
+        s.photoFrame = s.pending->frame;
+      }
+      s.shownPhoto = s.pending->shownPhoto;
       s.preview = s.pending->image;
       s.importance = s.pending->importance;
       s.weights = s.pending->weights;
       s.previewVersion = s.pending->version;
       s.shownView = -1;
-      if (!s.pending->input.empty()) {
-        s.photo = s.pending->input;
-        s.photoFrame = s.pending->frame;
-      }
     }
   }
+  if (s.photo.empty() && !s.opening) return;  // it could not be opened: nothing to compose
   // The document changed: compose again (the newest state only; never waits).
   if (!s.job.running() && s.wantedVersion != app.version()) {
     s.wantedVersion = app.version();
     auto out = s.pending;
     const studio::ImageDoc doc = d;
-    cv::Mat photo = s.photo;
+    const double time = app.doc().time;
     const std::uint64_t v = app.version();
     const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
-    // A video's frame other than the one held is read by the job (a seek may decode many).
-    const long frame = frameShown(app);
-    std::shared_ptr<video::FrameReader> reader = frame != s.photoFrame ? s.reader : nullptr;
-    s.job.start([out, doc, photo, v, strokes, reader, frame](const auto& report, const auto&) mutable -> Status {
-      report({0, 1, "composing"});
+    // The job opens the input if need be, and reads a video's frame at the playhead if it is not
+    // the one held (a seek may decode many frames): the UI thread does neither.
+    // What the canvas shows is made at its size here too: a 2560-pixel photo's texture, uploaded
+    // and first drawn on a software rasteriser, took the UI thread 90 and 60 ms.
+    const int shownPx = std::max(640, s.canvasPx);
+    s.job.start([out, doc, time, v, strokes, shownPx, open = s.opening, picture = s.photo, reader = s.reader,
+                 held = s.photoFrame](const auto& report, const auto&) mutable -> Status {
+      report({0, 1, open ? "opening" : "composing"});
       cv::Mat input;
-      if (reader) {
-        auto f = reader->read(frame);
-        if (!f) {
-          std::lock_guard lock(out->mutex);
-          out->version = v;
-          out->image = photo;
-          return f.error();
-        }
-        input = photo = *f;
+      auto failed = [&](const Error& e) -> Status {
+        std::lock_guard lock(out->mutex);
+        out->version = v;
+        out->opened = open;
+        out->reader = reader;  // what did open stays open
+        out->input = input;
+        out->frame = held;
+        out->shownPhoto = out->image = fitted(picture, shownPx);
+        return e;
+      };
+      if (open) {
+        auto o = openInput(doc.input);
+        if (!o) return failed(o.error());
+        input = picture = o->picture;
+        reader = o->reader;
+        held = 0;
       }
-      auto r = composeDoc(doc, photo, strokes);
+      const long frame = reader ? reader->frameAt(time) : 0;
+      if (reader && frame != held) {
+        auto f = reader->read(frame);
+        if (!f) return failed(f.error());
+        input = picture = *f;
+      }
+      report({0, 1, "composing"});
+      auto r = composeDoc(doc, picture, strokes);
       std::lock_guard lock(out->mutex);
       out->version = v;
+      out->opened = open;
+      out->reader = reader;
       out->input = input;
       out->frame = frame;
+      out->shownPhoto = fitted(picture, shownPx);
       if (!r) {
-        out->image = photo;
+        out->image = out->shownPhoto;
         return r.error();
       }
-      out->image = r->image;
+      out->image = fitted(r->image, shownPx);
       cv::Mat imp8;
       r->importance.convertTo(imp8, CV_8U, 255.0);
-      cv::cvtColor(imp8, out->importance, cv::COLOR_GRAY2BGR);
-      out->weights = compose::visualizeLevels(r->importance, levelsOf(doc));
+      out->importance = fitted(imp8, shownPx);
+      out->weights = fitted(compose::visualizeLevels(r->importance, levelsOf(doc)), shownPx);
       return okStatus();
     });
   }
@@ -176,6 +230,7 @@ void updateImagePreview(StudioApp& app) {
 
 Status StudioApp::exportImage(const fs::path& path) {
   if (doc().mode != studio::Mode::Image) return startPullExport(*this, path);  // Scene mode: the pull
+  if (image.opening) return Error{"export: " + fs::path(image.photoPath).filename().string() + " is still opening"};
   if (image.photo.empty()) return Error{"export: open a photo first"};
   std::error_code ec;
   const fs::path out = fs::absolute(path, ec);
@@ -222,22 +277,26 @@ void drawImageMode(StudioApp& app) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
   if (s.photo.empty()) {
-    const char* msg = "open a photo or a video (File, or drop it here)";
-    const ImVec2 ts = ImGui::CalcTextSize(msg);
-    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg);
+    const std::string name = fs::path(s.photoPath).filename().string();
+    const std::string msg = app.doc().image.input.empty() ? "open a photo or a video (File, or drop it here)"
+                            : s.opening                   ? "opening " + name + " ..."
+                                                          : name + " could not be opened (File, or drop another here)";
+    const ImVec2 ts = ImGui::CalcTextSize(msg.c_str());
+    dl->AddText(ImVec2(origin.x + (avail.x - ts.x) / 2, origin.y + (avail.y - ts.y) / 2), IM_COL32(200, 200, 200, 255), msg.c_str());
     return;
   }
   // The view's image: result, split (before | after), importance, weights.
+  s.canvasPx = static_cast<int>(std::max(avail.x, avail.y));
   if (s.shownView != s.view || s.shownSplit != s.split) {
-    cv::Mat shown = s.preview.empty() ? s.photo : s.preview;
+    cv::Mat shown = s.preview.empty() ? s.shownPhoto : s.preview;
     if (s.view == 2 && !s.importance.empty()) shown = s.importance;
     if (s.view == 3 && !s.weights.empty()) shown = s.weights;
-    if (s.view == 1 && !s.preview.empty()) {
+    if (s.view == 1 && !s.preview.empty() && s.shownPhoto.size() == s.preview.size()) {
       shown = s.preview.clone();
       const int cut = std::clamp(static_cast<int>(s.split * static_cast<float>(shown.cols)), 0, shown.cols);
-      s.photo(cv::Rect(0, 0, cut, shown.rows)).copyTo(shown(cv::Rect(0, 0, cut, shown.rows)));
+      s.shownPhoto(cv::Rect(0, 0, cut, shown.rows)).copyTo(shown(cv::Rect(0, 0, cut, shown.rows)));
     }
-    s.texture.upload(shown, true);
+    if (!shown.empty()) s.texture.upload(shown, true);
     s.shownView = s.view;
     s.shownSplit = s.split;
   }

@@ -185,6 +185,7 @@ Status StudioApp::open(const fs::path& path) {
     d.image = studio::ImageDoc{};
     d.image.input = abs.string();
     d.path.clear();
+    d.time = 0;  // a video opens at its first frame
     history_.reset(d);
   } else {
     auto sf = io::sceneOrModel(abs);
@@ -200,7 +201,8 @@ Status StudioApp::open(const fs::path& path) {
   changed();
   if (Status st = loadSceneModel(); !st.ok()) return st;
   viewport.submittedVersion = 0;
-  notifications.note("opened " + abs.filename().string());
+  // A photo or a video is opened by the preview's job, which says so (or what went wrong).
+  if (doc().mode != studio::Mode::Image) notifications.note("opened " + abs.filename().string());
   return okStatus();
 }
 

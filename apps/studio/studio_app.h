@@ -93,8 +93,12 @@ struct ImageState {
   std::shared_ptr<video::FrameReader> reader;
   long photoFrame = 0;
   bool playing = false;
-  cv::Mat preview, importance;   // the last composition of the document
-  cv::Mat weights;               // per-style weights, coloured
+  bool opening = false;          // the preview's job is opening photoPath
+  // The last composition of the document, made at the canvas's size (canvasPx on its long side):
+  // the picture, the result, the importance map, the per-style weights coloured.
+  cv::Mat shownPhoto, preview, importance;
+  cv::Mat weights;
+  int canvasPx = 0;
   std::uint64_t previewVersion = 0, wantedVersion = 0;
   studio::BackgroundJob job;
   std::shared_ptr<struct ImagePreviewResult> pending;
