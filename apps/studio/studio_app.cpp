@@ -31,9 +31,6 @@ namespace fs = std::filesystem;
 using studio::Action;
 
 namespace {
-// The renders' niceness below the UI (sf/base/thread_priority.h): on a machine of few cores the UI
-// thread then gets one the moment it wants it, and the renders have the rest.
-constexpr int kWorkerNice = 10;
 
 double nowSeconds() {
   using clock = std::chrono::steady_clock;
@@ -696,7 +693,7 @@ int StudioApp::run() {
           SF_ASSIGN(backends::Opened o, backends::openBackend(c));
           return std::move(o.backend);
         }),
-        studio::RenderWorker::Options{kWorkerNice});
+        studio::RenderWorker::Options{kBackgroundNice});
     // A finished frame wakes the UI from its wait for events: it is shown at once.
     worker->setOnFinished([] { glfwPostEmptyEvent(); });
     autosave_ = std::make_unique<studio::Autosave>(options.sessionDir.empty() ? studio::defaultSessionDir()

@@ -30,6 +30,10 @@ struct GLFWwindow;
 
 namespace sf::studio_app {
 
+// The renders, compositions and exports run this many nice steps below the UI thread (the worker
+// and TBB's threads, sf/studio/render_worker.h): on 2 cores the UI gets a core when it wants one.
+inline constexpr int kBackgroundNice = 10;
+
 struct AppOptions {
   std::string file;                  // FILE: a scene, a model or a photo
   std::string script, record, screenshot;
@@ -100,7 +104,7 @@ struct ImageState {
   cv::Mat weights;
   int canvasPx = 0;
   std::uint64_t previewVersion = 0, wantedVersion = 0;
-  studio::BackgroundJob job;
+  studio::BackgroundJob job{kBackgroundNice};
   std::shared_ptr<struct ImagePreviewResult> pending;
   Texture texture;
   int tool = 0;                  // 0: radial, 1: linear, 2: symmetric, 3: stroke
@@ -114,7 +118,7 @@ struct ImageState {
   int shownView = -1;
   float shownSplit = -1.f;
   int levelGesture = 0;
-  studio::BackgroundJob exportJob;
+  studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath;
   bool exportReported = true;
 };
@@ -123,7 +127,7 @@ struct TimelineState {
   bool playing = false;
   int selectedKey = -1;
   int keyGesture = 0;
-  studio::BackgroundJob exportJob;
+  studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath = "pull.mp4";
   std::string lastExportMessage;
 };

@@ -358,6 +358,7 @@ bool BackgroundJob::start(Work work) {
   cancel_ = false;
   running_ = true;
   thread_ = std::thread([this, work = std::move(work)] {
+    if (nice_ > 0) lowerThisThreadPriority(nice_);
     auto report = [this](Progress p) {
       std::lock_guard g(mutex_);
       progress_ = std::move(p);

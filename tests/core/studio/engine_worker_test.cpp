@@ -462,6 +462,23 @@ TEST(BackgroundJob, GivesItsResultAndRunsAgain) {
   EXPECT_EQ(job.progress().done, 0) << "progress starts afresh";
 }
 
+TEST(BackgroundJob, RunsBelowTheCallerWhenAsked) {
+  const int mine = thisThreadNiceness();
+  for (int steps : {0, 4}) {
+    BackgroundJob job(steps);
+    std::atomic<int> niceness{-100};
+    ASSERT_TRUE(job.start([&](const auto&, const auto&) {
+      niceness = thisThreadNiceness();
+      return okStatus();
+    }));
+    while (job.running()) std::this_thread::yield();
+#if defined(__linux__)
+    EXPECT_EQ(niceness.load(), std::min(19, mine + steps)) << steps;
+#endif
+  }
+  EXPECT_EQ(thisThreadNiceness(), mine) << "the caller keeps its own";
+}
+
 TEST(BackgroundJob, DestructionCancelsAndJoins) {
   std::atomic<bool> started{false}, sawCancel{false};
   {

@@ -121,7 +121,10 @@ class RenderWorker {
 };
 
 // Background work that may take long (an export of a pull, a video, a 4K still): runs on its own
-// thread, reports progress, can be cancelled; one job at a time per BackgroundJob.
+// thread, reports progress, can be cancelled; one job at a time per BackgroundJob. With
+// `backgroundNice`, the job's thread runs that many steps below the caller's (as RenderWorker's:
+// the composition of a photo, which calls TBB from that thread, would otherwise take a core from
+// the UI at its own priority).
 class BackgroundJob {
  public:
   struct Progress {
@@ -131,7 +134,7 @@ class BackgroundJob {
   // `work` calls report() as it goes and returns early when cancelled() turns true.
   using Work = std::function<Status(const std::function<void(Progress)>& report,
                                     const std::function<bool()>& cancelled)>;
-  BackgroundJob() = default;
+  explicit BackgroundJob(int backgroundNice = 0) : nice_(backgroundNice) {}
   ~BackgroundJob();  // cancels and joins
   // Refused (false) while a job runs.
   bool start(Work work);
@@ -147,6 +150,7 @@ class BackgroundJob {
   Progress progress_;
   std::optional<Status> result_;
   std::atomic<bool> cancel_{false}, running_{false};
+  int nice_ = 0;
 };
 
 }  // namespace sf::studio
