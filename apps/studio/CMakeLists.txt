@@ -5,6 +5,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_executable(stylefocus-studio
   main.cpp
+  platform_frame.cpp
   studio_app.cpp
   viewport.cpp
   param_panel.cpp

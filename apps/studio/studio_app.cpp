@@ -590,7 +590,7 @@ void StudioApp::layout() {
 
 void StudioApp::frame() {
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  platformNewFrame(window_);  // not ImGui_ImplGlfw_NewFrame: see platform_frame.cpp
   ImGui::NewFrame();
   emphasisWanted = false;
   double t = nowSeconds();
@@ -676,6 +676,7 @@ int StudioApp::run() {
   // A proportional font where Debian's DejaVu is installed; ImGui's own otherwise.
   if (std::error_code ec; fs::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", ec))
     ImGui::GetIO().Fonts->AddFontFromFileTTF("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", 15.f);
+  installPlatformCallbacks(window_);  // before the backend's, which chain to them
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
@@ -764,7 +765,7 @@ int StudioApp::run() {
       }
     }
     int fbW = 0, fbH = 0;
-    glfwGetFramebufferSize(window_, &fbW, &fbH);
+    framebufferSize(fbW, fbH);
     frame();
     glViewport(0, 0, fbW, fbH);
     const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
@@ -827,6 +828,7 @@ int StudioApp::run() {
   image.texture.release();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
+  releasePlatformCursors();
   ImGui::DestroyContext();
   glfwDestroyWindow(window_);
   glfwTerminate();

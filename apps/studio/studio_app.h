@@ -249,6 +249,12 @@ void drawViewport(StudioApp& app);                 // viewport.cpp
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawStylePanel(StudioApp& app);               // style_panel.cpp
 void drawTimelinePanel(StudioApp& app);            // timeline_panel.cpp
+// platform_frame.cpp: the window's size, focus and cursor for ImGui's frame, kept from GLFW's
+// events rather than asked of the X server each frame.
+void installPlatformCallbacks(GLFWwindow* window);  // before ImGui_ImplGlfw_InitForOpenGL
+void platformNewFrame(GLFWwindow* window);          // instead of ImGui_ImplGlfw_NewFrame
+void framebufferSize(int& width, int& height);
+void releasePlatformCursors();                      // before glfwTerminate
 void drawImageMode(StudioApp& app);                // image_mode.cpp: canvas
 void drawImagePanel(StudioApp& app);               // image_mode.cpp: sources, styles, levels
 void drawVideoBar(StudioApp& app);                 // image_mode.cpp: a video's frames, scrubbed or played
