@@ -19,6 +19,7 @@
 #include "sf/compose/styles.h"
 #include "sf/io/image_io.h"
 #include "sf/studio/image_job.h"
+#include "sf/studio/image_preview.h"
 #include "sf/video/video_compose.h"
 #include "studio_app.h"
 
@@ -28,49 +29,11 @@ using studio::Action;
 
 struct ImagePreviewResult {
   std::mutex mutex;
-  cv::Mat shownPhoto, image, importance, weights;  // at the canvas's size (ImageState)
-  cv::Mat input;   // the picture the job read (empty: the one it was given)
-  long frame = 0;  // a video's frame that picture is
-  bool opened = false;                          // the job opened the input (or failed to)
-  std::shared_ptr<video::FrameReader> reader;   // a video it opened
+  studio::ImagePreview preview;
   std::uint64_t version = 0;
 };
 
 namespace {
-
-// An input opened: a photo, or a video's reader and its first frame (on the preview's job: a
-// 2560-pixel JPEG takes tens of milliseconds to decode, a video's index longer).
-struct OpenedInput {
-  cv::Mat picture;
-  std::shared_ptr<video::FrameReader> reader;
-};
-Result<OpenedInput> openInput(const std::string& path) {
-  OpenedInput o;
-  if (video::looksLikeVideo(path)) {
-    SF_ASSIGN(std::unique_ptr<video::FrameReader> r, video::FrameReader::open(path));
-    SF_ASSIGN(o.picture, r->read(0));
-    o.reader = std::move(r);
-    return o;
-  }
-  SF_ASSIGN(o.picture, io::readBgr8(path, "input"));
-  return o;
-}
-
-// A BGR or grey picture as the canvas shows it: shrunk to fit `longSide` pixels (INTER_AREA)
-// and in BGRA, the layout a texture upload copies as it is.
-cv::Mat fitted(const cv::Mat& m, int longSide) {
-  if (m.empty()) return m;
-  const int l = std::max(m.cols, m.rows);
-  cv::Mat small = m;
-  if (l > longSide) {
-    const double k = static_cast<double>(longSide) / l;
-    cv::resize(m, small, cv::Size(std::max(1, static_cast<int>(std::lround(m.cols * k))), std::max(1, static_cast<int>(std::lround(m.rows * k)))),
-               0, 0, cv::INTER_AREA);
-  }
-  cv::Mat out;
-  cv::cvtColor(small, out, small.channels() == 1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
-  return out;
-}
 
 // The video's frame at the playhead (0 for a photo).
 long frameShown(const StudioApp& app) {
@@ -78,19 +41,6 @@ long frameShown(const StudioApp& app) {
 }
 
 fs::path strokesFileFor(const fs::path& out) { return out.parent_path() / (out.stem().string() + ".strokes.json"); }
-
-// The composition of `doc` on `photo`, as the export and `stylefocus compose` make it.
-Result<compose::ComposeOutput> composeDoc(const studio::ImageDoc& doc, const cv::Mat& photo, const fs::path& strokesFile) {
-  SF_ASSIGN(compose::ComposeJobText text, studio::jobTextFor(doc, strokesFile));
-  SF_ASSIGN(compose::ComposeJob job, compose::parseComposeJob(text));
-  compose::StyleInput in;
-  in.image = photo;
-  return compose::runComposeJob(job, in);
-}
-
-std::vector<float> levelsOf(const studio::ImageDoc& d) {
-  return d.levels.empty() ? compose::evenLevels(static_cast<int>(d.styles.size())) : d.levels;
-}
 
 ImVec2 gCanvasOrigin, gCanvasSize;
 
@@ -140,32 +90,35 @@ void updateImagePreview(StudioApp& app) {
   if (!s.job.running() && s.job.result()) {
     std::lock_guard lock(s.pending->mutex);
     if (s.pending->version && s.pending->version != s.previewVersion) {
-      if (!s.job.result()->ok()) app.notifications.error(s.job.result()->error().message);
-      if (s.pending->opened) {
+      studio::ImagePreview& p = s.pending->preview;
+      if (!p.status.ok()) app.notifications.error(p.status.error().message);
+      if (p.opened) {
         s.opening = false;
-        s.reader = s.pending->reader;
-        const cv::Mat& p = s.pending->input;
-        if (!p.empty()) {
-          std::string what = "opened " + fs::path(s.photoPath).filename().string() + " (" + std::to_string(p.cols) + " x " +
-                             std::to_string(p.rows);
-          if (s.reader) what += ", " + std::to_string(s.reader->frameCount()) + " frames";
+        if (!p.input.picture.empty()) {
+          std::string what = "opened " + fs::path(s.photoPath).filename().string() + " (" +
+                             std::to_string(p.input.picture.cols) + " x " + std::to_string(p.input.picture.rows);
+          if (p.input.reader) what += ", " + std::to_string(p.input.reader->frameCount()) + " frames";
           app.notifications.note(what + ")");
         }
       }
-      if (!s.pending->input.empty()) {
-        s.photo = s.pending->input;
-        s.photoFrame = s.pending->frame;
+      if (p.inputChanged) {
+        s.photo = p.input.picture;
+        s.reader = p.input.reader;
+        s.photoFrame = p.input.frame;
       }
-      s.shownPhoto = s.pending->shownPhoto;
-      s.preview = s.pending->image;
-      s.importance = s.pending->importance;
-      s.weights = s.pending->weights;
+      s.shownPhoto = p.shownPhoto;
+      s.preview = p.image;
+      s.importance = p.importance;
+      s.weights = p.weights;
       s.previewVersion = s.pending->version;
       s.shownView = -1;
     }
   }
   if (s.photo.empty() && !s.opening) return;  // it could not be opened: nothing to compose
-  // The document changed: compose again (the newest state only; never waits).
+  // The document changed: compose again (the newest state only; never waits). The job opens the
+  // input if need be and reads a video's frame at the playhead if it is not the one held (a seek
+  // may decode many frames), and makes the canvas's pictures at its size: the UI thread does none
+  // of it (a 1920-pixel JPEG's decode took it 33 ms, the full-size texture's upload 46-49 ms).
   if (!s.job.running() && s.wantedVersion != app.version()) {
     s.wantedVersion = app.version();
     auto out = s.pending;
@@ -173,57 +126,16 @@ void updateImagePreview(StudioApp& app) {
     const double time = app.doc().time;
     const std::uint64_t v = app.version();
     const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
-    // The job opens the input if need be, and reads a video's frame at the playhead if it is not
-    // the one held (a seek may decode many frames): the UI thread does neither.
-    // What the canvas shows is made at its size here too: a 2560-pixel photo's texture, uploaded
-    // and first drawn on a software rasteriser, took the UI thread 90 and 60 ms.
     const int shownPx = std::max(640, s.canvasPx);
-    s.job.start([out, doc, time, v, strokes, shownPx, open = s.opening, picture = s.photo, reader = s.reader,
-                 held = s.photoFrame](const auto& report, const auto&) mutable -> Status {
-      report({0, 1, open ? "opening" : "composing"});
-      cv::Mat input;
-      auto failed = [&](const Error& e) -> Status {
-        std::lock_guard lock(out->mutex);
-        out->version = v;
-        out->opened = open;
-        out->reader = reader;  // what did open stays open
-        out->input = input;
-        out->frame = held;
-        out->shownPhoto = out->image = fitted(picture, shownPx);
-        return e;
-      };
-      if (open) {
-        auto o = openInput(doc.input);
-        if (!o) return failed(o.error());
-        input = picture = o->picture;
-        reader = o->reader;
-        held = 0;
-      }
-      const long frame = reader ? reader->frameAt(time) : 0;
-      if (reader && frame != held) {
-        auto f = reader->read(frame);
-        if (!f) return failed(f.error());
-        input = picture = *f;
-      }
-      report({0, 1, "composing"});
-      auto r = composeDoc(doc, picture, strokes);
+    studio::HeldInput held{s.photo, s.reader, s.photoFrame};
+    s.job.start([out, doc, time, v, strokes, shownPx, held](const auto& report, const auto&) -> Status {
+      report({0, 1, held.picture.empty() ? "opening" : "composing"});
+      studio::ImagePreview p = studio::makeImagePreview(doc, time, held, shownPx, strokes);
+      const Status st = p.status;
       std::lock_guard lock(out->mutex);
+      out->preview = std::move(p);
       out->version = v;
-      out->opened = open;
-      out->reader = reader;
-      out->input = input;
-      out->frame = frame;
-      out->shownPhoto = fitted(picture, shownPx);
-      if (!r) {
-        out->image = out->shownPhoto;
-        return r.error();
-      }
-      out->image = fitted(r->image, shownPx);
-      cv::Mat imp8;
-      r->importance.convertTo(imp8, CV_8U, 255.0);
-      out->importance = fitted(imp8, shownPx);
-      out->weights = fitted(compose::visualizeLevels(r->importance, levelsOf(doc)), shownPx);
-      return okStatus();
+      return st;
     });
   }
 }
@@ -258,10 +170,9 @@ Status StudioApp::exportImage(const fs::path& path) {
         report({0, 1, "exporting"});
         cv::Mat picture = photo;
         if (isVideo) {
-          SF_ASSIGN(std::unique_ptr<video::FrameReader> reader, video::FrameReader::open(d.input));
-          SF_ASSIGN(picture, reader->read(frame));
+          SF_ASSIGN(picture, studio::inputPicture(d.input, frame));
         }
-        SF_ASSIGN(compose::ComposeOutput r, composeDoc(d, picture, strokesFileFor(out)));
+        SF_ASSIGN(compose::ComposeOutput r, studio::composeImageDoc(d, picture, strokesFileFor(out)));
         return io::writeImage(out, r.image);
       }))
     return Error{"export: an export is already running"};
@@ -418,7 +329,7 @@ void drawImagePanel(StudioApp& app) {
   // The gradient slider (§IV.B): one bar per style at its level E_i on the importance scale.
   ImGui::TextUnformatted("Styles and levels");
   ImGui::Dummy(ImVec2(1, 12));
-  const std::vector<float> lv = levelsOf(d);
+  const std::vector<float> lv = studio::levelsOf(d);
   const ImVec2 o = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x, h = 30;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -444,7 +355,7 @@ void drawImagePanel(StudioApp& app) {
     app.edit(Action{"set_level", {{"index", dragBar}, {"value", v}}}, "level#" + std::to_string(s.levelGesture));
   }
   if (ImGui::IsItemDeactivated() && dragBar >= 0) {
-    app.record("action", {{"action", studio::actionToJson(Action{"set_levels", {{"levels", levelsOf(app.doc().image)}}})}});
+    app.record("action", {{"action", studio::actionToJson(Action{"set_levels", {{"levels", studio::levelsOf(app.doc().image)}}})}});
     dragBar = -1;
   }
   for (std::size_t i = 0; i < lv.size(); ++i) {

@@ -3,6 +3,7 @@
 list(APPEND SF_CORE_SOURCES
   studio/engine_bands.cpp
   studio/engine_image_job.cpp
+  studio/engine_image_preview.cpp
   studio/engine_model_loader.cpp
   studio/engine_render_worker.cpp
   studio/engine_view.cpp

@@ -146,7 +146,7 @@ Status setLevel(Document& d, const Args& a) {
   ImageDoc& im = d.image;
   SF_ASSIGN(std::size_t i, a.index("index", im.styles.size()));
   SF_ASSIGN(double e, a.number("value", 0, 1));
-  std::vector<float> levels = effectiveLevels(im);
+  std::vector<float> levels = levelsOf(im);
   levels[i] = static_cast<float>(e);
   if (Status st = compose::checkLevels(levels, im.styles.size(), a.what() + ": value"); !st.ok()) return st;
   im.levels = std::move(levels);

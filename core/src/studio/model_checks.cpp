@@ -169,10 +169,6 @@ Result<std::string> composeStyleName(const std::string& name) {
   return std::string(compose::styleName(k));
 }
 
-std::vector<float> effectiveLevels(const ImageDoc& d) {
-  return d.levels.empty() ? compose::evenLevels(static_cast<int>(d.styles.size())) : d.levels;
-}
-
 Status checkImageDoc(const ImageDoc& d, const std::string& where) {
   if (d.styles.empty()) return Error::at(where, "styles: at least one style");
   for (std::size_t i = 0; i < d.styles.size(); ++i) {

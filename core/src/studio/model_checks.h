@@ -57,9 +57,6 @@ Status checkSceneStyle(const std::string& name);
 Result<std::string> composeStyleName(const std::string& name);
 // Every part of an image document, as the actions check them; errors start "<where>: ".
 Status checkImageDoc(const ImageDoc& d, const std::string& where);
-// The levels the document composes with: its own, or evenly spaced.
-std::vector<float> effectiveLevels(const ImageDoc& d);
-
 // A JSON list of numbers as floats (finite, within [lo, hi]).
 Result<std::vector<float>> floatList(const Args& a, const std::string& field, double lo, double hi);
 // [[x, y], ...] in pixels.

@@ -7,6 +7,7 @@
 
 #include "model_checks.h"
 #include "sf/base/params.h"
+#include "sf/compose/levels.h"
 
 namespace sf::studio {
 namespace fs = std::filesystem;
@@ -15,6 +16,10 @@ using nlohmann::json;
 const char* modeName(Mode m) { return m == Mode::Image ? "image" : "scene"; }
 
 bool Document::operator==(const Document& o) const { return documentToJson(*this) == documentToJson(o); }
+
+std::vector<float> levelsOf(const ImageDoc& d) {
+  return d.levels.empty() ? compose::evenLevels(static_cast<int>(d.styles.size())) : d.levels;
+}
 
 Result<Document> defaultDocument() {
   SF_ASSIGN(io::SceneFile s, io::sceneOrModel(""));

@@ -47,6 +47,9 @@ struct ImageDoc {
   bool operator==(const ImageDoc&) const = default;
 };
 
+// The levels E_i the document's styles are composed at: its own, or evenly spaced.
+std::vector<float> levelsOf(const ImageDoc& d);
+
 struct Document {
   Mode mode = Mode::Scene;
   io::SceneFile scene;   // Scene mode; the embedded default scene when nothing was opened
