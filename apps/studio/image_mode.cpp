@@ -396,6 +396,7 @@ void drawImagePanel(StudioApp& app) {
   ImGui::SameLine();
   if (ImGui::Button("Add style"))
     app.editRecorded(Action{"add_style", {{"name", all[static_cast<std::size_t>(addIdx)]}, {"at", d.styles.size()}}});
+  drawComposeSettings(app);
   ImGui::Separator();
 
   ImGui::TextUnformatted("View");

@@ -1,12 +1,14 @@
 // The parameter panel (issue 14): the focus model and its point, the segmentation's components,
 // then every style parameter as the control sf::studio::groupControls derives from the one table
 // (style::styleParams()) — grouped, with its soft range, unit, tooltip and reset — and a search
-// box. A drag is one undo step: its set_param actions share one merge key per gesture.
+// box. A drag is one undo step: its set_param actions share one merge key per gesture. Image
+// mode's style settings are the same controls over the compose styles' table.
 #include <algorithm>
 #include <cstring>
 
 #include <imgui.h>
 
+#include "sf/compose/styles.h"
 #include "sf/io/scene_file.h"
 #include "sf/studio/controls.h"
 #include "studio_app.h"
@@ -99,8 +101,8 @@ void setParam(StudioApp& app, const Control& c, const nlohmann::json& value) {
   dragParam(app, c.key, value, "drag:" + c.key + "#" + std::to_string(gGesture.id));
 }
 
-void drawControl(StudioApp& app, const Control& c) {
-  const nlohmann::json v = valueOf(app, c);
+// One row: the label, the widget its kind names, and a reset where the document overrides it.
+void drawControl(StudioApp& app, const Control& c, const nlohmann::json& v, bool overridden) {
   const std::string id = "##" + c.key;
   ImGui::TableNextRow();
   ImGui::TableSetColumnIndex(0);
@@ -179,12 +181,23 @@ void drawControl(StudioApp& app, const Control& c) {
     gGesture = {};
   }
   ImGui::TableSetColumnIndex(2);
-  if (app.doc().scene.styleOverrides.contains(c.key)) {
+  if (overridden) {
     if (ImGui::SmallButton(("x" + id).c_str())) {
       app.editRecorded(Action{"reset_param", {{"key", c.key}}});
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("reset %s to the style's value", c.key.c_str());
   }
+}
+
+// A group's controls as a table of rows.
+template <class Row>
+void drawControlTable(const std::string& id, const std::vector<const Control*>& controls, Row row) {
+  if (!ImGui::BeginTable(id.c_str(), 3, ImGuiTableFlags_SizingStretchProp)) return;
+  ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthStretch, 1.0f);
+  ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.25f);
+  ImGui::TableSetupColumn("reset", ImGuiTableColumnFlags_WidthFixed, 18.f);
+  for (const Control* c : controls) row(*c);
+  ImGui::EndTable();
 }
 
 }  // namespace
@@ -213,15 +226,33 @@ void drawParamPanel(StudioApp& app) {
     ImGui::SetNextItemOpen(g.name == "Focus" || filter[0] != 0, ImGuiCond_Once);
     if (filter[0] != 0) ImGui::SetNextItemOpen(true);
     if (!ImGui::CollapsingHeader(g.name.c_str())) continue;
-    if (ImGui::BeginTable(g.name.c_str(), 3, ImGuiTableFlags_SizingStretchProp)) {
-      ImGui::TableSetupColumn("label", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-      ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.25f);
-      ImGui::TableSetupColumn("reset", ImGuiTableColumnFlags_WidthFixed, 18.f);
-      for (const Control* c : shown) drawControl(app, *c);
-      ImGui::EndTable();
-    }
+    drawControlTable(g.name, shown, [&](const Control& c) {
+      drawControl(app, c, valueOf(app, c), app.doc().scene.styleOverrides.contains(c.key));
+    });
   }
   ImGui::EndChild();
+}
+
+void drawComposeSettings(StudioApp& app) {
+  // The compose styles' parameters (compose::allStyleParams()), a group per style: those of the
+  // styles in the document, then the composition's own.
+  static const std::vector<studio::ControlGroup> groups = studio::groupControls(compose::allStyleParams());
+  const studio::ImageDoc& d = app.doc().image;
+  for (const auto& g : groups) {
+    const bool used = std::find(d.styles.begin(), d.styles.end(), g.name) != d.styles.end();
+    if (!used && g.name != "compose") continue;
+    std::vector<const Control*> shown;
+    bool tuned = false;  // a group with a setting changed opens (once)
+    for (const auto& c : g.controls) {
+      shown.push_back(&c);
+      tuned = tuned || d.set.contains(c.key);
+    }
+    if (tuned) ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+    if (shown.empty() || !ImGui::CollapsingHeader((g.name + " settings").c_str())) continue;
+    drawControlTable("compose:" + g.name, shown, [&](const Control& c) {
+      drawControl(app, c, d.set.contains(c.key) ? d.set.at(c.key) : c.defaultValue, d.set.contains(c.key));
+    });
+  }
 }
 
 }  // namespace sf::studio_app

@@ -247,6 +247,7 @@ class StudioApp {
 // --- panels (one file each) ---
 void drawViewport(StudioApp& app);                 // viewport.cpp
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
+void drawComposeSettings(StudioApp& app);          // param_panel.cpp: Image mode's styles' parameters
 void drawStylePanel(StudioApp& app);               // style_panel.cpp
 void drawTimelinePanel(StudioApp& app);            // timeline_panel.cpp
 // platform_frame.cpp: the window's size, focus and cursor for ImGui's frame, kept from GLFW's
