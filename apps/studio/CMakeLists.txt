@@ -9,6 +9,7 @@ add_executable(stylefocus-studio
   studio_app.cpp
   viewport.cpp
   param_panel.cpp
+  file_dialog.cpp
   style_panel.cpp
   timeline_panel.cpp
   image_mode.cpp

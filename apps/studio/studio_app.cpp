@@ -23,6 +23,7 @@
 #include "sf/frame/frame_setup.h"
 #include "sf/io/output_set.h"
 #include "sf/io/scene_file.h"
+#include "sf/studio/file_browser.h"
 #include "sf/scene/load_model.h"
 #include "sf/video/video_compose.h"
 
@@ -36,14 +37,6 @@ double nowSeconds() {
   using clock = std::chrono::steady_clock;
   static const auto t0 = clock::now();
   return std::chrono::duration<double>(clock::now() - t0).count();
-}
-
-// A photo or a video opens Image mode; anything else is a scene or a model.
-bool isImageFile(const fs::path& p) {
-  const std::string e = toLower(p.extension().string());
-  return video::looksLikeVideo(p) ||
-         std::find(std::begin(io::kImageOutputExtensions), std::end(io::kImageOutputExtensions), e) !=
-             std::end(io::kImageOutputExtensions);
 }
 
 StudioApp* gApp = nullptr;
@@ -176,7 +169,7 @@ Status StudioApp::open(const fs::path& path) {
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
   if (!fs::exists(abs, ec)) return Error{abs.string() + ": no such file"};
-  if (isImageFile(abs)) {
+  if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
     studio::Document d = doc();
     d.mode = studio::Mode::Image;
     d.image = studio::ImageDoc{};
@@ -208,7 +201,7 @@ Status StudioApp::save(const fs::path& path) {
   const fs::path abs = fs::absolute(path, ec);
   const io::SceneFile s = studio::sceneForFile(doc().scene, abs);
   SF_TRY(io::saveSceneFile(abs, s));
-  history_.markSaved();
+  history_.markSaved(abs);  // Ctrl+S saves here from now on
   changed();
   notifications.note("saved " + abs.filename().string());
   return okStatus();
@@ -419,7 +412,7 @@ void StudioApp::submitIfChanged() {
 
 void StudioApp::handleKeys() {
   ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
+  if (io.WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;  // a dialog has the keys
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z)) {
     if (shift) {
@@ -434,7 +427,12 @@ void StudioApp::handleKeys() {
     record("redo");
     redo();
   }
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !doc().path.empty()) {
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) openFileDialog(*this, studio::BrowseFor::Open);
+  if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_S) && doc().mode == studio::Mode::Scene) {
+    openFileDialog(*this, studio::BrowseFor::SaveScene);
+  } else if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && doc().path.empty() && doc().mode == studio::Mode::Scene) {
+    openFileDialog(*this, studio::BrowseFor::SaveScene);  // nothing to save to yet
+  } else if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !doc().path.empty()) {
     record("save", {{"path", doc().path.string()}});
     if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
   }
@@ -448,6 +446,8 @@ void StudioApp::handleKeys() {
 void StudioApp::drawMenu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileDialog(*this, studio::BrowseFor::Open);
+    ImGui::Separator();
     for (const auto& r : recentFiles)
       if (ImGui::MenuItem(fs::path(r).filename().string().c_str())) {
         record("open", {{"path", r}});
@@ -458,6 +458,9 @@ void StudioApp::drawMenu() {
       record("save", {{"path", doc().path.string()}});
       if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
     }
+    if (ImGui::MenuItem("Save scene as...", "Ctrl+Shift+S", false, doc().mode == studio::Mode::Scene))
+      openFileDialog(*this, studio::BrowseFor::SaveScene);
+    ImGui::Separator();
     if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_, 1);
     ImGui::EndMenu();
   }
@@ -586,6 +589,7 @@ void StudioApp::layout() {
   }
   notifications.draw(W - 12, top + H - bottom - 12);
   drawQuitModal();
+  drawFileDialog(*this);
 }
 
 void StudioApp::frame() {

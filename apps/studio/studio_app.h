@@ -19,6 +19,7 @@
 #include "sf/scene/scene.h"
 #include "sf/studio/actions.h"
 #include "sf/studio/autosave.h"
+#include "sf/studio/file_browser.h"
 #include "sf/studio/history.h"
 #include "sf/studio/model_loader.h"
 #include "sf/studio/render_worker.h"
@@ -132,6 +133,17 @@ struct TimelineState {
   std::string lastExportMessage;
 };
 
+// The file dialog's state (file_dialog.cpp; what it lists: sf/studio/file_browser.h).
+struct FileDialogState {
+  bool show = false;  // open the modal next frame
+  studio::BrowseFor what = studio::BrowseFor::Open;
+  std::filesystem::path folder;
+  std::vector<studio::BrowserEntry> entries;
+  int selected = -1;
+  char name[256] = "";
+  std::string error;
+};
+
 // Built-in styles' thumbnails, 160×90, rendered by the worker while it is otherwise idle.
 struct Thumbnails {
   std::vector<std::string> names;
@@ -189,6 +201,7 @@ class StudioApp {
   ImageState image;
   TimelineState timeline;
   Thumbnails thumbnails;
+  FileDialogState fileDialog;
   std::unique_ptr<studio::RenderWorker> worker;
   std::vector<std::string> recentFiles;
   std::string openPathText, savePathText, exportPathText;
@@ -246,6 +259,8 @@ class StudioApp {
 
 // --- panels (one file each) ---
 void drawViewport(StudioApp& app);                 // viewport.cpp
+void openFileDialog(StudioApp& app, studio::BrowseFor what);  // file_dialog.cpp
+void drawFileDialog(StudioApp& app);
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawComposeSettings(StudioApp& app);          // param_panel.cpp: Image mode's styles' parameters
 void drawStylePanel(StudioApp& app);               // style_panel.cpp

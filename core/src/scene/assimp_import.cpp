@@ -238,6 +238,13 @@ std::string fileHeader(const fs::path& path) {
 
 }  // namespace
 
+bool isModelFormat(const fs::path& path) {
+  const std::string ext = toLower(path.extension().string());
+  if (ext.size() < 2) return false;
+  static const Assimp::Importer importer;  // IsExtensionSupported reads only its readers' list
+  return importer.IsExtensionSupported(ext);
+}
+
 Result<Scene> importWithAssimp(const fs::path& path, const LoadOptions& opt) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT);

@@ -28,6 +28,7 @@ Document History::docAt(std::size_t steps) const {
     d = std::move(*next);
   }
   d.time = current_.time;
+  d.path = current_.path;
   return d;
 }
 
@@ -86,7 +87,10 @@ bool History::redo() {
 
 void History::reset(Document initial) { *this = History(std::move(initial)); }
 
-void History::markSaved() { savedAt_ = static_cast<long>(cursor_); }
+void History::markSaved(const std::filesystem::path& path) {
+  savedAt_ = static_cast<long>(cursor_);
+  if (!path.empty()) current_.path = path;
+}
 bool History::dirty() const { return savedAt_ != static_cast<long>(cursor_); }
 
 json History::toJson() const {
@@ -99,6 +103,7 @@ json History::toJson() const {
           {"steps", steps},
           {"cursor", cursor_},
           {"saved_at", savedAt_},
+          {"path", current_.path.string()},
           {"time", current_.time}};
 }
 
@@ -113,6 +118,7 @@ std::string History::toJsonText() const {
   out.reserve(size);
   out += "{\"cursor\":" + json(cursor_).dump() + ",\"format\":" + json(kFormat).dump() + ",\"initial\":";
   out += initialText_;
+  out += ",\"path\":" + json(current_.path.string()).dump();
   out += ",\"saved_at\":" + json(savedAt_).dump() + ",\"steps\":[";
   for (std::size_t i = 0; i < stepText_.size(); ++i) {
     if (i) out += ',';
@@ -157,6 +163,11 @@ Result<History> History::fromJson(const json& j, const std::string& where) {
   h.cursor_ = c.get<std::size_t>();
   h.savedAt_ = saved.get<long>();
   h.current_.time = t.get<double>();
+  // Where it was last saved (histories written before "save as" kept it have none: the initial's).
+  if (j.contains("path")) {
+    if (!j["path"].is_string()) return Error::at(where, "\"path\" must be a path (a string)");
+    h.current_.path = j["path"].get<std::string>();
+  }
   h.current_ = h.docAt(h.cursor_);
   return h;
 }

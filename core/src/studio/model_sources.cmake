@@ -1,4 +1,5 @@
-# The studio's document and its edits (issue 14): actions, undo, autosave, controls, scripts.
+# The studio's document and its edits (issue 14): actions, undo, autosave, controls, scripts,
+# the file dialog's listing.
 list(APPEND SF_CORE_SOURCES
   studio/model_checks.cpp
   studio/model_document.cpp
@@ -9,4 +10,5 @@ list(APPEND SF_CORE_SOURCES
   studio/model_history.cpp
   studio/model_autosave.cpp
   studio/model_controls.cpp
-  studio/model_script.cpp)
+  studio/model_script.cpp
+  studio/model_file_browser.cpp)

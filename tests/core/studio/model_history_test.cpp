@@ -135,6 +135,35 @@ TEST(StudioHistory, DirtyFollowsTheSavedMark) {
   EXPECT_EQ(h.size(), 0u);
 }
 
+TEST(StudioHistory, SavedAsThePathIsTheDocumentsThroughUndoRedoAndJson) {
+  History h(startDoc());
+  ASSERT_TRUE(h.current().path.empty());
+  ASSERT_TRUE(h.apply(setD1(0.2)).ok());
+  ASSERT_TRUE(h.apply(setD1(0.3)).ok());
+  h.markSaved("/work/shots/pull.json");
+  EXPECT_EQ(h.current().path, "/work/shots/pull.json");
+  EXPECT_FALSE(h.dirty());
+  ASSERT_TRUE(h.undo());
+  EXPECT_EQ(h.current().path, "/work/shots/pull.json") << "where it was saved is no edit to undo";
+  ASSERT_TRUE(h.redo());
+  ASSERT_TRUE(h.apply(setD1(0.4), "drag#1").ok());
+  ASSERT_TRUE(h.apply(setD1(0.45), "drag#1").ok());  // a merged step is replayed from the one before
+  EXPECT_EQ(h.current().path, "/work/shots/pull.json");
+  h.markSaved();  // Ctrl+S: the same file
+  EXPECT_EQ(h.current().path, "/work/shots/pull.json");
+  EXPECT_EQ(h.toJsonText(), h.toJson().dump());
+  auto back = History::fromJson(json::parse(h.toJsonText()), "session.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->current().path, "/work/shots/pull.json") << "a restored session saves where this one did";
+  json old = h.toJson();
+  old.erase("path");  // a history written before the field: the initial document's path
+  auto before = History::fromJson(old, "session.json");
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  EXPECT_TRUE(before->current().path.empty());
+  old["path"] = 3;
+  EXPECT_FALSE(History::fromJson(old, "session.json").ok());
+}
+
 TEST(StudioHistory, FiveHundredStepsUndoToEveryRecordedState) {
   History h(startDoc());
   std::vector<Document> states{h.current()};

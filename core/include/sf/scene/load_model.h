@@ -32,6 +32,9 @@ struct LoadOptions {
 
 Result<Scene> loadModel(const std::filesystem::path& path, const LoadOptions& opt = {});
 
+// Whether the file's extension is a model format Assimp reads (by name only: nothing is opened).
+bool isModelFormat(const std::filesystem::path& path);
+
 // The scene-cache entry loadModel uses for this model's current content and these options
 // (an empty path when the cache is off); errors as loadModel's for unreadable input.
 Result<std::filesystem::path> sceneCachePath(const std::filesystem::path& path, const LoadOptions& opt = {});

@@ -36,8 +36,9 @@ class History {
   const std::vector<Action>& steps() const { return actions_; }
 
   // Saved state (the unsaved-changes prompt): dirty when the current state is not the one last
-  // marked saved.
-  void markSaved();
+  // marked saved. Saved to `path` (a "save as"), the document's path becomes it: like the
+  // playhead, no step, kept through undo and redo and in the JSON.
+  void markSaved(const std::filesystem::path& path = {});
   bool dirty() const;
 
   // The whole history (initial document, steps, cursor, saved mark) for the autosave.

@@ -1,0 +1,119 @@
+// The file dialog (issue 14: open a model, scene, photo or video; save the scene where the user
+// chooses): an ImGui modal over sf::studio::listFolder / saveScenePath (sf/studio/file_browser.h),
+// which decide what is listed and where a save goes. Opening and saving go through the same
+// StudioApp::open / save as the recent files, a drop and a script, and are recorded as their
+// script steps.
+#include <imgui.h>
+
+#include "sf/studio/file_browser.h"
+#include "studio_app.h"
+
+namespace sf::studio_app {
+namespace fs = std::filesystem;
+
+namespace {
+
+void enter(FileDialogState& f, const fs::path& folder) {
+  std::error_code ec;
+  f.folder = fs::weakly_canonical(folder, ec);
+  if (ec) f.folder = folder;
+  auto l = studio::listFolder(f.folder, f.what);
+  f.error = l ? "" : l.error().message;
+  f.entries = l ? *l : std::vector<studio::BrowserEntry>{};
+  f.selected = -1;
+}
+
+// The folder a dialog starts in: the scene file's, the input's or the model's, else the current one.
+fs::path startFolder(const StudioApp& app) {
+  const studio::Document& d = app.doc();
+  std::error_code ec;
+  for (const fs::path& p : {d.path, fs::path(d.mode == studio::Mode::Image ? d.image.input : std::string()), d.scene.modelPath()})
+    if (!p.empty() && fs::is_directory(p.parent_path(), ec)) return p.parent_path();
+  return fs::current_path(ec);
+}
+
+}  // namespace
+
+void openFileDialog(StudioApp& app, studio::BrowseFor what) {
+  FileDialogState& f = app.fileDialog;
+  f.what = what;
+  f.name[0] = 0;
+  if (what == studio::BrowseFor::SaveScene && !app.doc().path.empty())
+    std::snprintf(f.name, sizeof f.name, "%s", app.doc().path.filename().string().c_str());
+  enter(f, startFolder(app));
+  f.show = true;
+}
+
+void drawFileDialog(StudioApp& app) {
+  FileDialogState& f = app.fileDialog;
+  const bool saving = f.what == studio::BrowseFor::SaveScene;
+  const char* title = saving ? "Save scene as" : "Open";
+  if (f.show) {
+    ImGui::OpenPopup(title);
+    f.show = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(620, 440), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  if (ImGui::Button("Up")) enter(f, f.folder.parent_path());
+  ImGui::SameLine();
+  ImGui::TextUnformatted(f.folder.string().c_str());
+  if (!f.error.empty()) ImGui::TextColored(ImVec4(1.f, 0.45f, 0.4f, 1.f), "%s", f.error.c_str());
+  std::optional<fs::path> chosen;  // a file to open, or a folder to enter
+  if (ImGui::BeginListBox("##entries", ImVec2(-1, -60))) {
+    for (int i = 0; i < static_cast<int>(f.entries.size()); ++i) {
+      const studio::BrowserEntry& e = f.entries[static_cast<std::size_t>(i)];
+      const std::string label = e.folder ? e.name + "/" : e.name;
+      ImGui::PushID(i);
+      if (ImGui::Selectable(label.c_str(), f.selected == i, ImGuiSelectableFlags_AllowDoubleClick)) {
+        f.selected = i;
+        if (!e.folder && saving) std::snprintf(f.name, sizeof f.name, "%s", e.name.c_str());
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) || e.folder) chosen = f.folder / e.name;
+      }
+      if (!e.folder) {
+        ImGui::SameLine(ImGui::GetContentRegionAvail().x - 70);
+        ImGui::TextDisabled("%s", studio::sizeText(e.bytes).c_str());
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndListBox();
+  }
+  std::error_code ec;
+  if (chosen && fs::is_directory(*chosen, ec)) {
+    enter(f, *chosen);
+    chosen.reset();
+  }
+  bool act = false;
+  if (saving) {
+    ImGui::SetNextItemWidth(-170);
+    if (ImGui::InputTextWithHint("##name", "scene file name (.json)", f.name, sizeof f.name, ImGuiInputTextFlags_EnterReturnsTrue))
+      act = true;
+    ImGui::SameLine();
+    auto target = studio::saveScenePath(f.folder, f.name);
+    const bool replaces = target && fs::exists(*target, ec);
+    if (ImGui::Button(replaces ? "Replace" : "Save", ImVec2(80, 0))) act = true;
+    if (act) {
+      if (!target) {
+        f.error = target.error().message;
+      } else {
+        app.record("save", {{"path", target->string()}});
+        if (Status st = app.save(*target); !st.ok()) f.error = st.error().message;
+        else ImGui::CloseCurrentPopup();
+      }
+    }
+  } else {
+    const bool any = f.selected >= 0 && !f.entries[static_cast<std::size_t>(f.selected)].folder;
+    ImGui::BeginDisabled(!any && !chosen);
+    if ((ImGui::Button("Open", ImVec2(80, 0)) && any) || chosen) {
+      const fs::path p = chosen ? *chosen : f.folder / f.entries[static_cast<std::size_t>(f.selected)].name;
+      app.record("open", {{"path", p.string()}});
+      if (Status st = app.open(p); !st.ok()) f.error = st.error().message;
+      else ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndDisabled();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+}  // namespace sf::studio_app

@@ -1,0 +1,40 @@
+// The studio's file dialog without its widgets (issue 14: "open a model or scene (file dialog,
+// recent files, drag and drop)", and saving a scene where the user chooses): a folder's entries
+// as the dialog lists them, what the studio can open, and where a save goes. No ImGui here.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sf/base/result.h"
+
+namespace sf::studio {
+
+enum class BrowseFor { Open, SaveScene };
+
+struct BrowserEntry {
+  std::string name;
+  bool folder = false;
+  std::uintmax_t bytes = 0;  // files only
+};
+
+// A photo or a video (by extension): what opens Image mode.
+bool isPhotoOrVideo(const std::filesystem::path& path);
+// What the studio opens: a scene file (.json), a model Assimp reads, a photo or a video.
+bool studioCanOpen(const std::filesystem::path& path);
+
+// `folder`'s entries for `what`: its folders, then the files it would offer (Open: studioCanOpen;
+// SaveScene: .json), each group sorted by name without regard to case; names starting with a dot
+// are left out. An unreadable folder is an error naming it.
+Result<std::vector<BrowserEntry>> listFolder(const std::filesystem::path& folder, BrowseFor what);
+
+// Where "save as" writes `name` typed in `folder`: `.json` added when it has no extension. An
+// empty name, a folder's name, one with a path separator, or another extension is an error.
+Result<std::filesystem::path> saveScenePath(const std::filesystem::path& folder, const std::string& name);
+
+// A size for a listing: "812 B", "14.2 KB", "3.1 MB", "1.20 GB".
+std::string sizeText(std::uintmax_t bytes);
+
+}  // namespace sf::studio

@@ -1,0 +1,82 @@
+// The studio's file dialog without its widgets: what a folder lists for Open and for Save, where a
+// save goes, and clear errors.
+#include "sf/studio/file_browser.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace sf::studio {
+namespace {
+
+namespace fs = std::filesystem;
+
+void touch(const fs::path& p, const std::string& text = "x") {
+  std::ofstream(p) << text;
+}
+
+std::vector<std::string> names(const std::vector<BrowserEntry>& es) {
+  std::vector<std::string> n;
+  for (const auto& e : es) n.push_back((e.folder ? "/" : "") + e.name);
+  return n;
+}
+
+}  // namespace
+
+TEST(FileBrowser, OpenListsFoldersThenWhatTheStudioOpens) {
+  const fs::path d = test::freshDir("file_browser_open");
+  fs::create_directories(d / "models");
+  fs::create_directories(d / "Assets");
+  fs::create_directories(d / ".cache");
+  for (const char* f : {"house.obj", "Scene.json", "b_photo.JPG", "clip.mp4", "notes.txt", "a.gltf", ".hidden.obj", "mesh.ply", "x.pdf"})
+    touch(d / f);
+  auto l = listFolder(d, BrowseFor::Open);
+  ASSERT_TRUE(l.ok()) << l.error().message;
+  EXPECT_EQ(names(*l), (std::vector<std::string>{"/Assets", "/models", "a.gltf", "b_photo.JPG", "clip.mp4", "house.obj", "mesh.ply",
+                                                 "Scene.json"}));
+  EXPECT_EQ((*l)[2].bytes, 1u);
+  auto s = listFolder(d, BrowseFor::SaveScene);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"/Assets", "/models", "Scene.json"}));
+}
+
+TEST(FileBrowser, WhatTheStudioOpens) {
+  for (const char* yes : {"a.json", "a.obj", "a.OBJ", "a.dae", "a.glb", "a.fbx", "a.3ds", "a.ifc", "a.png", "a.jpg", "a.webp", "a.avi", "a.mkv"})
+    EXPECT_TRUE(studioCanOpen(yes)) << yes;
+  for (const char* no : {"a.txt", "a.pdf", "a", "a.", "a.docx"}) EXPECT_FALSE(studioCanOpen(no)) << no;
+}
+
+TEST(FileBrowser, ASaveGoesToTheFolderAsJson) {
+  const fs::path d = test::freshDir("file_browser_save");
+  fs::create_directories(d / "sub.json");
+  auto a = saveScenePath(d, "  pull ");
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  EXPECT_EQ(*a, d / "pull.json");
+  auto b = saveScenePath(d, "shot.JSON");
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(*b, d / "shot.JSON");
+  for (const char* bad : {"", "   ", "a/b.json", "..", "frame.png"}) {
+    auto r = saveScenePath(d, bad);
+    EXPECT_FALSE(r.ok()) << bad;
+  }
+  auto folder = saveScenePath(d, "sub.json");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.error().message.find("is a folder"), std::string::npos) << folder.error().message;
+}
+
+TEST(FileBrowser, AFolderThatCannotBeListedIsAnErrorNamingIt) {
+  auto l = listFolder(test::outputDir() / "no-such-folder", BrowseFor::Open);
+  ASSERT_FALSE(l.ok());
+  EXPECT_NE(l.error().message.find("no-such-folder"), std::string::npos) << l.error().message;
+}
+
+TEST(FileBrowser, SizesReadAsPeopleWriteThem) {
+  EXPECT_EQ(sizeText(812), "812 B");
+  EXPECT_EQ(sizeText(14540), "14.2 KB");
+  EXPECT_EQ(sizeText(3250586), "3.1 MB");
+  EXPECT_EQ(sizeText(1288490189), "1.20 GB");
+}
+
+}  // namespace sf::studio
