@@ -58,8 +58,17 @@ ImVec2 toWindow(const StudioApp& app, glm::vec2 q) {
 
 }  // namespace
 
+namespace {
+// The canvas has grown past the size the preview was made at (the first preview of an input is
+// made before Image mode has drawn its canvas; a window made larger): make it again.
+bool needsRefit(const ImageState& s) {
+  return !s.photo.empty() && s.canvasPx > s.requestedPx && std::max(s.photo.cols, s.photo.rows) > s.requestedPx;
+}
+}  // namespace
+
 bool imagePreviewIdle(const StudioApp& app) {
-  return !app.image.job.running() && app.image.previewVersion == app.version() && !app.image.exportJob.running();
+  return !app.image.job.running() && app.image.previewVersion == app.version() && !app.image.exportJob.running() &&
+         !needsRefit(app.image);
 }
 
 bool exportRunning(const StudioApp& app) { return app.image.exportJob.running() || app.timeline.exportJob.running(); }
@@ -119,14 +128,14 @@ void updateImagePreview(StudioApp& app) {
   // input if need be and reads a video's frame at the playhead if it is not the one held (a seek
   // may decode many frames), and makes the canvas's pictures at its size: the UI thread does none
   // of it (a 1920-pixel JPEG's decode took it 33 ms, the full-size texture's upload 46-49 ms).
-  if (!s.job.running() && s.wantedVersion != app.version()) {
+  if (!s.job.running() && (s.wantedVersion != app.version() || needsRefit(s))) {
     s.wantedVersion = app.version();
     auto out = s.pending;
     const studio::ImageDoc doc = d;
     const double time = app.doc().time;
     const std::uint64_t v = app.version();
     const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
-    const int shownPx = std::max(640, s.canvasPx);
+    const int shownPx = s.requestedPx = std::max(640, s.canvasPx);
     studio::HeldInput held{s.photo, s.reader, s.photoFrame};
     s.job.start([out, doc, time, v, strokes, shownPx, held](const auto& report, const auto&) -> Status {
       report({0, 1, held.picture.empty() ? "opening" : "composing"});
@@ -187,6 +196,7 @@ void drawImageMode(StudioApp& app) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(32, 33, 36, 255));
+  s.canvasPx = static_cast<int>(std::max(avail.x, avail.y));
   if (s.photo.empty()) {
     const std::string name = fs::path(s.photoPath).filename().string();
     const std::string msg = app.doc().image.input.empty() ? "open a photo or a video (File, or drop it here)"
@@ -197,7 +207,6 @@ void drawImageMode(StudioApp& app) {
     return;
   }
   // The view's image: result, split (before | after), importance, weights.
-  s.canvasPx = static_cast<int>(std::max(avail.x, avail.y));
   if (s.shownView != s.view || s.shownSplit != s.split) {
     cv::Mat shown = s.preview.empty() ? s.shownPhoto : s.preview;
     if (s.view == 2 && !s.importance.empty()) shown = s.importance;

@@ -103,7 +103,7 @@ struct ImageState {
   // the picture, the result, the importance map, the per-style weights coloured.
   cv::Mat shownPhoto, preview, importance;
   cv::Mat weights;
-  int canvasPx = 0;
+  int canvasPx = 0, requestedPx = 0;  // the canvas's long side; the size last asked of the job
   std::uint64_t previewVersion = 0, wantedVersion = 0;
   studio::BackgroundJob job{kBackgroundNice};
   std::shared_ptr<struct ImagePreviewResult> pending;
