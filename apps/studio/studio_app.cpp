@@ -440,7 +440,10 @@ void StudioApp::handleKeys() {
     record("frame_all");
     frameAll();
   }
-  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) timeline.playing = !timeline.playing;
+  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {  // play/pause: the pull, or the video shown
+    if (imageIsVideo(*this)) image.playing = !image.playing;
+    else timeline.playing = !timeline.playing;
+  }
 }
 
 void StudioApp::drawMenu() {
