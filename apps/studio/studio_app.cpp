@@ -19,13 +19,10 @@
 #include "sf/backends/open_backend.h"
 #include "sf/base/atomic_file.h"
 #include "sf/base/paths.h"
-#include "sf/base/strings.h"
 #include "sf/frame/frame_setup.h"
-#include "sf/io/output_set.h"
 #include "sf/io/scene_file.h"
 #include "sf/studio/file_browser.h"
 #include "sf/scene/load_model.h"
-#include "sf/video/video_compose.h"
 
 namespace sf::studio_app {
 namespace fs = std::filesystem;
@@ -170,12 +167,12 @@ Status StudioApp::open(const fs::path& path) {
   const fs::path abs = fs::absolute(path, ec);
   if (!fs::exists(abs, ec)) return Error{abs.string() + ": no such file"};
   if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
+    // A fresh image document through the open_image action, whose mode and playhead (a video
+    // opens at its first frame) are then this open's too.
     studio::Document d = doc();
-    d.mode = studio::Mode::Image;
     d.image = studio::ImageDoc{};
-    d.image.input = abs.string();
     d.path.clear();
-    d.time = 0;  // a video opens at its first frame
+    SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", abs.string()}}}));
     history_.reset(d);
   } else {
     auto sf = io::sceneOrModel(abs);

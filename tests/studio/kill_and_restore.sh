@@ -2,17 +2,21 @@
 # same --session-dir it restores the document and the undo cursor (a redo step included), and
 # undo and redo still work.
 source "$(dirname "$0")/common.sh"
+# kill_once SESSION SCRIPT SHOT LOG: the studio runs SCRIPT, and once it has written the
+# screenshot SHOT (its edits made) the studio itself (xvfb-run's child) is killed without warning.
+kill_once() {
+  xvfb-run -a -s "-screen 0 1280x720x24" "$STUDIO" --size 1280x720 --backend cpu --session-dir "$1" \
+    --script "$2" > "$4" 2>&1 &
+  local pid=$! studio_pid
+  for _ in $(seq 1 600); do [[ -s $3 ]] && break; sleep 0.5; done
+  [[ -s $3 ]] || { kill -9 $pid 2>/dev/null; fail "the session of $2 never reached its edits"; }
+  studio_pid=$(pgrep -P $pid -x stylefocus-stud || true)
+  [[ -n $studio_pid ]] || { kill $pid; fail "the studio process was not found under xvfb-run ($pid)"; }
+  kill -9 $studio_pid
+  wait $pid 2>/dev/null || true
+}
 session="$OUT/session"
-xvfb-run -a -s "-screen 0 1280x720x24" "$STUDIO" --size 1280x720 --backend cpu --session-dir "$session" \
-  --script "$DATA/kill_edit.script" > first.log 2>&1 &
-pid=$!
-for _ in $(seq 1 600); do [[ -s edited.png ]] && break; sleep 0.5; done
-[[ -s edited.png ]] || { kill -9 $pid 2>/dev/null; fail "the first session never reached its edits"; }
-# The studio itself (xvfb-run's child), killed without warning.
-studio_pid=$(pgrep -P $pid -x stylefocus-stud || true)
-[[ -n $studio_pid ]] || { kill $pid; fail "the studio process was not found under xvfb-run ($pid)"; }
-kill -9 $studio_pid
-wait $pid 2>/dev/null || true
+kill_once "$session" "$DATA/kill_edit.script" edited.png first.log
 [[ -s $session/session.json ]] || fail "no session was left to restore"
 studio --session-dir "$session" --script "$DATA/kill_restore.script" --dump-session restored.json || fail "the restart failed"
 "$CHECK" current restored.json > restored_doc.json
@@ -43,15 +47,7 @@ cat > video_edit.script <<'SCRIPT'
 SCRIPT
 printf '{"step": "wait_idle"}\n{"step": "export", "path": "restored_frame.png"}\n{"step": "quit"}\n' > video_restore.script
 vsession="$OUT/session-video"
-xvfb-run -a -s "-screen 0 1280x720x24" "$STUDIO" --size 1280x720 --backend cpu --session-dir "$vsession" \
-  --script video_edit.script > video_first.log 2>&1 &
-pid=$!
-for _ in $(seq 1 600); do [[ -s video_edited.png ]] && break; sleep 0.5; done
-[[ -s video_edited.png ]] || { kill -9 $pid 2>/dev/null; fail "the video session never reached its edits"; }
-studio_pid=$(pgrep -P $pid -x stylefocus-stud || true)
-[[ -n $studio_pid ]] || { kill $pid; fail "the studio process was not found under xvfb-run ($pid)"; }
-kill -9 $studio_pid
-wait $pid 2>/dev/null || true
+kill_once "$vsession" video_edit.script video_edited.png video_first.log
 studio --session-dir "$vsession" --script video_restore.script --dump-session video_restored.json || fail "the video restart failed"
 "$CHECK" current video_restored.json > video_restored_doc.json
 [[ $(jq '.time == 1' video_restored_doc.json) == true ]] || fail "the restored playhead is $(jq .time video_restored_doc.json), not 1"

@@ -27,9 +27,8 @@ namespace {
 constexpr long kDecodeAhead = 48;
 
 struct StreamIndex {
-  std::vector<int64_t> pts;  // per frame, sorted (presentation order)
-  AVRational timeBase{1, 25};
-  double fps = 25;
+  std::vector<int64_t> pts;  // per frame, sorted (presentation order), in timing.timeBase
+  InputTiming timing;        // as composeVideo probes it
 };
 
 // The video stream's packets, demuxed without decoding: one frame each (empty packets, which
@@ -40,9 +39,7 @@ Result<StreamIndex> indexStream(const fs::path& path) {
   SF_ASSIGN(const int v, in.videoStream());
   AVFormatContext* ctx = in.ctx;
   StreamIndex ix;
-  const InputTiming timing = streamTiming(ctx, v);
-  ix.timeBase = timing.timeBase;
-  ix.fps = av_q2d(timing.frameRate);
+  ix.timing = streamTiming(ctx, v);
   AVPacket* pkt = av_packet_alloc();
   if (!pkt) return Error{"out of memory"};
   bool known = true;
@@ -57,7 +54,7 @@ Result<StreamIndex> indexStream(const fs::path& path) {
   av_packet_free(&pkt);
   if (!known) {
     // No times in the stream (raw elementary streams): frames at the nominal rate.
-    const double perFrame = 1.0 / (ix.fps * av_q2d(ix.timeBase));
+    const double perFrame = 1.0 / (av_q2d(ix.timing.frameRate) * av_q2d(ix.timing.timeBase));
     for (std::size_t i = 0; i < ix.pts.size(); ++i) ix.pts[i] = std::llround(static_cast<double>(i) * perFrame);
   }
   std::sort(ix.pts.begin(), ix.pts.end());
@@ -83,8 +80,8 @@ Result<std::unique_ptr<FrameReader>> FrameReader::open(const fs::path& path) {
   }
   if (!ix) return ix.error();
   if (ix->pts.empty()) return Error::at(path.string(), "no frame could be read from the video");
-  r->fps_ = ix->fps;
-  const double tb = av_q2d(ix->timeBase), step = 1.0 / ix->fps;
+  r->fps_ = av_q2d(ix->timing.frameRate);
+  const double tb = av_q2d(ix->timing.timeBase), step = 1.0 / r->fps_;
   for (int64_t p : ix->pts) r->times_.push_back(static_cast<double>(p - ix->pts.front()) * tb);
   // Regular: frame i starts at i / fps (to a quarter frame), as a seek by frame number assumes.
   for (std::size_t i = 0; i < r->times_.size() && r->regular_; ++i)
