@@ -85,6 +85,7 @@ void drawFileDialog(StudioApp& app) {
   bool act = false;
   if (saving) {
     ImGui::SetNextItemWidth(-170);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();  // type the name at once
     if (ImGui::InputTextWithHint("##name", "scene file name (.json)", f.name, sizeof f.name, ImGuiInputTextFlags_EnterReturnsTrue))
       act = true;
     ImGui::SameLine();

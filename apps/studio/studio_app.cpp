@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -354,6 +355,20 @@ const studio::Document& StudioApp::viewDocument() {
   return viewDoc_;
 }
 
+studio::FrameNeeds StudioApp::needs() const {
+  studio::FrameNeeds n;
+  n.continuous = player_ || image.playing || timeline.playing || !options.screenshot.empty();
+  n.working = !workerIdle() || thumbnailsPending(*this) || loader_.loading();
+  n.progress = exportRunning(*this);
+  // A notification's end; a text field's caret blinks (ImGui: on for 0.8 s of every 1.2 s).
+  const double t = ImGui::GetTime();
+  for (const auto& item : notifications.items) n.nextChangeIn = std::min(n.nextChangeIn, std::max(0.0, item.until - t));
+  if (ImGui::GetIO().WantTextInput) n.nextChangeIn = std::min(n.nextChangeIn, 0.2);
+  // A modal's dimmed background fades in over ImGui's first frames (about 0.2 s).
+  if (popupOpenedAt_ >= 0 && ImGui::GetTime() - popupOpenedAt_ < 0.3) n.continuous = true;
+  return n;
+}
+
 bool StudioApp::workerIdle() const {
   if (autosave_ && !autosave_->idle()) return false;
   if (doc().mode == studio::Mode::Image) return imagePreviewIdle(*this);
@@ -628,6 +643,9 @@ void StudioApp::frame() {
   submitIfChanged();
   if (doc().mode == studio::Mode::Scene) pumpThumbnails(*this);
   lap(3);
+  const bool popup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (!popup) popupOpenedAt_ = -1;
+  else if (popupOpenedAt_ < 0) popupOpenedAt_ = ImGui::GetTime();
   ImGui::Render();
 }
 
@@ -804,14 +822,19 @@ int StudioApp::run() {
       quitRequested = false;
       showQuitModal = true;
     }
-    // At most 60 UI frames a second. While the worker renders, the UI draws when there is
-    // something new to show — input, or the worker's next frame, which wakes it — and at least 30
-    // times a second (progress, the scripts' steps); otherwise its own drawing, on a software
-    // rasteriser, would take the worker's cores for nothing.
-    const bool rendering = worker && worker->busy();
-    const double left = (rendering ? 1.0 / 30 : 1.0 / 60) - (nowSeconds() - t0);
-    if (left > 0.001) glfwWaitEventsTimeout(left);
-    if (const double early = 1.0 / 60 - (nowSeconds() - t0); early > 0.001)
+    // The next frame when something may have changed (sf/studio/frame_pacer.h): input, the
+    // worker's next frame (which wakes the wait), work in flight, playback, a script. Otherwise
+    // the UI's own drawing, on a software rasteriser, would take the worker's cores for nothing.
+    const double tWait = nowSeconds();
+    const double wait = pacer_.waitAfter(needs(), tWait - t0);
+    if (std::isinf(wait)) {
+      glfwWaitEvents();
+      pacer_.woke(true);
+    } else if (wait > 0.0005) {
+      glfwWaitEventsTimeout(wait);
+      pacer_.woke(nowSeconds() - tWait < wait - 0.0005);
+    }
+    if (const double early = studio::FramePacer::kMinInterval - (nowSeconds() - t0); early > 0.001)
       std::this_thread::sleep_for(std::chrono::duration<double>(early));
   }
 

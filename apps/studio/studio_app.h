@@ -20,6 +20,7 @@
 #include "sf/studio/actions.h"
 #include "sf/studio/autosave.h"
 #include "sf/studio/file_browser.h"
+#include "sf/studio/frame_pacer.h"
 #include "sf/studio/history.h"
 #include "sf/studio/model_loader.h"
 #include "sf/studio/render_worker.h"
@@ -189,6 +190,8 @@ class StudioApp {
   // The document's style with its overrides (cached per document version).
   const style::Style& resolvedStyle();
   std::uint64_t version() const { return version_; }
+  // What the window needs over the next frames (when the loop draws: sf/studio/frame_pacer.h).
+  studio::FrameNeeds needs() const;
   bool workerIdle() const;  // the newest submitted frame (or composition) is shown, the session written
   // The document as the viewport draws it: an automatic camera replaced by the camera it frames
   // at the viewport's size, found once per camera spec, size and model (the framing fits every
@@ -254,6 +257,8 @@ class StudioApp {
   std::optional<FramedCamera> framed_;
   style::Style style_;
   std::unique_ptr<class ScriptPlayer> player_;
+  studio::FramePacer pacer_;
+  double popupOpenedAt_ = -1;  // ImGui's time when the open popup or modal appeared
   friend class ScriptPlayer;
 };
 
@@ -285,6 +290,7 @@ void applyDarkTheme();                             // notifications.cpp (with th
 // Style thumbnails: each built-in style at 160×90, rendered in the background (style_panel.cpp).
 void startThumbnails(StudioApp& app);
 void pumpThumbnails(StudioApp& app);                                // submits one when the worker idles
+bool thumbnailsPending(const StudioApp& app);                       // some are still to render
 bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f);  // true: it was a thumbnail
 // A parameter set during a drag gesture (param_panel.cpp; also the script's drag_param).
 void dragParam(StudioApp& app, const std::string& key, const nlohmann::json& value, const std::string& mergeKey);

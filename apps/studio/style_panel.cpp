@@ -46,6 +46,11 @@ void pumpThumbnails(StudioApp& app) {
   app.worker->submit(std::move(r));
 }
 
+bool thumbnailsPending(const StudioApp& app) {
+  const Thumbnails& t = app.thumbnails;
+  return app.doc().mode == studio::Mode::Scene && app.scene() && (t.pendingId || t.next < t.names.size());
+}
+
 bool takeThumbnail(StudioApp& app, const studio::FinishedFrame& f) {
   Thumbnails& t = app.thumbnails;
   if (!t.pendingId) return false;

@@ -1,5 +1,5 @@
 # The studio's document and its edits (issue 14): actions, undo, autosave, controls, scripts,
-# the file dialog's listing.
+# the file dialog's listing, when the UI draws.
 list(APPEND SF_CORE_SOURCES
   studio/model_checks.cpp
   studio/model_document.cpp
@@ -11,4 +11,5 @@ list(APPEND SF_CORE_SOURCES
   studio/model_autosave.cpp
   studio/model_controls.cpp
   studio/model_script.cpp
-  studio/model_file_browser.cpp)
+  studio/model_file_browser.cpp
+  studio/model_frame_pacer.cpp)
