@@ -183,9 +183,8 @@ Status StudioApp::open(const fs::path& path) {
     d.path = io::isSceneFile(abs) ? abs : fs::path();
     history_.reset(d);
   }
-  recentFiles.erase(std::remove(recentFiles.begin(), recentFiles.end(), abs.string()), recentFiles.end());
-  recentFiles.insert(recentFiles.begin(), abs.string());
-  if (recentFiles.size() > 8) recentFiles.resize(8);
+  if (recent_)
+    if (Status st = recent_->add(abs); !st.ok()) notifications.error(st.error().message);
   changed();
   if (Status st = loadSceneModel(); !st.ok()) return st;
   viewport.submittedVersion = 0;
@@ -463,12 +462,19 @@ void StudioApp::drawMenu() {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open...", "Ctrl+O")) openFileDialog(*this, studio::BrowseFor::Open);
     ImGui::Separator();
-    for (const auto& r : recentFiles)
-      if (ImGui::MenuItem(fs::path(r).filename().string().c_str())) {
-        record("open", {{"path", r}});
+    const auto recent = recent_ ? recent_->existing() : std::vector<fs::path>{};
+    for (std::size_t i = 0; i < recent.size(); ++i) {
+      const fs::path& r = recent[i];
+      ImGui::PushID(static_cast<int>(i));
+      const bool chosen = ImGui::MenuItem(r.filename().string().c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.string().c_str());
+      ImGui::PopID();
+      if (chosen) {
+        record("open", {{"path", r.string()}});
         if (Status st = open(r); !st.ok()) notifications.error(st.error().message);
       }
-    if (!recentFiles.empty()) ImGui::Separator();
+    }
+    if (!recent.empty()) ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc().path.empty())) {
       record("save", {{"path", doc().path.string()}});
       if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
@@ -719,8 +725,10 @@ int StudioApp::run() {
         studio::RenderWorker::Options{kBackgroundNice});
     // A finished frame wakes the UI from its wait for events: it is shown at once.
     worker->setOnFinished([] { glfwPostEmptyEvent(); });
-    autosave_ = std::make_unique<studio::Autosave>(options.sessionDir.empty() ? studio::defaultSessionDir()
-                                                                               : fs::path(options.sessionDir));
+    const fs::path stateDir = options.sessionDir.empty() ? studio::defaultSessionDir() : fs::path(options.sessionDir);
+    autosave_ = std::make_unique<studio::Autosave>(stateDir);
+    recent_ = std::make_unique<studio::RecentFiles>(stateDir / "recent.json");
+    if (Status st = recent_->load(); !st.ok()) notifications.error(st.error().message + " (no recent files)");
     bool restored = false;
     if (!options.noRestore) {
       auto r = autosave_->restore();

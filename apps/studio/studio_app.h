@@ -23,6 +23,7 @@
 #include "sf/studio/frame_pacer.h"
 #include "sf/studio/history.h"
 #include "sf/studio/model_loader.h"
+#include "sf/studio/recent_files.h"
 #include "sf/studio/render_worker.h"
 #include "sf/studio/script.h"
 #include "sf/studio/view.h"
@@ -206,7 +207,6 @@ class StudioApp {
   Thumbnails thumbnails;
   FileDialogState fileDialog;
   std::unique_ptr<studio::RenderWorker> worker;
-  std::vector<std::string> recentFiles;
   std::string openPathText, savePathText, exportPathText;
   bool emphasisWanted = false;  // a panel asks for the band overlay this frame
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
@@ -240,6 +240,7 @@ class StudioApp {
   GLFWwindow* window_ = nullptr;
   studio::History history_;
   std::unique_ptr<studio::Autosave> autosave_;
+  std::unique_ptr<studio::RecentFiles> recent_;  // File's recent list, kept in the state folder
   std::shared_ptr<const scene::Scene> scene_;
   std::unique_ptr<studio::ViewResolver> resolver_;  // scene_'s setups, framing and colours kept
   std::string sceneModelPath_;

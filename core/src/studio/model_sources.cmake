@@ -1,5 +1,5 @@
 # The studio's document and its edits (issue 14): actions, undo, autosave, controls, scripts,
-# the file dialog's listing, when the UI draws.
+# the file dialog's listing and the recent files, when the UI draws.
 list(APPEND SF_CORE_SOURCES
   studio/model_checks.cpp
   studio/model_document.cpp
@@ -12,4 +12,5 @@ list(APPEND SF_CORE_SOURCES
   studio/model_controls.cpp
   studio/model_script.cpp
   studio/model_file_browser.cpp
-  studio/model_frame_pacer.cpp)
+  studio/model_frame_pacer.cpp
+  studio/model_recent_files.cpp)
