@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <mutex>
 
 #include <unistd.h>
@@ -34,6 +35,19 @@ struct ImagePreviewResult {
 };
 
 namespace {
+
+// Radio buttons for value 0, 1, ... in rows of at most perRow, wrapped where the panel is too
+// narrow for the next.
+void radioRow(std::initializer_list<const char*> labels, int& value, int perRow = 8) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  int i = 0;
+  for (const char* label : labels) {
+    const float w = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+    if (i % perRow != 0 && ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
+    ImGui::RadioButton(label, &value, i++);
+  }
+}
 
 // The video's frame at the playhead (0 for a photo).
 long frameShown(const StudioApp& app) {
@@ -312,13 +326,7 @@ void drawImagePanel(StudioApp& app) {
     if (ImGui::SmallButton("remove last")) app.editRecorded(Action{"remove_stroke", {{"index", d.strokes.size() - 1}}});
   }
   ImGui::TextDisabled("drag on the image:");
-  ImGui::RadioButton("radial", &s.tool, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("linear", &s.tool, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("symmetric", &s.tool, 2);
-  ImGui::SameLine();
-  ImGui::RadioButton("stroke", &s.tool, 3);
+  radioRow({"radial", "linear", "symmetric", "stroke"}, s.tool);
   if (s.tool == 3) {
     ImGui::SetNextItemWidth(140);
     ImGui::SliderFloat("radius px", &s.strokeRadius, 4, 120, "%.0f");
@@ -409,12 +417,7 @@ void drawImagePanel(StudioApp& app) {
   ImGui::Separator();
 
   ImGui::TextUnformatted("View");
-  ImGui::RadioButton("result", &s.view, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("before/after", &s.view, 1);
-  ImGui::RadioButton("importance", &s.view, 2);
-  ImGui::SameLine();
-  ImGui::RadioButton("weights", &s.view, 3);
+  radioRow({"result", "before/after", "importance", "weights"}, s.view, 2);
   ImGui::Separator();
 
   static char path[512] = "composed.png";

@@ -25,7 +25,9 @@ void editFocus(StudioApp& app, const focus::Focus& f) {
 }
 
 void drawFocusSection(StudioApp& app) {
-  focus::Focus f = app.doc().scene.focus.value_or(focus::Focus{});
+  // What the viewport renders with: a model opened alone is focused at its middle.
+  focus::Focus f = app.scene() ? focus::focusOrCentre(app.doc().scene.focus, *app.scene())
+                               : app.doc().scene.focus.value_or(focus::Focus{});
   static const char* kModels[] = {"segmentation", "focal plane", "2D point", "3D point"};
   int m = static_cast<int>(f.model);
   ImGui::SetNextItemWidth(-1);

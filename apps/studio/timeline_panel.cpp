@@ -96,8 +96,9 @@ void drawTimelinePanel(StudioApp& app) {
   ImGui::SameLine();
   ImGui::Text("t = %.2f s   %zu keys", d.time, keys.size());
 
-  // Export, on the right.
-  ImGui::SameLine(ImGui::GetWindowWidth() - 370);
+  // Export, on the right; in a narrow window on a row of its own.
+  const float exportX = ImGui::GetWindowWidth() - 370;
+  if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 12 < exportX) ImGui::SameLine(exportX);
   static char path[256] = "pull.mp4";
   ImGui::SetNextItemWidth(170);
   ImGui::InputText("##exportpath", path, sizeof path);

@@ -17,6 +17,14 @@ const char* focusModelName(FocusModel m) {
   return "?";
 }
 
+Focus focusOrCentre(const std::optional<Focus>& given, const scene::Scene& s) {
+  if (given) return *given;
+  Focus f;
+  f.model = FocusModel::Point3D;
+  f.point = s.bounds.centre();
+  return f;
+}
+
 Result<FocusFrame> makeFocusFrame(const Focus& f, const scene::Scene& s, const scene::Camera& cam,
                                   int width, int height) {
   if (!std::isfinite(f.point.x) || !std::isfinite(f.point.y) || !std::isfinite(f.point.z) ||

@@ -108,12 +108,7 @@ Result<RenderSetup> resolveSetup(const io::SceneFile& sfile, const scene::Scene&
     r.camera = sfile.camera.camera;
     scene::fitClipPlanes(r.camera, s.bounds);
   }
-  if (o.focus) r.focus = *o.focus;
-  else if (sfile.focus) r.focus = *sfile.focus;
-  else {  // no focus given: the middle of the model
-    r.focus.model = focus::FocusModel::Point3D;
-    r.focus.point = s.bounds.centre();
-  }
+  r.focus = focus::focusOrCentre(o.focus ? o.focus : sfile.focus, s);
   SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, s, r.camera, r.width, r.height));
   r.componentColours = style::componentColours(s, r.style, sfile.colourRules);
   return r;

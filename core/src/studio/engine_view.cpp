@@ -72,11 +72,7 @@ Result<frame::RenderSetup> ViewResolver::resolve(const Document& d, double t, in
     r.camera = sf.camera.camera;
     scene::fitClipPlanes(r.camera, s.bounds);
   }
-  if (sf.focus) r.focus = *sf.focus;
-  else {  // no focus given: the middle of the model
-    r.focus.model = focus::FocusModel::Point3D;
-    r.focus.point = s.bounds.centre();
-  }
+  r.focus = focus::focusOrCentre(sf.focus, s);
   SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, s, r.camera, r.width, r.height));
   if (colours) {
     const style::Style& st = r.style;

@@ -14,6 +14,7 @@
 // E = e0 at the focus (f ≤ d0) and E = e1 beyond d1.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,10 @@ struct FocusFrame {
   float imageDiameterPx = 1.f;
   std::vector<float> componentFocus;  // f_i per component (segmentation)
 };
+
+// The focus a scene renders with: the one given, else a 3D point at the middle of the model's
+// bounds (a model opened alone, a scene file without "focus").
+Focus focusOrCentre(const std::optional<Focus>& given, const scene::Scene& s);
 
 // Resolves the focus against a scene and view. Fails when a segment pattern matches no component.
 Result<FocusFrame> makeFocusFrame(const Focus& f, const scene::Scene& s, const scene::Camera& cam,
