@@ -10,6 +10,7 @@ add_executable(stylefocus-studio
   viewport.cpp
   param_panel.cpp
   file_dialog.cpp
+  help_panel.cpp
   style_panel.cpp
   timeline_panel.cpp
   image_mode.cpp

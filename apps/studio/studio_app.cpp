@@ -451,6 +451,7 @@ void StudioApp::handleKeys() {
     record("frame_all");
     frameAll();
   }
+  if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp = !showHelp;
   if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {  // play/pause: the pull, or the video shown
     if (imageIsVideo(*this)) image.playing = !image.playing;
     else timeline.playing = !timeline.playing;
@@ -508,6 +509,10 @@ void StudioApp::drawMenu() {
       record("frame_all");
       frameAll();
     }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Controls", "F1", &showHelp);
     ImGui::EndMenu();
   }
   // The document's name and state on the right.
@@ -611,6 +616,7 @@ void StudioApp::layout() {
   notifications.draw(W - 12, top + H - bottom - 12);
   drawQuitModal();
   drawFileDialog(*this);
+  drawHelpWindow(*this);
 }
 
 void StudioApp::frame() {

@@ -210,6 +210,7 @@ class StudioApp {
   std::string openPathText, savePathText, exportPathText;
   bool emphasisWanted = false;  // a panel asks for the band overlay this frame
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
+  bool showHelp = false;  // Help > Controls (F1)
   std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
   double maxFrameMs = 0, sumFrameMs = 0;
   double partMaxMs[5] = {0, 0, 0, 0, 0};  // the longest of each part of a UI frame (--stats)
@@ -267,6 +268,7 @@ class StudioApp {
 void drawViewport(StudioApp& app);                 // viewport.cpp
 void openFileDialog(StudioApp& app, studio::BrowseFor what);  // file_dialog.cpp
 void drawFileDialog(StudioApp& app);
+void drawHelpWindow(StudioApp& app);               // help_panel.cpp: Help > Controls
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawComposeSettings(StudioApp& app);          // param_panel.cpp: Image mode's styles' parameters
 void drawStylePanel(StudioApp& app);               // style_panel.cpp
