@@ -106,8 +106,7 @@ void drawFileDialog(StudioApp& app) {
     ImGui::BeginDisabled(!any && !chosen);
     if ((ImGui::Button("Open", ImVec2(80, 0)) && any) || chosen) {
       const fs::path p = chosen ? *chosen : f.folder / f.entries[static_cast<std::size_t>(f.selected)].name;
-      app.record("open", {{"path", p.string()}});
-      if (Status st = app.open(p); !st.ok()) f.error = st.error().message;
+      if (Status st = app.openFromUi(p); !st.ok()) f.error = st.error().message;
       else ImGui::CloseCurrentPopup();
     }
     ImGui::EndDisabled();

@@ -42,8 +42,7 @@ StudioApp* gApp = nullptr;
 
 void dropCallback(GLFWwindow*, int count, const char** paths) {
   if (!gApp || count < 1) return;
-  gApp->record("open", {{"path", paths[0]}});
-  if (Status st = gApp->open(paths[0]); !st.ok()) gApp->notifications.error(st.error().message);
+  if (Status st = gApp->openFromUi(paths[0]); !st.ok()) gApp->notifications.error(st.error().message);
 }
 
 }  // namespace
@@ -470,10 +469,8 @@ void StudioApp::drawMenu() {
       const bool chosen = ImGui::MenuItem(r.filename().string().c_str());
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.string().c_str());
       ImGui::PopID();
-      if (chosen) {
-        record("open", {{"path", r.string()}});
-        if (Status st = open(r); !st.ok()) notifications.error(st.error().message);
-      }
+      if (chosen)
+        if (Status st = openFromUi(r); !st.ok()) notifications.error(st.error().message);
     }
     if (!recent.empty()) ImGui::Separator();
     if (ImGui::MenuItem("Save", "Ctrl+S", false, !doc().path.empty())) {
@@ -518,6 +515,10 @@ void StudioApp::drawMenu() {
   // The document's name and state on the right.
   std::string title = doc().path.empty() ? std::string("untitled") : doc().path.filename().string();
   if (history_.dirty()) title += " *";
+  if (title != windowTitle_) {  // the window's own title too (task bars, window lists)
+    windowTitle_ = title;
+    glfwSetWindowTitle(window_, (title + " - stylefocus studio").c_str());
+  }
   char info[160];
   std::snprintf(info, sizeof info, "%s   |   %s mode   |   step %zu/%zu", title.c_str(), studio::modeName(doc().mode),
                 history_.cursor(), history_.size());
@@ -526,35 +527,58 @@ void StudioApp::drawMenu() {
   ImGui::EndMainMenuBar();
 }
 
+Status StudioApp::openFromUi(const fs::path& path) {
+  if (history_.dirty() && options.script.empty()) {  // ask first: opening replaces the document
+    pendingOpen_ = path;
+    showQuitModal = true;
+    return okStatus();
+  }
+  record("open", {{"path", path.string()}});
+  return open(path);
+}
+
 void StudioApp::drawQuitModal() {
   if (showQuitModal) {
     ImGui::OpenPopup("Unsaved changes");
     showQuitModal = false;
   }
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The document has changes that are not saved.");
-    ImGui::Text("The session is kept: the next start restores it.");
-    ImGui::Spacing();
-    if (!doc().path.empty() && ImGui::Button("Save and quit", ImVec2(130, 0))) {
-      if (Status st = save(doc().path); st.ok()) {
-        quitConfirmed = true;
-        glfwSetWindowShouldClose(window_, 1);
-      } else {
-        notifications.error(st.error().message);
-      }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Quit without saving", ImVec2(150, 0))) {
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  // After the choice: quit, or open the file that asked (pendingOpen_).
+  const bool opening = pendingOpen_.has_value();
+  auto proceed = [&] {
+    ImGui::CloseCurrentPopup();
+    if (!opening) {
       quitConfirmed = true;
       glfwSetWindowShouldClose(window_, 1);
+      return;
+    }
+    const fs::path p = *std::exchange(pendingOpen_, std::nullopt);
+    record("open", {{"path", p.string()}});
+    if (Status st = open(p); !st.ok()) notifications.error(st.error().message);
+  };
+  ImGui::Text("The document has changes that are not saved.");
+  if (opening) ImGui::Text("Opening %s replaces it.", pendingOpen_->filename().string().c_str());
+  else ImGui::Text("The session is kept: the next start restores it.");
+  ImGui::Spacing();
+  if (!doc().path.empty() && ImGui::Button(opening ? "Save and open" : "Save and quit", ImVec2(130, 0))) {
+    record("save", {{"path", doc().path.string()}});
+    if (Status st = save(doc().path); st.ok()) {
+      proceed();
+    } else {
+      notifications.error(st.error().message);
+      pendingOpen_.reset();
       ImGui::CloseCurrentPopup();
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(80, 0))) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
   }
+  ImGui::SameLine();
+  if (ImGui::Button(opening ? "Open without saving" : "Quit without saving", ImVec2(160, 0))) proceed();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    pendingOpen_.reset();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 void StudioApp::layout() {
@@ -795,6 +819,7 @@ int StudioApp::run() {
     if (glfwWindowShouldClose(window_)) {
       if (history_.dirty() && !quitConfirmed && !scripted) {
         glfwSetWindowShouldClose(window_, 0);
+        pendingOpen_.reset();
         showQuitModal = true;
       } else {
         break;
@@ -834,6 +859,7 @@ int StudioApp::run() {
     if (quitRequested && (quitConfirmed || scripted || !history_.dirty())) break;
     if (quitRequested) {
       quitRequested = false;
+      pendingOpen_.reset();
       showQuitModal = true;
     }
     // The next frame when something may have changed (sf/studio/frame_pacer.h): input, the

@@ -163,6 +163,9 @@ class StudioApp {
 
   // --- handlers shared by the mouse, the keys and scripts ---
   Status open(const std::filesystem::path& path);  // scene, model or photo; resets the history
+  // The user's open (the file dialog, recent files, a drop): recorded, and asked first when the
+  // document has unsaved changes (the prompt then opens or not; scripts never ask).
+  Status openFromUi(const std::filesystem::path& path);
   Status save(const std::filesystem::path& path);  // the scene file (io::saveSceneFile)
   Status exportImage(const std::filesystem::path& path);  // Image mode: the composition
   // Applies an edit through the history, autosaves; errors become notifications.
@@ -260,7 +263,9 @@ class StudioApp {
   style::Style style_;
   std::unique_ptr<class ScriptPlayer> player_;
   studio::FramePacer pacer_;
-  double popupOpenedAt_ = -1;  // ImGui's time when the open popup or modal appeared
+  std::optional<std::filesystem::path> pendingOpen_;  // asked to open while unsaved: the prompt decides
+  double popupOpenedAt_ = -1;
+  std::string windowTitle_;  // the document's name as the window's title shows it  // ImGui's time when the open popup or modal appeared
   friend class ScriptPlayer;
 };
 
