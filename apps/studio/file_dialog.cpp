@@ -3,6 +3,9 @@
 // which decide what is listed and where a save goes. Opening and saving go through the same
 // StudioApp::open / save as the recent files, a drop and a script, and are recorded as their
 // script steps.
+#include <optional>
+#include <utility>
+
 #include <imgui.h>
 
 #include "sf/studio/file_browser.h"
@@ -38,6 +41,8 @@ void openFileDialog(StudioApp& app, studio::BrowseFor what) {
   FileDialogState& f = app.fileDialog;
   f.what = what;
   f.name[0] = 0;
+  f.thenOpen.reset();
+  f.thenQuit = false;
   if (what == studio::BrowseFor::SaveScene && !app.doc().path.empty())
     std::snprintf(f.name, sizeof f.name, "%s", app.doc().path.filename().string().c_str());
   enter(f, startFolder(app));
@@ -97,8 +102,14 @@ void drawFileDialog(StudioApp& app) {
         f.error = target.error().message;
       } else {
         app.record("save", {{"path", target->string()}});
-        if (Status st = app.save(*target); !st.ok()) f.error = st.error().message;
-        else ImGui::CloseCurrentPopup();
+        if (Status st = app.save(*target); !st.ok()) {
+          f.error = st.error().message;
+        } else {
+          ImGui::CloseCurrentPopup();
+          if (f.thenQuit) app.requestQuit();  // saved: nothing is left unsaved
+          if (auto next = std::exchange(f.thenOpen, std::nullopt))
+            if (Status o = app.openFromUi(*next); !o.ok()) app.notifications.error(o.error().message);
+        }
       }
     }
   } else {
@@ -112,7 +123,11 @@ void drawFileDialog(StudioApp& app) {
     ImGui::EndDisabled();
   }
   ImGui::SameLine();
-  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) ImGui::CloseCurrentPopup();
+  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    f.thenOpen.reset();  // nothing follows a save that did not happen
+    f.thenQuit = false;
+    ImGui::CloseCurrentPopup();
+  }
   ImGui::EndPopup();
 }
 

@@ -561,6 +561,14 @@ void StudioApp::drawQuitModal() {
   if (opening) ImGui::Text("Opening %s replaces it.", pendingOpen_->filename().string().c_str());
   else ImGui::Text("The session is kept: the next start restores it.");
   ImGui::Spacing();
+  // A scene without a file yet: its name and folder first (the file dialog), then the same.
+  if (doc().path.empty() && doc().mode == studio::Mode::Scene &&
+      ImGui::Button(opening ? "Save as... and open" : "Save as... and quit", ImVec2(170, 0))) {
+    ImGui::CloseCurrentPopup();
+    openFileDialog(*this, studio::BrowseFor::SaveScene);
+    fileDialog.thenOpen = std::exchange(pendingOpen_, std::nullopt);
+    fileDialog.thenQuit = !opening;
+  }
   if (!doc().path.empty() && ImGui::Button(opening ? "Save and open" : "Save and quit", ImVec2(130, 0))) {
     record("save", {{"path", doc().path.string()}});
     if (Status st = save(doc().path); st.ok()) {

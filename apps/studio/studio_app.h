@@ -144,6 +144,9 @@ struct FileDialogState {
   int selected = -1;
   char name[256] = "";
   std::string error;
+  // What follows a save as (the unsaved-changes prompt's "Save as..."): open this file, or quit.
+  std::optional<std::filesystem::path> thenOpen;
+  bool thenQuit = false;
 };
 
 // Built-in styles' thumbnails, 160×90, rendered by the worker while it is otherwise idle.
