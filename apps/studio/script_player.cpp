@@ -63,16 +63,21 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
   if (s.step == "open") {
     // Opened once, then waited for: the model loads off the UI thread; its error fails the step.
     if (!openIssued_) {
+      const fs::path p = resolve(a.at("path").get<std::string>());
+      // "ask": as the UI opens (the unsaved-changes prompt may ask first; answer_unsaved answers).
+      if (Status st = a.value("ask", false) ? app_.openFromUi(p) : app_.open(p); !st.ok()) return fail(st.error().message);
+      if (app_.unsavedAsking()) return true;
       openIssued_ = true;
-      if (Status st = app_.open(resolve(a.at("path").get<std::string>())); !st.ok()) {
-        openIssued_ = false;
-        return fail(st.error().message);
-      }
     }
     if (!app_.modelLoading().empty()) return false;
     openIssued_ = false;
     if (auto e = app_.takeLoadError()) return fail(e->message);
     return true;
+  }
+  if (s.step == "answer_unsaved") {
+    auto c = studio::parseUnsavedChoice(a.at("choice").get<std::string>());
+    if (!c.ok()) return fail(c.error().message);
+    return check(app_.answerUnsaved(*c));
   }
   if (s.step == "click") {
     app_.click(a.at("x").get<float>(), a.at("y").get<float>(), a.value("shift", false));

@@ -528,13 +528,50 @@ void StudioApp::drawMenu() {
 }
 
 Status StudioApp::openFromUi(const fs::path& path) {
-  if (history_.dirty() && options.script.empty()) {  // ask first: opening replaces the document
-    pendingOpen_ = path;
-    showQuitModal = true;
+  if (history_.dirty()) {  // ask first: opening replaces the document
+    askUnsaved(path);
     return okStatus();
   }
   record("open", {{"path", path.string()}});
   return open(path);
+}
+
+void StudioApp::askUnsaved(std::optional<fs::path> thenOpen) {
+  pendingOpen_ = std::move(thenOpen);
+  unsavedAsking_ = true;
+  showQuitModal = true;
+}
+
+Status StudioApp::answerUnsaved(studio::UnsavedChoice choice) {
+  using studio::UnsavedChoice;
+  if (!unsavedAsking_) return Error{"no unsaved-changes prompt is showing"};
+  unsavedAsking_ = false;  // the prompt closes at its next frame
+  std::optional<fs::path> thenOpen = std::exchange(pendingOpen_, std::nullopt);
+  switch (choice) {
+    case UnsavedChoice::Cancel:
+      return okStatus();
+    case UnsavedChoice::SaveAs:
+      // A name and folder first (the file dialog); the quit or the open follows that save.
+      if (doc().mode != studio::Mode::Scene) return Error{"save as: only a scene is saved (Image mode has no file)"};
+      openFileDialog(*this, studio::BrowseFor::SaveScene);
+      fileDialog.thenQuit = !thenOpen;
+      fileDialog.thenOpen = std::move(thenOpen);
+      return okStatus();
+    case UnsavedChoice::Save:
+      if (doc().path.empty()) return Error{"save: the document has no file yet (save as)"};
+      record("save", {{"path", doc().path.string()}});
+      SF_TRY(save(doc().path));
+      break;
+    case UnsavedChoice::Discard:
+      break;
+  }
+  if (!thenOpen) {
+    quitConfirmed = true;
+    glfwSetWindowShouldClose(window_, 1);
+    return okStatus();
+  }
+  record("open", {{"path", thenOpen->string()}});
+  return open(*thenOpen);
 }
 
 void StudioApp::drawQuitModal() {
@@ -544,48 +581,31 @@ void StudioApp::drawQuitModal() {
   }
   ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  // After the choice: quit, or open the file that asked (pendingOpen_).
-  const bool opening = pendingOpen_.has_value();
-  auto proceed = [&] {
+  if (!unsavedAsking_) {  // answered (a button last frame, or a script's answer_unsaved)
     ImGui::CloseCurrentPopup();
-    if (!opening) {
-      quitConfirmed = true;
-      glfwSetWindowShouldClose(window_, 1);
-      return;
-    }
-    const fs::path p = *std::exchange(pendingOpen_, std::nullopt);
-    record("open", {{"path", p.string()}});
-    if (Status st = open(p); !st.ok()) notifications.error(st.error().message);
+    ImGui::EndPopup();
+    return;
+  }
+  using studio::UnsavedChoice;
+  auto answer = [&](UnsavedChoice c) {
+    if (Status st = answerUnsaved(c); !st.ok()) notifications.error(st.error().message);
   };
+  const bool opening = pendingOpen_.has_value();
   ImGui::Text("The document has changes that are not saved.");
   if (opening) ImGui::Text("Opening %s replaces it.", pendingOpen_->filename().string().c_str());
   else ImGui::Text("The session is kept: the next start restores it.");
   ImGui::Spacing();
   // A scene without a file yet: its name and folder first (the file dialog), then the same.
   if (doc().path.empty() && doc().mode == studio::Mode::Scene &&
-      ImGui::Button(opening ? "Save as... and open" : "Save as... and quit", ImVec2(170, 0))) {
-    ImGui::CloseCurrentPopup();
-    openFileDialog(*this, studio::BrowseFor::SaveScene);
-    fileDialog.thenOpen = std::exchange(pendingOpen_, std::nullopt);
-    fileDialog.thenQuit = !opening;
-  }
-  if (!doc().path.empty() && ImGui::Button(opening ? "Save and open" : "Save and quit", ImVec2(130, 0))) {
-    record("save", {{"path", doc().path.string()}});
-    if (Status st = save(doc().path); st.ok()) {
-      proceed();
-    } else {
-      notifications.error(st.error().message);
-      pendingOpen_.reset();
-      ImGui::CloseCurrentPopup();
-    }
-  }
+      ImGui::Button(opening ? "Save as... and open" : "Save as... and quit", ImVec2(170, 0)))
+    answer(UnsavedChoice::SaveAs);
+  else if (!doc().path.empty() && ImGui::Button(opening ? "Save and open" : "Save and quit", ImVec2(130, 0)))
+    answer(UnsavedChoice::Save);
   ImGui::SameLine();
-  if (ImGui::Button(opening ? "Open without saving" : "Quit without saving", ImVec2(160, 0))) proceed();
+  if (ImGui::Button(opening ? "Open without saving" : "Quit without saving", ImVec2(160, 0))) answer(UnsavedChoice::Discard);
   ImGui::SameLine();
-  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-    pendingOpen_.reset();
-    ImGui::CloseCurrentPopup();
-  }
+  if (ImGui::Button("Cancel", ImVec2(80, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+    answer(UnsavedChoice::Cancel);
   ImGui::EndPopup();
 }
 
@@ -827,8 +847,7 @@ int StudioApp::run() {
     if (glfwWindowShouldClose(window_)) {
       if (history_.dirty() && !quitConfirmed && !scripted) {
         glfwSetWindowShouldClose(window_, 0);
-        pendingOpen_.reset();
-        showQuitModal = true;
+        askUnsaved(std::nullopt);
       } else {
         break;
       }
@@ -867,8 +886,7 @@ int StudioApp::run() {
     if (quitRequested && (quitConfirmed || scripted || !history_.dirty())) break;
     if (quitRequested) {
       quitRequested = false;
-      pendingOpen_.reset();
-      showQuitModal = true;
+      askUnsaved(std::nullopt);
     }
     // The next frame when something may have changed (sf/studio/frame_pacer.h): input, the
     // worker's next frame (which wakes the wait), work in flight, playback, a script. Otherwise

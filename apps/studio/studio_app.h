@@ -166,9 +166,15 @@ class StudioApp {
 
   // --- handlers shared by the mouse, the keys and scripts ---
   Status open(const std::filesystem::path& path);  // scene, model or photo; resets the history
-  // The user's open (the file dialog, recent files, a drop): recorded, and asked first when the
-  // document has unsaved changes (the prompt then opens or not; scripts never ask).
+  // The user's open (the file dialog, recent files, a drop, a script's open with "ask"): asked
+  // first when the document has unsaved changes (the prompt then opens or not), recorded as an
+  // open step when it opens.
   Status openFromUi(const std::filesystem::path& path);
+  // The unsaved-changes prompt, before a quit (thenOpen empty) or an open; answerUnsaved() is
+  // what its buttons and a script's answer_unsaved step do.
+  void askUnsaved(std::optional<std::filesystem::path> thenOpen);
+  bool unsavedAsking() const { return unsavedAsking_; }
+  Status answerUnsaved(studio::UnsavedChoice choice);
   Status save(const std::filesystem::path& path);  // the scene file (io::saveSceneFile)
   Status exportImage(const std::filesystem::path& path);  // Image mode: the composition
   // Applies an edit through the history, autosaves; errors become notifications.
@@ -267,6 +273,7 @@ class StudioApp {
   std::unique_ptr<class ScriptPlayer> player_;
   studio::FramePacer pacer_;
   std::optional<std::filesystem::path> pendingOpen_;  // asked to open while unsaved: the prompt decides
+  bool unsavedAsking_ = false;                        // the unsaved-changes prompt shows
   double popupOpenedAt_ = -1;
   std::string windowTitle_;  // the document's name as the window's title shows it  // ImGui's time when the open popup or modal appeared
   friend class ScriptPlayer;

@@ -33,7 +33,8 @@ struct StepSpec {
 
 const std::vector<StepSpec>& stepSpecs() {
   static const std::vector<StepSpec> specs{
-      {"open", {{"path", Kind::Text, true}}},
+      {"open", {{"path", Kind::Text, true}, {"ask", Kind::Bool, false}}},
+      {"answer_unsaved", {{"choice", Kind::Text, true}}},
       {"click", {{"x", Kind::Number, true}, {"y", Kind::Number, true}, {"shift", Kind::Bool, false}}},
       {"drag_param", {{"key", Kind::Text, true}, {"to", Kind::Number, true}, {"frames", Kind::Count, false}}},
       {"action", {{"action", Kind::Object, true}}},
@@ -97,6 +98,9 @@ Status checkStep(const ScriptStep& s) {
     }
     SF_TRY(checkField(a, f, s.args[f.name]));
   }
+  if (s.step == "answer_unsaved") {
+    if (auto c = parseUnsavedChoice(s.args["choice"].get<std::string>()); !c.ok()) return a.error("choice", c.error().message);
+  }
   if (s.step == "action") {
     if (auto act = actionFromJson(s.args["action"], ""); !act.ok()) return a.error("action", act.error().message);
   }
@@ -112,6 +116,13 @@ const std::vector<std::string>& scriptStepNames() {
     return v;
   }();
   return names;
+}
+
+Result<UnsavedChoice> parseUnsavedChoice(const std::string& name) {
+  static const std::vector<std::string> names{"save", "save_as", "discard", "cancel"};
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (name == names[i]) return static_cast<UnsavedChoice>(i);
+  return Error{"expected save, save_as, discard or cancel, got \"" + name + "\"" + detail::didYouMean(name, names)};
 }
 
 Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::string& where) {

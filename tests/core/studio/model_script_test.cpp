@@ -33,6 +33,8 @@ const char* kScript =
     "{\"step\": \"wait_frames\", \"count\": 5}\n"
     "{\"step\": \"wait_idle\"}\n"
     "{\"step\": \"screenshot\", \"path\": \"step1.png\"}\n"
+    "{\"step\": \"open\", \"path\": \"b.obj\", \"ask\": true}\n"
+    "{\"step\": \"answer_unsaved\", \"choice\": \"discard\"}\n"
     "{\"step\": \"quit\"}";
 
 std::string errorOf(const std::string& text) {
@@ -46,8 +48,8 @@ std::string errorOf(const std::string& text) {
 TEST(StudioScript, ParsesEveryStepWithItsLine) {
   auto steps = parseScript(kScript, "demo.script");
   ASSERT_TRUE(steps.ok()) << steps.error().message;
-  ASSERT_EQ(steps->size(), 16u);
-  EXPECT_EQ(steps->size(), scriptStepNames().size());  // every step kind appears once
+  ASSERT_EQ(steps->size(), 18u);
+  EXPECT_EQ(steps->size(), scriptStepNames().size() + 1);  // every step kind, and open twice
   EXPECT_EQ((*steps)[0].step, "open");
   EXPECT_EQ((*steps)[0].line, 2);
   EXPECT_EQ((*steps)[0].args, json({{"path", "scene.json"}}));
@@ -55,7 +57,7 @@ TEST(StudioScript, ParsesEveryStepWithItsLine) {
   EXPECT_EQ((*steps)[1].line, 4);
   EXPECT_EQ((*steps)[1].args.at("shift"), true);
   EXPECT_EQ((*steps)[3].args.at("action").at("type"), "add_key");
-  EXPECT_EQ(steps->back().line, 18);
+  EXPECT_EQ(steps->back().line, 20);
 }
 
 TEST(StudioScript, ErrorsNameFileLineStepAndField) {
@@ -73,6 +75,12 @@ TEST(StudioScript, ErrorsNameFileLineStepAndField) {
   EXPECT_NE(errorOf("{\"step\": \"action\", \"action\": {\"type\": \"undo_all\"}}").find("demo.script:1: action: action: unknown action"),
             std::string::npos);
   EXPECT_NE(errorOf("{\"step\": \"open\", \"path\": \"\"}").find("open: path: expected a non-empty string"), std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"open\", \"path\": \"a.obj\", \"ask\": 1}").find("open: ask: expected true or false"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"answer_unsaved\", \"choice\": \"discrad\"}")
+                .find("answer_unsaved: choice: expected save, save_as, discard or cancel, got \"discrad\" (did you mean \"discard\"?)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"step\": \"answer_unsaved\"}").find("answer_unsaved: missing \"choice\""), std::string::npos);
 }
 
 TEST(StudioScript, ARecordingReadsBackAsItsSteps) {

@@ -2,6 +2,8 @@
 // person makes, `--script FILE` replays them (tests, demos), `--screenshot FILE` saves the window
 // after. A script is JSON lines, one step each, in window pixels where a step has a position:
 //   {"step": "open", "path": "scene.json"}            (relative to the script's folder)
+//   {"step": "open", "path": "b.obj", "ask": true}    as the UI opens: unsaved changes ask first
+//   {"step": "answer_unsaved", "choice": "cancel"}    the prompt's answer: save, save_as, discard, cancel
 //   {"step": "click", "x": 640, "y": 360, "shift": false}   viewport click: focal point / plane / image point
 //   {"step": "drag_param", "key": "focus.d1", "to": 0.6, "frames": 10}   a slider dragged over N frames
 //   {"step": "action", "action": {<sf/studio/actions.h>}}  any edit, directly
@@ -31,6 +33,12 @@ struct ScriptStep {
 };
 
 const std::vector<std::string>& scriptStepNames();
+
+// The unsaved-changes prompt's answers (the studio asks before a quit or an open would drop
+// unsaved edits): save to the document's file, save as (the file dialog), discard them, cancel.
+enum class UnsavedChoice { Save, SaveAs, Discard, Cancel };
+// "save", "save_as", "discard", "cancel"; anything else is an error listing them.
+Result<UnsavedChoice> parseUnsavedChoice(const std::string& name);
 
 Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::string& where);
 Result<std::vector<ScriptStep>> loadScript(const std::filesystem::path& path);
