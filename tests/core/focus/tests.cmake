@@ -1,3 +1,2 @@
 sf_add_test(NAME test_core_focus LABELS cpu SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/parse_focus_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/focus_default_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/parse_focus_test.cpp)

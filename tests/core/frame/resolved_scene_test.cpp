@@ -1,7 +1,9 @@
 // --save-scene: the resolved scene, saved and loaded back (from another folder), resolves to the
-// same camera, focus, size and style as the render that saved it.
+// same camera, focus, size and style as the render that saved it; and the focus a scene without
+// one resolves to.
 #include <gtest/gtest.h>
 
+#include "sf/focus/focus.h"
 #include "sf/frame/frame_setup.h"
 #include "sf/scene/primitives.h"
 #include "test_support.h"
@@ -131,4 +133,30 @@ TEST(ResolvedSceneFile, AnExplicitCameraInTheSceneFileIsKept) {
   roundTrip(loaded, o, dir, &back);
   EXPECT_FALSE(back.camera.automatic);
   EXPECT_EQ(back.camera.camera.eye, glm::vec3(-5, 2, 5));
+}
+
+// A scene without a focus (a model opened alone, a scene file without "focus") is focused at the
+// middle of its model, the same in the command line's render and in what the studio shows.
+TEST(FocusOrCentre, NoFocusIsAPointAtTheMiddleOfTheModel) {
+  const scene::Scene s = boxes();
+  const focus::Focus f = focus::focusOrCentre(std::nullopt, s);
+  EXPECT_EQ(f.model, focus::FocusModel::Point3D);
+  EXPECT_EQ(f.point, glm::vec3(1.f, 1.f, 0.f));
+  // And the render's setup uses it.
+  auto setup = frame::resolveSetup(io::SceneFile{}, s, {});
+  ASSERT_TRUE(setup.ok()) << setup.error().message;
+  EXPECT_EQ(setup->focus, f);
+}
+
+TEST(FocusOrCentre, AGivenFocusIsKept) {
+  const scene::Scene s = boxes();
+  focus::Focus given;
+  given.model = focus::FocusModel::Point2D;
+  given.point2d = {0.25f, 0.75f};
+  EXPECT_EQ(focus::focusOrCentre(given, s), given);
+  io::SceneFile sf;
+  sf.focus = given;
+  auto setup = frame::resolveSetup(sf, s, {});
+  ASSERT_TRUE(setup.ok()) << setup.error().message;
+  EXPECT_EQ(setup->focus, given);
 }

@@ -21,6 +21,15 @@ int framesUntilIdle(FramePacer& p, const FrameNeeds& needs, double seconds = 0.0
   return -1;
 }
 
+// A pacer past its first frames, asked for `needs` 10 frames in a row, each taking `seconds`, waits
+// `interval` - `seconds` after each (no event meanwhile).
+void expectSteadyWait(FramePacer& p, const FrameNeeds& needs, double seconds, double interval) {
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(p.waitAfter(needs, seconds), interval - seconds, 1e-12) << "frame " << i;
+    p.woke(false);
+  }
+}
+
 }  // namespace
 
 TEST(FramePacer, AnIdleWindowWaitsForAnEventAfterItsFirstFramesSettle) {
@@ -50,10 +59,7 @@ TEST(FramePacer, PlaybackDrawsEveryFrameAndNeverWaitsPastTheFrameRate) {
   framesUntilIdle(p, {});
   FrameNeeds play;
   play.continuous = true;
-  for (int i = 0; i < 10; ++i) {
-    EXPECT_NEAR(p.waitAfter(play, 0.010), FramePacer::kMinInterval - 0.010, 1e-12);
-    p.woke(false);
-  }
+  expectSteadyWait(p, play, 0.010, FramePacer::kMinInterval);
   // A frame longer than the interval: the next starts at once.
   EXPECT_EQ(p.waitAfter(play, 0.050), 0.0);
 }
@@ -63,10 +69,7 @@ TEST(FramePacer, WorkInFlightIsPolledAtTheWorkingRate) {
   framesUntilIdle(p, {});
   FrameNeeds work;
   work.working = true;
-  for (int i = 0; i < 10; ++i) {
-    EXPECT_NEAR(p.waitAfter(work, 0.005), FramePacer::kWorkingInterval - 0.005, 1e-12);
-    p.woke(false);
-  }
+  expectSteadyWait(p, work, 0.005, FramePacer::kWorkingInterval);
   // A script or playback waiting on the work steps at the working rate too (and at once when its
   // result wakes the wait): the UI's frames would take the worker's cores.
   work.continuous = true;
