@@ -43,7 +43,9 @@ std::string rebased(const fs::path& p, const fs::path& oldDir, const fs::path& n
   return rel.empty() ? abs.string() : rel.generic_string();
 }
 
-json imageToJson(const ImageDoc& d) {
+}  // namespace
+
+json imageDocToJson(const ImageDoc& d) {
   json j;
   j["input"] = d.input;
   j["importance"] = d.importance;
@@ -63,6 +65,8 @@ json imageToJson(const ImageDoc& d) {
   return j;
 }
 
+namespace {
+
 Result<std::vector<std::string>> stringList(const detail::Args& a, const std::string& field) {
   SF_ASSIGN(const json* v, a.need(field));
   if (!v->is_array()) return a.error(field, "expected a list of strings");
@@ -74,8 +78,10 @@ Result<std::vector<std::string>> stringList(const detail::Args& a, const std::st
   return out;
 }
 
-Result<ImageDoc> imageFromJson(const json& j, const std::string& where) {
-  const detail::Args a(where + ": image", j);
+}  // namespace
+
+Result<ImageDoc> imageDocFromJson(const json& j, const std::string& what) {
+  const detail::Args a(what, j);
   SF_TRY(a.only({"input", "importance", "strokes", "styles", "levels", "set", "combine", "refine", "centre_prior"}));
   ImageDoc d;
   SF_ASSIGN(const json* input, a.need("input"));
@@ -107,8 +113,6 @@ Result<ImageDoc> imageFromJson(const json& j, const std::string& where) {
   return d;
 }
 
-}  // namespace
-
 io::SceneFile sceneForFile(const io::SceneFile& s, const fs::path& file) {
   io::SceneFile out = s;
   const fs::path dir = file.parent_path();
@@ -124,7 +128,7 @@ json documentToJson(const Document& d) {
   j["mode"] = modeName(d.mode);
   j["scene"] = json::parse(io::sceneFileToJson(d.scene));
   j["scene_dir"] = d.scene.baseDir.string();
-  j["image"] = imageToJson(d.image);
+  j["image"] = imageDocToJson(d.image);
   j["time"] = d.time;
   j["path"] = d.path.string();
   return j;
@@ -144,7 +148,7 @@ Result<Document> documentFromJson(const json& j, const std::string& where) {
   if (!s.ok()) return s.error();
   d.scene = std::move(*s);
   SF_ASSIGN(const json* image, a.need("image"));
-  SF_ASSIGN(d.image, imageFromJson(*image, where));
+  SF_ASSIGN(d.image, imageDocFromJson(*image, where + ": image"));
   SF_ASSIGN(d.time, a.number("time", 0, 1e9));
   SF_ASSIGN(const json* path, a.need("path"));
   if (!path->is_string()) return a.error("path", "expected a path (a string)");

@@ -67,6 +67,11 @@ Result<Document> defaultDocument();
 // (absolute ones stay); baseDir that folder. Path arithmetic only, no file is read.
 io::SceneFile sceneForFile(const io::SceneFile& s, const std::filesystem::path& file);
 
+// Image mode's fields as JSON (the session's "image", a composition file's body) and back;
+// errors start "<what>: ".
+nlohmann::json imageDocToJson(const ImageDoc& d);
+Result<ImageDoc> imageDocFromJson(const nlohmann::json& j, const std::string& what);
+
 nlohmann::json documentToJson(const Document& d);
 // `where` names the source in errors ("session.json").
 Result<Document> documentFromJson(const nlohmann::json& j, const std::string& where);
