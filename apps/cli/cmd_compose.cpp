@@ -3,6 +3,8 @@
 // printing only: the composition is the job of sf/compose/compose_job.h (stylefocus-studio's too).
 #include <cmath>
 
+#include <unistd.h>
+
 #include "cli_util.h"
 #include "commands.h"
 #include "sf/base/input_file.h"
@@ -11,6 +13,8 @@
 #include "sf/importance/importance_spec.h"
 #include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
+#include "sf/studio/composition_file.h"
+#include "sf/studio/image_job.h"
 #include "sf/video/frame_reader.h"
 #include "sf/video/video_compose.h"
 
@@ -27,7 +31,41 @@ struct ComposeArgs {
   float temporalAlpha = 0.3f;
   long frame = -1;  // a video's one frame, composed into an image (-1: the whole video)
   video::EncoderSettings encoder;
+  // The job's options given on the command line (they override a composition file's).
+  const CLI::Option *styles = nullptr, *levels = nullptr, *importance = nullptr, *combine = nullptr,
+                    *refine = nullptr, *centrePrior = nullptr;
 };
+
+// A painted strokes file written for one run and removed after it.
+struct TempStrokes {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("stylefocus-compose-" + std::to_string(::getpid()) + ".strokes.json");
+  ~TempStrokes() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+};
+
+// A composition file saved by stylefocus-studio (sf/studio/composition_file.h) as the input: its
+// photo or video and its job, with the job's options given on the command line taking their
+// place (--set adds to the file's settings).
+Status readComposition(ComposeArgs& a, const TempStrokes& strokes) {
+  SF_ASSIGN(studio::ImageDoc doc, studio::loadCompositionFile(a.input));
+  SF_ASSIGN(compose::ComposeJobText job, studio::jobTextFor(doc, strokes.path));
+  const compose::ComposeJobText& given = a.job;
+  if (a.styles->count()) job.styles = given.styles;
+  if (a.levels->count()) job.levels = given.levels;
+  if (a.importance->count()) job.importance = given.importance;
+  if (a.combine->count()) job.combine = given.combine;
+  if (a.refine->count()) job.refine = given.refine;
+  if (a.centrePrior->count()) job.centrePrior = given.centrePrior;
+  job.sets.insert(job.sets.end(), given.sets.begin(), given.sets.end());
+  a.job = std::move(job);
+  if (Status st = checkInputFile(doc.input); !st.ok())
+    return Error{a.input + ": input \"" + doc.input + "\": " + st.error().message.substr(doc.input.size() + 2)};
+  a.input = doc.input;
+  return okStatus();
+}
 
 // Every output, declared before any work (a video goes to a video container only).
 Status declareOutputs(const ComposeArgs& a, bool isVideo, io::OutputSet& out) {
@@ -54,10 +92,13 @@ Result<cv::Mat> readPicture(const ComposeArgs& a, bool isVideo) {
   return reader->read(a.frame);
 }
 
-int run(const ComposeArgs& a) {
+int run(ComposeArgs& a) {
   if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
   const bool quiet = commonOptions().quiet;
   if (Status st = checkInputFile(a.input); !st.ok()) return fail(st.error());
+  const TempStrokes strokes;
+  if (studio::isCompositionFile(a.input))
+    if (Status st = readComposition(a, strokes); !st.ok()) return fail(st.error());
   const bool isVideo = video::looksLikeVideo(a.input);
   if (a.frame >= 0 && !isVideo) return fail("--frame " + std::to_string(a.frame) + ": applies to a video input, not " + a.input);
   const bool wholeVideo = isVideo && a.frame < 0;
@@ -174,21 +215,25 @@ void addComposeCommand(CLI::App& app, int& exitCode) {
       "      --refine cbf --importance-out map.png --set lines.xdog=true\n"
       "  stylefocus compose clip.mp4 -o styled.mp4 --styles enhance,original,desaturate,bilateral,lines\n"
       "  stylefocus compose clip.mp4 --frame 120 -o frame120.png\n"
+      "  stylefocus compose look.json -o out.png          (a composition saved by stylefocus-studio)\n"
       "  stylefocus compose render.png --normals normals.png --depth depth.exr -o out.png \\\n"
       "      --importance map:emphasis.pfm");
-  cmd->add_option("input", args->input, "image or video to compose")->required();
+  cmd->add_option("input", args->input,
+                  "image or video to compose, or a composition saved by stylefocus-studio (.json: its "
+                  "photo or video and settings; the options below given as well take their place)")
+      ->required();
   cmd->add_option("-o,--output", args->output, "output image (.png, .jpg, .webp, ...) or video (.mp4, .mkv, ...)")->required();
-  cmd->add_option("--styles", args->job.styles, "comma-separated styles, most important first")->capture_default_str();
-  cmd->add_option("--levels", args->job.levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
-  cmd->add_option("--importance", args->job.importance, "importance source (repeatable; see below)")->capture_default_str();
-  cmd->add_option("--combine", args->job.combine, "how several importance maps combine: multiply, min, max, mean")->capture_default_str();
-  cmd->add_option("--refine", args->job.refine, "refine the map against the image: none, cbf (eq. 2), segments (eq. 3)")->capture_default_str();
+  args->styles = cmd->add_option("--styles", args->job.styles, "comma-separated styles, most important first")->capture_default_str();
+  args->levels = cmd->add_option("--levels", args->job.levels, "E_0 > ... > E_{N-1} in [0, 1], one per style (default: evenly spaced)");
+  args->importance = cmd->add_option("--importance", args->job.importance, "importance source (repeatable; see below)")->capture_default_str();
+  args->combine = cmd->add_option("--combine", args->job.combine, "how several importance maps combine: multiply, min, max, mean")->capture_default_str();
+  args->refine = cmd->add_option("--refine", args->job.refine, "refine the map against the image: none, cbf (eq. 2), segments (eq. 3)")->capture_default_str();
   cmd->add_option("--importance-out", args->importanceOut, "also save the importance map (.png 16-bit, .exr, .pfm)");
   cmd->add_option("--levels-out", args->levelsOut, "also save the map coloured per style (as the paper's Fig. 3)");
   cmd->add_option("--set", args->job.sets, "style parameter key=value (repeatable), e.g. lines.sigma_px=1.5");
   cmd->add_option("--normals", args->normals, "a render's normal layer (lines from geometry)");
   cmd->add_option("--depth", args->depth, "a render's depth layer (lines from geometry)");
-  cmd->add_option("--centre-prior", args->job.centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
+  args->centrePrior = cmd->add_option("--centre-prior", args->job.centrePrior, "saliency centre prior weight in [0, 1]")->capture_default_str();
   cmd->add_option("--temporal", args->temporal,
                   std::string("video: how the importance map is smoothed over time: ") + video::temporalModeChoices() +
                       " (flow: warped along the optical flow before blending; ema: in place; none)")

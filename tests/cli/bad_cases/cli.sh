@@ -57,6 +57,16 @@ bad mem_compose_limit     "would need about"        -- compose "$P" --memory-lim
 # Non-regular inputs are refused at once, never read.
 bad fifo_scene            "a FIFO, not a regular file" --within 3 -- render '$GEN/cli_fifo.json' -o '$OUT/a.png'
 bad fifo_style            "a FIFO, not a regular file" --within 3 -- render "$T" --style '$GEN/cli_fifo_style.json' -o '$OUT/a.png'
+# A composition file (saved by stylefocus-studio): errors name the file's line; a missing photo
+# names the photo.
+printf '{\n  "format": "stylefocus-composition",\n  "version": 1,\n  "input": "cli_photo.png",\n  "levels": [0.2, 0.9]\n}\n' >"$GEN/cli_look_levels.json"
+printf '{"format": "stylefocus-composition", "version": 1, "input": "cli_gone.png"}\n' >"$GEN/cli_look_gone.json"
+printf '{"format": "stylefocus-composition", "version": 1, "input": "cli_photo.png", "styles": ["original", "desaturate"]}\n' >"$GEN/cli_look.json"
+printf '{"format": "stylefocus-composition", "version": 3, "input": "cli_photo.png"}\n' >"$GEN/cli_look_version.json"
+bad look_bad_levels       "cli_look_levels.json:5: levels" -- compose '$GEN/cli_look_levels.json' -o '$OUT/existing.png'
+bad look_missing_photo    'cli_look_gone.json: input "'"$GEN"'/cli_gone.png": no such file'          -- compose '$GEN/cli_look_gone.json' -o '$OUT/a.png'
+bad look_later_version    'cli_look_version.json:1: "version" must be 1' -- compose '$GEN/cli_look_version.json' -o '$OUT/a.png'
+bad look_override_bad     "--levels"                -- compose '$GEN/cli_look.json' -o '$OUT/a.png' --levels 1,2
 bad fifo_photo            "a FIFO, not a regular file" --within 3 -- compose '$GEN/cli_fifo.png' -o '$OUT/a.png'
 bad fifo_video            "a FIFO, not a regular file" --within 3 -- compose '$GEN/cli_fifo.mp4' -o '$OUT/a.mp4'
 bad folder_model          "a folder, not a regular file" -- render '$GEN' -o '$OUT/a.png'
@@ -73,6 +83,9 @@ good() {  # good NAME -- ARGS...: exit 0, nothing on stderr
 mkdir -p "$WORK/good"
 good ok_upper_case_extension -- render "$DATA/two_triangles.obj" -o "$WORK/good/OUT.JPG" --size 64x48 -q
 good ok_compose_quiet        -- compose "$GEN/cli_photo.png" -o "$WORK/good/c.webp" -q --styles original,desaturate
+good ok_compose_composition  -- compose "$GEN/cli_look.json" -o "$WORK/good/look.webp" -q
+if cmp -s "$WORK/good/c.webp" "$WORK/good/look.webp"; then pass "a composition file composes as its options do"
+else fail_case "a composition file composes as its options do" "$WORK/good/look.webp differs from $WORK/good/c.webp"; fi
 good ok_video_quiet          -- compose "$GEN/cli_clip.mp4" -o "$WORK/good/c.mkv" -q --styles original,desaturate
 good ok_video_frame          -- compose "$GEN/cli_clip.mp4" --frame 4 -o "$WORK/good/f4.png" -q --styles original,desaturate
 good ok_overview             --
