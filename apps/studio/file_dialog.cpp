@@ -1,5 +1,5 @@
-// The file dialog (issue 14: open a model, scene, photo or video; save the scene where the user
-// chooses): an ImGui modal over sf::studio::listFolder / saveScenePath (sf/studio/file_browser.h),
+// The file dialog (issue 14: open a model, scene, composition, photo or video; save the scene,
+// or in Image mode the composition, where the user chooses): an ImGui modal over sf::studio::listFolder / savePath (sf/studio/file_browser.h),
 // which decide what is listed and where a save goes. Opening and saving go through the same
 // StudioApp::open / save as the recent files, a drop and a script, and are recorded as their
 // script steps.
@@ -43,7 +43,7 @@ void openFileDialog(StudioApp& app, studio::BrowseFor what) {
   f.name[0] = 0;
   f.thenOpen.reset();
   f.thenQuit = false;
-  if (what == studio::BrowseFor::SaveScene && !app.doc().path.empty())
+  if (what == studio::BrowseFor::Save && !app.doc().path.empty())
     std::snprintf(f.name, sizeof f.name, "%s", app.doc().path.filename().string().c_str());
   enter(f, startFolder(app));
   f.show = true;
@@ -51,8 +51,9 @@ void openFileDialog(StudioApp& app, studio::BrowseFor what) {
 
 void drawFileDialog(StudioApp& app) {
   FileDialogState& f = app.fileDialog;
-  const bool saving = f.what == studio::BrowseFor::SaveScene;
-  const char* title = saving ? "Save scene as" : "Open";
+  const bool saving = f.what == studio::BrowseFor::Save;
+  const bool image = app.doc().mode == studio::Mode::Image;
+  const char* title = !saving ? "Open" : image ? "Save composition as" : "Save scene as";
   if (f.show) {
     ImGui::OpenPopup(title);
     f.show = false;
@@ -91,10 +92,10 @@ void drawFileDialog(StudioApp& app) {
   if (saving) {
     ImGui::SetNextItemWidth(-170);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();  // type the name at once
-    if (ImGui::InputTextWithHint("##name", "scene file name (.json)", f.name, sizeof f.name, ImGuiInputTextFlags_EnterReturnsTrue))
+    if (ImGui::InputTextWithHint("##name", image ? "composition file name (.json)" : "scene file name (.json)", f.name, sizeof f.name, ImGuiInputTextFlags_EnterReturnsTrue))
       act = true;
     ImGui::SameLine();
-    auto target = studio::saveScenePath(f.folder, f.name);
+    auto target = studio::savePath(f.folder, f.name);
     const bool replaces = target && fs::exists(*target, ec);
     if (ImGui::Button(replaces ? "Replace" : "Save", ImVec2(80, 0))) act = true;
     if (act) {

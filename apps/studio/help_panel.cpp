@@ -35,6 +35,8 @@ constexpr Row kImage[] = {
     {"drag a level bar", "that style's level E on the importance scale"},
     {"drag the split", "move the before/after split"},
     {"space", "play or pause the video"},
+    {"Ctrl+S", "save the composition (Save composition as... when it has no file yet)"},
+    {"Ctrl+Shift+S", "save the composition as..."},
 };
 
 constexpr Row kBoth[] = {

@@ -321,7 +321,7 @@ void drawImagePanel(StudioApp& app) {
     if (ImGui::SmallButton("+ saliency")) app.editRecorded(Action{"add_importance", {{"source", "saliency"}}});
   }
   if (!d.strokes.empty()) {
-    ImGui::Text("%zu painted strokes", d.strokes.size());
+    ImGui::Text("%zu painted stroke%s", d.strokes.size(), d.strokes.size() == 1 ? "" : "s");
     ImGui::SameLine();
     if (ImGui::SmallButton("remove last")) app.editRecorded(Action{"remove_stroke", {{"index", d.strokes.size() - 1}}});
   }

@@ -12,8 +12,8 @@
 
 int main(int argc, char** argv) {
   sf::studio_app::AppOptions o;
-  CLI::App app{"stylefocus-studio: compose stylized focus interactively (a scene, a model or a photo)"};
-  app.add_option("FILE", o.file, "a scene file, a model or a photo to open");
+  CLI::App app{"stylefocus-studio: compose stylized focus interactively (a scene, a model, a photo or a video)"};
+  app.add_option("FILE", o.file, "a scene file, a model, a photo or video, or a composition file to open");
   app.add_option("--script", o.script, "replay a recorded script (JSON lines), one step per frame");
   app.add_option("--record", o.record, "record the UI steps to this file (JSON lines)");
   app.add_option("--screenshot", o.screenshot, "save the window as PNG after the script (or the first frames)");

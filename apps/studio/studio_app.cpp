@@ -22,6 +22,7 @@
 #include "sf/base/paths.h"
 #include "sf/frame/frame_setup.h"
 #include "sf/io/scene_file.h"
+#include "sf/studio/composition_file.h"
 #include "sf/studio/file_browser.h"
 #include "sf/scene/load_model.h"
 
@@ -166,7 +167,15 @@ Status StudioApp::open(const fs::path& path) {
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
   if (!fs::exists(abs, ec)) return Error{abs.string() + ": no such file"};
-  if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
+  if (studio::isCompositionFile(abs)) {  // Image mode, as it was saved
+    SF_ASSIGN(studio::ImageDoc image, studio::loadCompositionFile(abs));
+    if (!fs::exists(image.input, ec)) return Error{abs.string() + ": input \"" + image.input + "\": no such file"};
+    studio::Document d = doc();
+    SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", image.input}}}));
+    d.image = std::move(image);
+    d.path = abs;
+    history_.reset(d);
+  } else if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
     // A fresh image document through the open_image action, whose mode and playhead (a video
     // opens at its first frame) are then this open's too.
     studio::Document d = doc();
@@ -195,8 +204,8 @@ Status StudioApp::open(const fs::path& path) {
 Status StudioApp::save(const fs::path& path) {
   std::error_code ec;
   const fs::path abs = fs::absolute(path, ec);
-  const io::SceneFile s = studio::sceneForFile(doc().scene, abs);
-  SF_TRY(io::saveSceneFile(abs, s));
+  if (doc().mode == studio::Mode::Image) SF_TRY(studio::saveCompositionFile(abs, doc().image));
+  else SF_TRY(io::saveSceneFile(abs, studio::sceneForFile(doc().scene, abs)));
   history_.markSaved(abs);  // Ctrl+S saves here from now on
   changed();
   notifications.note("saved " + abs.filename().string());
@@ -438,10 +447,10 @@ void StudioApp::handleKeys() {
     redo();
   }
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O)) openFileDialog(*this, studio::BrowseFor::Open);
-  if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_S) && doc().mode == studio::Mode::Scene) {
-    openFileDialog(*this, studio::BrowseFor::SaveScene);
-  } else if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && doc().path.empty() && doc().mode == studio::Mode::Scene) {
-    openFileDialog(*this, studio::BrowseFor::SaveScene);  // nothing to save to yet
+  if (ctrl && shift && ImGui::IsKeyPressed(GLFW_KEY_S)) {
+    openFileDialog(*this, studio::BrowseFor::Save);
+  } else if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && doc().path.empty()) {
+    openFileDialog(*this, studio::BrowseFor::Save);  // nothing to save to yet
   } else if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S) && !doc().path.empty()) {
     record("save", {{"path", doc().path.string()}});
     if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
@@ -477,8 +486,8 @@ void StudioApp::drawMenu() {
       record("save", {{"path", doc().path.string()}});
       if (Status st = save(doc().path); !st.ok()) notifications.error(st.error().message);
     }
-    if (ImGui::MenuItem("Save scene as...", "Ctrl+Shift+S", false, doc().mode == studio::Mode::Scene))
-      openFileDialog(*this, studio::BrowseFor::SaveScene);
+    if (ImGui::MenuItem(doc().mode == studio::Mode::Image ? "Save composition as..." : "Save scene as...", "Ctrl+Shift+S"))
+      openFileDialog(*this, studio::BrowseFor::Save);
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) glfwSetWindowShouldClose(window_, 1);
     ImGui::EndMenu();
@@ -552,8 +561,7 @@ Status StudioApp::answerUnsaved(studio::UnsavedChoice choice) {
       return okStatus();
     case UnsavedChoice::SaveAs:
       // A name and folder first (the file dialog); the quit or the open follows that save.
-      if (doc().mode != studio::Mode::Scene) return Error{"save as: only a scene is saved (Image mode has no file)"};
-      openFileDialog(*this, studio::BrowseFor::SaveScene);
+      openFileDialog(*this, studio::BrowseFor::Save);
       fileDialog.thenQuit = !thenOpen;
       fileDialog.thenOpen = std::move(thenOpen);
       return okStatus();
@@ -596,8 +604,7 @@ void StudioApp::drawQuitModal() {
   else ImGui::Text("The session is kept: the next start restores it.");
   ImGui::Spacing();
   // A scene without a file yet: its name and folder first (the file dialog), then the same.
-  if (doc().path.empty() && doc().mode == studio::Mode::Scene &&
-      ImGui::Button(opening ? "Save as... and open" : "Save as... and quit", ImVec2(170, 0)))
+  if (doc().path.empty() && ImGui::Button(opening ? "Save as... and open" : "Save as... and quit", ImVec2(170, 0)))
     answer(UnsavedChoice::SaveAs);
   else if (!doc().path.empty() && ImGui::Button(opening ? "Save and open" : "Save and quit", ImVec2(130, 0)))
     answer(UnsavedChoice::Save);

@@ -3,7 +3,7 @@
 # the prompt's answers do what they say — through the same handlers as its buttons (a script's
 # "open" with "ask" opens as the File menu, the recent files and a drop do; answer_unsaved is the
 # button). Cancel keeps the edit and opens nothing; discard opens the file; save writes the
-# document's file first; with nothing unsaved the file opens at once, and no prompt is showing.
+# document's file first (a scene, or in Image mode the composition); with nothing unsaved the file opens at once, and no prompt is showing.
 source "$(dirname "$0")/common.sh"
 printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n' > cube.obj
 printf 'f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 5 1 4 8\n' >> cube.obj
@@ -32,6 +32,14 @@ run save '{"step": "save", "path": "kept.json"}' "$edit" '{"step": "open", "path
   '{"step": "answer_unsaved", "choice": "save"}' '{"step": "wait_idle"}'
 [[ $(jq -r '.scene.model' save.doc.json) == *cube.obj ]] || fail "save: cube.obj was not opened"
 [[ $(jq '.set["focus.d1"] | . > 0.6999 and . < 0.7001' kept.json) == true ]] || fail "save: kept.json does not hold the edit"
+
+# Image mode: the composition is the document's file; save writes it with the edit, then opens.
+cp "$DATA/chelsea_240x160.png" photo.png
+run image_save '{"step": "open", "path": "photo.png"}' '{"step": "wait_idle"}' '{"step": "save", "path": "look.json"}' \
+  '{"step": "action", "action": {"type": "set_level", "args": {"index": 1, "value": 0.7}}}' \
+  '{"step": "open", "path": "cube.obj", "ask": true}' '{"step": "answer_unsaved", "choice": "save"}' '{"step": "wait_idle"}'
+[[ $(jq -r '.scene.model' image_save.doc.json) == *cube.obj ]] || fail "image save: cube.obj was not opened"
+[[ $(jq '.levels[1] | . > 0.6999 and . < 0.7001' look.json) == true ]] || fail "image save: look.json does not hold the edit"
 
 run clean '{"step": "open", "path": "cube.obj", "ask": true}' '{"step": "wait_idle"}'
 [[ $(jq -r '.scene.model' clean.doc.json) == *cube.obj ]] || fail "nothing unsaved: cube.obj was not opened at once"

@@ -64,7 +64,11 @@ Status setMode(Document& d, const Args& a) {
   if (mode != "scene" && mode != "image") {
     return a.error("mode", "\"" + mode + "\" is not scene or image" + didYouMean(mode, {"scene", "image"}));
   }
-  d.mode = mode == "image" ? Mode::Image : Mode::Scene;
+  const Mode m = mode == "image" ? Mode::Image : Mode::Scene;
+  // The document's file is a scene file or a composition, the mode's own: after a switch, a save
+  // asks where (so a scene is never written over the composition it came from, or back).
+  if (m != d.mode) d.path.clear();
+  d.mode = m;
   return okStatus();
 }
 

@@ -54,7 +54,7 @@ Result<std::vector<BrowserEntry>> listFolder(const fs::path& folder, BrowseFor w
   return folders;
 }
 
-Result<fs::path> saveScenePath(const fs::path& folder, const std::string& name) {
+Result<fs::path> savePath(const fs::path& folder, const std::string& name) {
   const std::string n = trim(name);
   if (n.empty()) return Error{"save: give the scene file a name"};
   if (n.find('/') != std::string::npos || n == "." || n == "..")

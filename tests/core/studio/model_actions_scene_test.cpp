@@ -77,6 +77,19 @@ TEST(StudioSceneActions, SetTimeAndSetMode) {
   EXPECT_EQ(applied(m, act("set_mode", {{"mode", "scene"}})).mode, Mode::Scene);
 }
 
+TEST(StudioSceneActions, ASwitchOfModeLeavesTheFileOfTheModeBefore) {
+  // A scene file is not written over a composition, or back: the switched document has no file
+  // (a save asks where); staying in the mode keeps it.
+  Document d = startDoc();
+  d.path = "/work/city.json";
+  EXPECT_EQ(applied(d, act("set_mode", {{"mode", "scene"}})).path, d.path);
+  const Document image = applied(d, act("set_mode", {{"mode", "image"}}));
+  EXPECT_TRUE(image.path.empty());
+  Document look = image;
+  look.path = "/work/look.json";
+  EXPECT_TRUE(applied(look, act("set_mode", {{"mode", "scene"}})).path.empty());
+}
+
 TEST(StudioSceneActions, AddKeyCapturesFocusCameraAndOverrides) {
   Document d = applied(startDoc(), act("set_camera", {{"camera", kCamera}}));
   d = applied(d, act("set_param", {{"key", "focus.d1"}, {"value", 0.2}}));

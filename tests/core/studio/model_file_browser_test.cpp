@@ -37,7 +37,7 @@ TEST(FileBrowser, OpenListsFoldersThenWhatTheStudioOpens) {
   EXPECT_EQ(names(*l), (std::vector<std::string>{"/Assets", "/models", "a.gltf", "b_photo.JPG", "clip.mp4", "house.obj", "mesh.ply",
                                                  "Scene.json"}));
   EXPECT_EQ((*l)[2].bytes, 1u);
-  auto s = listFolder(d, BrowseFor::SaveScene);
+  auto s = listFolder(d, BrowseFor::Save);
   ASSERT_TRUE(s.ok());
   EXPECT_EQ(names(*s), (std::vector<std::string>{"/Assets", "/models", "Scene.json"}));
 }
@@ -51,17 +51,17 @@ TEST(FileBrowser, WhatTheStudioOpens) {
 TEST(FileBrowser, ASaveGoesToTheFolderAsJson) {
   const fs::path d = test::freshDir("file_browser_save");
   fs::create_directories(d / "sub.json");
-  auto a = saveScenePath(d, "  pull ");
+  auto a = savePath(d, "  pull ");
   ASSERT_TRUE(a.ok()) << a.error().message;
   EXPECT_EQ(*a, d / "pull.json");
-  auto b = saveScenePath(d, "shot.JSON");
+  auto b = savePath(d, "shot.JSON");
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(*b, d / "shot.JSON");
   for (const char* bad : {"", "   ", "a/b.json", "..", "frame.png"}) {
-    auto r = saveScenePath(d, bad);
+    auto r = savePath(d, bad);
     EXPECT_FALSE(r.ok()) << bad;
   }
-  auto folder = saveScenePath(d, "sub.json");
+  auto folder = savePath(d, "sub.json");
   ASSERT_FALSE(folder.ok());
   EXPECT_NE(folder.error().message.find("is a folder"), std::string::npos) << folder.error().message;
 }

@@ -12,7 +12,7 @@
 
 namespace sf::studio {
 
-enum class BrowseFor { Open, SaveScene };
+enum class BrowseFor { Open, Save };
 
 struct BrowserEntry {
   std::string name;
@@ -22,17 +22,18 @@ struct BrowserEntry {
 
 // A photo or a video (by extension): what opens Image mode.
 bool isPhotoOrVideo(const std::filesystem::path& path);
-// What the studio opens: a scene file (.json), a model Assimp reads, a photo or a video.
+// What the studio opens: a scene or composition file (.json), a model Assimp reads, a photo or a
+// video.
 bool studioCanOpen(const std::filesystem::path& path);
 
 // `folder`'s entries for `what`: its folders, then the files it would offer (Open: studioCanOpen;
-// SaveScene: .json), each group sorted by name without regard to case; names starting with a dot
+// Save: .json), each group sorted by name without regard to case; names starting with a dot
 // are left out. An unreadable folder is an error naming it.
 Result<std::vector<BrowserEntry>> listFolder(const std::filesystem::path& folder, BrowseFor what);
 
-// Where "save as" writes `name` typed in `folder`: `.json` added when it has no extension. An
+// Where "save as" writes `name` (a scene file, or in Image mode a composition file) typed in `folder`: `.json` added when it has no extension. An
 // empty name, a folder's name, one with a path separator, or another extension is an error.
-Result<std::filesystem::path> saveScenePath(const std::filesystem::path& folder, const std::string& name);
+Result<std::filesystem::path> savePath(const std::filesystem::path& folder, const std::string& name);
 
 // A size for a listing: "812 B", "14.2 KB", "3.1 MB", "1.20 GB".
 std::string sizeText(std::uintmax_t bytes);
