@@ -132,4 +132,22 @@ void drawFileDialog(StudioApp& app) {
   ImGui::EndPopup();
 }
 
+fs::path drawExportField(StudioApp& app, ExportField& f, float width) {
+  const std::string def = studio::defaultExportName(app.doc());
+  if (def != f.shownDefault) {  // another document, or the same one saved under a new name
+    std::snprintf(f.text, sizeof f.text, "%s", def.c_str());
+    f.shownDefault = def;
+  }
+  ImGui::SetNextItemWidth(width);
+  ImGui::InputText("##export", f.text, sizeof f.text);
+  const fs::path target = studio::exportTarget(app.doc(), f.text);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", target.string().c_str());
+  return target;
+}
+
+const char* exportButtonLabel(const fs::path& target, const char* verb) {
+  std::error_code ec;
+  return fs::exists(target, ec) ? "Replace" : verb;
+}
+
 }  // namespace sf::studio_app

@@ -420,14 +420,12 @@ void drawImagePanel(StudioApp& app) {
   radioRow({"result", "before/after", "importance", "weights"}, s.view, 2);
   ImGui::Separator();
 
-  static char path[512] = "composed.png";
-  ImGui::SetNextItemWidth(-90);
-  ImGui::InputText("##exportimg", path, sizeof path);
+  const fs::path target = drawExportField(app, s.exportField, -90);
   ImGui::SameLine();
   ImGui::BeginDisabled(s.exportJob.running());
-  if (ImGui::Button("Export", ImVec2(80, 0))) {
-    app.record("export", {{"path", path}});
-    if (Status st = app.exportImage(path); !st.ok()) app.notifications.error(st.error().message);
+  if (ImGui::Button(exportButtonLabel(target, "Export"), ImVec2(80, 0))) {
+    app.record("export", {{"path", target.string()}});
+    if (Status st = app.exportImage(target); !st.ok()) app.notifications.error(st.error().message);
   }
   ImGui::EndDisabled();
   if (auto r = s.exportJob.result(); r && !s.exportReported && !s.exportJob.running()) {

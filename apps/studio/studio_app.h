@@ -92,6 +92,12 @@ struct ViewportState {
 };
 
 // Image mode's preview (the composition of the photo, made on a background job) and canvas tools.
+// The text of an export's name field (file_dialog.cpp, drawExportField).
+struct ExportField {
+  char text[512] = "";
+  std::string shownDefault;  // the default the text was last reset to
+};
+
 struct ImageState {
   cv::Mat photo;                 // BGR, the input (a video's frame photoFrame)
   std::string photoPath;
@@ -124,6 +130,7 @@ struct ImageState {
   studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath;
   bool exportReported = true;
+  ExportField exportField;
 };
 
 struct TimelineState {
@@ -133,6 +140,7 @@ struct TimelineState {
   studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath = "pull.mp4";
   std::string lastExportMessage;
+  ExportField exportField;
 };
 
 // The file dialog's state (file_dialog.cpp; what it lists: sf/studio/file_browser.h).
@@ -283,6 +291,12 @@ class StudioApp {
 void drawViewport(StudioApp& app);                 // viewport.cpp
 void openFileDialog(StudioApp& app, studio::BrowseFor what);  // file_dialog.cpp
 void drawFileDialog(StudioApp& app);
+// An export's name field: the document's default name (sf::studio::defaultExportName) until the
+// user types another, again after another file is opened or saved. Returns where the export
+// writes (sf::studio::exportTarget: beside the document); the full path shows as its tooltip.
+std::filesystem::path drawExportField(StudioApp& app, ExportField& f, float width);
+// "Export" (or `verb`), or "Replace" when the target exists already.
+const char* exportButtonLabel(const std::filesystem::path& target, const char* verb);
 void drawHelpWindow(StudioApp& app);               // help_panel.cpp: Help > Controls
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawComposeSettings(StudioApp& app);          // param_panel.cpp: Image mode's styles' parameters

@@ -99,9 +99,7 @@ void drawTimelinePanel(StudioApp& app) {
   // Export, on the right; in a narrow window on a row of its own.
   const float exportX = ImGui::GetWindowWidth() - 370;
   if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 12 < exportX) ImGui::SameLine(exportX);
-  static char path[256] = "pull.mp4";
-  ImGui::SetNextItemWidth(170);
-  ImGui::InputText("##exportpath", path, sizeof path);
+  const fs::path target = drawExportField(app, tls.exportField, 170);
   ImGui::SameLine();
   if (tls.exportJob.running()) {
     const auto p = tls.exportJob.progress();
@@ -110,9 +108,9 @@ void drawTimelinePanel(StudioApp& app) {
     if (ImGui::Button("Cancel")) tls.exportJob.cancel();
   } else {
     ImGui::BeginDisabled(keys.size() < 2 || !app.scene());
-    if (ImGui::Button("Export pull", ImVec2(100, 0))) {
-      app.record("export", {{"path", path}});
-      if (Status st = startPullExport(app, path); !st.ok()) app.notifications.error(st.error().message);
+    if (ImGui::Button(exportButtonLabel(target, "Export pull"), ImVec2(100, 0))) {
+      app.record("export", {{"path", target.string()}});
+      if (Status st = startPullExport(app, target); !st.ok()) app.notifications.error(st.error().message);
     }
     ImGui::EndDisabled();
     if (auto r = tls.exportJob.result(); r && tls.lastExportMessage.empty()) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/io/output_set.h"
 #include "sf/scene/load_model.h"
@@ -66,6 +67,38 @@ Result<fs::path> savePath(const fs::path& folder, const std::string& name) {
   std::error_code ec;
   if (fs::is_directory(p, ec)) return Error::at(p.string(), "is a folder");
   return p;
+}
+
+namespace {
+
+// The file that names a document's exports: its own, else its photo, video or model.
+fs::path exportBase(const Document& d) {
+  if (!d.path.empty()) return d.path;
+  return d.mode == Mode::Image ? fs::path(d.image.input) : d.scene.modelPath();
+}
+
+}  // namespace
+
+std::string defaultExportName(const Document& d) {
+  const fs::path base = exportBase(d);
+  const std::string stem = base.stem().empty() ? std::string("untitled") : base.stem().string();
+  if (d.mode == Mode::Scene) return stem + "_pull.mp4";
+  return stem + (video::looksLikeVideo(d.image.input) ? "_styled.mp4" : "_styled.png");
+}
+
+fs::path exportTarget(const Document& d, const std::string& typed) {
+  const fs::path p(typed);
+  if (p.is_absolute()) return p;
+  std::error_code ec;
+  fs::path folder = exportBase(d).parent_path();
+  if (d.path.empty() && d.mode == Mode::Scene) {
+    // The embedded default scene's model is an installed asset: not a folder of the user's.
+    const fs::path assets = fs::weakly_canonical(assetDir(), ec);
+    const fs::path rel = fs::weakly_canonical(folder, ec).lexically_relative(assets);
+    if (!rel.empty() && *rel.begin() != "..") folder.clear();
+  }
+  if (folder.empty()) folder = fs::current_path(ec);
+  return (fs::absolute(folder, ec) / p).lexically_normal();
 }
 
 std::string sizeText(std::uintmax_t bytes) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sf/base/result.h"
+#include "sf/studio/document.h"
 
 namespace sf::studio {
 
@@ -34,6 +35,15 @@ Result<std::vector<BrowserEntry>> listFolder(const std::filesystem::path& folder
 // Where "save as" writes `name` (a scene file, or in Image mode a composition file) typed in `folder`: `.json` added when it has no extension. An
 // empty name, a folder's name, one with a path separator, or another extension is an error.
 Result<std::filesystem::path> savePath(const std::filesystem::path& folder, const std::string& name);
+
+// The export field's default name for a document: "<stem>_styled.png" in Image mode (".mp4" for
+// a video), "<stem>_pull.mp4" in Scene mode, the stem that of the document's file, else of its
+// photo, video or model.
+std::string defaultExportName(const Document& d);
+// Where a name typed in an export field is written: a relative name in the document's folder
+// (its file's, else its photo's or model's; the current folder for the embedded default scene,
+// whose model lies among the installed assets); an absolute path as it is.
+std::filesystem::path exportTarget(const Document& d, const std::string& typed);
 
 // A size for a listing: "812 B", "14.2 KB", "3.1 MB", "1.20 GB".
 std::string sizeText(std::uintmax_t bytes);
