@@ -68,6 +68,7 @@ std::string compositionFileText(const ImageDoc& d, const fs::path& file) {
 }
 
 Status saveCompositionFile(const fs::path& file, const ImageDoc& d) {
+  if (d.input.empty()) return Error::at(file.string(), "nothing to save: no photo or video is open");
   return writeFileAtomic(file, compositionFileText(d, file));
 }
 

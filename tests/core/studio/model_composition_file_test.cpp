@@ -84,6 +84,11 @@ TEST(CompositionFile, AHandWrittenOneTakesTheStudiosDefaultsForWhatItLeavesOut) 
   write(dir / "scene.json", R"({"format": "stylefocus-scene", "version": 1, "model": "m.obj"})");
   EXPECT_FALSE(isCompositionFile(dir / "scene.json"));
   EXPECT_FALSE(isCompositionFile(dir / "absent.json"));
+  // Image mode with nothing opened saves nothing.
+  const Status empty = saveCompositionFile(dir / "empty.json", ImageDoc{});
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("no photo or video is open"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "empty.json"));
 }
 
 TEST(CompositionFile, BadFieldsAreErrorsNamingTheFileLineAndField) {

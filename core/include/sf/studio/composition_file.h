@@ -26,6 +26,8 @@ bool isCompositionFile(const std::filesystem::path& path);
 // The file's text for `d` saved as `file`: the input relative to the file's folder where both
 // share a root (an absolute path otherwise).
 std::string compositionFileText(const ImageDoc& d, const std::filesystem::path& file);
+// An error, and no file, for a document with no photo or video (Image mode chosen from the View
+// menu before anything was opened).
 Status saveCompositionFile(const std::filesystem::path& file, const ImageDoc& d);
 
 // The document a composition's text holds, its input resolved against `baseDir` (made absolute).
