@@ -118,7 +118,10 @@ void updateImagePreview(StudioApp& app) {
       if (p.opened) {
         s.opening = false;
         if (!p.input.picture.empty()) {
-          std::string what = "opened " + fs::path(s.photoPath).filename().string() + " (" +
+          // A composition opened: its name, then its photo's.
+          const fs::path& file = app.doc().path;
+          std::string what = "opened " + (file.empty() ? std::string() : file.filename().string() + ": ") +
+                             fs::path(s.photoPath).filename().string() + " (" +
                              std::to_string(p.input.picture.cols) + " x " + std::to_string(p.input.picture.rows);
           if (p.input.reader) what += ", " + std::to_string(p.input.reader->frameCount()) + " frames";
           app.notifications.note(what + ")");
