@@ -140,7 +140,7 @@ fs::path drawExportField(StudioApp& app, ExportField& f, float width) {
   }
   ImGui::SetNextItemWidth(width);
   ImGui::InputText("##export", f.text, sizeof f.text);
-  const fs::path target = studio::exportTarget(app.doc(), f.text);
+  const fs::path target = studio::besideDocument(app.doc(), f.text);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", target.string().c_str());
   return target;
 }

@@ -293,7 +293,7 @@ void openFileDialog(StudioApp& app, studio::BrowseFor what);  // file_dialog.cpp
 void drawFileDialog(StudioApp& app);
 // An export's name field: the document's default name (sf::studio::defaultExportName) until the
 // user types another, again after another file is opened or saved. Returns where the export
-// writes (sf::studio::exportTarget: beside the document); the full path shows as its tooltip.
+// writes (sf::studio::besideDocument: beside the document); the full path shows as its tooltip.
 std::filesystem::path drawExportField(StudioApp& app, ExportField& f, float width);
 // "Export" (or `verb`), or "Replace" when the target exists already.
 const char* exportButtonLabel(const std::filesystem::path& target, const char* verb);

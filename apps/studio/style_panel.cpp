@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "sf/studio/file_browser.h"
 #include "studio_app.h"
 
 namespace sf::studio_app {
@@ -103,20 +104,26 @@ void drawStylePanel(StudioApp& app) {
     if ((static_cast<int>(i) + 1) % cols != 0 && i + 1 < t.names.size()) ImGui::SameLine();
   }
   ImGui::Separator();
+  // A name without a folder is beside the document (sf::studio::besideDocument), as an export's.
   static char path[512] = "";
   ImGui::SetNextItemWidth(-1);
   ImGui::InputTextWithHint("##stylepath", "style file (.json)", path, sizeof path);
-  if (ImGui::Button("Load style") && path[0]) {
-    std::error_code ec;
-    app.editRecorded(Action{"set_style", {{"name", std::filesystem::absolute(path, ec).string()}}});
-  }
+  const std::filesystem::path file = studio::besideDocument(app.doc(), path);
+  if (path[0] && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.string().c_str());
+  std::error_code ec;
+  const bool exists = path[0] && std::filesystem::exists(file, ec);
+  ImGui::BeginDisabled(!exists);
+  if (ImGui::Button("Load style")) app.editRecorded(Action{"set_style", {{"name", file.string()}}});
+  ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::Button("Save current style") && path[0]) {
+  ImGui::BeginDisabled(!path[0]);
+  if (ImGui::Button(exists ? "Replace with current style" : "Save current style")) {
     style::Style s = app.resolvedStyle();
-    s.name = std::filesystem::path(path).stem().string();
-    if (Status st = style::saveStyleFile(path, s); !st.ok()) app.notifications.error(st.error().message);
-    else app.notifications.note("saved style " + std::string(path));
+    s.name = file.stem().string();
+    if (Status st = style::saveStyleFile(file, s); !st.ok()) app.notifications.error(st.error().message);
+    else app.notifications.note("saved style " + file.string());
   }
+  ImGui::EndDisabled();
 }
 
 }  // namespace sf::studio_app

@@ -86,7 +86,7 @@ std::string defaultExportName(const Document& d) {
   return stem + (video::looksLikeVideo(d.image.input) ? "_styled.mp4" : "_styled.png");
 }
 
-fs::path exportTarget(const Document& d, const std::string& typed) {
+fs::path besideDocument(const Document& d, const std::string& typed) {
   const fs::path p(typed);
   if (p.is_absolute()) return p;
   std::error_code ec;

@@ -88,13 +88,13 @@ TEST(ExportPath, ANameTypedLandsBesideTheDocumentNotInTheCurrentFolder) {
   d.mode = Mode::Image;
   d.image.input = "/photos/trip/cat.jpg";
   EXPECT_EQ(defaultExportName(d), "cat_styled.png");
-  EXPECT_EQ(exportTarget(d, "cat_styled.png"), fs::path("/photos/trip/cat_styled.png"));
-  EXPECT_EQ(exportTarget(d, "out/a.png"), fs::path("/photos/trip/out/a.png"));
-  EXPECT_EQ(exportTarget(d, "/tmp/a.png"), fs::path("/tmp/a.png"));
+  EXPECT_EQ(besideDocument(d, "cat_styled.png"), fs::path("/photos/trip/cat_styled.png"));
+  EXPECT_EQ(besideDocument(d, "out/a.png"), fs::path("/photos/trip/out/a.png"));
+  EXPECT_EQ(besideDocument(d, "/tmp/a.png"), fs::path("/tmp/a.png"));
   // Saved as a composition: its name and folder.
   d.path = "/looks/warm.json";
   EXPECT_EQ(defaultExportName(d), "warm_styled.png");
-  EXPECT_EQ(exportTarget(d, "warm_styled.png"), fs::path("/looks/warm_styled.png"));
+  EXPECT_EQ(besideDocument(d, "warm_styled.png"), fs::path("/looks/warm_styled.png"));
   // A video exports to a video by default.
   d.path.clear();
   d.image.input = "/clips/run.mp4";
@@ -103,17 +103,17 @@ TEST(ExportPath, ANameTypedLandsBesideTheDocumentNotInTheCurrentFolder) {
   Document s;
   s.scene.model = "/models/house.obj";
   EXPECT_EQ(defaultExportName(s), "house_pull.mp4");
-  EXPECT_EQ(exportTarget(s, "house_pull.mp4"), fs::path("/models/house_pull.mp4"));
+  EXPECT_EQ(besideDocument(s, "house_pull.mp4"), fs::path("/models/house_pull.mp4"));
   s.path = "/scenes/shot.json";
   EXPECT_EQ(defaultExportName(s), "shot_pull.mp4");
-  EXPECT_EQ(exportTarget(s, "shot_pull.mp4"), fs::path("/scenes/shot_pull.mp4"));
+  EXPECT_EQ(besideDocument(s, "shot_pull.mp4"), fs::path("/scenes/shot_pull.mp4"));
 }
 
 TEST(ExportPath, TheEmbeddedDefaultScenesExportsGoToTheCurrentFolder) {
   auto d = defaultDocument();
   ASSERT_TRUE(d.ok()) << d.error().message;
   EXPECT_EQ(defaultExportName(*d), d->scene.modelPath().stem().string() + "_pull.mp4");
-  EXPECT_EQ(exportTarget(*d, "pull.mp4"), fs::current_path() / "pull.mp4");
+  EXPECT_EQ(besideDocument(*d, "pull.mp4"), fs::current_path() / "pull.mp4");
 }
 
 }  // namespace sf::studio

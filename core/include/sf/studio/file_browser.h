@@ -40,10 +40,11 @@ Result<std::filesystem::path> savePath(const std::filesystem::path& folder, cons
 // a video), "<stem>_pull.mp4" in Scene mode, the stem that of the document's file, else of its
 // photo, video or model.
 std::string defaultExportName(const Document& d);
-// Where a name typed in an export field is written: a relative name in the document's folder
+// Where a file named in a field of the studio (an export, a style file) lies: a relative name in
+// the document's folder
 // (its file's, else its photo's or model's; the current folder for the embedded default scene,
 // whose model lies among the installed assets); an absolute path as it is.
-std::filesystem::path exportTarget(const Document& d, const std::string& typed);
+std::filesystem::path besideDocument(const Document& d, const std::string& typed);
 
 // A size for a listing: "812 B", "14.2 KB", "3.1 MB", "1.20 GB".
 std::string sizeText(std::uintmax_t bytes);
