@@ -2,12 +2,14 @@
 // video (audio kept) or a render's colour / normal / depth layers. Arguments, outputs, video and
 // printing only: the composition is the job of sf/compose/compose_job.h (stylefocus-studio's too).
 #include <cmath>
+#include <optional>
 
 #include <unistd.h>
 
 #include "cli_util.h"
 #include "commands.h"
 #include "sf/base/input_file.h"
+#include "sf/base/paths.h"
 #include "sf/compose/compose_job.h"
 #include "sf/frame/memory_estimate.h"
 #include "sf/importance/importance_spec.h"
@@ -38,8 +40,10 @@ struct ComposeArgs {
 
 // A painted strokes file written for one run and removed after it.
 struct TempStrokes {
-  std::filesystem::path path = std::filesystem::temp_directory_path() /
-                               ("stylefocus-compose-" + std::to_string(::getpid()) + ".strokes.json");
+  std::filesystem::path path = temporaryFolder() / ("stylefocus-compose-" + std::to_string(::getpid()) + ".strokes.json");
+  TempStrokes() = default;
+  TempStrokes(const TempStrokes&) = delete;
+  TempStrokes& operator=(const TempStrokes&) = delete;
   ~TempStrokes() {
     std::error_code ec;
     std::filesystem::remove(path, ec);
@@ -96,9 +100,9 @@ int run(ComposeArgs& a) {
   if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
   const bool quiet = commonOptions().quiet;
   if (Status st = checkInputFile(a.input); !st.ok()) return fail(st.error());
-  const TempStrokes strokes;
+  std::optional<TempStrokes> strokes;  // a composition's painted strokes, for this run
   if (studio::isCompositionFile(a.input))
-    if (Status st = readComposition(a, strokes); !st.ok()) return fail(st.error());
+    if (Status st = readComposition(a, strokes.emplace()); !st.ok()) return fail(st.error());
   const bool isVideo = video::looksLikeVideo(a.input);
   if (a.frame >= 0 && !isVideo) return fail("--frame " + std::to_string(a.frame) + ": applies to a video input, not " + a.input);
   const bool wholeVideo = isVideo && a.frame < 0;

@@ -15,6 +15,7 @@
 #include <imgui.h>
 #include <opencv2/imgproc.hpp>
 
+#include "sf/base/paths.h"
 #include "sf/compose/compose_job.h"
 #include "sf/compose/levels.h"
 #include "sf/compose/styles.h"
@@ -151,7 +152,7 @@ void updateImagePreview(StudioApp& app) {
     const studio::ImageDoc doc = d;
     const double time = app.doc().time;
     const std::uint64_t v = app.version();
-    const fs::path strokes = fs::temp_directory_path() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
+    const fs::path strokes = temporaryFolder() / ("stylefocus-studio-preview-" + std::to_string(::getpid()) + ".strokes.json");
     const int shownPx = s.requestedPx = std::max(640, s.canvasPx);
     studio::HeldInput held{s.photo, s.reader, s.photoFrame};
     s.job.start([out, doc, time, v, strokes, shownPx, held](const auto& report, const auto&) -> Status {

@@ -34,4 +34,10 @@ fs::path cacheDir() {
   return {};
 }
 
+fs::path temporaryFolder() {
+  std::error_code ec;
+  fs::path dir = fs::temp_directory_path(ec);
+  return ec ? fs::path("/tmp") : dir;
+}
+
 }  // namespace sf

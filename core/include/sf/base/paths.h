@@ -13,4 +13,8 @@ std::filesystem::path assetDir();
 // Returns an empty path when caching is disabled.
 std::filesystem::path cacheDir();
 
+// The folder for a run's temporary files: $TMPDIR (std::filesystem::temp_directory_path) where it
+// names a folder, else /tmp. Never throws.
+std::filesystem::path temporaryFolder();
+
 }  // namespace sf
