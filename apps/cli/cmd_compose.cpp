@@ -65,8 +65,7 @@ Status readComposition(ComposeArgs& a, const TempStrokes& strokes) {
   if (a.centrePrior->count()) job.centrePrior = given.centrePrior;
   job.sets.insert(job.sets.end(), given.sets.begin(), given.sets.end());
   a.job = std::move(job);
-  if (Status st = checkInputFile(doc.input); !st.ok())
-    return Error{a.input + ": input \"" + doc.input + "\": " + st.error().message.substr(doc.input.size() + 2)};
+  SF_TRY(studio::checkCompositionInput(a.input, doc));
   a.input = doc.input;
   return okStatus();
 }

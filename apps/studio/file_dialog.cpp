@@ -1,5 +1,6 @@
 // The file dialog (issue 14: open a model, scene, composition, photo or video; save the scene,
-// or in Image mode the composition, where the user chooses): an ImGui modal over sf::studio::listFolder / savePath (sf/studio/file_browser.h),
+// or in Image mode the composition, where the user chooses): an ImGui modal over
+// sf::studio::listFolder / savePath (sf/studio/file_browser.h),
 // which decide what is listed and where a save goes. Opening and saving go through the same
 // StudioApp::open / save as the recent files, a drop and a script, and are recorded as their
 // script steps.
@@ -132,7 +133,7 @@ void drawFileDialog(StudioApp& app) {
   ImGui::EndPopup();
 }
 
-fs::path drawExportField(StudioApp& app, ExportField& f, float width) {
+fs::path drawExportField(StudioApp& app, FileField& f, float width) {
   const std::string def = studio::defaultExportName(app.doc());
   if (def != f.shownDefault) {  // another document, or the same one saved under a new name
     std::snprintf(f.text, sizeof f.text, "%s", def.c_str());
@@ -140,9 +141,22 @@ fs::path drawExportField(StudioApp& app, ExportField& f, float width) {
   }
   ImGui::SetNextItemWidth(width);
   ImGui::InputText("##export", f.text, sizeof f.text);
-  const fs::path target = studio::besideDocument(app.doc(), f.text);
+  const fs::path& target = fieldTarget(app, f);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", target.string().c_str());
   return target;
+}
+
+const fs::path& fieldTarget(const StudioApp& app, FileField& f) {
+  // Resolved again only when the text or the document's files change (it canonicalises paths,
+  // some 20 us, and fields are drawn every frame).
+  const studio::Document& d = app.doc();
+  std::string key = std::string(f.text) + '\n' + studio::modeName(d.mode) + '\n' + d.path.string() + '\n' +
+                    d.image.input + '\n' + d.scene.modelPath().string();
+  if (key != f.targetKey) {
+    f.target = studio::besideDocument(d, f.text);
+    f.targetKey = std::move(key);
+  }
+  return f.target;
 }
 
 const char* exportButtonLabel(const fs::path& target, const char* verb) {

@@ -169,7 +169,7 @@ Status StudioApp::open(const fs::path& path) {
   if (!fs::exists(abs, ec)) return Error{abs.string() + ": no such file"};
   if (studio::isCompositionFile(abs)) {  // Image mode, as it was saved
     SF_ASSIGN(studio::ImageDoc image, studio::loadCompositionFile(abs));
-    if (!fs::exists(image.input, ec)) return Error{abs.string() + ": input \"" + image.input + "\": no such file"};
+    SF_TRY(studio::checkCompositionInput(abs, image));
     studio::Document d = doc();
     SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", image.input}}}));
     d.image = std::move(image);

@@ -92,10 +92,13 @@ struct ViewportState {
 };
 
 // Image mode's preview (the composition of the photo, made on a background job) and canvas tools.
-// The text of an export's name field (file_dialog.cpp, drawExportField).
-struct ExportField {
+// The text of a field naming a file beside the document (an export, a style file;
+// file_dialog.cpp) and where it resolves to.
+struct FileField {
   char text[512] = "";
   std::string shownDefault;  // the default the text was last reset to
+  std::string targetKey;     // the text and the document's files `target` was resolved for
+  std::filesystem::path target;
 };
 
 struct ImageState {
@@ -130,7 +133,7 @@ struct ImageState {
   studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath;
   bool exportReported = true;
-  ExportField exportField;
+  FileField exportField;
 };
 
 struct TimelineState {
@@ -140,7 +143,7 @@ struct TimelineState {
   studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath = "pull.mp4";
   std::string lastExportMessage;
-  ExportField exportField;
+  FileField exportField;
 };
 
 // The file dialog's state (file_dialog.cpp; what it lists: sf/studio/file_browser.h).
@@ -294,7 +297,9 @@ void drawFileDialog(StudioApp& app);
 // An export's name field: the document's default name (sf::studio::defaultExportName) until the
 // user types another, again after another file is opened or saved. Returns where the export
 // writes (sf::studio::besideDocument: beside the document); the full path shows as its tooltip.
-std::filesystem::path drawExportField(StudioApp& app, ExportField& f, float width);
+std::filesystem::path drawExportField(StudioApp& app, FileField& f, float width);
+// Where the field's text names a file (sf::studio::besideDocument), resolved when it changes.
+const std::filesystem::path& fieldTarget(const StudioApp& app, FileField& f);
 // "Export" (or `verb`), or "Replace" when the target exists already.
 const char* exportButtonLabel(const std::filesystem::path& target, const char* verb);
 void drawHelpWindow(StudioApp& app);               // help_panel.cpp: Help > Controls

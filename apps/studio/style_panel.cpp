@@ -6,7 +6,6 @@
 
 #include <imgui.h>
 
-#include "sf/studio/file_browser.h"
 #include "studio_app.h"
 
 namespace sf::studio_app {
@@ -104,11 +103,12 @@ void drawStylePanel(StudioApp& app) {
     if ((static_cast<int>(i) + 1) % cols != 0 && i + 1 < t.names.size()) ImGui::SameLine();
   }
   ImGui::Separator();
-  // A name without a folder is beside the document (sf::studio::besideDocument), as an export's.
-  static char path[512] = "";
+  // A name without a folder is beside the document (fieldTarget), as an export's.
+  static FileField field;
+  const char* path = field.text;
   ImGui::SetNextItemWidth(-1);
-  ImGui::InputTextWithHint("##stylepath", "style file (.json)", path, sizeof path);
-  const std::filesystem::path file = studio::besideDocument(app.doc(), path);
+  ImGui::InputTextWithHint("##stylepath", "style file (.json)", field.text, sizeof field.text);
+  const std::filesystem::path& file = fieldTarget(app, field);
   if (path[0] && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", file.string().c_str());
   std::error_code ec;
   const bool exists = path[0] && std::filesystem::exists(file, ec);

@@ -6,6 +6,7 @@
 #include <cctype>
 
 #include "sf/base/atomic_file.h"
+#include "sf/base/input_file.h"
 #include "sf/base/json_input.h"
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
@@ -15,17 +16,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// `path` (absolute) relative to `dir` where they share a root; as it is otherwise.
-std::string relativeTo(const fs::path& path, const fs::path& dir) {
-  if (path.empty()) return {};
-  std::error_code ec;
-  const fs::path abs = fs::absolute(path, ec).lexically_normal();
-  const fs::path base = fs::absolute(dir, ec).lexically_normal();
-  if (ec || abs.root_path() != base.root_path()) return path.string();
-  const fs::path rel = abs.lexically_relative(base);
-  return rel.empty() ? abs.string() : rel.generic_string();
-}
 
 // "<where>: FIELD..." as "<where>:LINE: FIELD..." where the field's line is found in `text`.
 Error located(const Error& e, const std::string& text, const std::string& where) {
@@ -61,7 +51,7 @@ std::string compositionFileText(const ImageDoc& d, const fs::path& file) {
   json j = json::object();
   j["format"] = kCompositionFormat;
   j["version"] = 1;
-  j["input"] = relativeTo(d.input, file.parent_path());
+  j["input"] = pathRelativeTo(d.input, file.parent_path());
   for (auto it = body.begin(); it != body.end(); ++it)
     if (it.key() != "input") j[it.key()] = it.value();
   return j.dump(2) + "\n";
@@ -96,6 +86,15 @@ Result<ImageDoc> parseCompositionFile(const std::string& text, const std::string
   std::error_code ec;
   d->input = (input.is_absolute() ? input : fs::absolute(baseDir / input, ec)).lexically_normal().string();
   return d;
+}
+
+Status checkCompositionInput(const fs::path& file, const ImageDoc& d) {
+  const Status st = checkInputFile(d.input);
+  if (st.ok()) return st;
+  // checkInputFile's "<path>: <problem>", said of the composition's input.
+  const std::string& m = st.error().message;
+  const std::string problem = m.rfind(d.input + ": ", 0) == 0 ? m.substr(d.input.size() + 2) : m;
+  return Error{file.string() + ": input \"" + d.input + "\": " + problem};
 }
 
 Result<ImageDoc> loadCompositionFile(const fs::path& file) {

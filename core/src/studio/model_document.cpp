@@ -28,19 +28,22 @@ Result<Document> defaultDocument() {
   return d;
 }
 
+std::string pathRelativeTo(const fs::path& path, const fs::path& dir) {
+  if (path.empty()) return {};
+  std::error_code ec;
+  const fs::path abs = fs::absolute(path, ec).lexically_normal();
+  if (ec) return path.string();
+  const fs::path base = fs::absolute(dir, ec).lexically_normal();
+  if (ec || abs.root_path() != base.root_path()) return abs.string();
+  const fs::path rel = abs.lexically_relative(base);
+  return rel.empty() ? abs.string() : rel.generic_string();
+}
+
 namespace {
 
-// A relative path (to `oldDir`) made relative to `newDir` when both share a root; an absolute
-// path stays as it is.
+// A relative path (to `oldDir`) made relative to `newDir`; an absolute path stays as it is.
 std::string rebased(const fs::path& p, const fs::path& oldDir, const fs::path& newDir) {
-  if (p.is_absolute()) return p.string();
-  std::error_code ec;
-  const fs::path abs = fs::absolute(oldDir / p, ec).lexically_normal();
-  if (ec) return p.string();
-  const fs::path dir = fs::absolute(newDir, ec).lexically_normal();
-  if (ec || abs.root_path() != dir.root_path()) return abs.string();
-  const fs::path rel = abs.lexically_relative(dir);
-  return rel.empty() ? abs.string() : rel.generic_string();
+  return p.is_absolute() ? p.string() : pathRelativeTo(oldDir / p, newDir);
 }
 
 }  // namespace

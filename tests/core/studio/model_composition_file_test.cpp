@@ -89,6 +89,15 @@ TEST(CompositionFile, AHandWrittenOneTakesTheStudiosDefaultsForWhatItLeavesOut) 
   ASSERT_FALSE(empty.ok());
   EXPECT_NE(empty.error().message.find("no photo or video is open"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "empty.json"));
+  // Its photo: readable, or an error naming the composition and the photo.
+  write(dir / "photo.png", "x");
+  ImageDoc look;
+  look.input = (dir / "photo.png").string();
+  EXPECT_TRUE(checkCompositionInput(dir / "look.json", look).ok());
+  look.input = (dir / "gone.png").string();
+  const Status gone = checkCompositionInput(dir / "look.json", look);
+  ASSERT_FALSE(gone.ok());
+  EXPECT_EQ(gone.error().message, (dir / "look.json").string() + ": input \"" + look.input + "\": no such file");
 }
 
 TEST(CompositionFile, BadFieldsAreErrorsNamingTheFileLineAndField) {

@@ -36,5 +36,8 @@ Status saveCompositionFile(const std::filesystem::path& file, const ImageDoc& d)
 Result<ImageDoc> parseCompositionFile(const std::string& text, const std::string& where,
                                       const std::filesystem::path& baseDir);
 Result<ImageDoc> loadCompositionFile(const std::filesystem::path& file);
+// The composition's photo or video can be read (sf/base/input_file.h's checkInputFile): the error
+// names both, "look.json: input \"/photos/cat.png\": no such file".
+Status checkCompositionInput(const std::filesystem::path& file, const ImageDoc& d);
 
 }  // namespace sf::studio

@@ -62,6 +62,10 @@ struct Document {
 // The document a fresh studio starts with: Scene mode, the embedded default scene.
 Result<Document> defaultDocument();
 
+// `path` relative to `dir` (both made absolute) where they share a root, else absolute: how a
+// saved file names the files it refers to (a scene's model, a composition's photo).
+std::string pathRelativeTo(const std::filesystem::path& path, const std::filesystem::path& dir);
+
 // The scene as saved to `file` (what the studio's "save" hands io::saveSceneFile): a relative
 // model path, and a style given as a relative file, rewritten relative to file's folder
 // (absolute ones stay); baseDir that folder. Path arithmetic only, no file is read.
