@@ -109,8 +109,9 @@ void addCoherenceCommand(CLI::App& app, int& exitCode) {
   auto a = std::make_shared<CoherenceArgs>();
   auto* cmd = app.add_subcommand("coherence", "Measure the temporal coherence of the lines over a pull");
   cmd->footer(
-      "Popping score: the integral along each path of |change of opacity| (px) per frame (per sample with a fixed\n"
-      "camera); popping of v: the same for the degree of visibility alone (the targets'); old: per path means.\n"
+      "Popping score: the integral along each path of |change of opacity| (px) per frame, each sample against the\n"
+      "same point of its path in the frame before (when the camera moves too); popping of v: the same for the\n"
+      "degree of visibility alone, where the point is in front in both frames (the targets'); old: per path means.\n"
       "Toggle rate: the share of visible stroke length that appears or disappears between frames; flicker: mean\n"
       "|change| of the line layer (0..255); near/far: line ink of the model's third nearest the pull's end over the\n"
       "farthest, at the last frame. Each for the binary test (w = 1), the w = 5 window, and w = 5 with temporal\n"

@@ -90,6 +90,91 @@ TEST(Coherence, AnUnchangedFrameScoresZeroAndAFadeScoresItsChangeTimesItsLength)
   EXPECT_GT(emph.poppingPx, 0.0);
 }
 
+namespace {
+// The path of onePath() in world space, x from 0 to 38, sampled at the points `xs`, each drawn
+// where `on(x)` at v = 1, in front of the polygons where `inFront(x)`: a view that moved samples
+// the same path at other points, on other pixels.
+frame::LineResult movedFrameOf(const std::vector<float>& xs, const std::function<bool(float)>& on,
+                               const std::function<bool(float)>& inFront = [](float) { return true; }) {
+  auto s = std::make_shared<lines::ScreenSamples>();
+  for (float x : xs) {
+    s->pixel.emplace_back(30.f + 1.25f * x, 12.f);
+    s->world.emplace_back(x, 0.f, -5.f);
+    s->arcPx.push_back(1.25f * x - 1.25f * xs.front());
+    s->pathId.push_back(1);
+  }
+  const auto n = static_cast<std::uint32_t>(xs.size());
+  s->pathSampleStart = {0, n};
+  frame::LineResult L;
+  L.samplesShared = s;
+  L.staticPaths = 1;
+  L.visible.assign(n, 0);
+  L.emphasis.assign(n, 1.f);
+  L.v.assign(n, 0.f);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    L.visible[i] = inFront(xs[i]) ? 1 : 0;
+    L.v[i] = L.visible[i] && on(xs[i]) ? 1.f : 0.f;
+  }
+  for (std::uint32_t i = 0; i < n;) {
+    if (L.v[i] == 0.f) {
+      ++i;
+      continue;
+    }
+    std::uint32_t j = i;
+    while (j + 1 < n && L.v[j + 1] > 0.f) ++j;
+    L.runs.push_back({i, j, 1});
+    i = j + 1;
+  }
+  return L;
+}
+
+// `count` points from `first` to `last`, evenly spaced.
+std::vector<float> every(float first, float last, int count) {
+  std::vector<float> xs;
+  for (int i = 0; i < count; ++i) xs.push_back(first + (last - first) * static_cast<float>(i) / static_cast<float>(count - 1));
+  return xs;
+}
+}  // namespace
+
+// With a moving camera the frames sample a path at different points: each sample is compared with
+// the other frame's value at the same point of the path (world space), so a line that holds still
+// scores nothing however it is resampled, and binary flips inside a path are seen (the per-path
+// mean, which this replaced for moving cameras, sees neither the one nor the other).
+TEST(Coherence, AMovedViewComparesTheSamePointsOfEachPath) {
+  style::Style st;
+  const auto a = every(0.f, 38.f, 20), b = every(0.f, 38.f, 27);  // 2 and 1.46 apart
+  const double lengthA = 1.25 * 38.0;                                  // px in both frames
+  const auto all = [](float) { return true; };
+  const auto still = anim::compareFrames(anim::snapshotOf(movedFrameOf(a, all), st), anim::snapshotOf(movedFrameOf(b, all), st));
+  EXPECT_LT(still.poppingVPx, 1e-3);
+  EXPECT_LT(still.toggledPx, 1e-3);
+
+  // Half the path drawn in each frame, in turn: the mean holds, the whole path changes.
+  const auto left = [](float x) { return x < 19.f; };
+  const auto right = [](float x) { return x > 19.f; };
+  const auto flip = anim::compareFrames(anim::snapshotOf(movedFrameOf(a, left), st), anim::snapshotOf(movedFrameOf(b, right), st));
+  EXPECT_NEAR(flip.poppingPathMeanPx, 0.0, 0.1 * lengthA);
+  EXPECT_GT(flip.poppingVPx, lengthA - 2 * 2.5);
+  EXPECT_LE(flip.poppingVPx, lengthA + 1e-3);
+  EXPECT_GT(flip.abruptPx, lengthA - 2 * 2.5);
+  EXPECT_GT(flip.toggledPx, lengthA - 2 * 2.5);
+
+  // Gone behind a wall: what is seen changes, the density does not.
+  const auto hidden = anim::compareFrames(anim::snapshotOf(movedFrameOf(a, all), st),
+                                          anim::snapshotOf(movedFrameOf(b, all, [](float) { return false; }), st));
+  EXPECT_EQ(hidden.poppingVPx, 0.0);
+  EXPECT_GT(hidden.poppingPx, 0.9 * lengthA * st.lineOpacity(1.f));
+
+  // The second view sees only the path's first half (the rest out of its view): the second half
+  // disappeared, at its whole length, the first half is unchanged, and leaving the view is no
+  // density decision either.
+  const auto clipped = anim::compareFrames(anim::snapshotOf(movedFrameOf(a, all), st),
+                                           anim::snapshotOf(movedFrameOf(every(0.f, 19.f, 14), all), st));
+  EXPECT_NEAR(clipped.toggledPx, 0.5 * lengthA, 2 * 2.5);
+  EXPECT_NEAR(clipped.poppingPx, 0.5 * lengthA * st.lineOpacity(1.f), 2 * 2.5);
+  EXPECT_LT(clipped.poppingVPx, 1e-3);
+}
+
 TEST(Coherence, ThirdsAreTakenAlongThePullDirectionOverTheModelsExtent) {
   // A model covering x in [20, 80) of a 100 x 40 image; ink only in x in [60, 80).
   cv::Mat model(40, 100, CV_32F, cv::Scalar(0.f)), ink(40, 100, CV_8U, cv::Scalar(0));

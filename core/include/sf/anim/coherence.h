@@ -3,18 +3,23 @@
 // w×w window as the answer to the binary test's weak temporal coherence — here it is measured):
 //   popping score: Σ over static paths of |Δ opacity| × visible length, px, per frame. Opacity
 //     varies along a path, so this is the integral along each path of |Δ opacity(s)| ds: per
-//     sample where the frames share their samples (a fixed camera), each sample weighted by the
-//     length it stands for along its path; per path (its mean opacity over its drawn length)
-//     otherwise. A sample's opacity is line_opacity(E) × v where it is drawn, 0 where not;
+//     sample, each weighted by the length it stands for along its path. Where the frames share
+//     their samples (a fixed camera) sample i is compared with sample i; where the camera moves,
+//     each sample with the other frame's value at the same point of the path (the nearest point
+//     of that frame's samples of the path in world space, linear between them; not drawn where
+//     that frame has none), half its length from each frame. A sample's opacity is
+//     line_opacity(E) × v where it is drawn, 0 where not;
 //   popping of v: the same for v alone — the density decisions, without the emphasis's own
 //     change of opacity that the pull is made of (the paper's popping is lines appearing and
-//     disappearing; the targets are taken on this one, docs/focus.md);
+//     disappearing; the targets are taken on this one, docs/focus.md). With a moving camera it is
+//     taken where the point is in front of the polygons in both frames: a line going behind a
+//     wall is not a density decision;
 //   the old score, kept for the record: per path, the difference of the path means;
 //   abrupt: the length whose drawn v changes by more than 0.5 from one frame to the next (a
 //     diagnostic of pops proper; no target);
 //   toggle rate: the share of the visible stroke length that appears or disappears (crosses the
-//     drawing threshold, or leaves what is stroked) between consecutive frames (per sample where
-//     the frames share their samples, per path otherwise); and, beside it, the share whose v
+//     drawing threshold, or leaves what is stroked) between consecutive frames (per sample,
+//     matched as for the popping score); and, beside it, the share whose v
 //     crosses the drawing threshold (minVisibility) before the run filter closes gaps and drops
 //     slivers;
 //   flicker: the mean |Δ| of consecutive line layers (ink coverage, 0..255);
@@ -25,6 +30,7 @@
 // w = 5 window, and that window with temporal coherence (sf/lines/temporal_visibility.h).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,12 +52,14 @@ struct LineSnapshot {
   std::vector<float> sampleOpacity, sampleV;    // per static sample: as drawn (0 where not drawn)
   std::vector<float> samplePx;                  // per static sample: the length it stands for on its path
   std::vector<std::uint8_t> aboveThreshold;     // per static sample: visible and v > minVisibility
+  std::vector<std::uint8_t> inFront;            // per static sample: in front of the polygons
+  std::shared_ptr<const lines::ScreenSamples> samples;  // where they are (world), to match a moved view's
   cv::Mat coverage;
 };
 LineSnapshot snapshotOf(const frame::LineResult& lines, const style::Style& st);
 
 struct CoherenceStep {
-  double poppingPx = 0;  // Σ |Δ opacity| × visible length (per sample with a fixed camera)
+  double poppingPx = 0;  // Σ |Δ opacity| × visible length, per sample
   double poppingVPx = 0; // the same for v alone (the density's share, without emphasis)
   double poppingPathMeanPx = 0;  // the old score: the paths' mean opacities differenced
   double toggledPx = 0;  // stroke length that appeared or disappeared
