@@ -9,6 +9,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "sf/lines/path_matching.h"
+
 namespace sf::anim {
 
 LineSnapshot snapshotOf(const frame::LineResult& L, const style::Style& st) {
@@ -77,76 +79,21 @@ bool sameSamples(const LineSnapshot& a, const LineSnapshot& b) {
                     b.samples->pixel.begin());
 }
 
-// Where a sample of one frame lies among another frame's samples of the same path: the nearest
-// point of those samples taken as a polyline in world space — consecutive samples lie on one
-// straight piece of the path, the sampler putting one at every vertex — as the piece from
-// sample k to k + 1 and the fraction t along it. None where that frame has no samples there (the
-// path's part outside its view): farther than a hundredth of the sample's spacing.
-struct PathPoint {
-  std::uint32_t k = 0;
-  float t = 0.f;
-  bool found = false;
-};
-
-std::vector<PathPoint> matchAlongPath(const std::vector<glm::vec3>& from, std::uint32_t f0, std::uint32_t f1,
-                                      const std::vector<glm::vec3>& to, std::uint32_t t0, std::uint32_t t1) {
-  std::vector<PathPoint> m(f1 - f0);
-  if (t1 <= t0) return m;
-  const std::uint32_t lastPiece = t1 - t0 >= 2 ? t1 - 2 : t0;  // one sample: the piece is a point
-  auto nearestOn = [&](const glm::vec3& p, std::uint32_t k, float& t) {
-    const glm::vec3 a = to[k], seg = k + 1 < t1 ? to[k + 1] - a : glm::vec3(0.f);
-    const float len2 = glm::dot(seg, seg);
-    t = len2 > 0.f ? std::clamp(glm::dot(p - a, seg) / len2, 0.f, 1.f) : 0.f;
-    const glm::vec3 q = a + seg * t - p;
-    return glm::dot(q, q);
-  };
-  std::uint32_t k = t0;
-  for (std::uint32_t i = f0; i < f1; ++i) {
-    const glm::vec3 p = from[i];
-    const glm::vec3 nb = from[i + 1 < f1 ? i + 1 : (i > f0 ? i - 1 : i)];
-    const float spacing = glm::length(nb - p);
-    const float scale = std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
-    const float tol = std::max(0.01f * spacing, 1e-5f * scale);
-    float best = INFINITY, bestT = 0.f;
-    std::uint32_t bestK = k;
-    // Stops two pieces past a match (the samples run the same way along the path in both
-    // frames, so the next match is at or after the last one).
-    auto scan = [&](std::uint32_t lo, std::uint32_t hi) {
-      for (std::uint32_t c = lo; c <= hi; ++c) {
-        float t;
-        const float d2 = nearestOn(p, c, t);
-        if (d2 < best) {
-          best = d2;
-          bestT = t;
-          bestK = c;
-        } else if (best <= tol * tol && c >= bestK + 2) {
-          break;
-        }
-      }
-    };
-    scan(k > t0 + 2 ? k - 2 : t0, std::min(lastPiece, k + 32));
-    if (best > tol * tol) scan(t0, lastPiece);
-    if (best > tol * tol) continue;
-    m[i - f0] = {bestK, bestT, true};
-    k = bestK;
-  }
-  return m;
-}
-
 // One frame's samples of path p compared with the other frame's values at the same points, each
 // sample weighted by `weight` × the length it stands for (a moving camera; compareFrames).
 void compareAlongPath(const LineSnapshot& x, const LineSnapshot& y, std::size_t p, double weight, CoherenceStep& c) {
   const std::uint32_t f0 = x.pathSampleStart[p], f1 = x.pathSampleStart[p + 1];
   const std::uint32_t t0 = y.pathSampleStart[p], t1 = y.pathSampleStart[p + 1];
-  const std::vector<PathPoint> m = matchAlongPath(x.samples->world, f0, f1, y.samples->world, t0, t1);
+  const std::vector<lines::PathPoint> m =
+      lines::matchAlongPath(x.samples->along, f0, f1, y.samples->along, y.samples->flags, t0, t1);
   for (std::uint32_t i = f0; i < f1; ++i) {
-    const PathPoint& q = m[i - f0];
+    const lines::PathPoint& q = m[i - f0];
     double vOther = 0, opOther = 0;
     bool drawnOther = false, aboveOther = false, inFrontOther = false;
     if (q.found) {
-      const std::uint32_t k1 = std::min(q.k + 1, t1 - 1), near = q.t < 0.5f ? q.k : k1;
-      vOther = y.sampleV[q.k] + (y.sampleV[k1] - y.sampleV[q.k]) * q.t;
-      opOther = y.sampleOpacity[q.k] + (y.sampleOpacity[k1] - y.sampleOpacity[q.k]) * q.t;
+      const std::uint32_t near = lines::nearestSample(q);
+      vOther = lines::valueAt(y.sampleV, q);
+      opOther = lines::valueAt(y.sampleOpacity, q);
       drawnOther = y.drawnPx[near] > 0.f;
       aboveOther = y.aboveThreshold[near] != 0;
       inFrontOther = y.inFront[near] != 0;
@@ -186,7 +133,7 @@ CoherenceStep compareFrames(const LineSnapshot& a, const LineSnapshot& b) {
       if (std::fabs(b.sampleV[i] - a.sampleV[i]) > 0.5f) c.abruptPx += len;
     }
   } else if (a.samples && b.samples && a.pathSampleStart.size() == b.pathSampleStart.size() &&
-             a.samples->world.size() >= a.drawnPx.size() && b.samples->world.size() >= b.drawnPx.size()) {
+             a.samples->along.size() >= a.drawnPx.size() && b.samples->along.size() >= b.drawnPx.size()) {
     // A moving camera: each frame's samples against the other's values at the same points of the
     // path, half their length from each side (so that sample i against sample i where they do
     // coincide, as above).

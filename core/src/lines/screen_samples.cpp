@@ -22,6 +22,7 @@ void forEachArray(ScreenSamples& dst, const ScreenSamples& src, F&& f) {
   f(dst.depth, src.depth);
   f(dst.world, src.world);
   f(dst.arcPx, src.arcPx);
+  f(dst.along, src.along);
   f(dst.pathId, src.pathId);
   f(dst.flags, src.flags);
 }
@@ -32,11 +33,12 @@ struct Walker {
   float width, height;
   SampleOptions opt;
 
-  void emit(const glm::vec2& px, float depth, const glm::vec3& world, float arcPx, std::uint32_t id,
+  void emit(const glm::vec2& px, float depth, const glm::vec3& world, double along, float arcPx, std::uint32_t id,
             std::uint8_t flags) {
     s.pixel.push_back(px);
     s.depth.push_back(depth);
     s.world.push_back(world);
+    s.along.push_back(along);
     s.arcPx.push_back(arcPx);
     s.pathId.push_back(id);
     s.flags.push_back(flags);
@@ -88,7 +90,8 @@ struct Walker {
         // Screen-linear u -> clip-linear t' between cA and cB (1/w is linear in screen space).
         const float tp = (u / cB.w) / ((1.f - u) / cA.w + u / cB.w);
         const float t = tA + (tB - tA) * tp;
-        emit(sA + ds * u, cA.w + (cB.w - cA.w) * tp, glm::mix(pts[i], pts[i + 1], t), arcPx + u * lenPx, id, flags);
+        emit(sA + ds * u, cA.w + (cB.w - cA.w) * tp, glm::mix(pts[i], pts[i + 1], t), static_cast<double>(i) + t,
+             arcPx + u * lenPx, id, flags);
       };
       const bool startsAtVertex = u0 == 0.f && tA == 0.f;
       if (!(open && startsAtVertex))

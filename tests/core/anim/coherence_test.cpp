@@ -91,7 +91,7 @@ TEST(Coherence, AnUnchangedFrameScoresZeroAndAFadeScoresItsChangeTimesItsLength)
 }
 
 namespace {
-// The path of onePath() in world space, x from 0 to 38, sampled at the points `xs`, each drawn
+// The path of onePath() in world space, x from 0 to 38 (one piece), sampled at the points `xs`, each drawn
 // where `on(x)` at v = 1, in front of the polygons where `inFront(x)`: a view that moved samples
 // the same path at other points, on other pixels.
 frame::LineResult movedFrameOf(const std::vector<float>& xs, const std::function<bool(float)>& on,
@@ -100,6 +100,7 @@ frame::LineResult movedFrameOf(const std::vector<float>& xs, const std::function
   for (float x : xs) {
     s->pixel.emplace_back(30.f + 1.25f * x, 12.f);
     s->world.emplace_back(x, 0.f, -5.f);
+    s->along.push_back(x / 38.0);  // a path of one piece, from x = 0 to 38
     s->arcPx.push_back(1.25f * x - 1.25f * xs.front());
     s->pathId.push_back(1);
   }

@@ -4,6 +4,8 @@
 // is a function of the last few frames alone (what lets a render be split anywhere).
 #include "sf/lines/temporal_visibility.h"
 
+#include <functional>
+
 #include <gtest/gtest.h>
 
 using namespace sf;
@@ -185,9 +187,114 @@ TEST(TemporalVisibility, AVHoveringAtTheDrawingThresholdIsNotSwitchedOnAndOffEac
   }
 }
 
-TEST(TemporalVisibility, WithAMovingCameraEachPathsMeanIsLowPassedAndItsSamplesScaled) {
-  // The samples change from frame to frame (a moving camera): per path, each path's samples are
-  // scaled so that their mean is the window's mean of the path's means.
+namespace {
+// One static path along x in world space, from 0 to `to`, sampled at `count` points from `from`
+// (a moving camera samples it at other points every frame; the part before `from` out of view).
+lines::ScreenSamples sampledPath(float from, float to, int count) {
+  lines::ScreenSamples s;
+  for (int i = 0; i < count; ++i) {
+    const float x = from + (to - from) * static_cast<float>(i) / static_cast<float>(count - 1);
+    s.world.emplace_back(x, 0.f, 0.f);
+    s.along.push_back(x / 10.0);  // a path of four pieces, 10 long each
+    s.pixel.emplace_back(3.f * x, 0.f);
+  }
+  s.pathSampleStart = {0, static_cast<std::uint32_t>(count)};
+  return s;
+}
+// Frame f's sampling: the count changes every frame, so no two frames share their samples.
+lines::ScreenSamples movingView(int f) { return sampledPath(0.f, 40.f, 21 + (f * 7) % 13); }
+// A raw v that is a function of the point of the path alone (and the frame).
+std::vector<float> rawAt(const lines::ScreenSamples& s, const std::function<float(float)>& v) {
+  std::vector<float> out;
+  for (double u : s.along) out.push_back(v(static_cast<float>(10.0 * u)));
+  return out;
+}
+}  // namespace
+
+// With a moving camera each sample's window is carried from the frame before's samples at the
+// same point of the path: a line that holds still on the model is left as it is however the view
+// resamples it, a step at every point fades over the window as with a camera held still, a part
+// coming into view starts at its own v, and the state is still a function of the last window of
+// frames alone.
+TEST(TemporalVisibility, WithAMovingCameraEachSampleIsFilteredAtItsPointOfThePath) {
+  const float rate = 0.25f;  // a window of 4 frames
+  const auto half = [](float x) { return x < 17.f ? 0.8f : (x < 23.f ? 0.3f : 0.1f); };
+  lines::TemporalVisibility still;
+  still.maxStep = rate;
+  for (int f = 0; f < 8; ++f) {
+    const auto s = movingView(f);
+    auto v = rawAt(s, half);
+    const auto raw = v;
+    still.apply(s, 1, std::vector<std::uint8_t>(s.size(), 1), v);
+    // Carried values are linear between the frame before's samples: where v changes along the
+    // path they blur by about a sample's spacing per frame of the window, and nowhere else.
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const float x = s.world[i].x;
+      if (x < 11.f || x > 29.f) {
+        EXPECT_NEAR(v[i], raw[i], 1e-6f) << "frame " << f << " x " << x;
+      } else {
+        EXPECT_GE(v[i], 0.f);
+        EXPECT_LE(v[i], 1.f);
+      }
+    }
+  }
+
+  lines::TemporalVisibility step;
+  step.maxStep = rate;
+  for (int f = 0; f < 6; ++f) {
+    const auto s = movingView(f);
+    auto v = rawAt(s, [&](float) { return f < 2 ? 1.f : 0.f; });
+    step.apply(s, 1, std::vector<std::uint8_t>(s.size(), 1), v);
+    const float expected = f < 2 ? 1.f : std::max(0.f, 1.f - 0.25f * static_cast<float>(f - 1));
+    for (float x : v) EXPECT_NEAR(x, std::max(expected, 0.f), 1e-6f) << "frame " << f;
+  }
+
+  // The view widens to the path's first half: those points start at their own v.
+  lines::TemporalVisibility enter;
+  enter.maxStep = rate;
+  auto s = sampledPath(20.f, 40.f, 11);
+  auto v = rawAt(s, [](float) { return 1.f; });
+  enter.apply(s, 1, std::vector<std::uint8_t>(s.size(), 1), v);
+  s = sampledPath(0.f, 40.f, 23);
+  v = rawAt(s, [](float x) { return x < 19.f ? 0.4f : 0.f; });
+  enter.apply(s, 1, std::vector<std::uint8_t>(s.size(), 1), v);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const float x = s.world[i].x;
+    if (x < 19.f) {
+      EXPECT_NEAR(v[i], 0.4f, 1e-6f) << "x " << x;
+    } else if (x > 21.f) {
+      EXPECT_NEAR(v[i], 0.75f, 1e-6f) << "x " << x;  // 1 then 0 over a window of 4 frames
+    }
+  }
+
+  // Split anywhere, with the look-back: the same v, bit for bit.
+  const auto wave = [](int f) { return [f](float x) { return 0.5f + 0.5f * std::sin(0.3f * x + 0.9f * static_cast<float>(f)); }; };
+  lines::TemporalVisibility all;
+  all.maxStep = rate;
+  std::vector<std::vector<float>> seq;
+  for (int f = 0; f < 20; ++f) {
+    const auto sf = movingView(f);
+    auto vf = rawAt(sf, wave(f));
+    all.apply(sf, 1, std::vector<std::uint8_t>(sf.size(), 1), vf);
+    seq.push_back(vf);
+  }
+  for (int start = 1; start < 20; ++start) {
+    lines::TemporalVisibility part;
+    part.maxStep = rate;
+    for (int f = std::max(0, start - lines::TemporalVisibility::lookBackFrames(rate)); f < 20; ++f) {
+      const auto sf = movingView(f);
+      auto vf = rawAt(sf, wave(f));
+      part.apply(sf, 1, std::vector<std::uint8_t>(sf.size(), 1), vf);
+      if (f >= start) {
+        ASSERT_EQ(vf, seq[static_cast<std::size_t>(f)]) << "start " << start << " frame " << f;
+      }
+    }
+  }
+}
+
+TEST(TemporalVisibility, SamplesWithoutPositionsAreFilteredPerPath) {
+  // The samples change from frame to frame and carry no world positions to match: per path,
+  // each path's samples are scaled so that their mean is the window's mean of the path's means.
   lines::TemporalVisibility h;
   h.maxStep = 0.25f;  // a window of 4 frames
   lines::ScreenSamples a = twoPaths(), b;

@@ -73,6 +73,33 @@ TEST(ScreenSamples, PathsBehindTheEyeGiveNoSamples) {
   EXPECT_EQ(s.pathCount(), 1u);
 }
 
+// A sample's coordinate on its path names the same point in any view: vertex index plus the
+// fraction to the next vertex, in world space; increasing along the path; and a second view,
+// which samples the path at other points, gives coordinates of the same points of the path.
+TEST(ScreenSamples, EachSampleNamesItsPointOfThePathInAnyView) {
+  const test::PlaneView view;
+  LinePaths p;
+  const glm::vec3 pts[3] = {view.world(10, 10), view.world(110, 10), view.world(110, 60)};
+  p.addPath(pts, kCrease, 0, false);
+  scene::Camera turned = view.cam;
+  turned.eye = {3.f, 2.f, 9.f};
+  for (const scene::Camera& cam : {view.cam, turned}) {
+    const ScreenSamples s = sampleScreenPaths(p, cam, view.width, view.height);
+    ASSERT_EQ(s.along.size(), s.size());
+    ASSERT_GT(s.size(), 10u);
+    EXPECT_DOUBLE_EQ(s.along.front(), 0.0);
+    EXPECT_NEAR(s.along.back(), 2.0, 1e-6);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (i) {
+        EXPECT_GT(s.along[i], s.along[i - 1]);
+      }
+      const auto k = std::min<std::size_t>(static_cast<std::size_t>(s.along[i]), 1);
+      const auto t = static_cast<float>(s.along[i] - static_cast<double>(k));
+      EXPECT_LT(glm::distance(s.world[i], glm::mix(pts[k], pts[k + 1], t)), 1e-4f) << i;
+    }
+  }
+}
+
 TEST(ScreenSamples, AppendKeepsIdsContiguous) {
   const test::PlaneView view;
   LinePaths a, b;

@@ -4,6 +4,7 @@ sf_add_test(NAME test_core_lines LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/silhouettes_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/priority_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/screen_samples_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path_matching_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/visibility_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/continuous_visibility_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/id_raster_test.cpp

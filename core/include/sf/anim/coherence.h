@@ -5,9 +5,9 @@
 //     varies along a path, so this is the integral along each path of |Δ opacity(s)| ds: per
 //     sample, each weighted by the length it stands for along its path. Where the frames share
 //     their samples (a fixed camera) sample i is compared with sample i; where the camera moves,
-//     each sample with the other frame's value at the same point of the path (the nearest point
-//     of that frame's samples of the path in world space, linear between them; not drawn where
-//     that frame has none), half its length from each frame. A sample's opacity is
+//     each sample with the other frame's value at the same point of the path (linear between
+//     that frame's samples around it, ScreenSamples::along; not drawn where that frame has
+//     none), half its length from each frame. A sample's opacity is
 //     line_opacity(E) × v where it is drawn, 0 where not;
 //   popping of v: the same for v alone — the density decisions, without the emphasis's own
 //     change of opacity that the pull is made of (the paper's popping is lines appearing and
@@ -53,7 +53,7 @@ struct LineSnapshot {
   std::vector<float> samplePx;                  // per static sample: the length it stands for on its path
   std::vector<std::uint8_t> aboveThreshold;     // per static sample: visible and v > minVisibility
   std::vector<std::uint8_t> inFront;            // per static sample: in front of the polygons
-  std::shared_ptr<const lines::ScreenSamples> samples;  // where they are (world), to match a moved view's
+  std::shared_ptr<const lines::ScreenSamples> samples;  // where they are on their paths, to match a moved view's
   cv::Mat coverage;
 };
 LineSnapshot snapshotOf(const frame::LineResult& lines, const style::Style& st);

@@ -28,6 +28,10 @@ struct ScreenSamples {
   std::vector<float> depth;            // view depth (projectToPixel's z)
   std::vector<glm::vec3> world;        // world position (for 3D focus models)
   std::vector<float> arcPx;            // screen arc length from the path's start
+  // The point's own coordinate on its path: the index of the path's vertex before it plus the
+  // fraction of the way to the next (in world space). The same point has the same value in any
+  // view, so frames sampled from other views are matched on it (sf/lines/path_matching.h).
+  std::vector<double> along;
   std::vector<std::uint32_t> pathId;   // firstPathId + path index: the id the ID buffers carry
   std::vector<std::uint8_t> flags;     // SampleFlag
   std::uint32_t firstPathId = 1;       // 0 is reserved for polygons

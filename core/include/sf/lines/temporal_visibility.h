@@ -11,13 +11,19 @@
 //     (raw v above the band) in one of the window's frames or above the threshold in all of them,
 //     so a v dithering across the threshold is not switched on and off from frame to frame.
 // Frames before the oldest of the window (a run's first frames) count as that oldest frame.
-// Per sample where the frames of the window share their samples (a camera held still), else per
-// path (each path's samples scaled so that its mean is the low-pass of its means).
+// Per sample, at the same point of its path: where the camera holds still the frames share their
+// samples; where it moves, each sample's values over the window are carried from the frame
+// before's samples at the same point of the path (sf/lines/path_matching.h, linear between them:
+// where v changes along a path the older values blur by up to a sample's spacing a frame), and a
+// point that frame did not have (it came into view) starts afresh, as a run's first frame does.
+// Samples without path coordinates (none to match) are filtered per path instead: each path's
+// samples scaled so that its mean is the low-pass of its means.
 //
 // The state at frame t is a function of the last windowFrames() frames' raw values alone (the
 // hysteresis is replayed from the oldest frame of the window), so a render split anywhere
 // (render-farm shards, chunks, a resumed run) gets the state of a sequential run once it replays
-// lookBackFrames() frames before its first. Lag bound: once a value has settled, the filtered
+// lookBackFrames() frames before its first (a carried value of frame s depends only on frame s's
+// raw v and the samples of the frames from s on). Lag bound: once a value has settled, the filtered
 // value equals it from the lagBoundFrames()-th frame at the new value on (that frame counted),
 // whatever came before; the hysteresis never outlasts that either (a window of equal values
 // decides the drawn state as the unfiltered value would). Note what a low-pass cannot do: a
@@ -54,16 +60,23 @@ struct TemporalVisibility {
              std::span<float> v);
   void reset() {
     state.clear();
-    recent_.clear();
+    means_.clear();
+    window_.clear();
+    windowLength_ = 0;
+    layout_.clear();
+    along_.clear();
+    flags_.clear();
   }
 
  private:
-  struct Recent {
-    std::vector<float> mean;             // raw path means (-1: no samples)
-    std::vector<std::uint32_t> layout;   // the static paths' sample offsets
-    std::vector<float> v;                // raw v of the static samples
-  };
-  std::deque<Recent> recent_;  // the frames in the window, oldest first
+  std::deque<std::vector<float>> means_;  // the window's frames' raw path means (-1: no samples), oldest first
+  // Per static sample of the newest frame, its raw v over the window's frames, oldest first
+  // (windowLength_ values each), and where those samples are, to carry them to the next frame's.
+  std::vector<float> window_;
+  int windowLength_ = 0;
+  std::vector<std::uint32_t> layout_;  // the static paths' sample offsets
+  std::vector<double> along_;          // their coordinates on their paths (empty: none given)
+  std::vector<std::uint8_t> flags_;    // their flags (the stretches' breaks)
 };
 
 }  // namespace sf::lines
