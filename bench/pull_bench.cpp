@@ -2,7 +2,8 @@
 // and of Fallingwater at 1280x720 to MP4 (H.264 encode included), on the backend
 // backends::openBackend(Auto) picks; and the coherence of the Fallingwater pull of point 3
 // (fixed camera, 960x540, the three line settings of sf/anim/coherence.h): popping of v, with
-// opacity, toggle rate and near/far-third density.
+// opacity, toggle rate and near/far-third density; and the same pull with the camera orbiting.
+#include <cmath>
 #include <filesystem>
 
 #include "bench_support.h"
@@ -47,6 +48,43 @@ std::unique_ptr<anim::Timeline> acrossPull(const scene::Scene& s, int W, int H, 
   return std::make_unique<anim::Timeline>(anim::quickPull(a, b, seconds, fps), *base, s);
 }
 
+// The pull across with the camera orbiting 20 degrees about the model's middle as the focus moves
+// (docs/focus.md, point 1: keys at azimuth 25 and 45 degrees, elevation 28, 3600 units away,
+// fov 35; Fallingwater's numbers).
+std::unique_ptr<anim::Timeline> orbitingPull(const scene::Scene& s, int W, int H) {
+  auto across = acrossPull(s, W, H, 5.0, 24.0);
+  if (!across) return nullptr;
+  io::Animation a = across->animation();
+  const glm::vec3 target(398.19f, 219.61f, 156.41f);
+  auto at = [&](float azimuthDeg) {
+    const float az = glm::radians(azimuthDeg), el = glm::radians(28.f), d = 3600.f;
+    io::CameraKey k;
+    k.target = target;
+    k.eye = target + d * glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    k.fovYDeg = 35.f;
+    return k;
+  };
+  a.keys.front().camera = at(25.f);
+  a.keys.back().camera = at(45.f);
+  io::SceneFile sf;
+  sf.width = W;
+  sf.height = H;
+  auto base = frame::resolveSetup(sf, s, {});
+  if (!base) return nullptr;
+  return std::make_unique<anim::Timeline>(std::move(a), *base, s);
+}
+
+// The three line settings' coherence over a timeline, each on a fresh renderer.
+Result<std::vector<anim::CoherenceRun>> coherenceRuns(const scene::Scene& s, const anim::Timeline& tl) {
+  std::vector<anim::CoherenceRun> runs;
+  for (auto setting : {anim::LineSetting::Binary, anim::LineSetting::Window, anim::LineSetting::Temporal}) {
+    SF_ASSIGN(auto ren, bench::openRenderer(backends::Choice::Auto, s));
+    SF_ASSIGN(anim::CoherenceRun run, anim::measureCoherence(*ren, tl, {0, tl.frameCount() - 1}, setting, 1));
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
 void pullFps(bench::Reporter& r, const char* key, const char* rel, const char* target) {
   auto path = bench::sharedAsset(rel);
   if (path.empty()) {
@@ -86,14 +124,9 @@ SF_BENCH("pull") {
   // across to nine tenths.
   auto tl = acrossPull(*s, 960, 540, 5.0, 24.0);
   if (!tl) return r.skip("pull.popping_*", "no setup");
-  std::vector<anim::CoherenceRun> runs;
-  for (auto setting : {anim::LineSetting::Binary, anim::LineSetting::Window, anim::LineSetting::Temporal}) {
-    auto ren = bench::openRenderer(backends::Choice::Auto, *s);
-    if (!ren) return r.skip("pull.popping_*", ren.error().message);
-    auto run = anim::measureCoherence(**ren, *tl, {0, tl->frameCount() - 1}, setting, 1);
-    if (!run) return r.skip("pull.popping_*", run.error().message);
-    runs.push_back(*run);
-  }
+  auto measured = coherenceRuns(*s, *tl);
+  if (!measured) return r.skip("pull.popping_*", measured.error().message);
+  const std::vector<anim::CoherenceRun>& runs = *measured;
   auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
   // On the popping of v, the density decisions (docs/focus.md says why); with the pull's own fade
   // of opacity in it, the ratios are reported beside.
@@ -108,4 +141,21 @@ SF_BENCH("pull") {
   r.report("pull.toggle_rate_percent", runs[2].meanTogglePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
   r.report("pull.near_over_far_density", runs[2].nearOverFar(), "",
            "target >= 1.5 (w = 5 + temporal: line ink of the model's third nearest the focus over the farthest, last frame)");
+  r.report("pull.abrupt_w5_over_binary", ratio(runs[1].totalAbruptPx, runs[0].totalAbruptPx), "",
+           "length whose v changes by more than 0.5 in a frame: the pops proper (no target)");
+
+  // The same pull with the camera orbiting: lines slide across the pixel grid, the binary test's
+  // case of weak coherence in the paper (§3.3).
+  auto orbit = orbitingPull(*s, 960, 540);
+  if (!orbit) return r.skip("pull.orbit_*", "no setup");
+  auto orbitRuns = coherenceRuns(*s, *orbit);
+  if (!orbitRuns) return r.skip("pull.orbit_*", orbitRuns.error().message);
+  const std::vector<anim::CoherenceRun>& o = *orbitRuns;
+  r.report("pull.orbit_popping_w5_over_binary", ratio(o[1].totalPoppingVPx, o[0].totalPoppingVPx), "",
+           "popping of v, the pull with the camera orbiting 20 degrees (no target; docs/focus.md)");
+  r.report("pull.orbit_popping_temporal_over_w5", ratio(o[2].totalPoppingVPx, o[1].totalPoppingVPx), "",
+           "popping of v, camera orbiting (no target)");
+  r.report("pull.orbit_abrupt_w5_over_binary", ratio(o[1].totalAbruptPx, o[0].totalAbruptPx), "",
+           "pops proper, camera orbiting (no target)");
+  r.report("pull.orbit_toggle_rate_percent", o[2].meanTogglePercent, "%", "w = 5 + temporal, camera orbiting (no target)");
 }
