@@ -63,17 +63,20 @@ struct TemporalVisibility {
     means_.clear();
     window_.clear();
     windowLength_ = 0;
+    newest_ = 0;
     layout_.clear();
     along_.clear();
     flags_.clear();
   }
 
  private:
+  void resizeWindow(int length);  // the rings to `length` values (the newest kept)
   std::deque<std::vector<float>> means_;  // the window's frames' raw path means (-1: no samples), oldest first
   // Per static sample of the newest frame, its raw v over the window's frames, oldest first
-  // (windowLength_ values each), and where those samples are, to carry them to the next frame's.
-  std::vector<float> window_;
-  int windowLength_ = 0;
+  // (windowLength_ values each, a ring: the newest at newest_, the oldest after it), and where
+  // those samples are, to carry them to the next frame's.
+  std::vector<float> window_, spare_;  // spare_: the next frame's, while the camera moves (kept)
+  int windowLength_ = 0, newest_ = 0;
   std::vector<std::uint32_t> layout_;  // the static paths' sample offsets
   std::vector<double> along_;          // their coordinates on their paths (empty: none given)
   std::vector<std::uint8_t> flags_;    // their flags (the stretches' breaks)
