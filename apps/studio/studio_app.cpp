@@ -13,6 +13,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // the caret blink timer (StudioApp::needs)
 #include <opencv2/imgproc.hpp>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -370,7 +371,13 @@ studio::FrameNeeds StudioApp::needs() const {
   // A notification's end; a text field's caret blinks (ImGui: on for 0.8 s of every 1.2 s).
   const double t = ImGui::GetTime();
   for (const auto& item : notifications.items) n.nextChangeIn = std::min(n.nextChangeIn, std::max(0.0, item.until - t));
-  if (ImGui::GetIO().WantTextInput) n.nextChangeIn = std::min(n.nextChangeIn, 0.2);
+  if (ImGui::GetIO().WantTextInput) {
+    const ImGuiContext& g = *ImGui::GetCurrentContext();
+    const double blink = g.InputTextState.ID != 0 && g.InputTextState.ID == g.ActiveId
+                             ? studio::caretBlinkChangeIn(g.InputTextState.CursorAnim)
+                             : 0.2;  // text input wanted elsewhere: poll as before
+    n.nextChangeIn = std::min(n.nextChangeIn, blink);
+  }
   // A modal's dimmed background fades in over ImGui's first frames (about 0.2 s).
   if (popupOpenedAt_ >= 0 && ImGui::GetTime() - popupOpenedAt_ < 0.3) n.continuous = true;
   return n;

@@ -2,8 +2,16 @@
 #include "sf/studio/frame_pacer.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sf::studio {
+
+double caretBlinkChangeIn(float cursorAnim) {
+  constexpr double kOn = 0.8, kPeriod = 1.2, kPast = 0.01;
+  if (cursorAnim <= 0.f) return -static_cast<double>(cursorAnim) + kOn + kPast;
+  const double phase = std::fmod(static_cast<double>(cursorAnim), kPeriod);
+  return (phase <= kOn ? kOn - phase : kPeriod - phase) + kPast;
+}
 
 double FramePacer::waitAfter(const FrameNeeds& needs, double frameSeconds) {
   // Work in flight first: its result wakes the wait (the render worker posts a wake-up) and the

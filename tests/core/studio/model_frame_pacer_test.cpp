@@ -109,4 +109,23 @@ TEST(FramePacer, AChangeDueOnItsOwnIsDrawnWhenItComes) {
   EXPECT_NEAR(p.waitAfter(note, 0.004), FramePacer::kMinInterval - 0.004, 1e-12);
 }
 
+// A focused text field's caret: the wait lasts until its next change (on 0.8 s of every 1.2 s,
+// steady while the timer is below 0 after a key), not a fixed poll.
+TEST(FramePacer, ACaretIsRedrawnWhenItBlinksNotBefore) {
+  EXPECT_NEAR(caretBlinkChangeIn(-0.3f), 0.3 + 0.8 + 0.01, 1e-6);  // just typed: on, then 0.8 s more
+  EXPECT_NEAR(caretBlinkChangeIn(0.f), 0.8 + 0.01, 1e-6);
+  EXPECT_NEAR(caretBlinkChangeIn(0.5f), 0.3 + 0.01, 1e-6);   // on; off at 0.8
+  EXPECT_NEAR(caretBlinkChangeIn(0.81f), 0.39 + 0.01, 1e-5);  // off; on again at 1.2
+  EXPECT_NEAR(caretBlinkChangeIn(1.3f), 0.7 + 0.01, 1e-5);   // the second period, on
+  EXPECT_NEAR(caretBlinkChangeIn(25.f), 0.2 + 0.01, 1e-5);  // 25 s: 1.0 into its period, off
+  // Two frames for each 1.2 s cycle, each landing past its change.
+  double t = 0.05;
+  int frames = 0;
+  while (t < 12.0) {
+    t += caretBlinkChangeIn(static_cast<float>(t));
+    ++frames;
+  }
+  EXPECT_EQ(frames, 20);
+}
+
 }  // namespace sf::studio

@@ -24,6 +24,13 @@ struct FrameNeeds {
   double nextChangeIn = std::numeric_limits<double>::infinity();
 };
 
+// Seconds until a focused text field's caret next appears or disappears, from Dear ImGui's blink
+// timer (ImGuiInputTextState::CursorAnim: it runs with the frames' time, is set below 0 by each
+// key, and the caret shows while it is <= 0 and then for 0.8 s of every 1.2 s), a hundredth of a
+// second after, so the frame lands past the change. Waiting for that, rather than polling, keeps
+// an idle window with a field focused at under two frames a second.
+double caretBlinkChangeIn(float cursorAnim);
+
 class FramePacer {
  public:
   static constexpr double kMinInterval = 1.0 / 60;     // at most 60 UI frames a second
