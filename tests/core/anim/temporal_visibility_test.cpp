@@ -292,6 +292,28 @@ TEST(TemporalVisibility, WithAMovingCameraEachSampleIsFilteredAtItsPointOfThePat
   }
 }
 
+// lines.temporal_rate may be keyframed: the window then shrinks (the oldest frames dropped) or
+// grows (the oldest it still has standing for the frames it no longer has), as a list of the
+// last frames would.
+TEST(TemporalVisibility, AWindowThatChangesLengthKeepsItsNewestFrames) {
+  const auto s = twoPaths();
+  const std::vector<float> rates{0.25f, 0.25f, 0.25f, 0.25f, 0.25f, 0.5f, 0.5f, 0.2f, 0.2f, 0.2f, 1.f, 0.25f, 0.25f};
+  lines::TemporalVisibility h;
+  std::vector<float> kept;  // the reference: path 0's raw values in the window, oldest first
+  for (std::size_t f = 0; f < rates.size(); ++f) {
+    const float raw = 0.3f + 0.1f * static_cast<float>(f % 7);  // above the drawing threshold's band
+    h.maxStep = rates[f];
+    const int window = lines::TemporalVisibility::windowFrames(rates[f]);
+    kept.push_back(raw);
+    while (static_cast<int>(kept.size()) > window) kept.erase(kept.begin());
+    double sum = static_cast<double>(window - static_cast<int>(kept.size())) * kept.front();
+    for (float x : kept) sum += x;
+    auto v = steady(raw);
+    h.apply(s, 2, kVisible, v);
+    EXPECT_FLOAT_EQ(v[0], static_cast<float>(sum / window)) << "frame " << f << " window " << window;
+  }
+}
+
 TEST(TemporalVisibility, SamplesWithoutPositionsAreFilteredPerPath) {
   // The samples change from frame to frame and carry no world positions to match: per path,
   // each path's samples are scaled so that their mean is the window's mean of the path's means.
