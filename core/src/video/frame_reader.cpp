@@ -90,7 +90,41 @@ Result<std::unique_ptr<FrameReader>> FrameReader::open(const fs::path& path) {
   SF_TRY(r->restart());
   SF_ASSIGN(cv::Mat first, r->read(0));
   r->size_ = first.size();
+  r->firstMs_ = r->cap_->cap.get(cv::CAP_PROP_POS_MSEC);
   return r;
+}
+
+bool FrameReader::seekByTime(long index) {
+  // OpenCV seeks by a frame number it maps to a time at the nominal rate, and on a variable-rate
+  // stream lands seconds away from it (and not monotonically). So: a frame number a little before
+  // the frame's time, then, while it lands past the frame, back by the overshoot and a margin.
+  const double target = times_[static_cast<std::size_t>(index)];
+  long guess = static_cast<long>(std::floor(target * fps_)) - 2;
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    if (guess <= 0) return false;
+    LibraryQuiet quiet;
+    if (!cap_->cap.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(guess)) || !cap_->cap.grab()) return false;
+    ++decoded_;
+    // Which frame this is: the one whose time the decoder states, to half a millisecond.
+    const double t = (cap_->cap.get(cv::CAP_PROP_POS_MSEC) - firstMs_) / 1000.0;
+    const auto it = std::lower_bound(times_.begin(), times_.end(), t - 5e-4);
+    if (it == times_.end() || std::abs(*it - t) > 5e-4) return false;
+    const long at = static_cast<long>(it - times_.begin());
+    if (at > index) {  // landed past it: further back
+      guess -= static_cast<long>(std::ceil((t - target) * fps_)) + 2 * (attempt + 1);
+      continue;
+    }
+    next_ = at + 1;
+    positioned_ = true;
+    last_.release();
+    if (at == index) {
+      cv::Mat f;
+      if (!cap_->cap.retrieve(f) || f.empty()) return false;
+      last_ = f;
+    }
+    return true;
+  }
+  return false;
 }
 
 double FrameReader::duration() const { return times_.back() + 1.0 / fps_; }
@@ -125,8 +159,11 @@ Result<cv::Mat> FrameReader::read(long index) {
     return Error::at(path_.string(), where() + ": outside the video (frames 0.." + std::to_string(frameCount() - 1) + ")");
   if (index == next_ - 1 && !last_.empty()) return last_.clone();
   if (!positioned_ || index < next_ || index > next_ + kDecodeAhead) {
-    if (index == 0 || !regular_ || index < kDecodeAhead) {
-      SF_TRY(restart());  // from the start, exactly (and irregular times have no frame-number seek)
+    if (index < kDecodeAhead) {
+      SF_TRY(restart());  // from the start, exactly
+    } else if (!regular_) {
+      if (!seekByTime(index)) SF_TRY(restart());
+      if (index == next_ - 1 && !last_.empty()) return last_.clone();
     } else {
       LibraryQuiet quiet;
       const bool ok = cap_->cap.set(cv::CAP_PROP_POS_FRAMES, static_cast<double>(index));
@@ -138,9 +175,16 @@ Result<cv::Mat> FrameReader::read(long index) {
   cv::Mat f;
   {
     LibraryQuiet quiet;  // a damaged stream makes FFmpeg print a line per bad packet
-    while (next_ < index && cap_->cap.grab()) ++next_;
-    if (next_ == index && cap_->cap.read(f) && !f.empty()) ++next_;
-    else f.release();
+    while (next_ < index && cap_->cap.grab()) {
+      ++next_;
+      ++decoded_;
+    }
+    if (next_ == index && cap_->cap.read(f) && !f.empty()) {
+      ++next_;
+      ++decoded_;
+    } else {
+      f.release();
+    }
   }
   if (f.empty()) {
     positioned_ = false;  // where the stream stands is unknown: the next read starts again

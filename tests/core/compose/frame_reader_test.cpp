@@ -125,6 +125,38 @@ TEST(FrameReader, IrregularTimesAreTheFramesOwnAndReadsStillMatch) {
   expectIndexedReadsMatchSequential(p);
 }
 
+TEST(FrameReader, ALongJumpInAVariableRateVideoSeeksByTimeNotFromTheStart) {
+  // A phone's variable-rate video, long enough that a jump back is worth a seek: 60 s of a 10 fps
+  // source with frames dropped at irregular intervals (about 280 frames), a keyframe every 9.
+  if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path p = test::outputDir() / "vfr_long.mkv";
+  const std::string cmd = "ffmpeg -y -v error -f lavfi -i testsrc=size=96x64:rate=10 -t 60 "
+                          "-vf \"select='lt(mod(n\\,7)\\,3)+eq(mod(n\\,11)\\,5)'\" -vsync vfr -c:v mpeg4 -g 9 '" +
+                          p.string() + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  auto r = video::FrameReader::open(p);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  video::FrameReader& fr = **r;
+  ASSERT_FALSE(fr.regularTimes());
+  const long last = fr.frameCount() - 1;
+  ASSERT_GT(last, 200);
+  const std::vector<cv::Mat> seq = decodeAll(p);
+  ASSERT_EQ(static_cast<long>(seq.size()), fr.frameCount());
+  ASSERT_TRUE(fr.read(last).ok());
+  // Jumps back: each the right frame, and each decoding a few keyframe intervals, not the video
+  // up to it.
+  for (long i : {last - 60, last - 130, 120L, 60L}) {
+    SCOPED_TRACE("frame " + std::to_string(i));
+    const long before = fr.framesDecoded();
+    auto f = fr.read(i);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    EXPECT_TRUE(sameBytes(*f, seq[static_cast<std::size_t>(i)]));
+    EXPECT_LT(fr.framesDecoded() - before, 40) << "decoded from the start";
+    ASSERT_TRUE(fr.read(last).ok());
+  }
+  expectIndexedReadsMatchSequential(p);
+}
+
 TEST(FrameReader, ASharedVideoByIndexIsItsSequentialDecode) {
   // opencv_tree.avi's header counts 444 frames at 15 fps; it holds 68, at irregular times.
   SF_REQUIRE_SHARED_ASSET(tree, "video/opencv_tree.avi");

@@ -3,9 +3,11 @@
 // i is the i-th frame that composeVideo's sequential decode meets, shown from its own time in the
 // stream. Opening demuxes the video stream once (packets, no decoding) for the frames' count and
 // times, which containers may misstate (an AVI's header can count frames it does not hold).
-// A step forward decodes on; a jump back, or far ahead, seeks when the frames' times are regular
-// (FFmpeg seeks to the keyframe before the frame and decodes up to it); a video with irregular
-// times decodes on from its start instead (exact, slower for long jumps).
+// A step forward decodes on; a jump back, or far ahead, seeks (FFmpeg seeks to the keyframe
+// before the frame and decodes up to it). Where the frames' times are irregular (a phone's
+// variable-rate video), a seek by frame number lands on an unknown frame: the reader seeks to a
+// little before the frame's time, learns which frame it landed on from that frame's own time,
+// and decodes on from there; from the start only where that fails.
 #pragma once
 
 #include <filesystem>
@@ -41,10 +43,15 @@ class FrameReader {
   // Frame `index` (from 0), BGR 8-bit, a copy of its own. An index outside the video, or a
   // frame that cannot be decoded, is an error naming the file and the frame. One thread at a time.
   Result<cv::Mat> read(long index);
+  // Frames decoded (or skipped over by decoding) since opening: what a read cost.
+  long framesDecoded() const { return decoded_; }
 
  private:
   FrameReader() = default;
   Status restart();
+  // Irregular times: positions the stream at a frame at or before `index` by its time; false
+  // where no seek found one (the caller restarts).
+  bool seekByTime(long index);
 
   std::filesystem::path path_;
   std::vector<double> times_;  // per frame, presentation order
@@ -57,6 +64,8 @@ class FrameReader {
   long next_ = 0;  // the index the next sequential read returns
   bool positioned_ = false;  // false after a failed read: next_ is not known
   cv::Mat last_;   // frame next_ - 1 (read again without decoding)
+  double firstMs_ = 0;  // the first frame's time as the decoder states it (CAP_PROP_POS_MSEC)
+  long decoded_ = 0;
 };
 
 }  // namespace sf::video
