@@ -49,13 +49,13 @@ std::unique_ptr<anim::Timeline> acrossPull(const scene::Scene& s, int W, int H, 
 }
 
 // The pull across with the camera orbiting 20 degrees about the model's middle as the focus moves
-// (docs/focus.md, point 1: keys at azimuth 25 and 45 degrees, elevation 28, 3600 units away,
-// fov 35; Fallingwater's numbers).
+// (docs/focus.md, point 1: keys at azimuth 25 and 45 degrees, elevation 28, fov 35, 3600 units
+// away: Fallingwater's distance).
 std::unique_ptr<anim::Timeline> orbitingPull(const scene::Scene& s, int W, int H) {
   auto across = acrossPull(s, W, H, 5.0, 24.0);
   if (!across) return nullptr;
   io::Animation a = across->animation();
-  const glm::vec3 target(398.19f, 219.61f, 156.41f);
+  const glm::vec3 target = s.bounds.centre();
   auto at = [&](float azimuthDeg) {
     const float az = glm::radians(azimuthDeg), el = glm::radians(28.f), d = 3600.f;
     io::CameraKey k;
@@ -126,22 +126,20 @@ SF_BENCH("pull") {
   if (!tl) return r.skip("pull.popping_*", "no setup");
   auto measured = coherenceRuns(*s, *tl);
   if (!measured) return r.skip("pull.popping_*", measured.error().message);
-  const std::vector<anim::CoherenceRun>& runs = *measured;
-  auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
   // On the popping of v, the density decisions (docs/focus.md says why); with the pull's own fade
   // of opacity in it, the ratios are reported beside.
-  r.report("pull.popping_w5_over_binary", ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx), "",
+  const anim::CoherenceRatios q = anim::coherenceRatios(*measured);
+  r.report("pull.popping_w5_over_binary", q.poppingW5OverBinary, "",
            "target <= 0.4 (popping of v; Fallingwater, fixed camera, the 120-frame pull across it at 960x540; docs/focus.md)");
-  r.report("pull.popping_temporal_over_w5", ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx), "",
-           "target <= 0.5 (popping of v)");
-  r.report("pull.popping_opacity_w5_over_binary", ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), "",
+  r.report("pull.popping_temporal_over_w5", q.poppingTemporalOverW5, "", "target <= 0.5 (popping of v)");
+  r.report("pull.popping_opacity_w5_over_binary", q.poppingOpacityW5OverBinary, "",
            "popping with the emphasis's fade of opacity in it (no target)");
-  r.report("pull.popping_opacity_temporal_over_w5", ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx), "",
+  r.report("pull.popping_opacity_temporal_over_w5", q.poppingOpacityTemporalOverW5, "",
            "popping with the emphasis's fade of opacity in it (no target)");
-  r.report("pull.toggle_rate_percent", runs[2].meanTogglePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
-  r.report("pull.near_over_far_density", runs[2].nearOverFar(), "",
+  r.report("pull.toggle_rate_percent", q.toggleRatePercent, "%", "target <= 1 (w = 5 + temporal, per frame)");
+  r.report("pull.near_over_far_density", q.nearOverFar, "",
            "target >= 1.5 (w = 5 + temporal: line ink of the model's third nearest the focus over the farthest, last frame)");
-  r.report("pull.abrupt_w5_over_binary", ratio(runs[1].totalAbruptPx, runs[0].totalAbruptPx), "",
+  r.report("pull.abrupt_w5_over_binary", q.abruptW5OverBinary, "",
            "length whose v changes by more than 0.5 in a frame: the pops proper (no target)");
 
   // The same pull with the camera orbiting: lines slide across the pixel grid, the binary test's
@@ -150,12 +148,10 @@ SF_BENCH("pull") {
   if (!orbit) return r.skip("pull.orbit_*", "no setup");
   auto orbitRuns = coherenceRuns(*s, *orbit);
   if (!orbitRuns) return r.skip("pull.orbit_*", orbitRuns.error().message);
-  const std::vector<anim::CoherenceRun>& o = *orbitRuns;
-  r.report("pull.orbit_popping_w5_over_binary", ratio(o[1].totalPoppingVPx, o[0].totalPoppingVPx), "",
+  const anim::CoherenceRatios o = anim::coherenceRatios(*orbitRuns);
+  r.report("pull.orbit_popping_w5_over_binary", o.poppingW5OverBinary, "",
            "popping of v, the pull with the camera orbiting 20 degrees (no target; docs/focus.md)");
-  r.report("pull.orbit_popping_temporal_over_w5", ratio(o[2].totalPoppingVPx, o[1].totalPoppingVPx), "",
-           "popping of v, camera orbiting (no target)");
-  r.report("pull.orbit_abrupt_w5_over_binary", ratio(o[1].totalAbruptPx, o[0].totalAbruptPx), "",
-           "pops proper, camera orbiting (no target)");
-  r.report("pull.orbit_toggle_rate_percent", o[2].meanTogglePercent, "%", "w = 5 + temporal, camera orbiting (no target)");
+  r.report("pull.orbit_popping_temporal_over_w5", o.poppingTemporalOverW5, "", "popping of v, camera orbiting (no target)");
+  r.report("pull.orbit_abrupt_w5_over_binary", o.abruptW5OverBinary, "", "pops proper, camera orbiting (no target)");
+  r.report("pull.orbit_toggle_rate_percent", o.toggleRatePercent, "%", "w = 5 + temporal, camera orbiting (no target)");
 }

@@ -39,11 +39,9 @@ int runCoherence(const CoherenceArgs& a) {
   }
   const float rate = pull->base.style.lineTemporalRate;
   const int lag = lines::TemporalVisibility::lagBoundFrames(rate);
-  auto ratio = [](double num, double den) { return den > 0 ? num / den : 0.0; };
   // The targets are taken on the popping of v (docs/focus.md): the pull's own fade of opacity
   // with emphasis is what was asked for, not popping.
-  const double w5OverBinary = ratio(runs[1].totalPoppingVPx, runs[0].totalPoppingVPx);
-  const double temporalOverW5 = ratio(runs[2].totalPoppingVPx, runs[1].totalPoppingVPx);
+  const anim::CoherenceRatios q = anim::coherenceRatios(runs);
   std::printf("coherence over frames %d-%d (%dx%d): lines.temporal_rate %g, lag bound %d frames\n", range->first,
               range->last, pull->base.width, pull->base.height, rate, lag);
   std::printf("  %-18s %11s %13s %13s %15s %10s %9s %10s %8s %9s\n", "lines", "popping px", "popping of v",
@@ -59,12 +57,12 @@ int runCoherence(const CoherenceArgs& a) {
                 anim::lineSettingName(r.setting), r.net.poppingVPx, r.net.toggledPx,
                 r.steps.empty() || r.net.visiblePx <= 0 ? 0.0 : 100.0 * r.net.toggledPx / r.net.visiblePx / r.steps.size());
   std::printf("  popping of v (the targets'): w = 5 / binary %.3f (target <= 0.4), temporal / w = 5 %.3f (target <= 0.5)\n",
-              w5OverBinary, temporalOverW5);
-  std::printf("  popping with opacity: w = 5 / binary %.3f, temporal / w = 5 %.3f\n",
-              ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx));
+              q.poppingW5OverBinary, q.poppingTemporalOverW5);
+  std::printf("  popping with opacity: w = 5 / binary %.3f, temporal / w = 5 %.3f; abrupt: w = 5 / binary %.3f\n",
+              q.poppingOpacityW5OverBinary, q.poppingOpacityTemporalOverW5, q.abruptW5OverBinary);
   std::printf("  toggle rate %.3f %% per frame (target <= 1); near/far third line density at the last frame %.2f "
               "(target >= 1.5)\n",
-              runs[2].meanTogglePercent, runs[2].nearOverFar());
+              q.toggleRatePercent, q.nearOverFar);
   Status st = okStatus();
   if (!a.csv.empty()) {
     std::string t = "frame";
@@ -94,10 +92,9 @@ int runCoherence(const CoherenceArgs& a) {
                   "{\"popping_w5_over_binary\": %.4f, \"popping_temporal_over_w5\": %.4f, \"toggle_rate_percent\": %.4f, "
                   "\"toggle_rate_percent_w5\": %.4f, \"near_over_far_density\": %.4f, "
                   "\"popping_opacity_w5_over_binary\": %.4f, \"popping_opacity_temporal_over_w5\": %.4f, "
-                  "\"lag_bound_frames\": %d, \"frames\": %d}\n",
-                  w5OverBinary, temporalOverW5, runs[2].meanTogglePercent, runs[1].meanTogglePercent, runs[2].nearOverFar(),
-                  ratio(runs[1].totalPoppingPx, runs[0].totalPoppingPx), ratio(runs[2].totalPoppingPx, runs[1].totalPoppingPx),
-                  lag, range->count());
+                  "\"abrupt_w5_over_binary\": %.4f, \"lag_bound_frames\": %d, \"frames\": %d}\n",
+                  q.poppingW5OverBinary, q.poppingTemporalOverW5, q.toggleRatePercent, q.toggleRatePercentW5, q.nearOverFar,
+                  q.poppingOpacityW5OverBinary, q.poppingOpacityTemporalOverW5, q.abruptW5OverBinary, lag, range->count());
     st = writeFileAtomic(a.json, std::string(buf));
   }
   if (!st.ok()) return fail(st.error());

@@ -274,6 +274,22 @@ Result<CoherenceRun> measureCoherence(frame::Renderer& r, const Timeline& tl, Fr
   return run;
 }
 
+CoherenceRatios coherenceRatios(const std::vector<CoherenceRun>& runs) {
+  CoherenceRatios q;
+  if (runs.size() < 3) return q;
+  auto ratio = [](double num, double den) { return den > 0 ? num / den : 0.0; };
+  const CoherenceRun &binary = runs[0], &window = runs[1], &temporal = runs[2];
+  q.poppingW5OverBinary = ratio(window.totalPoppingVPx, binary.totalPoppingVPx);
+  q.poppingTemporalOverW5 = ratio(temporal.totalPoppingVPx, window.totalPoppingVPx);
+  q.poppingOpacityW5OverBinary = ratio(window.totalPoppingPx, binary.totalPoppingPx);
+  q.poppingOpacityTemporalOverW5 = ratio(temporal.totalPoppingPx, window.totalPoppingPx);
+  q.abruptW5OverBinary = ratio(window.totalAbruptPx, binary.totalAbruptPx);
+  q.toggleRatePercent = temporal.meanTogglePercent;
+  q.toggleRatePercentW5 = window.meanTogglePercent;
+  q.nearOverFar = temporal.nearOverFar();
+  return q;
+}
+
 namespace {
 double graphValue(const CoherenceStep& s, GraphValue v) {
   switch (v) {

@@ -189,6 +189,27 @@ TEST(Coherence, ThirdsAreTakenAlongThePullDirectionOverTheModelsExtent) {
   EXPECT_NEAR(left.nearInk, 0.0, 1e-9);
 }
 
+// The ratios of the targets: each setting's total over the one it is measured against,
+// the temporal run's toggles and near/far, and 0 (not a division by 0) where nothing popped.
+TEST(Coherence, RatiosAreEachSettingOverItsBaseline) {
+  std::vector<anim::CoherenceRun> runs(3);
+  runs[0].totalPoppingVPx = 200, runs[0].totalPoppingPx = 400, runs[0].totalAbruptPx = 100;
+  runs[1].totalPoppingVPx = 100, runs[1].totalPoppingPx = 300, runs[1].totalAbruptPx = 5, runs[1].meanTogglePercent = 3;
+  runs[2].totalPoppingVPx = 40, runs[2].totalPoppingPx = 150, runs[2].meanTogglePercent = 0.5;
+  runs[2].nearInk = 0.3, runs[2].farInk = 0.1;
+  const anim::CoherenceRatios q = anim::coherenceRatios(runs);
+  EXPECT_DOUBLE_EQ(q.poppingW5OverBinary, 0.5);
+  EXPECT_DOUBLE_EQ(q.poppingTemporalOverW5, 0.4);
+  EXPECT_DOUBLE_EQ(q.poppingOpacityW5OverBinary, 0.75);
+  EXPECT_DOUBLE_EQ(q.poppingOpacityTemporalOverW5, 0.5);
+  EXPECT_DOUBLE_EQ(q.abruptW5OverBinary, 0.05);
+  EXPECT_DOUBLE_EQ(q.toggleRatePercent, 0.5);
+  EXPECT_DOUBLE_EQ(q.toggleRatePercentW5, 3);
+  EXPECT_DOUBLE_EQ(q.nearOverFar, 3);
+  runs[0] = {};
+  EXPECT_EQ(anim::coherenceRatios(runs).poppingW5OverBinary, 0.0);
+}
+
 TEST(Coherence, TheFiltersDrawingThresholdIsTheFrameSpecs) {
   EXPECT_EQ(lines::TemporalVisibility{}.drawThreshold, frame::FrameSpec{}.minVisibility);
 }

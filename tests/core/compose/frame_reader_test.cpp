@@ -4,6 +4,7 @@
 #include "sf/video/frame_reader.h"
 
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -72,6 +73,15 @@ void expectIndexedReadsMatchSequential(const fs::path& p) {
   }
 }
 
+// A variable-rate clip: `seconds` of a 10 fps source, frames kept at irregular intervals (about
+// 4.7 a second), MPEG-4 part 2 with a keyframe every 9. False where ffmpeg fails.
+bool writeVariableRateClip(const fs::path& p, int seconds) {
+  const std::string cmd = "ffmpeg -y -v error -f lavfi -i testsrc=size=96x64:rate=10 -t " + std::to_string(seconds) +
+                          " -vf \"select='lt(mod(n\\,7)\\,3)+eq(mod(n\\,11)\\,5)'\" -vsync vfr -c:v mpeg4 -g 9 '" +
+                          p.string() + "'";
+  return std::system(cmd.c_str()) == 0;
+}
+
 }  // namespace
 
 TEST(FrameReader, IntraOnlyFramesByIndexAreTheSequentialDecodesFrames) {
@@ -98,13 +108,9 @@ TEST(FrameReader, BFramesByIndexAreTheSequentialDecodesFrames) {
 }
 
 TEST(FrameReader, IrregularTimesAreTheFramesOwnAndReadsStillMatch) {
-  // A variable-rate clip: of a 10 fps source, frames kept at irregular intervals.
   if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
   const fs::path p = test::outputDir() / "vfr.mkv";
-  const std::string cmd = "ffmpeg -y -v error -f lavfi -i testsrc=size=96x64:rate=10 -t 8 "
-                          "-vf \"select='lt(mod(n\\,7)\\,3)+eq(mod(n\\,11)\\,5)'\" -vsync vfr -c:v mpeg4 -g 9 '" +
-                          p.string() + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ASSERT_TRUE(writeVariableRateClip(p, 8)) << p;
   std::vector<double> ms;
   const std::vector<cv::Mat> seq = decodeAll(p, &ms);
   auto r = video::FrameReader::open(p);
@@ -126,14 +132,10 @@ TEST(FrameReader, IrregularTimesAreTheFramesOwnAndReadsStillMatch) {
 }
 
 TEST(FrameReader, ALongJumpInAVariableRateVideoSeeksByTimeNotFromTheStart) {
-  // A phone's variable-rate video, long enough that a jump back is worth a seek: 60 s of a 10 fps
-  // source with frames dropped at irregular intervals (about 280 frames), a keyframe every 9.
+  // A phone's variable-rate video, long enough that a jump back is worth a seek (about 280 frames).
   if (std::system("ffmpeg -version > /dev/null 2>&1") != 0) GTEST_SKIP() << "ffmpeg is not installed";
   const fs::path p = test::outputDir() / "vfr_long.mkv";
-  const std::string cmd = "ffmpeg -y -v error -f lavfi -i testsrc=size=96x64:rate=10 -t 60 "
-                          "-vf \"select='lt(mod(n\\,7)\\,3)+eq(mod(n\\,11)\\,5)'\" -vsync vfr -c:v mpeg4 -g 9 '" +
-                          p.string() + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ASSERT_TRUE(writeVariableRateClip(p, 60)) << p;
   auto r = video::FrameReader::open(p);
   ASSERT_TRUE(r.ok()) << r.error().message;
   video::FrameReader& fr = **r;

@@ -87,6 +87,17 @@ struct CoherenceRun {
   double nearOverFar() const { return farInk > 0 ? nearInk / farInk : 0.0; }
 };
 
+// The ratios the targets are taken on (docs/focus.md), from runs of the three settings in
+// LineSetting order (binary, w = 5, w = 5 + temporal); 0 where a denominator is 0. What
+// `stylefocus coherence` prints and writes as JSON and `make bench` reports.
+struct CoherenceRatios {
+  double poppingW5OverBinary = 0, poppingTemporalOverW5 = 0;                // popping of v
+  double poppingOpacityW5OverBinary = 0, poppingOpacityTemporalOverW5 = 0;  // with opacity
+  double abruptW5OverBinary = 0;                                            // the pops proper
+  double toggleRatePercent = 0, toggleRatePercentW5 = 0, nearOverFar = 0;   // the temporal run's (w = 5's)
+};
+CoherenceRatios coherenceRatios(const std::vector<CoherenceRun>& runs);
+
 // The mean line ink (alpha, 0..1 per pixel) of the third of the model's screen extent farthest
 // along `direction` (near) and of the third farthest against it (far): every pixel whose
 // projection on the direction falls in that third of the model's (coverage > 0.5) range counts.
