@@ -110,6 +110,10 @@ Result<frame::RenderSetup> Timeline::evaluate(double t, const std::string& where
     if (keys[k].camera) cameraTrack.push_back(k);
     for (auto it = keys[k].set.begin(); it != keys[k].set.end(); ++it) paramTracks[it.key()].push_back(k);
   }
+  // Between two segmentation keys, each component's emphasis goes from the one key's to the
+  // other's (focus::crossFadeFocusValues; the rules themselves, globs, have no in-between).
+  const focus::Focus* segmentTo = nullptr;
+  float segmentU = 0.f;
   if (!focusTrack.empty()) {
     const Bracket br = bracket(keys, focusTrack, t);
     const focus::Focus &fa = *keys[br.a].focus, &fb = *keys[br.b].focus;
@@ -117,6 +121,9 @@ Result<frame::RenderSetup> Timeline::evaluate(double t, const std::string& where
     if (fa.model == fb.model && lerpable(fa.model)) {
       r.focus.point = fa.point + br.u * (fb.point - fa.point);
       r.focus.point2d = fa.point2d + br.u * (fb.point2d - fa.point2d);
+    } else if (fa.model == focus::FocusModel::Segmentation && fb.model == fa.model && !(fa == fb) && br.u > 0.f) {
+      segmentTo = &fb;
+      segmentU = br.u;
     }
   }
   if (!cameraTrack.empty()) {
@@ -154,6 +161,11 @@ Result<frame::RenderSetup> Timeline::evaluate(double t, const std::string& where
     return Error{where + ": focus.d1 must be >= focus.d0 (got d0 = " +
                  shortestFloat(r.style.d0) + ", d1 = " + shortestFloat(r.style.d1) + ")"};
   SF_ASSIGN(r.focusFrame, focus::makeFocusFrame(r.focus, *scene_, r.camera, r.width, r.height));
+  if (segmentTo) {
+    SF_ASSIGN(const focus::FocusFrame to, focus::makeFocusFrame(*segmentTo, *scene_, r.camera, r.width, r.height));
+    const focus::EmphasisParams ep{r.style.d0, r.style.d1, r.style.e0, r.style.e1};
+    r.focusFrame.componentFocus = focus::crossFadeFocusValues(r.focusFrame.componentFocus, to.componentFocus, segmentU, ep);
+  }
   return r;
 }
 

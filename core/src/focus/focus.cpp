@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sf/base/check.h"
 #include "sf/base/strings.h"
 
 namespace sf::focus {
@@ -90,6 +91,28 @@ float transferT(float f, const EmphasisParams& e) {
 float emphasis(float f, const EmphasisParams& e) {
   float T = transferT(f, e);
   return (1.f - T) * e.e0 + T * e.e1;
+}
+
+std::vector<float> crossFadeFocusValues(const std::vector<float>& from, const std::vector<float>& to, float u,
+                                        const EmphasisParams& e) {
+  SF_CHECK_EQ(from.size(), to.size());
+  if (u <= 0.f) return from;
+  if (u >= 1.f) return to;
+  std::vector<float> out(from.size());
+  const bool invertible = e.d1 > e.d0 && e.e0 != e.e1;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    if (!invertible) {
+      out[i] = from[i] + u * (to[i] - from[i]);
+      continue;
+    }
+    // f(p) = 1 − f_i for a component (sf/focus/focus.h), and E(f) = e0 + T(f) (e1 − e0).
+    const float ea = emphasis(1.f - from[i], e), eb = emphasis(1.f - to[i], e);
+    const float E = ea + u * (eb - ea);
+    const float T = std::clamp((E - e.e0) / (e.e1 - e.e0), 0.f, 1.f);
+    if (ea == eb) out[i] = from[i] + u * (to[i] - from[i]);  // the same emphasis all the way
+    else out[i] = std::clamp(1.f - (e.d0 + T * (e.d1 - e.d0)), 0.f, 1.f);
+  }
+  return out;
 }
 
 namespace {

@@ -10,6 +10,7 @@
 #include "sf/base/json_input.h"
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
+#include "sf/io/focus_json.h"
 #include "sf/io/view_text.h"
 #include "sf/style/style.h"
 
@@ -184,46 +185,10 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
     if (l.contains("elevation_deg")) { SF_ASSIGN(s.lightElevationDeg, numberAt(c, l["elevation_deg"], "light.elevation_deg", -90, 90)); }
   }
   if (j.contains("focus")) {
-    const json& f = j["focus"];
-    if (!f.is_object() || !f.contains("model") || !f["model"].is_string())
-      return Error::at(c.loc("focus"), "\"focus\" needs a \"model\": 3d, 2d, plane or segment");
-    SF_TRY(checkKeys(c, f, "focus", {"model", "point", "values", "default"}));
-    std::string m = f["model"].get<std::string>();
-    focus::Focus fo;
-    if (m == "3d" || m == "plane") {
-      fo.model = m == "3d" ? focus::FocusModel::Point3D : focus::FocusModel::FocalPlane;
-      if (!f.contains("point")) return Error::at(c.loc("focus"), "focus \"" + m + "\" needs \"point\": [x, y, z]");
-      SF_ASSIGN(fo.point, vec3At(c, f["point"], "focus.point"));
-    } else if (m == "2d") {
-      fo.model = focus::FocusModel::Point2D;
-      const json& p = f.value("point", json());
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-        return Error::at(c.loc("focus.point"), "focus \"2d\" needs \"point\": [u, v] in [0, 1]");
-      const double u = p[0].get<double>(), v = p[1].get<double>();
-      if (!std::isfinite(u) || !std::isfinite(v))
-        return Error::at(c.loc("focus.point"), "focus \"2d\" point must hold finite numbers in [0, 1]");
-      if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1))
-        return Error::at(c.loc("focus.point"), "focus \"2d\" point must lie in [0, 1]");
-      fo.point2d = glm::vec2(static_cast<float>(u), static_cast<float>(v));
-    } else if (m == "segment") {
-      fo.model = focus::FocusModel::Segmentation;
-      const json& v = f.value("values", json());
-      if (!v.is_array() || v.empty())
-        return Error::at(c.loc("focus"), "focus \"segment\" needs \"values\": [{\"pattern\": ..., \"value\": ...}]");
-      for (const auto& r : v) {
-        if (!r.is_object() || !r.contains("pattern") || !r["pattern"].is_string())
-          return Error::at(c.loc("focus.values"), "each focus value needs a \"pattern\" string");
-        for (auto it = r.begin(); it != r.end(); ++it)
-          if (it.key() != "pattern" && it.key() != "value")
-            return Error::at(c.loc("focus.values"), "unknown key \"" + it.key() + "\" in a focus value (\"pattern\", \"value\")");
-        SF_ASSIGN(float val, numberAt(c, r.value("value", json(1.0)), "focus.values", 0, 1));
-        fo.segments.push_back({r["pattern"].get<std::string>(), val});
-      }
-      if (f.contains("default")) { SF_ASSIGN(fo.segmentDefault, numberAt(c, f["default"], "focus.default", 0, 1)); }
-    } else {
-      return Error::at(c.loc("focus.model"), "unknown focus model \"" + m + "\" (3d, 2d, plane or segment)");
-    }
-    s.focus = fo;
+    auto at = [&](const std::string& field, const std::string& message) {
+      return Error::at(c.loc(field.empty() ? "focus" : "focus." + field), message);
+    };
+    SF_ASSIGN(s.focus, focusFromJson(j["focus"], at));
   }
   if (j.contains("style")) {
     SF_ASSIGN(s.style, stringAt(c, j["style"], "style", "a name or a file path (a string)"));
@@ -277,22 +242,6 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
 Result<SceneFile> loadSceneFile(const fs::path& path) {
   SF_ASSIGN(std::string text, readFileText(path));
   return parseSceneFile(text, path.string(), path.parent_path());
-}
-
-json focusToJson(const focus::Focus& f) {
-  json fj;
-  fj["model"] = focus::focusModelName(f.model);
-  switch (f.model) {
-    case focus::FocusModel::Point3D:
-    case focus::FocusModel::FocalPlane: fj["point"] = v3(f.point); break;
-    case focus::FocusModel::Point2D: fj["point"] = {f.point2d.x, f.point2d.y}; break;
-    case focus::FocusModel::Segmentation:
-      fj["values"] = json::array();
-      for (const auto& r : f.segments) fj["values"].push_back({{"pattern", r.pattern}, {"value", r.value}});
-      fj["default"] = f.segmentDefault;
-      break;
-  }
-  return fj;
 }
 
 std::string sceneFileToJson(const SceneFile& s) {

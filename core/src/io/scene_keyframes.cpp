@@ -110,28 +110,9 @@ Result<glm::vec3> keyVec3(const KeyCtx& c, std::size_t k, const json& j, const s
 }
 
 Result<focus::Focus> keyFocus(const KeyCtx& c, std::size_t k, const json& f) {
-  if (!f.is_object() || !f.contains("model") || !f["model"].is_string())
-    return c.err(k, "focus", "\"focus\" needs a \"model\": 3d, plane or 2d");
-  for (auto it = f.begin(); it != f.end(); ++it)
-    if (it.key() != "model" && it.key() != "point")
-      return c.err(k, it.key(), "unknown focus key \"" + it.key() + "\" (model, point)");
-  const std::string m = f["model"].get<std::string>();
-  focus::Focus fo;
-  const json& p = f.value("point", json());
-  if (m == "3d" || m == "plane") {
-    fo.model = m == "3d" ? focus::FocusModel::Point3D : focus::FocusModel::FocalPlane;
-    SF_ASSIGN(fo.point, keyVec3(c, k, p, "point"));
-  } else if (m == "2d") {
-    fo.model = focus::FocusModel::Point2D;
-    if (!p.is_array() || p.size() != 2 || !finiteNumber(p[0]) || !finiteNumber(p[1]))
-      return c.err(k, "point", "focus \"2d\" needs \"point\": [u, v] of finite numbers in [0, 1]");
-    const double u = p[0].get<double>(), v = p[1].get<double>();
-    if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1)) return c.err(k, "point", "focus \"2d\" point must lie in [0, 1]");
-    fo.point2d = glm::vec2(static_cast<float>(u), static_cast<float>(v));
-  } else {
-    return c.err(k, "model", "unknown focus model \"" + m + "\" for a keyframe (3d, plane or 2d)");
-  }
-  return fo;
+  return focusFromJson(f, [&](const std::string& field, const std::string& message) {
+    return c.err(k, field.empty() ? "focus" : field, message);
+  });
 }
 
 Result<CameraKey> keyCamera(const KeyCtx& c, std::size_t k, const json& j) {
@@ -236,7 +217,7 @@ json animationToJson(const Animation& a) {
     json kj;
     kj["time"] = k.time;
     kj["easing"] = easingName(k.easing);
-    if (k.focus) kj["focus"] = focusToJson(*k.focus);  // keys hold 3d, plane or 2d
+    if (k.focus) kj["focus"] = focusToJson(*k.focus);
     if (!k.set.empty()) kj["set"] = k.set;
     if (k.camera) {
       kj["camera"] = {{"eye", v3(k.camera->eye)}, {"target", v3(k.camera->target)}};

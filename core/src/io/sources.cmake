@@ -1,4 +1,5 @@
 list(APPEND SF_CORE_SOURCES
+  io/focus_json.cpp
   io/image_io.cpp
   io/image_convert.cpp
   io/image_read.cpp

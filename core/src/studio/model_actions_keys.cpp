@@ -1,6 +1,6 @@
 // The keyframe actions (issue 13's focus pull made editable, issue 14; beyond the papers): a key
-// captures the current focus, camera and overridden parameters; keys stay sorted, each time once,
-// and the animation is checked by io::parseAnimation's rules after every edit.
+// captures the current focus (any model), camera and overridden parameters; keys stay sorted, each
+// time once, and the animation is checked by io::parseAnimation's rules after every edit.
 #include <algorithm>
 #include <cmath>
 
@@ -24,8 +24,7 @@ Status checkAnimation(const io::Animation& anim, const Args& a) {
 io::Keyframe keyOfDocument(const Document& d, double time) {
   io::Keyframe k;
   k.time = time;
-  // A key holds a 3d, plane or 2d focus; a segmentation focus is not animated.
-  if (d.scene.focus && d.scene.focus->model != focus::FocusModel::Segmentation) k.focus = d.scene.focus;
+  k.focus = d.scene.focus;
   // An automatic camera is resolved only by the renderer: the key leaves the camera out.
   if (!d.scene.camera.automatic) {
     const auto& c = d.scene.camera.camera;

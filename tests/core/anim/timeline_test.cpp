@@ -84,6 +84,19 @@ TEST(SceneKeyframes, VersionTwoSavesAndLoadsLosslesslyAndVersionOneIsStillRead) 
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(io::sceneFileToJson(*back), text);
 
+  // Every focus model a key may hold reads back as it was written.
+  const char* models =
+      "{\"time\": 0, \"focus\": {\"model\": \"plane\", \"point\": [1, 2, 3]}},\n"
+      "{\"time\": 1, \"focus\": {\"model\": \"2d\", \"point\": [0.25, 0.75]}},\n"
+      "{\"time\": 2, \"focus\": {\"model\": \"segment\", \"values\": [{\"pattern\": \"IfcDoor*\", \"value\": 0.5}], \"default\": 0.25}}";
+  auto m = io::parseSceneFile(sceneWith(models), "m.json", "");
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  auto mb = io::parseSceneFile(io::sceneFileToJson(*m), "mb.json", "");
+  ASSERT_TRUE(mb.ok()) << mb.error().message;
+  ASSERT_EQ(mb->animation->keys.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(mb->animation->keys[k].focus, m->animation->keys[k].focus) << k;
+  EXPECT_EQ(mb->animation->keys[2].focus->segments, (std::vector<focus::SegmentRule>{{"IfcDoor*", 0.5f}}));
+
   auto v1 = io::parseSceneFile("{\"format\": \"stylefocus-scene\", \"version\": 1, \"model\": \"m.obj\"}", "v1.json", "");
   ASSERT_TRUE(v1.ok()) << v1.error().message;
   EXPECT_FALSE(v1->animation);
@@ -109,6 +122,10 @@ TEST(SceneKeyframes, BadKeyframesNameTheKeyframeAndTheLine) {
       {"unknown easing", "{\"time\": 0, \"easing\": \"bouncy\"}", "s.json:8: keyframe 0 (animation.keys[0]): unknown easing \"bouncy\""},
       {"eye = target", "{\"time\": 0},\n{\"time\": 1, \"camera\": {\"eye\": [1, 2, 3], \"target\": [1, 2, 3]}}", "s.json:9: keyframe 1 (animation.keys[1]): camera eye and target coincide"},
       {"unknown key", "{\"time\": 0, \"focsu\": {}}", "s.json:8: keyframe 0 (animation.keys[0]): unknown key \"focsu\""},
+      {"segment value out of range", "{\"time\": 0},\n{\"time\": 1, \"focus\": {\"model\": \"segment\",\n \"values\": [{\"pattern\": \"*Door*\", \"value\": 1.5}]}}",
+       "s.json:10: keyframe 1 (animation.keys[1]): \"focus.values\" = 1.5 is out of range [0, 1]"},
+      {"unknown focus key", "{\"time\": 0, \"focus\": {\"model\": \"3d\", \"point\": [0, 0, 0], \"piont\": 1}}",
+       "s.json:8: keyframe 0 (animation.keys[0]): unknown key \"focus.piont\" (did you mean \"focus.point\"?)"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf(c.keys);
@@ -152,6 +169,47 @@ TEST(Timeline, EasingShapesTheSegmentAndAModelChangeSwitchesAtTheLaterKey) {
   }
   EXPECT_EQ(tl.setupAt(18)->focus.model, focus::FocusModel::Point3D);
   EXPECT_EQ(tl.setupAt(19)->focus.model, focus::FocusModel::Point2D);
+}
+
+TEST(Timeline, BetweenTwoSegmentationKeysEachComponentCrossFades) {
+  // From the front door in focus to the terrace door: each component's emphasis goes linearly
+  // from one key's to the other's, so that it moves across the pull instead of jumping at its
+  // end; a component no rule names keeps the default's emphasis throughout.
+  const anim::Timeline tl = timelineOf(
+      "{\"time\": 0, \"easing\": \"linear\", \"focus\": {\"model\": \"segment\", \"values\": [{\"pattern\": \"IfcDoor_Haustuer*\", \"value\": 1}], \"default\": 0.2}},\n"
+      "{\"time\": 1, \"focus\": {\"model\": \"segment\", \"values\": [{\"pattern\": \"IfcDoor_Terrassentuer*\", \"value\": 0.8}], \"default\": 0.2}}");
+  const scene::Scene& s = house();
+  auto indexOf = [&](const std::string& prefix) {
+    for (std::size_t i = 0; i < s.components.size(); ++i)
+      if (s.components[i].name.rfind(prefix, 0) == 0) return i;
+    ADD_FAILURE() << prefix;
+    return std::size_t{0};
+  };
+  const std::size_t front = indexOf("IfcDoor_Haustuer"), terrace = indexOf("IfcDoor_Terrassentuer"),
+                    wall = indexOf("IfcWallStandardCase");
+  ASSERT_EQ(tl.frameCount(), 10);
+  auto first = tl.setupAt(0);
+  ASSERT_TRUE(first.ok());
+  const auto& st = first->style;
+  const focus::EmphasisParams ep{st.d0, st.d1, st.e0, st.e1};
+  ASSERT_GT(st.e0 - st.e1, 0.5f);
+  auto emphasisOf = [&](const frame::RenderSetup& r, std::size_t c) {
+    return focus::emphasis(focus::focusValue(r.focusFrame, {}, {}, static_cast<std::uint32_t>(c)), ep);
+  };
+  const float frontFrom = focus::emphasis(0.f, ep), frontTo = focus::emphasis(0.8f, ep);
+  const float terraceFrom = focus::emphasis(0.8f, ep), terraceTo = focus::emphasis(0.2f, ep);
+  EXPECT_GT(frontFrom - frontTo, 0.5f);
+  for (int f = 0; f < tl.frameCount(); ++f) {
+    auto r = tl.setupAt(f);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->focusFrame.componentFocus.size(), s.components.size());
+    const float u = static_cast<float>(f) / 9.f;
+    EXPECT_NEAR(emphasisOf(*r, front), frontFrom + u * (frontTo - frontFrom), 1e-4f) << f;
+    EXPECT_NEAR(emphasisOf(*r, terrace), terraceFrom + u * (terraceTo - terraceFrom), 1e-4f) << f;
+    EXPECT_NEAR(r->focusFrame.componentFocus[wall], 0.2f, 1e-6f) << f;
+  }
+  EXPECT_FLOAT_EQ(tl.setupAt(0)->focusFrame.componentFocus[front], 1.f);
+  EXPECT_FLOAT_EQ(tl.setupAt(9)->focusFrame.componentFocus[terrace], 0.8f);
 }
 
 TEST(Timeline, TheCameraOrbitsAboutItsTargetWithoutFlipping) {

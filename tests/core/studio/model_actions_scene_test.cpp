@@ -112,6 +112,29 @@ TEST(StudioSceneActions, AddKeyCapturesFocusCameraAndOverrides) {
   EXPECT_NE(io::sceneFileToJson(d.scene).find("\"version\": 2"), std::string::npos);
 }
 
+TEST(StudioSceneActions, AddKeyCapturesASegmentationFocusForACrossFade) {
+  // A pull from one part to another: each key holds its segmentation focus, and the keys save
+  // and read back as they were (the timeline cross-fades the parts' focus values between them).
+  Document d = applied(startDoc(), act("set_focus", {{"focus", {{"model", "segment"},
+                                                                 {"values", {{{"pattern", "IfcDoor*"}, {"value", 1}}}},
+                                                                 {"default", 0.1}}}}));
+  d = applied(d, act("add_key", {{"time", 0}}));
+  d = applied(d, act("set_focus", {{"focus", {{"model", "segment"},
+                                              {"values", {{{"pattern", "IfcWindow*"}, {"value", 0.9}}}}}}}));
+  d = applied(d, act("add_key", {{"time", 2}}));
+  const auto& keys = d.scene.animation->keys;
+  ASSERT_EQ(keys.size(), 2u);
+  ASSERT_TRUE(keys[0].focus && keys[1].focus);
+  EXPECT_EQ(keys[0].focus->model, focus::FocusModel::Segmentation);
+  EXPECT_EQ(keys[0].focus->segments, (std::vector<focus::SegmentRule>{{"IfcDoor*", 1.f}}));
+  EXPECT_FLOAT_EQ(keys[0].focus->segmentDefault, 0.1f);
+  EXPECT_EQ(keys[1].focus->segments, (std::vector<focus::SegmentRule>{{"IfcWindow*", 0.9f}}));
+  auto back = io::parseSceneFile(io::sceneFileToJson(d.scene), "s.json", "");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->animation->keys[0].focus, keys[0].focus);
+  EXPECT_EQ(back->animation->keys[1].focus, keys[1].focus);
+}
+
 TEST(StudioSceneActions, AddKeyWithAnAutomaticCameraLeavesTheCameraOut) {
   const Document d = applied(startDoc(), act("add_key", {{"time", 1}}));
   ASSERT_TRUE(d.scene.animation);

@@ -2,8 +2,10 @@
 // the animation beyond the paper): a scene file's keyframes (sf/io/scene_keyframes.h) evaluated
 // at a frame. Each track — focus, each style parameter, the camera — is interpolated between its
 // own two keys around the time, with the earlier key's easing:
-//   focus: the point (3d, plane) or image point (2d) linearly; a change of model switches at the
-//     later key;
+//   focus: the point (3d, plane) or image point (2d) linearly; between two segmentation keys each
+//     component's emphasis linearly (a cross-fade, focus::crossFadeFocusValues: the setup's
+//     `focus` is the earlier key's, its `focusFrame` holds the values in between); a change of
+//     model switches at the later key;
 //   style parameters: through the table's typed interpolation (sf::interpolateParam: numbers
 //     linearly and clamped to range, ints rounded, bools, strings and enums step at the later key);
 //   camera: an orbit about the target — the target linearly, the eye's distance geometrically and

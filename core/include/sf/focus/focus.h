@@ -73,6 +73,14 @@ float focusValue(const FocusFrame& ff, const glm::vec3& worldPos, const glm::vec
 float transferT(float f, const EmphasisParams& e);
 float emphasis(float f, const EmphasisParams& e);
 
+// The segmentation focus values f_i a fraction u of the way from `from` to `to` (beyond the paper:
+// a focus pull between parts): each component's emphasis E moves linearly from the one's to the
+// other's, the value being the one whose E is that blend, through T's inverse. (Lerping f_i
+// itself would leave both parts out of focus for a while in the middle, where 1 − f_i > d1 for
+// both.) Where the transfer is a step (d1 <= d0) or flat (e0 = e1), f_i linearly.
+std::vector<float> crossFadeFocusValues(const std::vector<float>& from, const std::vector<float>& to, float u,
+                                        const EmphasisParams& e);
+
 // Parses the CLI form: "3d:X,Y,Z", "2d:U,V", "plane:X,Y,Z", "segment:PATTERN=F,PATTERN=F[,*=F]".
 Result<Focus> parseFocus(const std::string& text);
 std::string focusToString(const Focus& f);

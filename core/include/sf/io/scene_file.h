@@ -29,6 +29,7 @@
 
 #include "sf/base/result.h"
 #include "sf/focus/focus.h"
+#include "sf/io/focus_json.h"
 #include "sf/io/scene_keyframes.h"
 #include "sf/scene/camera.h"
 #include "sf/style/palette.h"
@@ -63,10 +64,6 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
 Result<SceneFile> loadSceneFile(const std::filesystem::path& path);
 std::string sceneFileToJson(const SceneFile& s);
 Status saveSceneFile(const std::filesystem::path& path, const SceneFile& s);
-
-// A focus as the scene file writes it ({"model": "3d", "point": [x, y, z]}, ...): what keyframes
-// and the studio's set_focus action write too.
-nlohmann::json focusToJson(const focus::Focus& f);
 
 // True when the path looks like a scene file rather than a model (by extension and content).
 bool isSceneFile(const std::filesystem::path& path);

@@ -7,8 +7,9 @@
 //     "frames": 120,                 // default: round(last key's time x fps)
 //     "keys": [
 //       {"time": 0, "easing": "smooth",                  // the easing towards the next key
-//        "focus": {"model": "3d", "point": [x, y, z]},   // 3d | plane | 2d ([u, v]); a change
-//                                                        // of model switches at the later key
+//        "focus": {"model": "3d", "point": [x, y, z]},   // 3d | plane | 2d ([u, v]) | segment
+//                                                        // (sf/io/focus_json.h); a change of
+//                                                        // model switches at the later key
 //        "set": {"focus.d1": 0.4},                        // any style parameter (typed)
 //        "camera": {"eye": [..], "target": [..], "up": [0, 1, 0], "fov_deg": 40}},
 //       {"time": 5, ...}
