@@ -2,7 +2,8 @@
 # Issue 13, point 1 (small): a keyframed pull of the house to MP4 (ffprobe: frame count, rate,
 # duration), to PNGs with an SVG per frame; a frame from the middle of the sequential run equals,
 # byte for byte, the same frame rendered alone with --frames N-N; the quick form; and point 4 on
-# the command line: a bad keyframe is one error line naming the file line, and writes nothing.
+# the command line: a bad keyframe is one error line naming the file line, and writes nothing; a
+# pull between parts (segmentation keys).
 set -u
 SF=$1; DATA=$2; WORK=$3
 rm -rf "$WORK"; mkdir -p "$WORK"
@@ -32,6 +33,19 @@ cmp -s "$WORK/seq/f_00000.png" "$WORK/seq/f_00011.png" && { echo "FAIL: the firs
   { echo "FAIL: the quick form exited $?"; fail=1; }
 [ "$(ls "$WORK/quick" | tr '\n' ' ')" = "q_000.png q_001.png q_002.png q_003.png q_004.png " ] ||
   { echo "FAIL: the quick form wrote $(ls "$WORK/quick" | tr '\n' ' ')"; fail=1; }
+
+# A pull between parts: between two segmentation keys the emphasis cross-fades, so the middle
+# frame is neither end's.
+house=$DATA/../../assets/models/fzk_haus.obj
+"$SF" pull "$house" "${common[@]}" --size 96x54 --from 'segment:IfcDoor*=1,*=0' --to 'segment:IfcWindow*=1,*=0' \
+  --seconds 1 --fps 5 -o "$WORK/parts/p_%03d.png" || { echo "FAIL: the pull between parts exited $?"; fail=1; }
+for end in 000 004; do
+  cmp -s "$WORK/parts/p_002.png" "$WORK/parts/p_$end.png" && { echo "FAIL: the middle of the pull between parts is frame $end"; fail=1; }
+done
+err=$("$SF" pull "$DATA/pull/bad_segment.json" "${common[@]}" -o "$WORK/bad3/f_%05d.png" 2>&1 >/dev/null)
+printf '%s' "$err" | grep -q '^stylefocus: error: .*bad_segment.json:8: keyframe 1 (animation.keys\[1\]): focus: no component matches "IfcChimney\*"' ||
+  { echo "FAIL: a key's pattern matching nothing does not name the file line and keyframe: $err"; fail=1; }
+[ ! -e "$WORK/bad3" ] || { echo "FAIL: a scene with a bad key wrote output"; fail=1; }
 
 err=$("$SF" pull "$DATA/pull/bad_unsorted.json" "${common[@]}" -o "$WORK/bad/f_%05d.png" 2>&1 >/dev/null); rc=$?
 [ $rc -ne 0 ] || { echo "FAIL: a bad keyframe exited 0"; fail=1; }

@@ -32,6 +32,17 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
   SF_ASSIGN(scene::Scene model, scene::loadModel(p.file.modelPath(), lo));
   p.model = std::make_unique<scene::Scene>(std::move(model));
   SF_ASSIGN(p.base, frame::resolveSetup(p.file, *p.model, over));
+  // Each key's focus resolved against the model once, so that a segment pattern matching no
+  // component names its keyframe and line (or its flag), not the first frame that meets it.
+  for (std::size_t k = 0; k < anim.keys.size(); ++k) {
+    if (!anim.keys[k].focus) continue;
+    auto ff = focus::makeFocusFrame(*anim.keys[k].focus, *p.model, p.base.camera, p.base.width, p.base.height);
+    if (ff.ok()) continue;
+    if (!quick.from.empty()) return Error{std::string(k == 0 ? "--from: " : "--to: ") + ff.error().message};
+    const std::string file = input.empty() ? std::string("the default scene") : input.string();
+    const std::string what = "keyframe " + std::to_string(k) + " (animation.keys[" + std::to_string(k) + "]): " + ff.error().message;
+    return anim.keys[k].line > 0 ? Error::at(file, anim.keys[k].line, what) : Error::at(file, what);
+  }
   p.timeline = std::make_unique<Timeline>(anim, p.base, *p.model);
   for (int f = 0; f < p.timeline->frameCount(); ++f) SF_TRY(p.timeline->setupAt(f));
   return p;
