@@ -38,14 +38,8 @@ std::unique_ptr<anim::Timeline> acrossPull(const scene::Scene& s, int W, int H, 
   sf.height = H;
   auto base = frame::resolveSetup(sf, s, {});
   if (!base) return nullptr;
-  const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi, c = s.bounds.centre();
-  const int axis = hi.x - lo.x >= hi.z - lo.z ? 0 : 2;
-  focus::Focus a, b;
-  a.model = b.model = focus::FocusModel::Point3D;
-  a.point = b.point = c;
-  a.point[axis] = lo[axis] + 0.1f * (hi[axis] - lo[axis]);
-  b.point[axis] = hi[axis] - 0.1f * (hi[axis] - lo[axis]);
-  return std::make_unique<anim::Timeline>(anim::quickPull(a, b, seconds, fps), *base, s);
+  const anim::FocusPair ends = anim::acrossModel(s);
+  return std::make_unique<anim::Timeline>(anim::quickPull(ends.from, ends.to, seconds, fps), *base, s);
 }
 
 // The pull across with the camera orbiting 20 degrees about the model's middle as the focus moves

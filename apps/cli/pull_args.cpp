@@ -10,7 +10,7 @@
 namespace sf::cli {
 
 void addPullSceneOptions(CLI::App* cmd, PullSceneArgs& a) {
-  cmd->add_option("input", a.input, "Scene file with keyframes, or a model (quick form); default: the embedded scene");
+  cmd->add_option("input", a.input, "Scene file with keyframes, or a model; default: the embedded scene (without keyframes or --from/--to, the focus goes across the model)");
   cmd->add_option("--from", a.quick.from, "Quick form: the focus at the start (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z)");
   cmd->add_option("--to", a.quick.to, "Quick form: the focus at the end");
   cmd->add_option("--seconds", a.quick.seconds, "Quick form: the pull's length (default 5)");
@@ -40,6 +40,7 @@ Result<anim::PullScene> loadPullScene(const PullSceneArgs& a) {
     over.height = wh.second;
   }
   SF_ASSIGN(anim::PullScene p, anim::loadPull(a.input, scene::parseUpAxis(a.up), a.quick, over));
+  if (!p.assumed.empty()) note(p.assumed);
   SF_TRY(checkMemoryEstimate(frame::estimateFrameBytes(p.base.width, p.base.height, a.msaa, p.model->mesh.triangleCount(), true),
                              "rendering " + std::to_string(p.base.width) + "x" + std::to_string(p.base.height)));
   return p;

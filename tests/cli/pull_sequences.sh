@@ -34,9 +34,17 @@ cmp -s "$WORK/seq/f_00000.png" "$WORK/seq/f_00011.png" && { echo "FAIL: the firs
 [ "$(ls "$WORK/quick" | tr '\n' ' ')" = "q_000.png q_001.png q_002.png q_003.png q_004.png " ] ||
   { echo "FAIL: the quick form wrote $(ls "$WORK/quick" | tr '\n' ' ')"; fail=1; }
 
+house=$DATA/../../assets/models/fzk_haus.obj
+# A model alone: the focus goes across it, and the command says so (one note line).
+err=$("$SF" pull "$house" --backend cpu --msaa 1 --size 96x54 --seconds 1 --fps 5 -o "$WORK/across/a_%03d.png" 2>&1 >/dev/null) ||
+  { echo "FAIL: a pull of a model alone exited $?: $err"; fail=1; }
+printf '%s\n' "$err" | grep -q '^stylefocus: note: fzk_haus.obj has no keyframes: the focus goes across the model, 3d:.* to 3d:.* (--from / --to choose)$' ||
+  { echo "FAIL: the pull across the model does not say so: $err"; fail=1; }
+[ "$(ls "$WORK/across" | wc -l)" = 5 ] || { echo "FAIL: the pull across wrote $(ls "$WORK/across" | wc -l) frames, not 5"; fail=1; }
+cmp -s "$WORK/across/a_000.png" "$WORK/across/a_004.png" && { echo "FAIL: the pull across the model does not move"; fail=1; }
+
 # A pull between parts: between two segmentation keys the emphasis cross-fades, so the middle
 # frame is neither end's.
-house=$DATA/../../assets/models/fzk_haus.obj
 "$SF" pull "$house" "${common[@]}" --size 96x54 --from 'segment:IfcDoor*=1,*=0' --to 'segment:IfcWindow*=1,*=0' \
   --seconds 1 --fps 5 -o "$WORK/parts/p_%03d.png" || { echo "FAIL: the pull between parts exited $?"; fail=1; }
 for end in 000 004; do

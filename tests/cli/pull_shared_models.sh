@@ -4,7 +4,8 @@
 # PNG sequence: ffprobe sees 120 H.264 frames at 24/1 over 5 s, and a frame from the middle of
 # the sequential run equals, byte for byte, the same frame rendered alone with --frames N-N.
 # The focus travels along the model's widest horizontal axis, through its centre, from a tenth
-# of the way in to nine tenths. Skips (exit 77) when ../shared is not beside the checkout.
+# of the way in to nine tenths: the pull a model gets without keyframes or --from / --to. Skips
+# (exit 77) when ../shared is not beside the checkout.
 set -u
 SF=$1; MODELS=$2; WORK=$3
 [ -d "$MODELS" ] || { echo "SKIP: $MODELS is absent (the shared assets are not beside the checkout)"; exit 77; }
@@ -15,14 +16,8 @@ fail=0
 for model in architecture/dpix_fallingwater.dae architecture/0ad_napata_city_247k.obj; do
   path=$MODELS/$model; name=$(basename "${model%.*}")
   [ -f "$path" ] || { echo "SKIP: $path is absent"; exit 77; }
-  # "bounds:      [x0, y0, z0] .. [x1, y1, z1]" in the shown (Y-up) frame.
-  read -r x0 y0 z0 x1 y1 z1 < <("$SF" info "$path" | sed -n 's/^bounds: *\[\(.*\)\] \.\. \[\(.*\)\]/\1 \2/p' | tr -d ',')
-  ends=$(awk -v x0="$x0" -v y0="$y0" -v z0="$z0" -v x1="$x1" -v y1="$y1" -v z1="$z1" 'BEGIN {
-    cx = (x0 + x1) / 2; cy = (y0 + y1) / 2; cz = (z0 + z1) / 2
-    if (x1 - x0 >= z1 - z0) printf "3d:%g,%g,%g 3d:%g,%g,%g", x0 + 0.1 * (x1 - x0), cy, cz, x1 - 0.1 * (x1 - x0), cy, cz
-    else                   printf "3d:%g,%g,%g 3d:%g,%g,%g", cx, cy, z0 + 0.1 * (z1 - z0), cx, cy, z1 - 0.1 * (z1 - z0) }')
-  read -r from to <<<"$ends"
-  pull=("$SF" pull "$path" "${common[@]}" --from "$from" --to "$to")
+  # Neither keyframes nor --from / --to: the pull across the model (anim::acrossModel).
+  pull=("$SF" pull "$path" "${common[@]}")
   "${pull[@]}" -o "$WORK/$name.mp4" --crf 28 || { echo "FAIL: $name: pull to mp4 exited $?"; fail=1; continue; }
   check_mp4 "$WORK/$name.mp4" 120 24/1 5 || fail=1
   n=$mp4_frames rate=$mp4_rate dur=$mp4_seconds
@@ -33,6 +28,6 @@ for model in architecture/dpix_fallingwater.dae architecture/0ad_napata_city_247
   cmp -s "$WORK/$name/f_00060.png" "$WORK/$name-alone/f_00060.png" ||
     { echo "FAIL: $name: frame 60 alone differs from the sequential run's"; fail=1; }
   cmp -s "$WORK/$name/f_00000.png" "$WORK/$name/f_00119.png" && { echo "FAIL: $name: the first and last frames are the same"; fail=1; }
-  [ $fail = 0 ] && echo "$name: focus $from -> $to; mp4 $n frames at $rate over $dur s; 120 PNGs; frame 60 alone equals the sequential run's"
+  [ $fail = 0 ] && echo "$name: the pull across the model; mp4 $n frames at $rate over $dur s; 120 PNGs; frame 60 alone equals the sequential run's"
 done
 exit $fail

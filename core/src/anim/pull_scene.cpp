@@ -13,6 +13,7 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
   if (!(quick.seconds > 0 && quick.seconds <= 36000)) return Error{"--seconds must lie in (0, 36000]"};
   if (!(quick.fps > 0 && quick.fps <= 1000)) return Error{"--fps must lie in (0, 1000]"};
   io::Animation anim;
+  const bool across = quick.from.empty() && !p.file.animation;
   if (!quick.from.empty()) {
     auto f0 = focus::parseFocus(quick.from);
     if (!f0) return Error{"--from: " + f0.error().message};
@@ -21,9 +22,6 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
     anim = quickPull(*f0, *f1, quick.seconds, quick.fps);
   } else if (p.file.animation) {
     anim = *p.file.animation;
-  } else {
-    return Error{(input.empty() ? std::string("the default scene") : input.string()) +
-                 " has no \"animation\" (keyframes, scene version 2); give --from FOCUS --to FOCUS for a quick pull"};
   }
   // The style is checked before the (slow) model import.
   SF_TRY(frame::resolveStyle(p.file, over));
@@ -31,6 +29,13 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
   lo.upAxis = p.file.up;
   SF_ASSIGN(scene::Scene model, scene::loadModel(p.file.modelPath(), lo));
   p.model = std::make_unique<scene::Scene>(std::move(model));
+  if (across) {
+    const FocusPair ends = acrossModel(*p.model);
+    anim = quickPull(ends.from, ends.to, quick.seconds, quick.fps);
+    p.assumed = (input.empty() ? std::string("the default scene") : input.filename().string()) +
+                " has no keyframes: the focus goes across the model, " + focus::focusToString(ends.from) + " to " +
+                focus::focusToString(ends.to) + " (--from / --to choose)";
+  }
   SF_ASSIGN(p.base, frame::resolveSetup(p.file, *p.model, over));
   // Each key's focus resolved against the model once, so that a segment pattern matching no
   // component names its keyframe and line (or its flag), not the first frame that meets it.

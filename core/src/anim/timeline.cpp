@@ -183,4 +183,15 @@ io::Animation quickPull(const focus::Focus& from, const focus::Focus& to, double
   return a;
 }
 
+FocusPair acrossModel(const scene::Scene& s) {
+  const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi;
+  const int axis = hi.x - lo.x >= hi.z - lo.z ? 0 : 2;
+  FocusPair p;
+  p.from.model = p.to.model = focus::FocusModel::Point3D;
+  p.from.point = p.to.point = s.bounds.centre();
+  p.from.point[axis] = lo[axis] + 0.1f * (hi[axis] - lo[axis]);
+  p.to.point[axis] = hi[axis] - 0.1f * (hi[axis] - lo[axis]);
+  return p;
+}
+
 }  // namespace sf::anim

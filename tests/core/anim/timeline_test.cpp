@@ -253,3 +253,27 @@ TEST(Timeline, TheQuickFormIsTwoSmoothKeys) {
   EXPECT_EQ(an.keys[0].easing, io::Easing::Smooth);
   EXPECT_DOUBLE_EQ(an.keys[1].time, 5.0);
 }
+
+TEST(Timeline, AModelWithoutKeysIsPulledAcrossItsWiderHorizontalAxis) {
+  const scene::Scene& s = house();
+  const glm::vec3 lo = s.bounds.lo, hi = s.bounds.hi, c = s.bounds.centre();
+  const anim::FocusPair p = anim::acrossModel(s);
+  EXPECT_EQ(p.from.model, focus::FocusModel::Point3D);
+  EXPECT_EQ(p.to.model, focus::FocusModel::Point3D);
+  const int axis = hi.x - lo.x >= hi.z - lo.z ? 0 : 2, other = 2 - axis;
+  EXPECT_NEAR(p.from.point[axis], lo[axis] + 0.1f * (hi[axis] - lo[axis]), 1e-4f);
+  EXPECT_NEAR(p.to.point[axis], hi[axis] - 0.1f * (hi[axis] - lo[axis]), 1e-4f);
+  for (const auto& f : {p.from, p.to}) {
+    EXPECT_FLOAT_EQ(f.point.y, c.y);
+    EXPECT_FLOAT_EQ(f.point[other], c[other]);
+  }
+  // A model deeper than it is wide is pulled along Z.
+  scene::Scene deep;
+  deep.bounds.lo = {-1, 0, -10};
+  deep.bounds.hi = {1, 2, 10};
+  const anim::FocusPair q = anim::acrossModel(deep);
+  EXPECT_FLOAT_EQ(q.from.point.z, -8.f);
+  EXPECT_FLOAT_EQ(q.to.point.z, 8.f);
+  EXPECT_FLOAT_EQ(q.from.point.x, 0.f);
+  EXPECT_FLOAT_EQ(q.to.point.y, 1.f);
+}

@@ -26,10 +26,14 @@ struct PullScene {
   std::unique_ptr<scene::Scene> model;
   frame::RenderSetup base;
   std::unique_ptr<Timeline> timeline;
+  // What was assumed, for the command to say ("" when the scene or the flags gave everything):
+  // the pull across the model (acrossModel) when neither keyframes nor --from / --to were given.
+  std::string assumed;
 };
 
-// `input`: a scene file or model (empty: the embedded default scene). Errors name the flag or
-// the file line.
+// `input`: a scene file or model (empty: the embedded default scene); its keyframes, else the
+// quick form's two foci, else the pull across the model over quick.seconds at quick.fps. Errors
+// name the flag or the file line.
 Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<scene::UpAxis> up, const QuickPull& quick,
                            const frame::Overrides& over);
 

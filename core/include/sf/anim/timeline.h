@@ -62,4 +62,12 @@ class Timeline {
 // over `seconds` at `fps`.
 io::Animation quickPull(const focus::Focus& from, const focus::Focus& to, double seconds, double fps);
 
+// The pull a model gets when nothing says where to pull (`stylefocus pull MODEL`): a 3D focus
+// through the middle of its bounds along its wider horizontal axis (X or Z of the Y-up scene),
+// from a tenth of the way across to nine tenths.
+struct FocusPair {
+  focus::Focus from, to;
+};
+FocusPair acrossModel(const scene::Scene& s);
+
 }  // namespace sf::anim
