@@ -113,6 +113,8 @@ void drawTimelinePanel(StudioApp& app) {
       if (Status st = startPullExport(app, target); !st.ok()) app.notifications.error(st.error().message);
     }
     ImGui::EndDisabled();
+    if (keys.size() < 2 && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("a pull needs two keys: set the focus, Add key, move the playhead, change it, Add key");
     if (auto r = tls.exportJob.result(); r && tls.lastExportMessage.empty()) {
       tls.lastExportMessage = r->ok() ? "exported " + tls.exportPath : "export: " + r->error().message;
       if (r->ok()) app.notifications.note(tls.lastExportMessage);
