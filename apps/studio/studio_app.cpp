@@ -728,11 +728,13 @@ void StudioApp::frame() {
 }
 
 void StudioApp::writeStats() {
-  const double meanMs = uiFrames ? sumFrameMs / static_cast<double>(uiFrames) : 0;
+  const double maxFrameMs = frameTimes.maxMs(), meanMs = frameTimes.meanMs();
   const auto ws = worker ? worker->stats() : studio::WorkerStats{};
   nlohmann::json j = {{"ui_frames", uiFrames},
                       {"ui_max_frame_ms", maxFrameMs},
                       {"ui_mean_frame_ms", meanMs},
+                      {"ui_p99_frame_ms", frameTimes.quantileMs(0.99)},
+                      {"ui_frames_over_20_ms", frameTimes.over(20.0)},
                       {"frames_shown", viewport.framesShown},
                       {"interactive_seconds", interactiveSeconds},
                       {"interactive_frames_shown", interactiveFrames},
@@ -746,8 +748,9 @@ void StudioApp::writeStats() {
     if (Status st = writeFileAtomic(options.statsFile, j.dump(2) + "\n"); !st.ok())
       std::fprintf(stderr, "stylefocus: error: --stats: %s\n", st.error().message.c_str());
   } else {
-    std::printf("studio: %ld UI frames, max %.1f ms, mean %.1f ms; %llu worker frames shown\n", uiFrames, maxFrameMs,
-                meanMs, static_cast<unsigned long long>(viewport.framesShown));
+    std::printf("studio: %ld UI frames, max %.1f ms, 99th percentile %.1f ms, mean %.1f ms, %ld over 20 ms; %llu worker frames shown\n",
+                uiFrames, maxFrameMs, frameTimes.quantileMs(0.99), meanMs, frameTimes.over(20.0),
+                static_cast<unsigned long long>(viewport.framesShown));
   }
 }
 
@@ -902,10 +905,9 @@ int StudioApp::run() {
     glfwSwapBuffers(window_);
     const double ms = (nowSeconds() - t0) * 1000.0;
     if (uiFrames > 2) {  // the first frames build fonts
-      maxFrameMs = std::max(maxFrameMs, ms);
+      frameTimes.add(ms);
       partMaxMs[4] = std::max(partMaxMs[4], (nowSeconds() - tDrawn) * 1000.0);
     }
-    sumFrameMs += ms;
     ++uiFrames;
     if (scripted && !player_ && options.screenshot.empty()) quitRequested = true;
     if (quitRequested && (quitConfirmed || scripted || !history_.dirty())) break;

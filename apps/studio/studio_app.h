@@ -21,6 +21,7 @@
 #include "sf/studio/autosave.h"
 #include "sf/studio/file_browser.h"
 #include "sf/studio/frame_pacer.h"
+#include "sf/studio/frame_times.h"
 #include "sf/studio/history.h"
 #include "sf/studio/model_loader.h"
 #include "sf/studio/recent_files.h"
@@ -235,7 +236,7 @@ class StudioApp {
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
   bool showHelp = false;  // Help > Controls (F1)
   std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
-  double maxFrameMs = 0, sumFrameMs = 0;
+  studio::FrameTimes frameTimes;  // every UI frame but the first three (they build fonts)
   double partMaxMs[5] = {0, 0, 0, 0, 0};  // the longest of each part of a UI frame (--stats)
   // Scripted interaction (drag_param, orbit, pan, zoom steps in a row): its wall time and the
   // distinct worker frames shown meanwhile (scripts/studio-bench.sh).

@@ -13,5 +13,6 @@ list(APPEND SF_CORE_SOURCES
   studio/model_script.cpp
   studio/model_file_browser.cpp
   studio/model_frame_pacer.cpp
+  studio/model_frame_times.cpp
   studio/model_recent_files.cpp
   studio/model_composition_file.cpp)

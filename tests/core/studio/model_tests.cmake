@@ -9,5 +9,6 @@ sf_add_test(NAME test_core_studio_model LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/model_script_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_file_browser_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_frame_pacer_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/model_frame_times_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_recent_files_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_composition_file_test.cpp)
