@@ -11,7 +11,9 @@ namespace sf::cli {
 
 void addPullSceneOptions(CLI::App* cmd, PullSceneArgs& a) {
   cmd->add_option("input", a.input, "Scene file with keyframes, or a model; default: the embedded scene (without keyframes or --from/--to, the focus goes across the model)");
-  cmd->add_option("--from", a.quick.from, "Quick form: the focus at the start (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z)");
+  cmd->add_option("--from", a.quick.from,
+                  "Quick form: the focus at the start (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z | segment:P=F,... | at:X,Y, the 3D point "
+                  "under that pixel of the first frame)");
   cmd->add_option("--to", a.quick.to, "Quick form: the focus at the end");
   cmd->add_option("--seconds", a.quick.seconds, "Quick form: the pull's length (default 5)");
   cmd->add_option("--fps", a.quick.fps, "Quick form: frames per second (default 24)");
@@ -39,8 +41,21 @@ Result<anim::PullScene> loadPullScene(const PullSceneArgs& a) {
     over.width = wh.first;
     over.height = wh.second;
   }
-  SF_ASSIGN(anim::PullScene p, anim::loadPull(a.input, scene::parseUpAxis(a.up), a.quick, over));
-  if (!p.assumed.empty()) note(p.assumed);
+  // --from / --to at:X,Y: the point under that pixel of the first frame, picked by a renderer of
+  // the backend the pull will draw with.
+  auto pick = [&a](const scene::Scene& s, const frame::RenderSetup& setup, int x, int y) -> Result<std::optional<glm::vec3>> {
+    SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
+    SF_ASSIGN(auto opened, backends::openBackend(choice));
+    frame::Renderer r(std::move(opened.backend));
+    r.setScene(s, {{}, cacheDir()});
+    frame::FrameSpec spec = frame::frameSpecFor(setup);
+    spec.msaa = a.msaa;
+    SF_ASSIGN(std::optional<frame::Pick> hit, r.pick(spec, x, y));
+    if (!hit) return std::optional<glm::vec3>{};
+    return std::optional<glm::vec3>{hit->position};
+  };
+  SF_ASSIGN(anim::PullScene p, anim::loadPull(a.input, scene::parseUpAxis(a.up), a.quick, over, pick));
+  if (!p.note.empty()) note(p.note);
   SF_TRY(checkMemoryEstimate(frame::estimateFrameBytes(p.base.width, p.base.height, a.msaa, p.model->mesh.triangleCount(), true),
                              "rendering " + std::to_string(p.base.width) + "x" + std::to_string(p.base.height)));
   return p;

@@ -43,6 +43,16 @@ printf '%s\n' "$err" | grep -q '^stylefocus: note: fzk_haus.obj has no keyframes
 [ "$(ls "$WORK/across" | wc -l)" = 5 ] || { echo "FAIL: the pull across wrote $(ls "$WORK/across" | wc -l) frames, not 5"; fail=1; }
 cmp -s "$WORK/across/a_000.png" "$WORK/across/a_004.png" && { echo "FAIL: the pull across the model does not move"; fail=1; }
 
+# at:X,Y picks the point under a pixel of the first frame, and says which; the background is refused.
+err=$("$SF" pull "$house" --backend cpu --msaa 1 --size 96x54 --from at:30,30 --to at:70,22 --seconds 1 --fps 5 \
+  -o "$WORK/picked/p_%03d.png" 2>&1 >/dev/null) || { echo "FAIL: a pull from at:X,Y exited $?: $err"; fail=1; }
+printf '%s\n' "$err" | grep -q '^stylefocus: note: --from at:30,30 is 3d:.*, --to at:70,22 is 3d:' ||
+  { echo "FAIL: the picked points are not named: $err"; fail=1; }
+cmp -s "$WORK/picked/p_000.png" "$WORK/picked/p_004.png" && { echo "FAIL: the pull between picked points does not move"; fail=1; }
+err=$("$SF" pull "$house" "${common[@]}" --size 96x54 --from at:0,0 --to at:70,22 -o "$WORK/bad4/p_%03d.png" 2>&1 >/dev/null)
+[ "$err" = "stylefocus: error: --from at:0,0: no model under that pixel of the 96x54 first frame (background)" ] ||
+  { echo "FAIL: a background pick: $err"; fail=1; }
+
 # A pull between parts: between two segmentation keys the emphasis cross-fades, so the middle
 # frame is neither end's.
 "$SF" pull "$house" "${common[@]}" --size 96x54 --from 'segment:IfcDoor*=1,*=0' --to 'segment:IfcWindow*=1,*=0' \

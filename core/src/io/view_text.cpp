@@ -52,13 +52,18 @@ Result<scene::Camera> parseCamera(const std::string& text) {
   return c;
 }
 
-Result<Pixel> parsePixel(const std::string& text, int width, int height) {
+Result<glm::dvec2> parsePixelNumbers(const std::string& text, const std::string& label) {
   auto xy = parseNumberList(text, 2);
   if (!xy || !allFinite(*xy) || std::fabs((*xy)[0]) > 1e6 || std::fabs((*xy)[1]) > 1e6)
-    return Error{"--focus-at-pixel \"" + text + "\": expected X,Y in pixels"};
-  const double x = (*xy)[0], y = (*xy)[1];
+    return Error{(label.empty() ? "--focus-at-pixel \"" + text + "\"" : label) + ": expected X,Y in pixels"};
+  return glm::dvec2((*xy)[0], (*xy)[1]);
+}
+
+Result<Pixel> parsePixel(const std::string& text, int width, int height, const std::string& label) {
+  SF_ASSIGN(const glm::dvec2 xy, parsePixelNumbers(text, label));
+  const double x = xy.x, y = xy.y;
   if (x < 0 || y < 0 || x >= width || y >= height)
-    return Error{"--focus-at-pixel " + text + ": outside the " + std::to_string(width) + "x" +
+    return Error{(label.empty() ? "--focus-at-pixel " + text : label) + ": outside the " + std::to_string(width) + "x" +
                  std::to_string(height) + " image"};
   return Pixel{static_cast<int>(x), static_cast<int>(y)};
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,24 +18,32 @@
 namespace sf::anim {
 
 struct QuickPull {
-  std::string from, to;  // focus text (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z); both or neither
+  // Focus text (3d:X,Y,Z | 2d:U,V | plane:X,Y,Z | segment:...), or at:X,Y — the 3D point under
+  // that pixel of the first frame (picked through PickFn); both or neither.
+  std::string from, to;
   double seconds = 5, fps = 24;
 };
+
+// The 3D point under pixel (x, y) of the frame `setup` draws of `s` (nullopt: the background).
+// The command gives it its renderer; core draws nothing here.
+using PickFn = std::function<Result<std::optional<glm::vec3>>(const scene::Scene& s, const frame::RenderSetup& setup,
+                                                              int x, int y)>;
 
 struct PullScene {
   io::SceneFile file;
   std::unique_ptr<scene::Scene> model;
   frame::RenderSetup base;
   std::unique_ptr<Timeline> timeline;
-  // What was assumed, for the command to say ("" when the scene or the flags gave everything):
-  // the pull across the model (acrossModel) when neither keyframes nor --from / --to were given.
-  std::string assumed;
+  // What the command should say ("" when the scene or the flags gave everything): the pull
+  // across the model (acrossModel) when neither keyframes nor --from / --to were given, or the
+  // points that at:X,Y picked.
+  std::string note;
 };
 
 // `input`: a scene file or model (empty: the embedded default scene); its keyframes, else the
 // quick form's two foci, else the pull across the model over quick.seconds at quick.fps. Errors
 // name the flag or the file line.
 Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<scene::UpAxis> up, const QuickPull& quick,
-                           const frame::Overrides& over);
+                           const frame::Overrides& over, const PickFn& pick = {});
 
 }  // namespace sf::anim

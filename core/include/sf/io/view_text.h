@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include <glm/glm.hpp>
+
 #include "sf/base/result.h"
 #include "sf/scene/camera.h"
 
@@ -33,6 +35,9 @@ struct Pixel {
 };
 // "X,Y" (--focus-at-pixel) -> the pixel holding that point of a width x height image (fractions
 // are cut to the pixel); errors name the flag and say the image's size when it lies outside.
-Result<Pixel> parsePixel(const std::string& text, int width, int height);
+// `label` begins the errors in place of `--focus-at-pixel X,Y` (e.g. "--from at:X,Y").
+Result<Pixel> parsePixel(const std::string& text, int width, int height, const std::string& label = "");
+// Its numbers alone, before the image's size is known.
+Result<glm::dvec2> parsePixelNumbers(const std::string& text, const std::string& label = "");
 
 }  // namespace sf::io
