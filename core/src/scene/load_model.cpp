@@ -159,7 +159,8 @@ std::string describeScene(const Scene& s, bool listComponents) {
   o << "units:       " << describeUnits(s) << "\n";
   glm::vec3 sz = s.bounds.size();
   o << "bounds:      [" << s.bounds.lo.x << ", " << s.bounds.lo.y << ", " << s.bounds.lo.z << "] .. ["
-    << s.bounds.hi.x << ", " << s.bounds.hi.y << ", " << s.bounds.hi.z << "]\n";
+    << s.bounds.hi.x << ", " << s.bounds.hi.y << ", " << s.bounds.hi.z << "]"
+    << (s.sourceUp == UpAxis::Y ? "" : " (shown Y-up: the coordinates a 3d: or plane: focus takes)") << "\n";
   o << "size:        " << sz.x << " x " << sz.y << " x " << sz.z << " (diameter " << s.diameter() << ")\n";
   std::map<std::string, int> materials;
   for (const auto& c : s.components) materials[c.materialName]++;
