@@ -73,6 +73,10 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
       SF_ASSIGN(to, pickedFocus(quick.to, "--to", p, pick));
       picked += (picked.empty() ? "" : ", ") + ("--to " + quick.to + " is " + focus::focusToString(*to));
     }
+    if (from->model != to->model)
+      picked += (picked.empty() ? "" : "; ") + std::string("--from is a ") + focus::focusModelName(from->model) +
+                " focus and --to a " + focus::focusModelName(to->model) +
+                " one: the focus does not move between them, it switches at the last frame";
     p.note = picked;
     anim = quickPull(*from, *to, quick.seconds, quick.fps);
   } else if (across) {

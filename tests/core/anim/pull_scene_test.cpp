@@ -73,3 +73,18 @@ TEST(PullScene, AtXYOnTheBackgroundOrOutsideTheFrameOrMalformedIsAClearError) {
   ASSERT_FALSE(p.ok());
   EXPECT_EQ(p.error().message, "--to at:3,4: picking a point needs a renderer");
 }
+
+TEST(PullScene, FociOfTwoModelsAreSaidToSwitchNotMove) {
+  anim::QuickPull q;
+  q.from = "2d:0.2,0.5";
+  q.to = "3d:1,2,3";
+  q.seconds = 1;
+  q.fps = 4;
+  auto p = anim::loadPull(houseModel(), std::nullopt, q, small());
+  ASSERT_TRUE(p.ok()) << p.error().message;
+  EXPECT_EQ(p->note, "--from is a 2d focus and --to a 3d one: the focus does not move between them, it switches at the last frame");
+  q.from = "3d:0,0,0";
+  auto same = anim::loadPull(houseModel(), std::nullopt, q, small());
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->note, "");
+}
