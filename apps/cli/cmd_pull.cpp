@@ -21,7 +21,7 @@ namespace {
 
 struct PullArgs {
   PullSceneArgs scene;
-  std::string output, svg, shard;
+  std::string output, svg, shard, saveScene;
   int chunk = 0;
   video::EncoderSettings encoder;
   bool resume = false, noLines = false;
@@ -49,7 +49,13 @@ void printProgress(const anim::PullProgress& p) {
 
 int runPull(const PullArgs& a) {
   if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
-  if (a.output.empty() && a.svg.empty()) return fail("pull: give -o OUT.mp4 or -o 'frames/f_%05d.png' (or --svg)");
+  if (a.output.empty() && a.svg.empty() && a.saveScene.empty())
+    return fail("pull: give -o OUT.mp4 or -o 'frames/f_%05d.png' (or --svg, or --save-scene)");
+  if (!a.saveScene.empty() && fs::path(a.saveScene).extension() != ".json")
+    return fail("--save-scene " + a.saveScene + ": a scene file is written as .json");
+  std::error_code ec;
+  if (!a.saveScene.empty() && !a.scene.input.empty() && fs::equivalent(a.saveScene, a.scene.input, ec))
+    return fail("--save-scene " + a.saveScene + ": that is the scene this pull reads; give another name");
   anim::PullJob job;
   if (!a.output.empty()) {
     if (a.output.find('%') != std::string::npos) {
@@ -72,6 +78,13 @@ int runPull(const PullArgs& a) {
   if (a.chunk < 0) return fail("--chunk must be at least 1 frame");
   auto pull = loadPullScene(a.scene);
   if (!pull) return fail(pull.error());
+  if (!a.saveScene.empty()) {
+    // Written whole (a temporary name, then renamed) before any frame: the pull it describes.
+    if (Status st = io::saveSceneFile(a.saveScene, anim::pullSceneFile(*pull)); !st.ok())
+      return fail("--save-scene: " + st.error().message);
+    if (!commonOptions().quiet) std::printf("wrote %s\n", a.saveScene.c_str());
+    if (a.output.empty() && a.svg.empty()) return 0;
+  }
   const frame::RenderSetup& base = pull->base;
   const anim::Timeline& timeline = *pull->timeline;
   auto range = framesArg(a.scene, timeline);
@@ -127,6 +140,8 @@ void addPullCommand(CLI::App& app, int& exitCode) {
       "  stylefocus pull house.obj -o pull.mp4                 (no keys, no --from/--to: across the model)\n"
       "  stylefocus pull house.obj --from 'segment:IfcDoor*=1,*=0' --to 'segment:IfcWindow*=1,*=0' -o pull.mp4\n"
       "      (from part to part: each part's emphasis cross-fades; `stylefocus info` lists the parts)\n"
+      "  stylefocus pull house.obj --from at:400,500 --to at:900,300 --save-scene pull.json\n"
+      "      (the quick pull as a scene file with its keyframes, to edit or to send to a farm)\n"
       "  stylefocus pull scene.json -o 'frames/f_%05d.png' --svg 'lines/f_%05d.svg'\n"
       "  stylefocus pull scene.json -o 'frames/f_%05d.png' --frames 40-59\n"
       "Render farms (a frame does not depend on how the range is split):\n"
@@ -140,6 +155,9 @@ void addPullCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--shard", a->shard, "Shard I/N of the frames (0-based; default from SLURM_ARRAY_TASK_ID/COUNT)");
   cmd->add_option("--chunk", a->chunk, "Split the frames into chunks of K (shards take every N-th chunk)");
   cmd->add_flag("--resume", a->resume, "Skip frames whose files are already written");
+  cmd->add_option("--save-scene", a->saveScene,
+                  "Save the pull as a scene file (version 2: its keyframes, at:X,Y as the points picked), before any "
+                  "frame; alone, without -o, only that");
   addEncoderOptions(cmd, a->encoder);
   cmd->add_flag("--no-lines", a->noLines, "Draw no feature lines");
   cmd->callback([a, &exitCode] { exitCode = runPull(*a); });

@@ -49,6 +49,20 @@ err=$("$SF" pull "$house" --backend cpu --msaa 1 --size 96x54 --from at:30,30 --
 printf '%s\n' "$err" | grep -q '^stylefocus: note: --from at:30,30 is 3d:.*, --to at:70,22 is 3d:' ||
   { echo "FAIL: the picked points are not named: $err"; fail=1; }
 cmp -s "$WORK/picked/p_000.png" "$WORK/picked/p_004.png" && { echo "FAIL: the pull between picked points does not move"; fail=1; }
+# --save-scene alone writes the pull as a scene file (its keys the picked points) and no frame;
+# pulled again from that file, the frames are the same, byte for byte.
+"$SF" pull "$house" --backend cpu --msaa 1 -q --size 96x54 --from at:30,30 --to at:70,22 --seconds 1 --fps 5 \
+  --save-scene "$WORK/picked.json" || { echo "FAIL: --save-scene exited $?"; fail=1; }
+grep -q '"version": 2' "$WORK/picked.json" || { echo "FAIL: the saved pull is not a version-2 scene"; fail=1; }
+"$SF" pull "$WORK/picked.json" --allow-external-files "${common[@]}" -o "$WORK/replayed/p_%03d.png" ||
+  { echo "FAIL: the saved pull exited $?"; fail=1; }
+for f in "$WORK"/picked/p_*.png; do
+  cmp -s "$f" "$WORK/replayed/$(basename "$f")" || { echo "FAIL: $(basename "$f") of the saved pull differs"; fail=1; }
+done
+cp "$WORK/picked.json" "$WORK/keep.json"
+err=$("$SF" pull "$WORK/picked.json" --allow-external-files "${common[@]}" --save-scene "$WORK/picked.json" 2>&1 >/dev/null)
+printf '%s' "$err" | grep -q 'that is the scene this pull reads' || { echo "FAIL: --save-scene over its input: $err"; fail=1; }
+cmp -s "$WORK/picked.json" "$WORK/keep.json" || { echo "FAIL: --save-scene replaced the scene it read"; fail=1; }
 err=$("$SF" pull "$house" "${common[@]}" --size 96x54 --from at:0,0 --to at:70,22 -o "$WORK/bad4/p_%03d.png" 2>&1 >/dev/null)
 [ "$err" = "stylefocus: error: --from at:0,0: no model under that pixel of the 96x54 first frame (background)" ] ||
   { echo "FAIL: a background pick: $err"; fail=1; }

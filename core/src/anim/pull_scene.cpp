@@ -99,7 +99,14 @@ Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<sce
   }
   p.timeline = std::make_unique<Timeline>(anim, p.base, *p.model);
   for (int f = 0; f < p.timeline->frameCount(); ++f) SF_TRY(p.timeline->setupAt(f));
+  p.overrides = over;
   return p;
+}
+
+io::SceneFile pullSceneFile(const PullScene& p) {
+  io::SceneFile s = frame::resolvedSceneFile(p.file, p.base, p.overrides);
+  s.animation = p.timeline->animation();
+  return s;
 }
 
 }  // namespace sf::anim

@@ -44,6 +44,16 @@ TEST(PullScene, AtXYFociAreThePointsUnderThosePixelsOfTheFirstFrame) {
   EXPECT_EQ(first->focus.point, glm::vec3(4.f, 5.f, 6.f));
   EXPECT_EQ(last->focus.point, glm::vec3(1.f, 2.f, 3.f));
   EXPECT_EQ(p->note, "--from at:10,20 is 3d:4,5,6");
+  // Saved as a scene file, the pull holds its two keys, the picked point among them, and the size.
+  const io::SceneFile saved = anim::pullSceneFile(*p);
+  ASSERT_TRUE(saved.animation);
+  ASSERT_EQ(saved.animation->keys.size(), 2u);
+  EXPECT_EQ(saved.animation->keys[0].focus->point, glm::vec3(4.f, 5.f, 6.f));
+  EXPECT_EQ(saved.animation->frameCount(), 4);
+  EXPECT_EQ(saved.width, 64);
+  auto back = io::parseSceneFile(io::sceneFileToJson(saved), "p.json", "");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->animation->keys[1].focus->point, glm::vec3(1.f, 2.f, 3.f));
 }
 
 TEST(PullScene, AtXYOnTheBackgroundOrOutsideTheFrameOrMalformedIsAClearError) {

@@ -34,6 +34,7 @@ struct PullScene {
   std::unique_ptr<scene::Scene> model;
   frame::RenderSetup base;
   std::unique_ptr<Timeline> timeline;
+  frame::Overrides overrides;  // the command line's, as given to loadPull
   // What the command should say ("" when the scene or the flags gave everything): the pull
   // across the model (acrossModel) when neither keyframes nor --from / --to were given, or the
   // points that at:X,Y picked.
@@ -45,5 +46,11 @@ struct PullScene {
 // name the flag or the file line.
 Result<PullScene> loadPull(const std::filesystem::path& input, std::optional<scene::UpAxis> up, const QuickPull& quick,
                            const frame::Overrides& over, const PickFn& pick = {});
+
+// The pull as a scene file (version 2), for `pull --save-scene`: the scene with the command
+// line's style, size and overrides (frame::resolvedSceneFile: the model and a style file as
+// absolute paths) and the animation the pull draws — the quick form's two keys, at:X,Y as the
+// points it picked, or the pull across the model. Loaded back, it draws the same frames.
+io::SceneFile pullSceneFile(const PullScene& p);
 
 }  // namespace sf::anim
