@@ -43,14 +43,17 @@ Result<anim::PullScene> loadPullScene(const PullSceneArgs& a) {
   }
   // --from / --to at:X,Y: the point under that pixel of the first frame, picked by a renderer of
   // the backend the pull will draw with.
-  auto pick = [&a](const scene::Scene& s, const frame::RenderSetup& setup, int x, int y) -> Result<std::optional<glm::vec3>> {
-    SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
-    SF_ASSIGN(auto opened, backends::openBackend(choice));
-    frame::Renderer r(std::move(opened.backend));
-    r.setScene(s, {{}, cacheDir()});
+  std::unique_ptr<frame::Renderer> picker;  // one for both ends
+  auto pick = [&](const scene::Scene& s, const frame::RenderSetup& setup, int x, int y) -> Result<std::optional<glm::vec3>> {
+    if (!picker) {
+      SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
+      SF_ASSIGN(auto opened, backends::openBackend(choice));
+      picker = std::make_unique<frame::Renderer>(std::move(opened.backend));
+      picker->setScene(s, {{}, cacheDir()});
+    }
     frame::FrameSpec spec = frame::frameSpecFor(setup);
     spec.msaa = a.msaa;
-    SF_ASSIGN(std::optional<frame::Pick> hit, r.pick(spec, x, y));
+    SF_ASSIGN(std::optional<frame::Pick> hit, picker->pick(spec, x, y));
     if (!hit) return std::optional<glm::vec3>{};
     return std::optional<glm::vec3>{hit->position};
   };
