@@ -35,7 +35,7 @@ Result<glm::vec3> pointOf(const json& f, const std::string& m, const FocusFieldE
 
 // A focus value f_i: a number in [0, 1].
 Result<float> valueOf(const json& v, const std::string& field, const std::string& name, const FocusFieldError& error) {
-  if (!v.is_number()) return error(field, "\"" + name + "\" must be a number");
+  if (!v.is_number()) return error(field, "\"" + name + "\" must be a number, got " + std::string(v.type_name()));
   const double d = v.get<double>();
   if (!std::isfinite(d)) return error(field, "\"" + name + "\" must be a finite number");
   if (!(d >= 0 && d <= 1)) return error(field, "\"" + name + "\" = " + fmt(d) + " is out of range [0, 1]");
