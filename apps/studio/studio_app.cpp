@@ -734,7 +734,7 @@ void StudioApp::writeStats() {
                       {"ui_max_frame_ms", maxFrameMs},
                       {"ui_mean_frame_ms", meanMs},
                       {"ui_p99_frame_ms", frameTimes.quantileMs(0.99)},
-                      {"ui_frames_over_20_ms", frameTimes.over(20.0)},
+                      {"ui_frames_over_20_ms", frameTimes.overLimit()},
                       {"frames_shown", viewport.framesShown},
                       {"interactive_seconds", interactiveSeconds},
                       {"interactive_frames_shown", interactiveFrames},
@@ -749,7 +749,7 @@ void StudioApp::writeStats() {
       std::fprintf(stderr, "stylefocus: error: --stats: %s\n", st.error().message.c_str());
   } else {
     std::printf("studio: %ld UI frames, max %.1f ms, 99th percentile %.1f ms, mean %.1f ms, %ld over 20 ms; %llu worker frames shown\n",
-                uiFrames, maxFrameMs, frameTimes.quantileMs(0.99), meanMs, frameTimes.over(20.0),
+                uiFrames, maxFrameMs, frameTimes.quantileMs(0.99), meanMs, frameTimes.overLimit(),
                 static_cast<unsigned long long>(viewport.framesShown));
   }
 }

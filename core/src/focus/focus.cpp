@@ -107,10 +107,12 @@ std::vector<float> crossFadeFocusValues(const std::vector<float>& from, const st
     }
     // f(p) = 1 − f_i for a component (sf/focus/focus.h), and E(f) = e0 + T(f) (e1 − e0).
     const float ea = emphasis(1.f - from[i], e), eb = emphasis(1.f - to[i], e);
-    const float E = ea + u * (eb - ea);
-    const float T = std::clamp((E - e.e0) / (e.e1 - e.e0), 0.f, 1.f);
-    if (ea == eb) out[i] = from[i] + u * (to[i] - from[i]);  // the same emphasis all the way
-    else out[i] = std::clamp(1.f - (e.d0 + T * (e.d1 - e.d0)), 0.f, 1.f);
+    if (ea == eb) {  // the same emphasis all the way
+      out[i] = from[i] + u * (to[i] - from[i]);
+      continue;
+    }
+    const float T = std::clamp((ea + u * (eb - ea) - e.e0) / (e.e1 - e.e0), 0.f, 1.f);
+    out[i] = std::clamp(1.f - (e.d0 + T * (e.d1 - e.d0)), 0.f, 1.f);
   }
   return out;
 }

@@ -3,27 +3,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace sf::studio {
 
-double FrameTimes::maxMs() const { return ms_.empty() ? 0.0 : *std::max_element(ms_.begin(), ms_.end()); }
-
-double FrameTimes::meanMs() const {
-  return ms_.empty() ? 0.0 : std::accumulate(ms_.begin(), ms_.end(), 0.0) / static_cast<double>(ms_.size());
+void FrameTimes::add(double ms) {
+  ms = std::max(0.0, ms);
+  const int bin = std::min(kBins - 1, static_cast<int>(ms / kBinMs));
+  ++bins_[static_cast<std::size_t>(bin)];
+  ++count_;
+  sum_ += ms;
+  max_ = std::max(max_, ms);
+  if (ms > limitMs_) ++over_;
 }
 
 double FrameTimes::quantileMs(double q) const {
-  if (ms_.empty()) return 0.0;
-  std::vector<double> s = ms_;
-  const double rank = std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(s.size()));
-  const auto k = static_cast<std::size_t>(std::max(1.0, rank)) - 1;
-  std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(k), s.end());
-  return s[k];
-}
-
-long FrameTimes::over(double ms) const {
-  return static_cast<long>(std::count_if(ms_.begin(), ms_.end(), [&](double x) { return x > ms; }));
+  if (count_ == 0) return 0.0;
+  const long rank = std::max(1L, static_cast<long>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_))));
+  long seen = 0;
+  for (int b = 0; b < kBins; ++b) {
+    seen += bins_[static_cast<std::size_t>(b)];
+    if (seen >= rank) return b == kBins - 1 ? max_ : std::min(max_, (b + 1) * kBinMs);  // the last bin: beyond it
+  }
+  return max_;
 }
 
 }  // namespace sf::studio

@@ -14,6 +14,16 @@ namespace {
 
 std::filesystem::path houseModel() { return assetDir() / "models" / "fzk_haus.obj"; }
 
+// A one-second quick pull at 4 fps.
+anim::QuickPull quick(const std::string& from, const std::string& to) {
+  anim::QuickPull q;
+  q.from = from;
+  q.to = to;
+  q.seconds = 1;
+  q.fps = 4;
+  return q;
+}
+
 frame::Overrides small() {
   frame::Overrides o;
   o.width = 64;
@@ -24,11 +34,7 @@ frame::Overrides small() {
 }  // namespace
 
 TEST(PullScene, AtXYFociAreThePointsUnderThosePixelsOfTheFirstFrame) {
-  anim::QuickPull q;
-  q.from = "at:10,20";
-  q.to = "3d:1,2,3";
-  q.seconds = 1;
-  q.fps = 4;
+  const anim::QuickPull q = quick("at:10,20", "3d:1,2,3");
   std::vector<std::pair<int, int>> asked;
   anim::PickFn pick = [&](const scene::Scene&, const frame::RenderSetup& setup, int x, int y) -> Result<std::optional<glm::vec3>> {
     EXPECT_EQ(setup.width, 64);
@@ -57,10 +63,7 @@ TEST(PullScene, AtXYFociAreThePointsUnderThosePixelsOfTheFirstFrame) {
 }
 
 TEST(PullScene, AtXYOnTheBackgroundOrOutsideTheFrameOrMalformedIsAClearError) {
-  anim::QuickPull q;
-  q.from = "3d:0,0,0";
-  q.seconds = 1;
-  q.fps = 4;
+  anim::QuickPull q = quick("3d:0,0,0", "");
   anim::PickFn none = [](const scene::Scene&, const frame::RenderSetup&, int, int) -> Result<std::optional<glm::vec3>> {
     return std::optional<glm::vec3>{};
   };
@@ -85,11 +88,7 @@ TEST(PullScene, AtXYOnTheBackgroundOrOutsideTheFrameOrMalformedIsAClearError) {
 }
 
 TEST(PullScene, FociOfTwoModelsAreSaidToSwitchNotMove) {
-  anim::QuickPull q;
-  q.from = "2d:0.2,0.5";
-  q.to = "3d:1,2,3";
-  q.seconds = 1;
-  q.fps = 4;
+  anim::QuickPull q = quick("2d:0.2,0.5", "3d:1,2,3");
   auto p = anim::loadPull(houseModel(), std::nullopt, q, small());
   ASSERT_TRUE(p.ok()) << p.error().message;
   EXPECT_EQ(p->note, "--from is a 2d focus and --to a 3d one: the focus does not move between them, it switches at the last frame");
