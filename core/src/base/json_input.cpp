@@ -50,11 +50,21 @@ Result<nlohmann::json> parseJsonText(std::string_view text, const std::string& w
   }
 }
 
-Result<double> finiteNumber(const nlohmann::json& j, const std::string& where, const std::string& key) {
-  if (!j.is_number()) return Error::at(where, "\"" + key + "\" must be a number");
-  double v = j.get<double>();
-  if (!std::isfinite(v)) return Error::at(where, "\"" + key + "\" must be a finite number");
-  return v;
+bool isFiniteNumber(const nlohmann::json& j) { return j.is_number() && std::isfinite(j.get<double>()); }
+
+std::string jsonKind(const nlohmann::json& j) {
+  using nlohmann::json;
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "a list";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "true/false";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "something else";
+  }
 }
 
 }  // namespace sf

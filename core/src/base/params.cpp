@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <cctype>
 #include <cmath>
-#include <sstream>
 
 #include "sf/base/json_input.h"
 #include "sf/base/strings.h"
@@ -47,12 +46,7 @@ nlohmann::json floatJson(float v) {
 
 namespace detail {
 namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-std::string rangeText(const ParamInfo& i) { return "[" + fmt(i.lo) + ", " + fmt(i.hi) + "]"; }
+std::string rangeText(const ParamInfo& i) { return "[" + formatNumber(i.lo) + ", " + formatNumber(i.hi) + "]"; }
 }  // namespace
 
 std::string shortDump(const nlohmann::json& j, std::size_t maxChars) {
@@ -72,9 +66,9 @@ Status checkAndConvert(const ParamInfo& info, const nlohmann::json& in, nlohmann
     case ParamType::Float: {
       if (!in.is_number()) return Error{"expected a number, got " + shortDump(in)};
       double v = in.get<double>();
-      if (!std::isfinite(v)) return Error{"expected a finite number, got " + fmt(v)};
+      if (!std::isfinite(v)) return Error{"expected a finite number, got " + formatNumber(v)};
       if (!(v >= info.lo && v <= info.hi))
-        return Error{"value " + fmt(v) + " is out of range " + rangeText(info) +
+        return Error{"value " + formatNumber(v) + " is out of range " + rangeText(info) +
                      (info.unit.empty() ? "" : " " + info.unit)};
       out = static_cast<float>(v);
       return okStatus();
@@ -100,7 +94,7 @@ Status checkAndConvert(const ParamInfo& info, const nlohmann::json& in, nlohmann
         double v = c.get<double>();
         if (!std::isfinite(v)) return Error{"colour channels must be finite numbers in [0, 1]"};
         if (!(v >= 0.0 && v <= 1.0))
-          return Error{"colour channel " + fmt(v) + " is out of range [0, 1]"};
+          return Error{"colour channel " + formatNumber(v) + " is out of range [0, 1]"};
       }
       out = nlohmann::json::array({in[0].get<float>(), in[1].get<float>(), in[2].get<float>()});
       return okStatus();

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <locale>
+#include <sstream>
 
 namespace sf {
 
@@ -151,6 +153,13 @@ bool isValidUtf8(std::string_view s) {
     i += static_cast<std::size_t>(len);
   }
   return true;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream o;
+  o.imbue(std::locale::classic());
+  o << v;
+  return o.str();
 }
 
 }  // namespace sf

@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "sf/base/json_input.h"
 #include "sf/base/params.h"
+#include "sf/base/strings.h"
 #include "sf/io/view_text.h"
 
 namespace sf::io {
@@ -14,31 +15,23 @@ using nlohmann::json;
 
 namespace {
 
-bool finiteNumber(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 Result<glm::vec3> pointOf(const json& f, const std::string& m, const FocusFieldError& error) {
   if (!f.contains("point")) return error("", "focus \"" + m + "\" needs \"point\": [x, y, z]");
   const json& p = f["point"];
   if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
     return error("point", "\"focus.point\" must be [x, y, z]");
   for (const auto& v : p)
-    if (!finiteNumber(v) || std::fabs(v.get<double>()) > static_cast<double>(kMaxCoordinate))
+    if (!isFiniteNumber(v) || std::fabs(v.get<double>()) > static_cast<double>(kMaxCoordinate))
       return error("point", "\"focus.point\" must hold finite numbers (at most 1e18 in size)");
   return glm::vec3(p[0].get<float>(), p[1].get<float>(), p[2].get<float>());
 }
 
 // A focus value f_i: a number in [0, 1].
 Result<float> valueOf(const json& v, const std::string& field, const std::string& name, const FocusFieldError& error) {
-  if (!v.is_number()) return error(field, "\"" + name + "\" must be a number, got " + std::string(v.type_name()));
+  if (!v.is_number()) return error(field, "\"" + name + "\" must be a number, got " + jsonKind(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) return error(field, "\"" + name + "\" must be a finite number");
-  if (!(d >= 0 && d <= 1)) return error(field, "\"" + name + "\" = " + fmt(d) + " is out of range [0, 1]");
+  if (!(d >= 0 && d <= 1)) return error(field, "\"" + name + "\" = " + formatNumber(d) + " is out of range [0, 1]");
   return static_cast<float>(d);
 }
 
@@ -62,7 +55,7 @@ Result<focus::Focus> focusFromJson(const json& f, const FocusFieldError& error) 
     const json& p = f.value("point", json());
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
       return error("point", "focus \"2d\" needs \"point\": [u, v] in [0, 1]");
-    if (!finiteNumber(p[0]) || !finiteNumber(p[1]))
+    if (!isFiniteNumber(p[0]) || !isFiniteNumber(p[1]))
       return error("point", "focus \"2d\" point must hold finite numbers in [0, 1]");
     const double u = p[0].get<double>(), v = p[1].get<double>();
     if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1)) return error("point", "focus \"2d\" point must lie in [0, 1]");

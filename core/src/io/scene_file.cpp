@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "sf/base/atomic_file.h"
 #include "sf/base/input_file.h"
-#include "sf/base/paths.h"
 #include "sf/base/json_input.h"
 #include "sf/base/params.h"
+#include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/io/focus_json.h"
 #include "sf/io/view_text.h"
@@ -53,28 +52,13 @@ struct Ctx {
   }
 };
 
-// What a JSON value is, for messages ("got a number").
-std::string kindOf(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "a list";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "true/false";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "something else";
-  }
-}
-
 Status needObject(const Ctx& c, const json& j, const std::string& key, const std::string& what = "an object") {
-  if (!j.is_object()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + kindOf(j));
+  if (!j.is_object()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + jsonKind(j));
   return okStatus();
 }
 
 Result<std::string> stringAt(const Ctx& c, const json& j, const std::string& key, const std::string& what) {
-  if (!j.is_string()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + kindOf(j));
+  if (!j.is_string()) return Error::at(c.loc(key), "\"" + key + "\" must be " + what + ", got " + jsonKind(j));
   std::string v = j.get<std::string>();
   if (v.find('\0') != std::string::npos) return Error::at(c.loc(key), "\"" + key + "\" holds a NUL character");
   return v;
@@ -82,7 +66,7 @@ Result<std::string> stringAt(const Ctx& c, const json& j, const std::string& key
 
 Status checkKeys(const Ctx& c, const json& j, const std::string& prefix,
                  const std::vector<std::string>& allowed) {
-  if (!j.is_object()) return Error::at(c.loc(prefix), "\"" + prefix + "\" must be an object, got " + kindOf(j));
+  if (!j.is_object()) return Error::at(c.loc(prefix), "\"" + prefix + "\" must be an object, got " + jsonKind(j));
   for (auto it = j.begin(); it != j.end(); ++it) {
     if (std::find(allowed.begin(), allowed.end(), it.key()) == allowed.end()) {
       std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
@@ -109,19 +93,13 @@ Result<glm::vec3> vec3At(const Ctx& c, const json& j, const std::string& key) {
   return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 Result<float> numberAt(const Ctx& c, const json& j, const std::string& key, float lo, float hi) {
-  if (!j.is_number()) return Error::at(c.loc(key), "\"" + key + "\" must be a number, got " + kindOf(j));
+  if (!j.is_number()) return Error::at(c.loc(key), "\"" + key + "\" must be a number, got " + jsonKind(j));
   const double d = j.get<double>();
   if (!std::isfinite(d)) return Error::at(c.loc(key), "\"" + key + "\" must be a finite number");
   if (!(d >= lo && d <= hi))
-    return Error::at(c.loc(key), "\"" + key + "\" = " + fmt(d) + " is out of range [" + fmt(lo) + ", " +
-                                     fmt(hi) + "]");
+    return Error::at(c.loc(key), "\"" + key + "\" = " + formatNumber(d) + " is out of range [" + formatNumber(lo) + ", " +
+                                     formatNumber(hi) + "]");
   return static_cast<float>(d);
 }
 
@@ -133,7 +111,7 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
                                  const fs::path& baseDir) {
   SF_ASSIGN(json j, parseJsonText(text, where));
   Ctx c{text, where};
-  if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object, got " + kindOf(j));
+  if (!j.is_object()) return Error::at(where, "a scene file must be a JSON object, got " + jsonKind(j));
   SF_TRY(checkKeys(c, j, "", {"format", "version", "model", "up", "camera", "light", "focus", "style",
                               "set", "colour_rules", "output", "animation"}));
   if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != "stylefocus-scene")
@@ -211,7 +189,7 @@ Result<SceneFile> parseSceneFile(const std::string& text, const std::string& whe
   }
   if (j.contains("colour_rules")) {
     const json& r = j["colour_rules"];
-    if (!r.is_array()) return Error::at(c.loc("colour_rules"), "\"colour_rules\" must be a list, got " + kindOf(r));
+    if (!r.is_array()) return Error::at(c.loc("colour_rules"), "\"colour_rules\" must be a list, got " + jsonKind(r));
     for (const auto& e : r) {
       if (!e.is_object() || !e.contains("pattern") || !e["pattern"].is_string() || !e.contains("colour"))
         return Error::at(c.loc("colour_rules"), "each colour rule needs \"pattern\" and \"colour\"");

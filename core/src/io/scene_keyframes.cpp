@@ -4,9 +4,10 @@
 #include "sf/io/scene_keyframes.h"
 
 #include <cmath>
-#include <sstream>
 
+#include "sf/base/json_input.h"
 #include "sf/base/params.h"
+#include "sf/base/strings.h"
 #include "sf/io/scene_file.h"
 #include "sf/io/view_text.h"
 #include "sf/style/style.h"
@@ -36,12 +37,6 @@ int Animation::frameCount() const {
 }
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 // Where each keyframe object of "animation" -> "keys" starts in the text (byte offsets), found
 // by scanning the JSON (strings skipped), so that messages can name its line.
@@ -99,12 +94,10 @@ struct KeyCtx {
   }
 };
 
-bool finiteNumber(const json& v) { return v.is_number() && std::isfinite(v.get<double>()); }
-
 Result<glm::vec3> keyVec3(const KeyCtx& c, std::size_t k, const json& j, const std::string& field) {
   if (!j.is_array() || j.size() != 3) return c.err(k, field, "\"" + field + "\" must be [x, y, z]");
   for (const auto& v : j)
-    if (!finiteNumber(v) || std::fabs(v.get<double>()) > static_cast<double>(kMaxCoordinate))
+    if (!isFiniteNumber(v) || std::fabs(v.get<double>()) > static_cast<double>(kMaxCoordinate))
       return c.err(k, field, "\"" + field + "\" must hold finite numbers (at most 1e18 in size)");
   return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>());
 }
@@ -128,7 +121,7 @@ Result<CameraKey> keyCamera(const KeyCtx& c, std::size_t k, const json& j) {
   if (j.contains("up")) { SF_ASSIGN(ck.up, keyVec3(c, k, j["up"], "up")); }
   if (j.contains("fov_deg")) {
     const json& f = j["fov_deg"];
-    if (!finiteNumber(f) || !(f.get<double>() >= 1 && f.get<double>() <= 170))
+    if (!isFiniteNumber(f) || !(f.get<double>() >= 1 && f.get<double>() <= 170))
       return c.err(k, "fov_deg", "\"fov_deg\" must be a number in [1, 170]");
     ck.fovYDeg = f.get<float>();
   }
@@ -153,7 +146,7 @@ Result<Animation> parseAnimation(const json& j, const std::string& text, const s
       return Error::at(where, "unknown key \"animation." + it.key() + "\" (fps, frames, keys)");
   if (j.contains("fps")) {
     const json& f = j["fps"];
-    if (!finiteNumber(f) || !(f.get<double>() > 0 && f.get<double>() <= 1000))
+    if (!isFiniteNumber(f) || !(f.get<double>() > 0 && f.get<double>() <= 1000))
       return Error::at(where, "\"animation.fps\" must be a number in (0, 1000]");
     a.fps = f.get<double>();
   }
@@ -175,12 +168,12 @@ Result<Animation> parseAnimation(const json& j, const std::string& text, const s
     for (auto it = kj.begin(); it != kj.end(); ++it)
       if (it.key() != "time" && it.key() != "easing" && it.key() != "focus" && it.key() != "set" && it.key() != "camera")
         return c.err(k, it.key(), "unknown key \"" + it.key() + "\" (time, easing, focus, set, camera)");
-    if (!kj.contains("time") || !finiteNumber(kj["time"]) || !(kj["time"].get<double>() >= 0))
+    if (!kj.contains("time") || !isFiniteNumber(kj["time"]) || !(kj["time"].get<double>() >= 0))
       return c.err(k, "time", "\"time\" must be a finite number of seconds, at least 0");
     key.time = kj["time"].get<double>();
     if (k > 0 && !(key.time > a.keys.back().time))
-      return c.err(k, "time", "time " + fmt(key.time) + " is not after keyframe " + std::to_string(k - 1) + "'s time " +
-                                  fmt(a.keys.back().time) + " (keys must be sorted by time, each once)");
+      return c.err(k, "time", "time " + formatNumber(key.time) + " is not after keyframe " + std::to_string(k - 1) + "'s time " +
+                                  formatNumber(a.keys.back().time) + " (keys must be sorted by time, each once)");
     if (kj.contains("easing")) {
       const auto e = kj["easing"].is_string() ? easingFromName(kj["easing"].get<std::string>()) : std::nullopt;
       if (!e)

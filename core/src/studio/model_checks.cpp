@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "sf/base/params.h"
 #include "sf/base/strings.h"
@@ -20,12 +19,6 @@ namespace sf::studio::detail {
 using nlohmann::json;
 
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -91,7 +84,7 @@ Result<double> Args::number(const std::string& field, double lo, double hi) cons
   if (!v->is_number()) return error(field, "expected a number, got " + sf::detail::shortDump(*v));
   const double d = v->get<double>();
   if (!std::isfinite(d)) return error(field, "expected a finite number");
-  if (!(d >= lo && d <= hi)) return error(field, fmt(d) + " is outside " + fmt(lo) + " … " + fmt(hi));
+  if (!(d >= lo && d <= hi)) return error(field, formatNumber(d) + " is outside " + formatNumber(lo) + " … " + formatNumber(hi));
   return d;
 }
 
@@ -208,7 +201,7 @@ Result<std::vector<float>> floatList(const Args& a, const std::string& field, do
     if (!x.is_number() || !std::isfinite(x.get<double>()))
       return a.error(field, "expected finite numbers, got " + sf::detail::shortDump(x));
     const double d = x.get<double>();
-    if (!(d >= lo && d <= hi)) return a.error(field, fmt(d) + " is outside " + fmt(lo) + " … " + fmt(hi));
+    if (!(d >= lo && d <= hi)) return a.error(field, formatNumber(d) + " is outside " + formatNumber(lo) + " … " + formatNumber(hi));
     out.push_back(static_cast<float>(d));
   }
   return out;

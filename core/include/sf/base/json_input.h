@@ -15,8 +15,11 @@ namespace sf {
 // `where` names the file (or option) in errors: "<where>:<line>: invalid JSON: ...".
 Result<nlohmann::json> parseJsonText(std::string_view text, const std::string& where);
 
-// A JSON number that is finite (1e999 parses as infinity): the error reads
-// "<where>: \"<key>\" must be a finite number".
-Result<double> finiteNumber(const nlohmann::json& j, const std::string& where, const std::string& key);
+// True for a JSON number that is finite (a value computed or built in code can hold NaN or
+// infinity even though parseJsonText refuses them in text).
+bool isFiniteNumber(const nlohmann::json& j);
+
+// What a JSON value is, for messages: "must be a number, got a string".
+std::string jsonKind(const nlohmann::json& j);
 
 }  // namespace sf

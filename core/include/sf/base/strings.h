@@ -28,6 +28,9 @@ std::optional<long> parseInt(std::string_view s);
 // "a,b,c" -> numbers; nullopt when any part is not a number or the count differs from `n`
 // (n = 0: any count).
 std::optional<std::vector<double>> parseNumberList(std::string_view s, std::size_t n = 0);
+// A number as messages and files show it: the shortest of iostream's default form ("0.5",
+// "1e+18", "12"), the same text on every locale.
+std::string formatNumber(double v);
 // True when every number is finite (not NaN, not infinite).
 bool allFinite(const std::vector<double>& v);
 // True when the text is valid UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
