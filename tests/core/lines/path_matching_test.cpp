@@ -3,6 +3,9 @@
 // first sample, after the last, or in a gap where the other frame's view clipped the path.
 #include "sf/lines/path_matching.h"
 
+#include <iterator>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "sf/lines/screen_samples.h"
@@ -16,24 +19,29 @@ TEST(PathMatching, PointsAreFoundBetweenTheOtherFramesSamplesOfOneStretch) {
   const std::vector<std::uint8_t> flags{kSampleBreakBefore, 0, 0, kSampleBreakBefore, 0};
   const std::vector<double> from{0.25, 0.5, 0.75, 1.5, 2.0, 2.75, 3.0, 3.5};
   const auto m = matchAlongPath(from, 0, 8, to, flags, 0, 5);
-  ASSERT_EQ(m.size(), 8u);
-  EXPECT_FALSE(m[0].found);  // before the first
-  EXPECT_TRUE(m[1].found);
-  EXPECT_EQ(m[1].k, 0u);
-  EXPECT_FLOAT_EQ(m[1].t, 0.f);
-  EXPECT_TRUE(m[2].found);
-  EXPECT_EQ(m[2].k, 0u);
-  EXPECT_FLOAT_EQ(m[2].t, 0.5f);
-  EXPECT_TRUE(m[3].found);
-  EXPECT_EQ(m[3].k, 2u);
-  EXPECT_FLOAT_EQ(m[3].t, 0.f);
-  EXPECT_FALSE(m[4].found);  // in the gap
-  EXPECT_TRUE(m[5].found);
-  EXPECT_EQ(m[5].k, 3u);
-  EXPECT_FLOAT_EQ(m[5].t, 0.5f);
-  EXPECT_TRUE(m[6].found);
-  EXPECT_EQ(m[6].k, 4u);
-  EXPECT_FALSE(m[7].found);  // after the last
+  // Each point of `from`: found or not, and where (the other frame's sample k, fraction t).
+  struct Want {
+    bool found;
+    std::size_t k;
+    float t;
+  };
+  const Want want[] = {
+      {false, 0, 0.f},   // 0.25: before the first
+      {true, 0, 0.f},    // 0.5
+      {true, 0, 0.5f},   // 0.75
+      {true, 2, 0.f},    // 1.5
+      {false, 0, 0.f},   // 2.0: in the gap
+      {true, 3, 0.5f},   // 2.75
+      {true, 4, 0.f},    // 3.0
+      {false, 0, 0.f}};  // 3.5: after the last
+  ASSERT_EQ(m.size(), std::size(want));
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    SCOPED_TRACE("from[" + std::to_string(i) + "] = " + std::to_string(from[i]));
+    EXPECT_EQ(m[i].found, want[i].found);
+    if (!want[i].found || !m[i].found) continue;
+    EXPECT_EQ(m[i].k, want[i].k);
+    EXPECT_FLOAT_EQ(m[i].t, want[i].t);
+  }
 
   const std::vector<float> values{0.f, 1.f, 0.f, 0.2f, 0.6f};
   EXPECT_FLOAT_EQ(valueAt(values, m[2]), 0.5f);
