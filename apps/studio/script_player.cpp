@@ -11,7 +11,7 @@ namespace sf::studio_app {
 namespace fs = std::filesystem;
 
 ScriptPlayer::ScriptPlayer(StudioApp& app, std::vector<studio::ScriptStep> steps, fs::path baseDir)
-    : app_(app), steps_(std::move(steps)), baseDir_(std::move(baseDir)) {}
+    : app_(app), steps_(std::move(steps)), mergeKeys_(studio::replayMergeKeys(steps_)), baseDir_(std::move(baseDir)) {}
 
 fs::path ScriptPlayer::resolve(const std::string& p) const {
   fs::path q(p);
@@ -57,8 +57,10 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
     if (!st.ok()) fail(st.error().message);
     return true;
   };
-  // Nothing runs while a click's pick is on its way.
-  if (app_.viewport.pendingPick) return false;
+  // Nothing runs while a click's pick is on its way, or while a model loads (the one named on
+  // the command line too): a recording's first steps were made on the loaded model, and a camera
+  // step before it would do nothing.
+  if (app_.viewport.pendingPick || !app_.modelLoading().empty()) return false;
   const std::string where = "script line " + std::to_string(s.line);
   if (s.step == "open") {
     // Opened once, then waited for: the model loads off the UI thread; its error fails the step.
@@ -110,11 +112,11 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
   }
   const std::string key = "script#" + std::to_string(s.line);
   if (s.step == "orbit") {
-    app_.orbit(a.value("dx", 0.f), a.value("dy", 0.f), key);
+    app_.orbit(a.value("dx", 0.f), a.value("dy", 0.f), mergeKeys_[next_]);
     return true;
   }
   if (s.step == "pan") {
-    app_.pan(a.value("dx", 0.f), a.value("dy", 0.f), key);
+    app_.pan(a.value("dx", 0.f), a.value("dy", 0.f), mergeKeys_[next_]);
     return true;
   }
   if (s.step == "zoom") {

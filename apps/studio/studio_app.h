@@ -350,6 +350,7 @@ class ScriptPlayer {
   std::filesystem::path resolve(const std::string& p) const;
   StudioApp& app_;
   std::vector<studio::ScriptStep> steps_;
+  std::vector<std::string> mergeKeys_;  // the undo step each joins (studio::replayMergeKeys)
   std::filesystem::path baseDir_;
   std::size_t next_ = 0;
   int waitFrames_ = -1;

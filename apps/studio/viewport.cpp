@@ -63,13 +63,13 @@ void drawViewport(StudioApp& app) {
                        ImGui::IsMouseDragging(ImGuiMouseButton_Right, 3) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 3);
     if (moved) v.dragging = true;
     if (v.dragging && (d.x != 0 || d.y != 0)) {
-      const std::string key = "mouse#" + std::to_string(v.orbitGesture);
+      // One undo step per drag; recorded with its number, its replay is one step too.
       if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-        app.record("orbit", {{"dx", d.x}, {"dy", d.y}});
-        app.orbit(d.x, d.y, "orbit" + key);
+        app.record("orbit", {{"dx", d.x}, {"dy", d.y}, {"gesture", v.orbitGesture}});
+        app.orbit(d.x, d.y, studio::cameraDragKey("orbit", v.orbitGesture));
       } else {
-        app.record("pan", {{"dx", d.x}, {"dy", d.y}});
-        app.pan(d.x, d.y, "pan" + key);
+        app.record("pan", {{"dx", d.x}, {"dy", d.y}, {"gesture", v.orbitGesture}});
+        app.pan(d.x, d.y, studio::cameraDragKey("pan", v.orbitGesture));
       }
     }
   }

@@ -38,8 +38,8 @@ const std::vector<StepSpec>& stepSpecs() {
       {"click", {{"x", Kind::Number, true}, {"y", Kind::Number, true}, {"shift", Kind::Bool, false}}},
       {"drag_param", {{"key", Kind::Text, true}, {"to", Kind::Number, true}, {"frames", Kind::Count, false}}},
       {"action", {{"action", Kind::Object, true}}},
-      {"orbit", {{"dx", Kind::Number, true}, {"dy", Kind::Number, true}}},
-      {"pan", {{"dx", Kind::Number, true}, {"dy", Kind::Number, true}}},
+      {"orbit", {{"dx", Kind::Number, true}, {"dy", Kind::Number, true}, {"gesture", Kind::Count, false}}},
+      {"pan", {{"dx", Kind::Number, true}, {"dy", Kind::Number, true}, {"gesture", Kind::Count, false}}},
       {"zoom", {{"amount", Kind::Positive, true}}},
       {"frame_all", {}},
       {"undo", {}},
@@ -159,6 +159,25 @@ Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::
 Result<std::vector<ScriptStep>> loadScript(const fs::path& path) {
   SF_ASSIGN(std::string text, readFileText(path));
   return parseScript(text, path.string());
+}
+
+std::string cameraDragKey(const std::string& kind, long gesture) { return kind + "mouse#" + std::to_string(gesture); }
+
+std::vector<std::string> replayMergeKeys(const std::vector<ScriptStep>& steps) {
+  std::vector<std::string> keys(steps.size());
+  std::size_t run = 0;  // numbers the runs of steps without a gesture
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const ScriptStep& s = steps[i];
+    if (s.step != "orbit" && s.step != "pan") continue;
+    if (s.args.contains("gesture")) {
+      keys[i] = cameraDragKey(s.step, s.args["gesture"].get<long>());
+      continue;
+    }
+    const bool continues = i > 0 && steps[i - 1].step == s.step && !steps[i - 1].args.contains("gesture");
+    if (!continues) ++run;
+    keys[i] = s.step + "script-run#" + std::to_string(run);
+  }
+  return keys;
 }
 
 std::string scriptLine(const ScriptStep& s) {

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "sf/base/atomic_file.h"
+#include "model_test_util.h"
+#include "sf/studio/history.h"
 #include "sf/studio/script.h"
 #include "test_support.h"
 
@@ -121,4 +123,49 @@ TEST(StudioScript, AMissingOrUnwritableFileIsNamed) {
   auto rec = ScriptRecorder::open(dir);  // a folder, not a file
   ASSERT_FALSE(rec.ok());
   EXPECT_NE(rec.error().message.find(dir.string()), std::string::npos);
+}
+
+// A mouse drag is one undo step in the UI; replayed from its recording it must be one too.
+TEST(StudioScript, ADragsRecordedStepsReplayAsOneUndoStep) {
+  const char* text =
+      "{\"step\": \"wait_idle\"}\n"
+      "{\"step\": \"orbit\", \"dx\": 4, \"dy\": 0, \"gesture\": 3}\n"
+      "{\"step\": \"orbit\", \"dx\": 5, \"dy\": 1, \"gesture\": 3}\n"
+      "{\"step\": \"pan\", \"dx\": 2, \"dy\": 0, \"gesture\": 3}\n"  // the same press, another button
+      "{\"step\": \"orbit\", \"dx\": 1, \"dy\": 0, \"gesture\": 4}\n"  // the next drag
+      "{\"step\": \"orbit\", \"dx\": 4, \"dy\": 0}\n"                  // hand-written: one run
+      "{\"step\": \"orbit\", \"dx\": 4, \"dy\": 0}\n"
+      "{\"step\": \"zoom\", \"amount\": 1.2}\n"
+      "{\"step\": \"orbit\", \"dx\": 4, \"dy\": 0}\n"  // a new run after the zoom
+      "{\"step\": \"pan\", \"dx\": 1, \"dy\": 1}\n"
+      "{\"step\": \"pan\", \"dx\": 1, \"dy\": 1}\n";
+  auto steps = parseScript(text, "drags.script");
+  ASSERT_TRUE(steps.ok()) << steps.error().message;
+  const std::vector<std::string> keys = replayMergeKeys(*steps);
+  ASSERT_EQ(keys.size(), steps->size());
+  EXPECT_EQ(keys[0], "");
+  EXPECT_EQ(keys[7], "");
+  EXPECT_EQ(keys[1], keys[2]);
+  EXPECT_EQ(keys[1], cameraDragKey("orbit", 3));  // the key the UI gave the drag it recorded
+  EXPECT_EQ(keys[3], cameraDragKey("pan", 3));
+  EXPECT_EQ(keys[5], keys[6]);
+  EXPECT_EQ(keys[9], keys[10]);
+  const std::size_t groups[] = {1, 3, 4, 5, 8, 9};  // each the first step of a drag
+  for (std::size_t a : groups)
+    for (std::size_t b : groups)
+      if (a != b) {
+        EXPECT_NE(keys[a], keys[b]) << "steps " << a << " and " << b;
+      }
+
+  // Through the undo history as the player applies them: one step per drag, and the zoom.
+  History h(sf::studio::test::startDoc());
+  for (std::size_t i = 0; i < steps->size(); ++i) {
+    const auto& s = (*steps)[i];
+    if (s.step == "wait_idle") continue;
+    const double dx = s.args.value("dx", 0.0) + static_cast<double>(i);
+    ASSERT_TRUE(h.apply(sf::studio::test::act("set_camera", {{"camera", {{"eye", {10 + dx, 4, 8}}, {"target", {0, 1, 0}}}}}), keys[i]).ok());
+  }
+  EXPECT_EQ(h.size(), 7u);  // gesture 3 orbit, gesture 3 pan, gesture 4, the run, the zoom, the orbit, the pans
+  // A gesture is a whole number.
+  EXPECT_FALSE(parseScript("{\"step\": \"orbit\", \"dx\": 1, \"dy\": 0, \"gesture\": -1}\n", "bad.script").ok());
 }

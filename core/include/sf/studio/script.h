@@ -8,6 +8,8 @@
 //   {"step": "drag_param", "key": "focus.d1", "to": 0.6, "frames": 10}   a slider dragged over N frames
 //   {"step": "action", "action": {<sf/studio/actions.h>}}  any edit, directly
 //   {"step": "orbit", "dx": 40, "dy": 0}  "pan" {...}  "zoom" {"amount": 1.2}  "frame_all" {}
+//       (orbit and pan: one mouse drag's steps carry its "gesture": N, and replay as one undo
+//       step, as the drag was one; without it, consecutive steps of one kind are one drag)
 //   {"step": "undo"}  {"step": "redo"}
 //   {"step": "save", "path": "out.json"}   {"step": "export", "path": "out.png"}
 //   {"step": "wait_frames", "count": 5}    {"step": "wait_idle"}   (the newest frame rendered)
@@ -42,6 +44,15 @@ Result<UnsavedChoice> parseUnsavedChoice(const std::string& name);
 
 Result<std::vector<ScriptStep>> parseScript(const std::string& text, const std::string& where);
 Result<std::vector<ScriptStep>> loadScript(const std::filesystem::path& path);
+// The undo step each step joins when replayed (History::apply's merge key): a mouse drag is
+// one undo step in the UI, so its orbit or pan steps share a key — the kind and the recorded
+// "gesture", or, for steps written without one, the run of consecutive steps of that kind.
+// Every other step gets "" (a step of its own; drag_param merges its frames itself).
+std::vector<std::string> replayMergeKeys(const std::vector<ScriptStep>& steps);
+// The merge key of one mouse drag's camera steps (kind "orbit" or "pan", the drag's number), the
+// same in the UI and in a replay of its recording, so that both histories are equal.
+std::string cameraDragKey(const std::string& kind, long gesture);
+
 // One line of a recording (no newline).
 std::string scriptLine(const ScriptStep& s);
 
