@@ -23,6 +23,7 @@
 #include "sf/studio/frame_pacer.h"
 #include "sf/studio/frame_times.h"
 #include "sf/studio/history.h"
+#include "sf/studio/key_drag.h"
 #include "sf/studio/model_loader.h"
 #include "sf/studio/recent_files.h"
 #include "sf/studio/render_worker.h"
@@ -141,6 +142,8 @@ struct TimelineState {
   bool playing = false;
   int selectedKey = -1;
   int keyGesture = 0;
+  std::optional<studio::KeyDrag> keyDrag;  // a key being dragged along the track
+  double keyDragAt = 0;                     // where it is now
   studio::BackgroundJob exportJob{kBackgroundNice};
   std::string exportPath = "pull.mp4";
   std::string lastExportMessage;

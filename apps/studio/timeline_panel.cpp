@@ -139,32 +139,39 @@ void drawTimelinePanel(StudioApp& app) {
   }
   ImGui::InvisibleButton("##track", ImVec2(w, h));
   const bool trackActive = ImGui::IsItemActive();
-  static int draggingKey = -1;
   const ImVec2 m = ImGui::GetIO().MousePos;
   if (ImGui::IsItemActivated()) {
-    draggingKey = -1;
+    tls.keyDrag.reset();
     for (std::size_t i = 0; i < keys.size(); ++i)
       if (std::abs(m.x - xOf(keys[i].time)) < 7 && std::abs(m.y - (o.y + 16)) < 12) {
-        draggingKey = static_cast<int>(i);
-        tls.selectedKey = draggingKey;
+        tls.keyDrag.emplace(d, i);
+        tls.keyDragAt = keys[i].time;
+        tls.selectedKey = static_cast<int>(i);
         ++tls.keyGesture;
       }
   }
   if (trackActive) {
-    if (draggingKey >= 0) {
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2) && draggingKey < static_cast<int>(keys.size())) {
-        const double t = std::round(tOf(m.x) * 20) / 20;  // 0.05 s steps
-        if (std::abs(t - keys[static_cast<std::size_t>(draggingKey)].time) > 1e-9) {
-          app.edit(Action{"move_key", {{"index", draggingKey}, {"time", t}}}, "key#" + std::to_string(tls.keyGesture));
-          // The moved key may change its index: follow it by time.
-          const auto& nk = app.doc().scene.animation->keys;
-          for (std::size_t i = 0; i < nk.size(); ++i)
-            if (std::abs(nk[i].time - t) < 1e-9) draggingKey = tls.selectedKey = static_cast<int>(i);
+    if (tls.keyDrag) {
+      // One undo step per drag (sf/studio/key_drag.h): every move names the pressed key by its
+      // index before the drag; the selection follows it by time.
+      const double t = std::round(tOf(m.x) * 20) / 20;  // 0.05 s steps
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2) && std::abs(t - tls.keyDragAt) > 1e-9)
+        if (const auto move = tls.keyDrag->moveTo(t)) {
+          app.edit(*move, "key#" + std::to_string(tls.keyGesture));
+          tls.keyDragAt = t;
+          if (const auto i = studio::KeyDrag::keyAt(app.doc(), t)) tls.selectedKey = static_cast<int>(*i);
         }
-      }
     } else {
       app.edit(Action{"set_time", {{"time", tOf(m.x)}}});
     }
+  }
+  if (ImGui::IsItemDeactivated()) {
+    // A recording holds the drag as its one move, and a scrub as where the playhead was let go.
+    if (tls.keyDrag && std::abs(tls.keyDragAt - tls.keyDrag->startTime()) > 1e-9)
+      app.record("action", {{"action", studio::actionToJson(*tls.keyDrag->moveTo(tls.keyDragAt))}});
+    else if (!tls.keyDrag)
+      app.record("action", {{"action", studio::actionToJson(Action{"set_time", {{"time", app.doc().time}}})}});
+    tls.keyDrag.reset();
   }
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const float x = xOf(keys[i].time), y = o.y + 16;
