@@ -39,6 +39,14 @@ grep -q '^up axis:     +Z (inferred: .*override with --up y or "up": "y" in the 
   fail "info does not say the axis was inferred: $(cat "$out/info.txt")"
 grep -q '^units:       metres (inferred, a guess' "$out/info.txt" || fail "info does not guess the units: $(cat "$out/info.txt")"
 
+# A scene file: info describes its model, turned by the scene's "up".
+printf '{"format": "stylefocus-scene", "version": 1, "model": "house_z.obj", "up": "z"}\n' > "$out/scene_z.json"
+"$sf" info "$out/scene_z.json" --brief > "$out/scene_info.txt" 2>&1 || fail "info of a scene failed: $(cat "$out/scene_info.txt")"
+grep -q 'scene_z.json: a scene file; its model:' "$out/scene_info.txt" || fail "info does not say it read a scene: $(cat "$out/scene_info.txt")"
+grep -q '^file: .*house_z.obj' "$out/scene_info.txt" || fail "info does not name the scene's model: $(cat "$out/scene_info.txt")"
+grep '^up axis:' "$out/scene_info.txt" | grep -q '+Z' || fail "info ignores the scene's up: $(cat "$out/scene_info.txt")"
+! grep '^up axis:' "$out/scene_info.txt" | grep -q 'inferred' || fail "the scene's up is said to be inferred: $(cat "$out/scene_info.txt")"
+
 if "$sf" info "$out/house_z.obj" --up w > /dev/null 2> "$out/w.err"; then fail "--up w accepted"; fi
 grep -q 'stylefocus: error: .*--up' "$out/w.err" || fail "--up w: no clear error: $(cat "$out/w.err")"
 

@@ -274,6 +274,15 @@ Result<SceneFile> sceneOrModel(const fs::path& path, std::optional<scene::UpAxis
   SceneFile s;
   if (isSceneFile(in)) {
     SF_ASSIGN(s, loadSceneFile(in));
+  } else if (toLower(in.extension().string()) == ".json") {
+    // No model format is read from .json (a glTF model is .gltf): this is a scene file without
+    // its format line, or another of stylefocus's files.
+    SF_ASSIGN(std::string text, readFileText(in));
+    if (text.find("stylefocus-composition") != std::string::npos)
+      return Error::at(in.string(), "a composition of a photo or video (stylefocus compose " + in.filename().string() +
+                                        " -o OUT, or open it in stylefocus-studio), not a scene");
+    return Error::at(in.string(), "not a scene file: \"format\": \"stylefocus-scene\" is missing (a .json input is read "
+                                  "as a scene; a glTF model is named .gltf)");
   } else {
     std::error_code ec;
     s.model = fs::absolute(in, ec).string();

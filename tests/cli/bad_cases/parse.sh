@@ -14,6 +14,9 @@ parse_rep() { printf -- "$1%.0s" $(seq "$2"); }  # parse_rep TEXT N: TEXT N time
 printf '{\n"format": "stylefocus-scene",\n"version": "1",\n"model": "parse_two_triangles.obj"\n}\n' >"$GEN/parse_s_version_string.json"
 printf '{\n"format": ["stylefocus-scene"],\n"version": 1,\n"model": "parse_two_triangles.obj"\n}\n' >"$GEN/parse_s_format_number.json"
 printf '{\n"format": "stylefocus-scene",\n"version": 1,\n"model": 5\n}\n' >"$GEN/parse_s_model_number.json"
+# A scene written by hand without its format line, and a composition given to a scene's command.
+printf '{"version": 1, "model": "parse_two_triangles.obj"}\n' >"$GEN/parse_s_no_format.json"
+printf '{"format": "stylefocus-composition", "version": 1, "input": "photo.jpg"}\n' >"$GEN/parse_composition.json"
 parse_scene s_up_number       '"up": 1'
 parse_scene s_camera_number   '"camera": 5'
 parse_scene s_camera_eye_str  '"camera": {"eye": "up high", "target": [0, 0, 0]}'
@@ -66,6 +69,10 @@ bad deep_strokes       "nested deeper"  -- "${PARSE_C[@]}" --styles original,smo
 
 # --- scene-file fields of the wrong type (each names file:line and the field) -----------------
 bad scene_format_number   's_format_number.json:2: "format"'      -- render '$GEN/parse_s_format_number.json' -o '$OUT/a.png'
+bad scene_no_format       '"format": "stylefocus-scene" is missing' -- render '$GEN/parse_s_no_format.json' -o '$OUT/a.png'
+bad scene_no_format_info  '"format": "stylefocus-scene" is missing' -- info '$GEN/parse_s_no_format.json'
+bad composition_render    'a composition of a photo or video'     -- render '$GEN/parse_composition.json' -o '$OUT/a.png'
+bad composition_pull      'a composition of a photo or video'     -- pull '$GEN/parse_composition.json' -o '$OUT/a.mp4'
 bad scene_version_string  's_version_string.json:3: "version"'    -- render '$GEN/parse_s_version_string.json' -o '$OUT/a.png'
 bad scene_model_number    's_model_number.json:4: "model"'        -- render '$GEN/parse_s_model_number.json' -o '$OUT/a.png'
 bad scene_up_number       's_up_number.json:5: "up"'              -- render '$GEN/parse_s_up_number.json' -o '$OUT/a.png'

@@ -69,7 +69,8 @@ Status saveSceneFile(const std::filesystem::path& path, const SceneFile& s);
 bool isSceneFile(const std::filesystem::path& path);
 
 // What `stylefocus render PATH` draws: the scene file at PATH, or a scene of the model at PATH
-// with everything else automatic; an empty path is the embedded default scene.
+// with everything else automatic; an empty path is the embedded default scene. A .json file
+// that is not a scene is an error saying what it is instead.
 Result<SceneFile> sceneOrModel(const std::filesystem::path& path, std::optional<scene::UpAxis> up = std::nullopt);
 
 }  // namespace sf::io
