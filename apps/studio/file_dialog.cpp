@@ -159,6 +159,21 @@ const fs::path& fieldTarget(const StudioApp& app, FileField& f) {
   return f.target;
 }
 
+bool drawJobProgress(studio::BackgroundJob& job, float width) {
+  if (!job.running()) return false;
+  const auto p = job.progress();
+  ImGui::ProgressBar(p.total ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.f, ImVec2(width, 0), p.what.c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) job.cancel();
+  return true;
+}
+
+void notifyExportResult(StudioApp& app, const Status& result, const std::string& path) {
+  if (result.ok()) app.notifications.note("exported " + path);
+  else if (result.error().message == "cancelled") app.notifications.note("export cancelled: nothing written");
+  else app.notifications.error("export: " + result.error().message);
+}
+
 const char* exportButtonLabel(const fs::path& target, const char* verb) {
   std::error_code ec;
   return fs::exists(target, ec) ? "Replace" : verb;

@@ -424,18 +424,19 @@ void drawImagePanel(StudioApp& app) {
   radioRow({"result", "before/after", "importance", "weights"}, s.view, 2);
   ImGui::Separator();
 
-  const fs::path target = drawExportField(app, s.exportField, -90);
+  // While an export runs (a video's takes a while): its progress and Cancel in the button's place.
+  const bool running = s.exportJob.running();
+  const fs::path target = drawExportField(app, s.exportField, running ? -170 : -90);
   ImGui::SameLine();
-  ImGui::BeginDisabled(s.exportJob.running());
-  if (ImGui::Button(exportButtonLabel(target, "Export"), ImVec2(80, 0))) {
-    app.record("export", {{"path", target.string()}});
-    if (Status st = app.exportImage(target); !st.ok()) app.notifications.error(st.error().message);
+  if (!drawJobProgress(s.exportJob, 90)) {
+    if (ImGui::Button(exportButtonLabel(target, "Export"), ImVec2(80, 0))) {
+      app.record("export", {{"path", target.string()}});
+      if (Status st = app.exportImage(target); !st.ok()) app.notifications.error(st.error().message);
+    }
   }
-  ImGui::EndDisabled();
   if (auto r = s.exportJob.result(); r && !s.exportReported && !s.exportJob.running()) {
     s.exportReported = true;
-    if (r->ok()) app.notifications.note("exported " + s.exportPath);
-    else app.notifications.error(r->error().message);
+    notifyExportResult(app, *r, s.exportPath);
   }
 }
 

@@ -306,6 +306,10 @@ std::filesystem::path drawExportField(StudioApp& app, FileField& f, float width)
 const std::filesystem::path& fieldTarget(const StudioApp& app, FileField& f);
 // "Export" (or `verb`), or "Replace" when the target exists already.
 const char* exportButtonLabel(const std::filesystem::path& target, const char* verb);
+// While `job` runs: its progress bar (`width` px) and a Cancel button, and true; else nothing.
+bool drawJobProgress(studio::BackgroundJob& job, float width);
+// A finished export's notification: "exported PATH", "export cancelled" (a note), or the error.
+void notifyExportResult(StudioApp& app, const Status& result, const std::string& path);
 void drawHelpWindow(StudioApp& app);               // help_panel.cpp: Help > Controls
 void drawParamPanel(StudioApp& app);               // param_panel.cpp
 void drawComposeSettings(StudioApp& app);          // param_panel.cpp: Image mode's styles' parameters

@@ -101,12 +101,7 @@ void drawTimelinePanel(StudioApp& app) {
   if (ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + 12 < exportX) ImGui::SameLine(exportX);
   const fs::path target = drawExportField(app, tls.exportField, 170);
   ImGui::SameLine();
-  if (tls.exportJob.running()) {
-    const auto p = tls.exportJob.progress();
-    ImGui::ProgressBar(p.total ? static_cast<float>(p.done) / static_cast<float>(p.total) : 0.f, ImVec2(100, 0), p.what.c_str());
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) tls.exportJob.cancel();
-  } else {
+  if (!drawJobProgress(tls.exportJob, 100)) {
     ImGui::BeginDisabled(keys.size() < 2 || !app.scene());
     if (ImGui::Button(exportButtonLabel(target, "Export pull"), ImVec2(100, 0))) {
       app.record("export", {{"path", target.string()}});
@@ -117,8 +112,7 @@ void drawTimelinePanel(StudioApp& app) {
       ImGui::SetTooltip("a pull needs two keys: set the focus, Add key, move the playhead, change it, Add key");
     if (auto r = tls.exportJob.result(); r && tls.lastExportMessage.empty()) {
       tls.lastExportMessage = r->ok() ? "exported " + tls.exportPath : "export: " + r->error().message;
-      if (r->ok()) app.notifications.note(tls.lastExportMessage);
-      else app.notifications.error(tls.lastExportMessage);
+      notifyExportResult(app, *r, tls.exportPath);
     }
   }
 
