@@ -5,6 +5,8 @@
 // (set_time) is no step: it keeps its place through undo and redo.
 #include "sf/studio/history.h"
 
+#include <algorithm>
+
 #include "sf/base/check.h"
 
 namespace sf::studio {
@@ -34,6 +36,7 @@ Document History::docAt(std::size_t steps) const {
 
 void History::dropRedo() {
   actions_.resize(cursor_);
+  mergeFloor_ = std::min(mergeFloor_, cursor_);
   mergeKeys_.resize(cursor_);
   if (stepText_.size() > cursor_) stepText_.resize(cursor_);
   checkpoints_.resize(cursor_ / kCheckpointEvery + 1);
@@ -45,7 +48,7 @@ Status History::apply(const Action& a, const std::string& mergeKey) {
     SF_ASSIGN(current_, applyAction(current_, a));
     return okStatus();
   }
-  const bool merge = !mergeKey.empty() && cursor_ > 0 && mergeKeys_[cursor_ - 1] == mergeKey;
+  const bool merge = !mergeKey.empty() && cursor_ > mergeFloor_ && mergeKeys_[cursor_ - 1] == mergeKey;
   // A merged step replaces the last: applied to the state before it, as a replay would.
   Document base = merge ? (mergeBase_ ? *mergeBase_ : docAt(cursor_ - 1)) : current_;
   base.time = current_.time;
@@ -169,6 +172,7 @@ Result<History> History::fromJson(const json& j, const std::string& where) {
     h.current_.path = j["path"].get<std::string>();
   }
   h.current_ = h.docAt(h.cursor_);
+  h.mergeFloor_ = h.cursor_;
   return h;
 }
 

@@ -260,3 +260,24 @@ TEST(StudioHistory, DamagedJsonIsAnErrorNamingTheStep) {
   EXPECT_FALSE(History::fromJson(j, "session.json").ok());
   EXPECT_FALSE(History::fromJson(json::array(), "session.json").ok());
 }
+
+// A restored session's last step is an earlier run's: this run's drags number their gestures from
+// 1 again, so a drag whose key equals that step's must still be a step of its own.
+TEST(StudioHistory, ARestoredLastStepNeverAbsorbsANewDrag) {
+  History h(startDoc());
+  ASSERT_TRUE(h.apply(setD1(0.3), "drag:focus.d1#1").ok());
+  ASSERT_TRUE(h.apply(setD1(0.35), "drag:focus.d1#1").ok());
+  ASSERT_EQ(h.size(), 1u);
+  auto back = History::fromJson(json::parse(h.toJson().dump()), "session.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  ASSERT_TRUE(back->apply(setD1(0.6), "drag:focus.d1#1").ok());  // the new run's first drag
+  ASSERT_TRUE(back->apply(setD1(0.65), "drag:focus.d1#1").ok());
+  EXPECT_EQ(back->size(), 2u);
+  ASSERT_TRUE(back->undo());
+  EXPECT_EQ(back->current(), h.current()) << "undo takes back this run's drag only";
+  // Undone past the restored steps, then edited: this run's steps merge again as usual.
+  ASSERT_TRUE(back->undo());
+  ASSERT_TRUE(back->apply(setD1(0.5), "drag:focus.d1#2").ok());
+  ASSERT_TRUE(back->apply(setD1(0.55), "drag:focus.d1#2").ok());
+  EXPECT_EQ(back->size(), 1u);
+}

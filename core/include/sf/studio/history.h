@@ -62,6 +62,10 @@ class History {
   // replace that step without a replay each.
   std::optional<Document> mergeBase_;
   std::size_t cursor_ = 0;
+  // Steps up to here came from an earlier run (fromJson): a new edit never merges into them, as
+  // this run's drags number their gestures from 1 again ("orbitmouse#1" would join the restored
+  // last step of an earlier run's first drag).
+  std::size_t mergeFloor_ = 0;
   long savedAt_ = 0;  // cursor at the last save (-1: none)
   // toJsonText's: the initial document's text, and each step's while it stands (a merge replaces
   // the last step, dropping the redo steps drops theirs).
