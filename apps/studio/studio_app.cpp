@@ -176,6 +176,7 @@ Status StudioApp::open(const fs::path& path) {
     d.image = std::move(image);
     d.path = abs;
     history_.reset(d);
+    unkeyed_.clear();
   } else if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
     // A fresh image document through the open_image action, whose mode and playhead (a video
     // opens at its first frame) are then this open's too.
@@ -184,6 +185,7 @@ Status StudioApp::open(const fs::path& path) {
     d.path.clear();
     SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", abs.string()}}}));
     history_.reset(d);
+    unkeyed_.clear();
   } else {
     auto sf = io::sceneOrModel(abs);
     if (!sf) return sf.error();
@@ -191,6 +193,7 @@ Status StudioApp::open(const fs::path& path) {
     d.scene = *sf;
     d.path = io::isSceneFile(abs) ? abs : fs::path();
     history_.reset(d);
+    unkeyed_.clear();
   }
   if (recent_)
     if (Status st = recent_->add(abs); !st.ok()) notifications.error(st.error().message);
@@ -219,6 +222,7 @@ bool StudioApp::edit(const Action& a, const std::string& mergeKey) {
     notifications.error(st.error().message);
     return false;
   }
+  unkeyed_.note(a, doc());
   changed();
   if (a.type == "set_mode" || a.type == "open_image") {
     if (Status ls = loadSceneModel(); !ls.ok()) notifications.error(ls.error().message);
@@ -233,12 +237,14 @@ bool StudioApp::editRecorded(const Action& a) {
 
 bool StudioApp::undo() {
   if (!history_.undo()) return false;
+  unkeyed_.clear();
   changed();
   return true;
 }
 
 bool StudioApp::redo() {
   if (!history_.redo()) return false;
+  unkeyed_.clear();
   changed();
   return true;
 }
@@ -346,7 +352,8 @@ Status StudioApp::screenshot(const fs::path& path) {
 const studio::Document& StudioApp::viewDocument() {
   const int w = viewport.renderW, h = viewport.renderH;
   if (viewDocVersion_ == version_ && framed_ && framed_->width == w && framed_->height == h) return viewDoc_;
-  viewDoc_ = doc();
+  // At the playhead of a keyed scene, the edits not yet keyed show (sf/studio/unkeyed_edits.h).
+  viewDoc_ = studio::withUnkeyedEdits(doc(), unkeyed_, doc().time);
   viewDocVersion_ = version_;
   const io::CameraSpec& cs = doc().scene.camera;
   if (!cs.automatic || !scene_) return viewDoc_;
@@ -834,6 +841,7 @@ int StudioApp::run() {
         rc = 1;
       } else {
         history_.reset(*d);
+        unkeyed_.clear();
       }
     }
     if (rc == 0 && !restored && !options.file.empty()) {

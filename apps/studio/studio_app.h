@@ -28,6 +28,7 @@
 #include "sf/studio/recent_files.h"
 #include "sf/studio/render_worker.h"
 #include "sf/studio/script.h"
+#include "sf/studio/unkeyed_edits.h"
 #include "sf/studio/view.h"
 #include "sf/video/frame_reader.h"
 
@@ -277,6 +278,7 @@ class StudioApp {
   int exitCode_ = 0;  // 1: a script failed, or a --screenshot run's model did not load
   std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0;
   studio::Document viewDoc_;
+  studio::UnkeyedEdits unkeyed_;  // edits at the playhead the keys do not hold yet
   struct FramedCamera {
     io::CameraSpec spec;
     int width = 0, height = 0;

@@ -7,6 +7,7 @@ list(APPEND SF_CORE_SOURCES
   studio/model_actions_scene.cpp
   studio/model_actions_keys.cpp
   studio/model_key_drag.cpp
+  studio/model_unkeyed_edits.cpp
   studio/model_actions_image.cpp
   studio/model_history.cpp
   studio/model_autosave.cpp

@@ -5,6 +5,7 @@ sf_add_test(NAME test_core_studio_model LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/model_actions_errors_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_history_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_key_drag_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/model_unkeyed_edits_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_autosave_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_controls_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/model_script_test.cpp
