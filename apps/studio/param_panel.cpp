@@ -25,9 +25,9 @@ void editFocus(StudioApp& app, const focus::Focus& f) {
 }
 
 void drawFocusSection(StudioApp& app) {
-  // What the viewport renders with: a model opened alone is focused at its middle.
-  focus::Focus f = app.scene() ? focus::focusOrCentre(app.doc().scene.focus, *app.scene())
-                               : app.doc().scene.focus.value_or(focus::Focus{});
+  // What the viewport renders with: a model opened alone is focused at its middle; a keyed scene
+  // at the playhead.
+  focus::Focus f = app.shownFocus();
   static const char* kModels[] = {"segmentation", "focal plane", "2D point", "3D point"};
   int m = static_cast<int>(f.model);
   ImGui::SetNextItemWidth(-1);
@@ -80,7 +80,7 @@ void drawFocusSection(StudioApp& app) {
 nlohmann::json valueOf(StudioApp& app, const Control& c) {
   const auto& table = style::styleParams();
   const auto* e = table.find(c.key);
-  return e ? table.get(app.resolvedStyle(), *e) : c.defaultValue;
+  return e ? table.get(app.shownStyle(), *e) : c.defaultValue;
 }
 
 struct Gesture {

@@ -93,7 +93,7 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
       ++gesture_;
       dragFrame_ = 0;
       const auto* e = style::styleParams().find(key);
-      dragFrom_ = (e && to.is_number()) ? style::styleParams().get(app_.resolvedStyle(), *e).get<double>() : 0.0;
+      dragFrom_ = (e && to.is_number()) ? style::styleParams().get(app_.shownStyle(), *e).get<double>() : 0.0;
     }
     ++dragFrame_;
     nlohmann::json v = to;

@@ -109,6 +109,27 @@ const style::Style& StudioApp::resolvedStyle() {
   return style_;
 }
 
+const frame::RenderSetup* StudioApp::shownSetup() {
+  const auto& a = doc().scene.animation;
+  if (doc().mode != studio::Mode::Scene || !scene_ || !resolver_ || !a || a->keys.empty()) return nullptr;
+  if (shownVersion_ != version_) {
+    auto r = resolver_->setupAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
+    shown_ = r ? std::optional<frame::RenderSetup>(std::move(*r)) : std::nullopt;
+    shownVersion_ = version_;
+  }
+  return shown_ ? &*shown_ : nullptr;
+}
+
+const style::Style& StudioApp::shownStyle() {
+  const frame::RenderSetup* s = shownSetup();
+  return s ? s->style : resolvedStyle();
+}
+
+focus::Focus StudioApp::shownFocus() {
+  if (const frame::RenderSetup* s = shownSetup()) return s->focus;
+  return scene_ ? focus::focusOrCentre(doc().scene.focus, *scene_) : doc().scene.focus.value_or(focus::Focus{});
+}
+
 void StudioApp::changed() {
   ++version_;
   if (autosave_) {

@@ -218,6 +218,11 @@ class StudioApp {
   std::shared_ptr<const scene::Scene> sceneShared() const { return scene_; }
   // The document's style with its overrides (cached per document version).
   const style::Style& resolvedStyle();
+  // The style and focus the viewport shows at the playhead: a keyed scene's keys evaluated there,
+  // with the edits not yet keyed on top (what the panels show, and what a slider drags from);
+  // the document's own without keys or before the model is loaded (cached per version).
+  const style::Style& shownStyle();
+  focus::Focus shownFocus();
   std::uint64_t version() const { return version_; }
   // What the window needs over the next frames (when the loop draws: sf/studio/frame_pacer.h).
   studio::FrameNeeds needs() const;
@@ -276,7 +281,9 @@ class StudioApp {
   studio::ModelLoader loader_;
   std::optional<Error> loadError_;
   int exitCode_ = 0;  // 1: a script failed, or a --screenshot run's model did not load
-  std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0;
+  std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0, shownVersion_ = 0;
+  std::optional<frame::RenderSetup> shown_;  // shownStyle's and shownFocus's, at the playhead
+  const frame::RenderSetup* shownSetup();
   studio::Document viewDoc_;
   studio::UnkeyedEdits unkeyed_;  // edits at the playhead the keys do not hold yet
   struct FramedCamera {
