@@ -51,24 +51,29 @@ void drawFocusSection(StudioApp& app) {
       static char filter[64] = "";
       ImGui::SetNextItemWidth(-1);
       ImGui::InputTextWithHint("##compfilter", "search components", filter, sizeof filter);
-      if (ImGui::BeginListBox("##components", ImVec2(-1, 140)) && app.scene()) {
+      // (BeginListBox's true asks for EndListBox, with or without a model to list.)
+      if (ImGui::BeginListBox("##components", ImVec2(-1, 140))) {
         std::string fl = filter;
         std::transform(fl.begin(), fl.end(), fl.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         int shown = 0;
-        for (const auto& c : app.scene()->components) {
+        static const std::vector<scene::Component> kNone;
+        for (const auto& c : app.scene() ? app.scene()->components : kNone) {
           std::string n = c.name;
           std::transform(n.begin(), n.end(), n.begin(), [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
           if (!fl.empty() && n.find(fl) == std::string::npos) continue;
           if (++shown > 400) break;
           auto it = std::find_if(f.segments.begin(), f.segments.end(), [&](const auto& r) { return r.pattern == c.name; });
           const bool on = it != f.segments.end();
-          if (ImGui::Selectable(c.name.c_str(), on)) {  // highlighted: in focus; a click toggles it
+          const bool clicked = ImGui::Selectable(c.name.c_str(), on);  // highlighted: in focus; a click toggles it
+          if (c.name == app.viewport.revealComponent) ImGui::SetScrollHereY(0.5f);  // toggled by a click on the model
+          if (clicked) {
             if (!on) f.segments.push_back({c.name, 1.f});
             else f.segments.erase(it);
             editFocus(app, f);
             break;
           }
         }
+        app.viewport.revealComponent.clear();  // shown, or filtered out: not later
         ImGui::EndListBox();
       }
       break;

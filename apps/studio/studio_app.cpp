@@ -300,11 +300,12 @@ void StudioApp::finishPick(const studio::FinishedFrame& f) {
     notifications.note("nothing under the cursor: the focus stays");
     return;
   }
-  const auto& cur = doc().scene.focus;
+  const std::optional<focus::Focus> cur = shownFocus();  // what the panel lists (a keyed scene: at the playhead)
   if (cur && cur->model == focus::FocusModel::Segmentation && scene_ && f.pick->component >= 0 &&
       static_cast<std::size_t>(f.pick->component) < scene_->components.size()) {
-    // Segmentation: a click toggles the component under the cursor in focus.
+    // Segmentation: a click toggles the component under the cursor in focus, and the list shows it.
     const std::string name = scene_->components[static_cast<std::size_t>(f.pick->component)].name;
+    viewport.revealComponent = name;
     nlohmann::json values = nlohmann::json::array();
     bool had = false;
     for (const auto& r : cur->segments) {

@@ -88,6 +88,7 @@ struct ViewportState {
   // A click waiting for its pick: the request id and whether shift was held.
   std::optional<std::uint64_t> pendingPick;
   bool pendingShift = false;
+  std::string revealComponent;       // a component clicked on the model: the list scrolls to it
   // Mouse gestures.
   int orbitGesture = 0;
   bool dragging = false;
