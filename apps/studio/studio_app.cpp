@@ -25,6 +25,7 @@
 #include "sf/io/scene_file.h"
 #include "sf/studio/composition_file.h"
 #include "sf/studio/file_browser.h"
+#include "sf/studio/key_at_playhead.h"
 #include "sf/scene/load_model.h"
 
 namespace sf::studio_app {
@@ -128,6 +129,12 @@ const style::Style& StudioApp::shownStyle() {
 focus::Focus StudioApp::shownFocus() {
   if (const frame::RenderSetup* s = shownSetup()) return s->focus;
   return scene_ ? focus::focusOrCentre(doc().scene.focus, *scene_) : doc().scene.focus.value_or(focus::Focus{});
+}
+
+void StudioApp::addKeyAtPlayhead() {
+  const frame::RenderSetup* shown = shownSetup();
+  editRecorded(Action{"add_key", shown && scene_ ? studio::addKeyArgs(doc(), *shown, *scene_)
+                                                 : nlohmann::json{{"time", doc().time}}});
 }
 
 void StudioApp::changed() {

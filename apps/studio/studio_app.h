@@ -224,6 +224,8 @@ class StudioApp {
   // the document's own without keys or before the model is loaded (cached per version).
   const style::Style& shownStyle();
   focus::Focus shownFocus();
+  // "Add key": a key of what the viewport shows at the playhead (sf/studio/key_at_playhead.h).
+  void addKeyAtPlayhead();
   std::uint64_t version() const { return version_; }
   // What the window needs over the next frames (when the loop draws: sf/studio/frame_pacer.h).
   studio::FrameNeeds needs() const;

@@ -78,7 +78,7 @@ void drawTimelinePanel(StudioApp& app) {
   }
   if (ImGui::Button(tls.playing ? "Pause" : "Play", ImVec2(60, 0))) tls.playing = !tls.playing;
   ImGui::SameLine();
-  if (ImGui::Button("Add key", ImVec2(80, 0))) app.editRecorded(Action{"add_key", {{"time", d.time}}});
+  if (ImGui::Button("Add key", ImVec2(80, 0))) app.addKeyAtPlayhead();
   ImGui::SameLine();
   const bool sel = tls.selectedKey >= 0 && tls.selectedKey < static_cast<int>(keys.size());
   ImGui::BeginDisabled(!sel);

@@ -7,4 +7,5 @@ list(APPEND SF_CORE_SOURCES
   studio/engine_model_loader.cpp
   studio/engine_render_worker.cpp
   studio/engine_view.cpp
+  studio/engine_key_at_playhead.cpp
 )

@@ -41,11 +41,39 @@ void sortKeys(io::Animation& anim) {
 
 std::size_t keyCount(const Document& d) { return d.scene.animation ? d.scene.animation->keys.size() : 0; }
 
+// A key's values given with add_key in place of the document's: what the studio shows at the
+// playhead between keys (the keys evaluated there), which the document's own values are not.
+Status takeGivenValues(io::Keyframe& k, const Args& a) {
+  const json& args = a.fields();
+  if (args.contains("focus")) {
+    SF_ASSIGN(io::SceneFile s, parseSceneFields({{"focus", args["focus"]}}, a.what()));
+    k.focus = s.focus;
+  }
+  if (args.contains("camera")) {
+    SF_ASSIGN(io::SceneFile s, parseSceneFields({{"camera", args["camera"]}}, a.what()));
+    if (s.camera.automatic) return a.error("camera", "a key's camera is an eye and a target, not \"auto\"");
+    const auto& c = s.camera.camera;
+    k.camera = io::CameraKey{c.eye, c.target, c.up, c.fovYDeg};
+  }
+  if (args.contains("set")) {
+    const json& set = args["set"];
+    if (!set.is_object()) return a.error("set", "must be an object {\"style.key\": value, ...}");
+    for (auto it = set.begin(); it != set.end(); ++it) {
+      SF_TRY(knownParamKey(Mode::Scene, it.key()));
+      auto v = checkedStyleValue(it.key(), it.value());
+      if (!v.ok()) return a.error("set", v.error().message);
+      k.set[it.key()] = *v;
+    }
+  }
+  return okStatus();
+}
+
 Status addKey(Document& d, const Args& a) {
-  SF_TRY(a.only({"time"}));
+  SF_TRY(a.only({"time", "focus", "camera", "set"}));
   SF_ASSIGN(double t, a.number("time", 0, 1e9));
   io::Animation anim = d.scene.animation.value_or(io::Animation{});
   io::Keyframe k = keyOfDocument(d, t);
+  SF_TRY(takeGivenValues(k, a));
   auto same = std::find_if(anim.keys.begin(), anim.keys.end(),
                            [&](const io::Keyframe& x) { return std::fabs(x.time - t) < kSameTime; });
   if (same != anim.keys.end()) {

@@ -33,6 +33,7 @@ class Args {
   Result<std::string> text(const std::string& field) const;  // a non-empty string
   Error error(const std::string& field, const std::string& problem) const;
   const std::string& what() const { return what_; }
+  const nlohmann::json& fields() const { return j_; }
 
  private:
   std::string what_;

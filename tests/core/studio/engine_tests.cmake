@@ -5,6 +5,7 @@ sf_add_test(NAME test_core_studio_engine LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/engine_bands_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/engine_model_loader_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/engine_view_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/engine_key_at_playhead_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/engine_image_job_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/engine_image_preview_test.cpp)
 if(TARGET stylefocus)

@@ -14,7 +14,9 @@
 //                                                         the pull's time, or a video's in Image mode
 //   "add_key"        {"time": t}                           a keyframe of the current focus, camera
 //                                                         and overridden parameters at t (replaces
-//                                                         a key at the same time)
+//                                                         a key at the same time); optional
+//                    "focus", "camera", "set"              values in their place (the studio gives
+//                                                         what it shows between keys)
 //   "move_key"       {"index": i, "time": t}               keeps the keys sorted
 //   "delete_key"     {"index": i}
 //   "set_easing"     {"index": i, "easing": "smooth"}
