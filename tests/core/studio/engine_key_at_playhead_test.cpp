@@ -1,5 +1,7 @@
 // A key added between two others keeps what the viewport shows there: the keys' focus, camera
 // and parameters evaluated at the playhead, not the document's last-set values.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "model_test_util.h"
@@ -61,4 +63,33 @@ TEST(StudioKeyAtPlayhead, WithoutKeysOnlyTheTimeIsGivenAndBadValuesAreRefused) {
   auto unknown = applyAction(d, act("add_key", {{"time", 1}, {"set", {{"focus.dd1", 0.3}}}}));
   ASSERT_FALSE(unknown.ok());
   EXPECT_NE(unknown.error().message.find("unknown key"), std::string::npos) << unknown.error().message;
+}
+
+TEST(StudioKeyAtPlayhead, BetweenTwoSegmentationKeysTheCrossFadeIsKeptPerComponent) {
+  Document d = startDoc();
+  auto s = scene::loadModel(d.scene.modelPath().string(), {});
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  auto segment = [](const char* pattern) {
+    nlohmann::json values = nlohmann::json::array();
+    values.push_back({{"pattern", pattern}, {"value", 1}});
+    nlohmann::json focus = {{"model", "segment"}, {"values", values}, {"default", 0}};
+    return act("set_focus", {{"focus", focus}});
+  };
+  d = applied(d, segment("IfcDoor*"));
+  d = applied(d, act("add_key", {{"time", 0}}));
+  d = applied(d, segment("IfcWindow*"));
+  d = applied(d, act("add_key", {{"time", 2}}));
+  d = applied(d, act("set_time", {{"time", 1}}));
+  auto before = setupAt(d, *s, 1.0, 320, 180);
+  ASSERT_TRUE(before.ok()) << before.error().message;
+  const auto& mid = before->focusFrame.componentFocus;
+  ASSERT_EQ(mid.size(), s->components.size());
+  ASSERT_TRUE(std::any_of(mid.begin(), mid.end(), [](float f) { return f > 0.05f && f < 0.95f; })) << "no cross-fade to keep";
+
+  const Document added = applied(d, act("add_key", addKeyArgs(d, *before, *s)));
+  auto after = setupAt(added, *s, 1.0, 320, 180);
+  ASSERT_TRUE(after.ok()) << after.error().message;
+  ASSERT_EQ(after->focusFrame.componentFocus.size(), mid.size());
+  for (std::size_t i = 0; i < mid.size(); ++i)
+    EXPECT_NEAR(after->focusFrame.componentFocus[i], mid[i], 1e-5f) << s->components[i].name;
 }
