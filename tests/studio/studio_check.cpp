@@ -5,8 +5,11 @@
 //   studio_check get FILE.json /json/pointer   one value (JSON)
 //   studio_check compose-args DUMP.json OUT.png STROKES.json   `stylefocus compose` arguments for
 //                                              the dumped document's image mode, one a line
+//   studio_check diff A.png B.png X Y W H      the mean absolute difference (0-255) of two
+//                                              screenshots inside a rectangle (the viewport)
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -14,6 +17,8 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "sf/studio/history.h"
 #include "sf/studio/image_job.h"
@@ -105,6 +110,20 @@ int main(int argc, char** argv) {
     for (const auto& a : sf::studio::composeArgsFor(*text, h.current().image.input, argv[3])) std::cout << a << "\n";
     return 0;
   }
-  std::fprintf(stderr, "usage: studio_check near|current|get|compose-args ...\n");
+  if (cmd == "diff" && argc == 8) {
+    const cv::Mat a = cv::imread(argv[2]), b = cv::imread(argv[3]);
+    const cv::Rect r(std::atoi(argv[4]), std::atoi(argv[5]), std::atoi(argv[6]), std::atoi(argv[7]));
+    const cv::Rect whole(0, 0, a.cols, a.rows);
+    if (a.empty() || b.empty() || a.size() != b.size() || (r & whole) != r) {
+      std::fprintf(stderr, "studio_check: diff: unreadable screenshots, sizes that differ, or a rectangle outside them\n");
+      return 2;
+    }
+    cv::Mat d;
+    cv::absdiff(a(r), b(r), d);
+    const cv::Scalar m = cv::mean(d);
+    std::cout << (m[0] + m[1] + m[2]) / 3.0 << "\n";
+    return 0;
+  }
+  std::fprintf(stderr, "usage: studio_check near|current|get|compose-args|diff ...\n");
   return 2;
 }
