@@ -156,7 +156,8 @@ void drawTimelinePanel(StudioApp& app) {
           if (const auto i = studio::KeyDrag::keyAt(app.doc(), t)) tls.selectedKey = static_cast<int>(*i);
         }
     } else {
-      app.edit(Action{"set_time", {{"time", tOf(m.x)}}});
+      // To the millisecond: smooth to scrub, and a key added there reads 1.5, not 1.5000000596.
+      app.edit(Action{"set_time", {{"time", std::round(tOf(m.x) * 1000.0) / 1000.0}}});
     }
   }
   if (ImGui::IsItemDeactivated()) {
