@@ -60,7 +60,7 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
   // Nothing runs while a click's pick is on its way, or while a model loads (the one named on
   // the command line too): a recording's first steps were made on the loaded model, and a camera
   // step before it would do nothing.
-  if (app_.viewport.pendingPick || !app_.modelLoading().empty()) return false;
+  if (app_.viewport.pendingPick || app_.modelLoadPending()) return false;
   const std::string where = "script line " + std::to_string(s.line);
   if (s.step == "open") {
     // Opened once, then waited for: the model loads off the UI thread; its error fails the step.
@@ -71,7 +71,7 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
       if (app_.unsavedAsking()) return true;
       openIssued_ = true;
     }
-    if (!app_.modelLoading().empty()) return false;
+    if (app_.modelLoadPending()) return false;
     openIssued_ = false;
     if (auto e = app_.takeLoadError()) return fail(e->message);
     return true;

@@ -110,15 +110,22 @@ const style::Style& StudioApp::resolvedStyle() {
   return style_;
 }
 
+const Result<frame::RenderSetup>& StudioApp::viewSetup() {
+  const int w = viewport.renderW, h = viewport.renderH;
+  if (!viewSetup_ || viewSetupVersion_ != version_ || viewSetupW_ != w || viewSetupH_ != h) {
+    viewSetup_.emplace(resolver_->setupAt(viewDocument(), doc().time, w, h));
+    viewSetupVersion_ = version_;
+    viewSetupW_ = w;
+    viewSetupH_ = h;
+  }
+  return *viewSetup_;
+}
+
 const frame::RenderSetup* StudioApp::shownSetup() {
   const auto& a = doc().scene.animation;
   if (doc().mode != studio::Mode::Scene || !scene_ || !resolver_ || !a || a->keys.empty()) return nullptr;
-  if (shownVersion_ != version_) {
-    auto r = resolver_->setupAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
-    shown_ = r ? std::optional<frame::RenderSetup>(std::move(*r)) : std::nullopt;
-    shownVersion_ = version_;
-  }
-  return shown_ ? &*shown_ : nullptr;
+  const auto& r = viewSetup();
+  return r.ok() ? &*r : nullptr;
 }
 
 const style::Style& StudioApp::shownStyle() {
@@ -203,8 +210,7 @@ Status StudioApp::open(const fs::path& path) {
     SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", image.input}}}));
     d.image = std::move(image);
     d.path = abs;
-    history_.reset(d);
-    unkeyed_.clear();
+    resetHistory(d);
   } else if (studio::isPhotoOrVideo(abs)) {  // Image mode; anything else is a scene or a model
     // A fresh image document through the open_image action, whose mode and playhead (a video
     // opens at its first frame) are then this open's too.
@@ -212,16 +218,14 @@ Status StudioApp::open(const fs::path& path) {
     d.image = studio::ImageDoc{};
     d.path.clear();
     SF_ASSIGN(d, studio::applyAction(d, Action{"open_image", {{"path", abs.string()}}}));
-    history_.reset(d);
-    unkeyed_.clear();
+    resetHistory(d);
   } else {
     auto sf = io::sceneOrModel(abs);
     if (!sf) return sf.error();
     SF_ASSIGN(studio::Document d, studio::defaultDocument());
     d.scene = *sf;
     d.path = io::isSceneFile(abs) ? abs : fs::path();
-    history_.reset(d);
-    unkeyed_.clear();
+    resetHistory(d);
   }
   if (recent_)
     if (Status st = recent_->add(abs); !st.ok()) notifications.error(st.error().message);
@@ -263,6 +267,11 @@ bool StudioApp::editRecorded(const Action& a) {
   return edit(a);
 }
 
+void StudioApp::resetHistory(studio::Document d) {
+  history_.reset(std::move(d));
+  unkeyed_.clear();  // an edit of the document that was open
+}
+
 bool StudioApp::undo() {
   if (!history_.undo()) return false;
   unkeyed_.clear();
@@ -281,19 +290,18 @@ void StudioApp::click(float windowX, float windowY, bool shift) {
   const ViewportState& v = viewport;
   const float u = (windowX - v.x) / v.w, t = (windowY - v.y) / v.h;
   if (u < 0 || u > 1 || t < 0 || t > 1 || !scene_ || doc().mode != studio::Mode::Scene) return;
-  const auto& f = doc().scene.focus;
-  if (f && f->model == focus::FocusModel::Point2D && !shift) {
+  if (shownFocus().model == focus::FocusModel::Point2D && !shift) {
     edit(Action{"set_focus", {{"focus", {{"model", "2d"}, {"point", {u, t}}}}}});
     return;
   }
-  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, v.renderW, v.renderH);
-  if (!spec) {
-    notifications.error(spec.error().message);
+  const auto& setup = viewSetup();
+  if (!setup) {
+    notifications.error(setup.error().message);
     return;
   }
   studio::FrameRequest r;
   r.id = viewport.nextId++;
-  r.spec = *spec;
+  r.spec = frame::frameSpecFor(*setup);
   r.pickAt = glm::ivec2(static_cast<int>(u * (v.renderW - 1) + 0.5f), static_cast<int>(t * (v.renderH - 1) + 0.5f));
   viewport.pendingPick = r.id;
   viewport.pendingShift = shift;
@@ -336,9 +344,9 @@ void StudioApp::finishPick(const studio::FinishedFrame& f) {
 // 2-8 ms on the city, at every step of an orbit).
 std::optional<studio::OrbitCamera> StudioApp::orbitCamera() {
   if (!scene_ || !resolver_) return std::nullopt;
-  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
-  if (!spec) return std::nullopt;
-  return studio::OrbitCamera::from(spec->camera);
+  const auto& setup = viewSetup();
+  if (!setup) return std::nullopt;
+  return studio::OrbitCamera::from(setup->camera);
 }
 
 void StudioApp::orbit(float dx, float dy, const std::string& mergeKey) {
@@ -455,15 +463,15 @@ void StudioApp::submitIfChanged() {
     if (!bands && !viewport.shown.empty()) viewport.texture.upload(viewport.shown);
   }
   if (viewport.submittedVersion == version_ || viewport.pendingPick) return;
-  auto spec = resolver_->frameSpecAt(viewDocument(), doc().time, viewport.renderW, viewport.renderH);
-  if (!spec) {
-    notifications.error(spec.error().message);
+  const auto& setup = viewSetup();
+  if (!setup) {
+    notifications.error(setup.error().message);
     viewport.submittedVersion = version_;
     return;
   }
   studio::FrameRequest r;
   r.id = viewport.nextId++;
-  r.spec = std::move(*spec);
+  r.spec = frame::frameSpecFor(*setup);
   r.bands = bands;
   // One sample + FXAA while the user works (the benchmarks' interactive setting); the worker
   // draws the still's samples once it has been idle a moment.
@@ -869,8 +877,7 @@ int StudioApp::run() {
         std::fprintf(stderr, "stylefocus: error: %s\n", d.error().message.c_str());
         rc = 1;
       } else {
-        history_.reset(*d);
-        unkeyed_.clear();
+        resetHistory(*d);
       }
     }
     if (rc == 0 && !restored && !options.file.empty()) {

@@ -214,6 +214,8 @@ class StudioApp {
   const scene::Scene* scene() const { return scene_.get(); }  // null while a model loads
   // The model being loaded off the UI thread (sf/studio/model_loader.h), empty when none.
   std::string modelLoading() const { return loader_.loadingPath(); }
+  // A model loads, or its outcome has not been taken yet (the next frame's pollModelLoad does).
+  bool modelLoadPending() const { return loader_.pending(); }
   // The error of the last model load that failed, once (scripts' "open" steps report it).
   std::optional<Error> takeLoadError() { return std::exchange(loadError_, std::nullopt); }
   std::shared_ptr<const scene::Scene> sceneShared() const { return scene_; }
@@ -284,9 +286,16 @@ class StudioApp {
   studio::ModelLoader loader_;
   std::optional<Error> loadError_;
   int exitCode_ = 0;  // 1: a script failed, or a --screenshot run's model did not load
-  std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0, shownVersion_ = 0;
-  std::optional<frame::RenderSetup> shown_;  // shownStyle's and shownFocus's, at the playhead
+  std::uint64_t version_ = 1, styleVersion_ = 0, viewDocVersion_ = 0, viewSetupVersion_ = 0;
+  // The setup the viewport draws at the playhead (viewDocument resolved by resolver_), once per
+  // document version and viewport size: the frame request, a click's pick, the orbit camera and
+  // the panels all read this one. Needs resolver_.
+  const Result<frame::RenderSetup>& viewSetup();
+  std::optional<Result<frame::RenderSetup>> viewSetup_;
+  int viewSetupW_ = 0, viewSetupH_ = 0;
+  // viewSetup() in a keyed scene (nullptr without keys or a model: the panels show the document's).
   const frame::RenderSetup* shownSetup();
+  void resetHistory(studio::Document d);  // a new document (open, restore): a fresh history
   studio::Document viewDoc_;
   studio::UnkeyedEdits unkeyed_;  // edits at the playhead the keys do not hold yet
   struct FramedCamera {

@@ -153,7 +153,7 @@ void drawTimelinePanel(StudioApp& app) {
         if (const auto move = tls.keyDrag->moveTo(t)) {
           app.edit(*move, "key#" + std::to_string(tls.keyGesture));
           tls.keyDragAt = t;
-          if (const auto i = studio::KeyDrag::keyAt(app.doc(), t)) tls.selectedKey = static_cast<int>(*i);
+          if (const auto i = app.doc().scene.animation->keyAt(t)) tls.selectedKey = static_cast<int>(*i);
         }
     } else {
       // To the millisecond: smooth to scrub, and a key added there reads 1.5, not 1.5000000596.

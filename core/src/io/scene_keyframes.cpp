@@ -31,6 +31,12 @@ std::optional<Easing> easingFromName(const std::string& name) {
   return std::nullopt;
 }
 
+std::optional<std::size_t> Animation::keyAt(double t) const {
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (std::fabs(keys[i].time - t) < kSameKeyTime) return i;
+  return std::nullopt;
+}
+
 int Animation::frameCount() const {
   if (frames > 0) return frames;
   return std::max(1, static_cast<int>(std::lround(durationSeconds() * fps)));

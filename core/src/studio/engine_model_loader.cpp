@@ -68,6 +68,11 @@ std::string ModelLoader::loadingPath() const {
   return shared_->loadingPath;
 }
 
+bool ModelLoader::pending() const {
+  std::lock_guard g(shared_->mutex);
+  return !shared_->loadingPath.empty() || shared_->done.has_value();
+}
+
 std::optional<Result<ModelLoader::Loaded>> ModelLoader::take() {
   std::optional<Result<Loaded>> r;
   {

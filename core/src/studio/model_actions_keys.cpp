@@ -11,7 +11,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr double kSameTime = 1e-6;  // seconds: keys closer than this are at the same time
 
 // The keys after an edit, checked as a scene file's would be (sorted, each time once, typed
 // values) by writing and reading them back.
@@ -74,12 +73,11 @@ Status addKey(Document& d, const Args& a) {
   io::Animation anim = d.scene.animation.value_or(io::Animation{});
   io::Keyframe k = keyOfDocument(d, t);
   SF_TRY(takeGivenValues(k, a));
-  auto same = std::find_if(anim.keys.begin(), anim.keys.end(),
-                           [&](const io::Keyframe& x) { return std::fabs(x.time - t) < kSameTime; });
-  if (same != anim.keys.end()) {
-    k.time = same->time;
-    k.easing = same->easing;  // replaced: what it eases with stays
-    *same = k;
+  if (const auto same = anim.keyAt(t)) {
+    io::Keyframe& replaced = anim.keys[*same];
+    k.time = replaced.time;
+    k.easing = replaced.easing;  // replaced: what it eases with stays
+    replaced = k;
   } else {
     anim.keys.push_back(k);
     sortKeys(anim);
@@ -95,7 +93,7 @@ Status moveKey(Document& d, const Args& a) {
   SF_ASSIGN(double t, a.number("time", 0, 1e9));
   const auto& keys = d.scene.animation->keys;
   for (std::size_t j = 0; j < keys.size(); ++j)
-    if (j != i && std::fabs(keys[j].time - t) < kSameTime)
+    if (j != i && std::fabs(keys[j].time - t) < io::kSameKeyTime)
       return a.error("time", "key " + std::to_string(j) + " is already at that time");
   io::Animation anim = *d.scene.animation;
   anim.keys[i].time = t;

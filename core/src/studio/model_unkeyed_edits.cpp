@@ -2,7 +2,6 @@
 #include "sf/studio/unkeyed_edits.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "sf/frame/frame_setup.h"
 #include "sf/style/style.h"
@@ -10,7 +9,6 @@
 namespace sf::studio {
 
 namespace {
-constexpr double kSameTime = 1e-6;  // seconds, as the key actions compare times
 bool hasKeys(const Document& d) { return d.scene.animation && !d.scene.animation->keys.empty(); }
 }  // namespace
 
@@ -48,8 +46,8 @@ Document withUnkeyedEdits(const Document& d, const UnkeyedEdits& e, double t) {
     }
   }
   auto& keys = out.scene.animation->keys;
-  auto at = std::find_if(keys.begin(), keys.end(), [&](const io::Keyframe& x) { return std::fabs(x.time - t) < kSameTime; });
-  if (at != keys.end()) {
+  if (const auto i = out.scene.animation->keyAt(t)) {
+    io::Keyframe* at = &keys[*i];
     // A key at the playhead already: the edits replace its tracks' values there.
     if (k.focus) at->focus = k.focus;
     if (k.camera) at->camera = k.camera;

@@ -277,3 +277,17 @@ TEST(Timeline, AModelWithoutKeysIsPulledAcrossItsWiderHorizontalAxis) {
   EXPECT_FLOAT_EQ(q.from.point.x, 0.f);
   EXPECT_FLOAT_EQ(q.to.point.y, 1.f);
 }
+
+TEST(SceneKeyframes, AKeyIsFoundByItsTimeWithinTheSameTimeTolerance) {
+  io::Animation a;
+  for (double t : {0.0, 1.5, 4.0}) {
+    io::Keyframe k;
+    k.time = t;
+    a.keys.push_back(k);
+  }
+  EXPECT_EQ(a.keyAt(1.5), std::optional<std::size_t>(1));
+  EXPECT_EQ(a.keyAt(1.5 + io::kSameKeyTime / 2), std::optional<std::size_t>(1));
+  EXPECT_EQ(a.keyAt(1.5 + io::kSameKeyTime * 2), std::nullopt);
+  EXPECT_EQ(a.keyAt(4.0), std::optional<std::size_t>(2));
+  EXPECT_EQ(io::Animation{}.keyAt(0.0), std::nullopt);
+}

@@ -109,5 +109,21 @@ TEST(ModelLoader, ALoadComesWithTheViewportsFramingAndAResolverThatAdoptsItFrame
   EXPECT_EQ(adopted.counts().framings, 1);
 }
 
+// loading() turns false on the load's thread, before anyone has taken the outcome; pending() stays
+// true until take(), so a waiter (a script's "open" step) cannot see a failed load as done.
+TEST(ModelLoader, ALoadIsPendingUntilItsOutcomeIsTaken) {
+  ModelLoader l;
+  EXPECT_FALSE(l.pending());
+  l.start((test::outputDir() / "no_such_model_pending.obj").string(), uncached());
+  EXPECT_TRUE(l.pending());
+  for (int i = 0; i < 2000 && l.loading(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_FALSE(l.loading());
+  EXPECT_TRUE(l.pending()) << "finished, but its error not taken yet";
+  auto r = l.take();
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FALSE(r->ok());
+  EXPECT_FALSE(l.pending());
+}
+
 }  // namespace
 }  // namespace sf::studio

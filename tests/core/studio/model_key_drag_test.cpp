@@ -41,7 +41,7 @@ TEST(StudioKeyDrag, ADragPastAnotherKeyMovesThePressedKeyAsOneStep) {
       continue;
     }
     ASSERT_TRUE(h.apply(*move, "key#1").ok()) << tt;
-    shown = KeyDrag::keyAt(h.current(), tt);
+    shown = h.current().scene.animation->keyAt(tt);
     ASSERT_TRUE(shown.has_value()) << "the dragged key is at " << tt;
     EXPECT_NEAR(d1Of(h.current().scene.animation->keys[*shown]), 0.2, 1e-6) << "the pressed key moved, at " << tt;
   }

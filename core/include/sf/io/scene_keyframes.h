@@ -54,12 +54,18 @@ struct Keyframe {
   int line = 0;  // its line in the file (0: unknown), for later messages
 };
 
+// Keys closer than this (seconds) are at the same time: what an edit of the keys (the studio's
+// add, move and drag) and a lookup by time compare with.
+constexpr double kSameKeyTime = 1e-6;
+
 struct Animation {
   double fps = 24;
   int frames = 0;  // 0: round(last key's time x fps)
   std::vector<Keyframe> keys;
   int frameCount() const;
   double durationSeconds() const { return keys.empty() ? 0.0 : keys.back().time; }
+  // The index of the key at time t (within kSameKeyTime), if there is one.
+  std::optional<std::size_t> keyAt(double t) const;
 };
 
 // The "animation" value `j` of the scene file whose text is `text`, read from `where`.

@@ -24,11 +24,7 @@ class KeyDrag {
   // the drag, and for a recording of the whole drag; nullopt where another key is at t.
   std::optional<Action> moveTo(double t) const;
   double startTime() const { return startTimes_[index_]; }
-  std::size_t startIndex() const { return index_; }
-
-  // The index of the key at time t in `d` (where the dragged key is once moved there); nullopt
-  // when no key is there.
-  static std::optional<std::size_t> keyAt(const Document& d, double t);
+  // (Where the dragged key is once moved to t: io::Animation::keyAt(t).)
 
  private:
   std::vector<double> startTimes_;  // every key's time when the drag began

@@ -38,6 +38,10 @@ class ModelLoader {
   // The path of the newest load while it runs, else empty.
   std::string loadingPath() const;
   bool loading() const { return !loadingPath().empty(); }
+  // A load runs, or has finished with its outcome not yet taken: what waits for a load must wait
+  // for this, since loading() turns false on the load's thread, before the UI has taken the
+  // outcome (a script's "open" step saw a failed load as done, missed its error and hung).
+  bool pending() const;
   // The newest load's outcome, once, when it has finished (an error names the file). Never blocks.
   std::optional<Result<Loaded>> take();
   // The automatic framing a load should come with (the viewport's options and aspect ratio, as
