@@ -18,7 +18,7 @@ namespace sf::lines {
 
 namespace {
 constexpr char kMagic[8] = {'S', 'F', 'L', 'I', 'N', 'E', 'S', '\0'};
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;
 constexpr std::size_t kHeaderBytes = sizeof kMagic + 4 + 8 + 8 + 8;
 
 struct Hasher {
@@ -66,7 +66,7 @@ std::uint64_t lineCacheKey(const scene::Scene& s, const FeatureLineOptions& o) {
   const float f[] = {o.creaseAngleDeg, o.weldTolerance, o.chain.maxTurnDeg};
   h.bytes(f, sizeof f);
   h.word((o.boundaries ? 1u : 0u) | (o.componentBorders ? 2u : 0u) | (o.materialBorders ? 4u : 0u) |
-         (o.authoredLines ? 8u : 0u) | (o.chain.chainThroughJunctions ? 16u : 0u));
+         (o.authoredLines ? 8u : 0u) | (o.chain.chainThroughJunctions ? 16u : 0u) | (o.dropMeshDefects ? 32u : 0u));
   return h.h;
 }
 

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "sf/lines/feature_edges.h"
@@ -145,6 +147,97 @@ TEST(FeatureEdges, ComponentBordersOfACheckerboard) {
   std::size_t borders = countPaths(f.paths, kComponentBorder);
   EXPECT_EQ(borders, 4u);
   EXPECT_EQ(countPaths(f.paths, kCrease), 0u);
+}
+
+// Mesh defects (FeatureLineOptions::dropMeshDefects): a one-vertex bump of a scan is not a
+// feature; a ridge and a large pyramid are.
+scene::Scene groundWithRaised(int cells, float size, float height, bool (*raised)(int i, int j, int cells)) {
+  scene::Scene s;
+  scene::addGrid(s, glm::vec3(0.f), glm::vec3(size, 0.f, size), cells, cells, "ground");
+  const float cell = size / static_cast<float>(cells);
+  for (glm::vec3& p : s.mesh.positions) {
+    const int i = static_cast<int>(std::lround(p.x / cell)), j = static_cast<int>(std::lround(p.z / cell));
+    if (raised(i, j, cells)) p.y = height * cell;
+  }
+  scene::finalizeScene(s);
+  return s;
+}
+bool centre(int i, int j, int cells) { return i == cells / 2 && j == cells / 2; }
+bool middleRow(int, int j, int cells) { return j == cells / 2; }
+
+float lengthOf(const FeatureLines& f, std::uint8_t kind) {
+  float total = 0.f;
+  for (std::size_t p = 0; p < f.paths.pathCount(); ++p)
+    if (f.paths.kinds[p] & kind) total += f.paths.length3d[p];
+  return total;
+}
+
+TEST(FeatureEdges, AOneVertexBumpAtTheMeshResolutionIsNoCrease) {
+  // 200 x 200 cells, the centre raised half a cell: the faces around it meet each other at more
+  // than the default 35 degrees, creases; its link meets the flat ground at less. A cell is
+  // 0.35 % of the diameter, its diagonal 0.5 %.
+  const scene::Scene s = groundWithRaised(200, 100.f, 0.5f, centre);
+  FeatureLineOptions keep;
+  keep.dropMeshDefects = false;
+  const FeatureLines raw = extractFeatureLines(s, keep);
+  ASSERT_GT(countPaths(raw.paths, kCrease), 0u);  // what the bump looked like before
+  const FeatureLines f = extractFeatureLines(s);
+  EXPECT_EQ(countPaths(f.paths, kCrease), 0u);
+  EXPECT_GT(f.stats.defectEdges, 0u);
+  EXPECT_EQ(countPaths(f.paths, kBoundary), countPaths(raw.paths, kBoundary));
+}
+
+TEST(FeatureEdges, ARidgeAndALargePyramidKeepTheirCreases) {
+  // The same height along a whole row: a crease of both sides at every vertex, kept.
+  const scene::Scene ridge = groundWithRaised(200, 100.f, 0.5f, middleRow);
+  FeatureLineOptions keep;
+  keep.dropMeshDefects = false;
+  const float ridgeRaw = lengthOf(extractFeatureLines(ridge, keep), kCrease);
+  ASSERT_GT(ridgeRaw, 90.f);
+  EXPECT_FLOAT_EQ(lengthOf(extractFeatureLines(ridge), kCrease), ridgeRaw);
+  // The bump's shape at 4 x 4 cells: a pyramid a quarter of the model across, not a defect.
+  const scene::Scene pyramid = groundWithRaised(4, 100.f, 0.5f, centre);
+  const FeatureLines raw = extractFeatureLines(pyramid, keep);
+  ASSERT_GT(countPaths(raw.paths, kCrease), 0u);
+  EXPECT_EQ(countPaths(extractFeatureLines(pyramid).paths, kCrease), countPaths(raw.paths, kCrease));
+}
+
+// Two pieces of one wall meeting at a T-junction: the lower a 2 x 1 quad, the upper two 1 x 1
+// quads on the lower's top edge, whose middle vertex the lower does not have. upright: the upper
+// piece stands at 90 degrees on the lower's edge instead.
+scene::Scene tJunction(bool twoComponents, bool upright) {
+  scene::Scene s;
+  for (const char* name : {"lower", "upper"}) {
+    scene::Component c;
+    c.name = name;
+    s.components.push_back(c);
+  }
+  auto up = [&](float x, float h) { return upright ? glm::vec3(x, 1.f, h) : glm::vec3(x, 1.f + h, 0.f); };
+  s.mesh.positions = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}, up(1, 0), up(0, 1), up(1, 1), up(2, 1)};
+  s.mesh.indices = {0, 1, 2, 0, 2, 3, 3, 4, 6, 3, 6, 5, 4, 2, 7, 4, 7, 6};
+  s.mesh.componentOfVertex = {0, 0, 0, 0, 1, 1, 1, 1};
+  s.components[0].indexCount = 6;
+  s.components[1].firstIndex = 6;
+  s.components[1].indexCount = twoComponents ? 12 : 0;
+  if (!twoComponents) s.components[0].indexCount = 18;
+  scene::finalizeScene(s);
+  return s;
+}
+
+TEST(FeatureEdges, ACoplanarTJunctionIsACrackNotABoundary) {
+  FeatureLineOptions keep;
+  keep.dropMeshDefects = false;
+  // Raw: the outline (8) and both sides of the junction (2 + 2).
+  EXPECT_FLOAT_EQ(lengthOf(extractFeatureLines(tJunction(false, false), keep), kBoundary), 12.f);
+  const FeatureLines f = extractFeatureLines(tJunction(false, false));
+  EXPECT_FLOAT_EQ(lengthOf(f, kBoundary), 8.f);  // the outline only
+  EXPECT_EQ(f.stats.defectEdges, 3u);
+  // Between two components it is where one part meets another: kept.
+  EXPECT_FLOAT_EQ(lengthOf(extractFeatureLines(tJunction(true, false)), kBoundary), 12.f);
+  // Standing at 90 degrees, the surface does end there: kept.
+  EXPECT_FLOAT_EQ(lengthOf(extractFeatureLines(tJunction(false, true)), kBoundary),
+                  lengthOf(extractFeatureLines(tJunction(false, true), keep), kBoundary));
+  EXPECT_EQ(extractFeatureLines(tJunction(false, true)).stats.defectEdges, 0u);
 }
 
 }  // namespace

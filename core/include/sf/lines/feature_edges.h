@@ -22,6 +22,10 @@ struct FeatureLineOptions {
   bool componentBorders = true;
   bool materialBorders = true;
   bool authoredLines = true;
+  // Mesh defects are not drawn (beyond the paper; scanned and reconstructed meshes): a crease or
+  // non-manifold edge in smooth surroundings (a fin or fold at the mesh's resolution) and a
+  // boundary edge across which the surface continues (a crack). Borders are always kept.
+  bool dropMeshDefects = true;
   ChainOptions chain;              // for the static paths
 };
 
@@ -47,6 +51,7 @@ struct SilhouetteMesh {
 struct FeatureLineStats {
   std::size_t weldedVertices = 0, faces = 0, degenerateFaces = 0, duplicateFaces = 0;
   std::size_t edges = 0, featureEdges = 0, authoredSegments = 0;
+  std::size_t defectEdges = 0;  // creases and boundaries taken for mesh defects (dropMeshDefects)
 };
 
 struct FeatureLines {
