@@ -66,7 +66,7 @@ void Renderer::setScene(const scene::Scene& s, SceneOptions o) {
   backend_->setScene(scene_);
   lines_ = {};
   linesGiven_ = false;
-  linesAngle_ = -1.f;
+  linesOptions_.reset();
   const std::uint64_t generation = cache_->pathsGeneration + 1;
   *cache_ = Cache{};
   cache_->pathsGeneration = generation;
@@ -111,12 +111,14 @@ Result<Frame> Renderer::render(const FrameSpec& spec, LineHistory* history) {
     ++work_.colourRecomputes;
   }
 
-  // The scene's feature lines, with this style's crease angle (re-extracted when it changes).
-  if (f.drewLines && !linesGiven_ && linesAngle_ != st.creaseAngleDeg) {
-    lines::FeatureLineOptions opt;
-    opt.creaseAngleDeg = st.creaseAngleDeg;
-    lines_ = lines::extractFeatureLinesCached(*scene_, opt, sceneOptions_.lineCacheDir);
-    linesAngle_ = st.creaseAngleDeg;
+  // The scene's feature lines, with this style's crease angle and defect test (re-extracted
+  // when either changes).
+  lines::FeatureLineOptions lineOpt;
+  lineOpt.creaseAngleDeg = st.creaseAngleDeg;
+  lineOpt.dropMeshDefects = !st.drawMeshDefects;
+  if (f.drewLines && !linesGiven_ && linesOptions_ != lineOpt) {
+    lines_ = lines::extractFeatureLinesCached(*scene_, lineOpt, sceneOptions_.lineCacheDir);
+    linesOptions_ = lineOpt;
     c.active.mask = -1;
     ++c.pathsGeneration;
     ++work_.featureLineExtractions;

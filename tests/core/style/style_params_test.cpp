@@ -35,6 +35,7 @@ Invalidates expectedInvalidation(const std::string& key) {
       {"colour.palette", Invalidates::SceneColours},
       {"colour.variation", Invalidates::SceneColours},
       {"lines.crease_angle_deg", Invalidates::FeatureLines},
+      {"lines.mesh_defects", Invalidates::FeatureLines},
   };
   for (const auto& [k, inv] : rules)
     if (key == k || (k.back() == '.' && key.rfind(k, 0) == 0)) return inv;

@@ -69,7 +69,7 @@ enum class Invalidates : std::uint8_t {
   LineSelection,  // the line samples and the item buffer; not the colour pass (which kinds of
                   // line, sample spacing)
   SceneColours,   // the per-component colours (colour.source, colour.palette, colour.variation)
-  FeatureLines,   // the scene's feature lines, extracted again (lines.crease_angle_deg)
+  FeatureLines,   // the scene's feature lines, extracted again (lines.crease_angle_deg, lines.mesh_defects)
 };
 // "emphasis", "shading", "line selection", "scene colours", "feature lines".
 const char* invalidatesName(Invalidates i);

@@ -103,7 +103,7 @@ class Renderer {
   SceneOptions sceneOptions_;
   lines::FeatureLines lines_;
   bool linesGiven_ = false;
-  float linesAngle_ = -1.f;  // the crease angle lines_ were extracted with (< 0: none yet)
+  std::optional<lines::FeatureLineOptions> linesOptions_;  // what lines_ were extracted with
   std::unique_ptr<Cache> cache_;
   WorkCounts work_;
 };

@@ -28,6 +28,8 @@ struct ChainOptions {
   // continuations first (a ridge passes straight through the point where a gable meets it).
   // Off: paths continue only through vertices of valence 2, as in the design notes.
   bool chainThroughJunctions = true;
+
+  bool operator==(const ChainOptions&) const = default;
 };
 
 // Edges that join the same two vertices collapse to one (their kinds OR-ed) before chaining, so

@@ -27,6 +27,8 @@ struct FeatureLineOptions {
   // boundary edge across which the surface continues (a crack). Borders are always kept.
   bool dropMeshDefects = true;
   ChainOptions chain;              // for the static paths
+
+  bool operator==(const FeatureLineOptions&) const = default;
 };
 
 // The smooth-surface edges that may become silhouettes, with everything the per-frame test reads:

@@ -101,6 +101,9 @@ inline constexpr ParamMeta kLineEffects{"Line effects", Invalidates::Emphasis};
     "draw line primitives authored in the file")                                                    \
   X(bool, drawSilhouettes, "lines.silhouettes", true, 0, 0, "", kLines.redoes(Invalidates::LineSelection), \
     "draw silhouette edges (per view)")                                                             \
+  X(bool, drawMeshDefects, "lines.mesh_defects", false, 0, 0, "", kLines.redoes(Invalidates::FeatureLines), \
+    "also draw edges that look like mesh defects: creases of one-vertex bumps, seams and cracks "   \
+    "across which the surface goes on (beyond the paper)")                                          \
   X(LinePriority, linePriority, "lines.priority", LinePriority::Length, 0, 0, "", kLines,           \
     "path priority in the priority buffer: 3D length (§3.3), or silhouettes and boundaries first")  \
   X(float, sampleSpacingPx, "lines.sample_spacing_px", 2.f, 0.5f, 8, "px",                          \
