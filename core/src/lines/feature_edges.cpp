@@ -1,6 +1,6 @@
 // Cole et al. 2006, §3.3 (line paths) and DESIGN.md "The 3D pipeline" step 1: crease, boundary,
-// border and authored edges of a welded mesh, chained into static paths; the smooth edges and
-// face planes that the per-view silhouette test needs.
+// border and authored edges of a welded mesh, chained into static paths, less the mesh's defects
+// (mesh_defects.h); the smooth edges and face planes that the per-view silhouette test needs.
 #include "sf/lines/feature_edges.h"
 
 #include <algorithm>
@@ -13,6 +13,8 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+
+#include "mesh_defects.h"
 
 namespace sf::lines {
 
@@ -60,11 +62,7 @@ Welded weldVertices(const scene::Scene& s, float weldTolerance) {
   return w;
 }
 
-struct Face {
-  std::uint32_t v[3];
-  std::uint32_t component;
-  glm::vec3 normal;
-};
+using Face = detail::MeshFace;
 
 // Per triangle: its component (from the component ranges, which are authoritative).
 std::vector<std::uint32_t> componentOfTriangles(const scene::Scene& s) {
@@ -81,135 +79,6 @@ std::vector<std::uint32_t> componentOfTriangles(const scene::Scene& s) {
   }
   return c;
 }
-
-// Mesh defects that the edge tests would take for features (beyond the paper: scanned and
-// reconstructed meshes — the Stanford scans' vrip output, photogrammetry — are full of them, and
-// exported architecture has its seams). Both tests look at the faces around the edge's ends:
-// - a *bump*: a crease (or non-manifold) edge at or around a vertex (on the vertex's link) that
-//   is a bump or dent of its own —
-//   without the vertex's faces the surface there would be smooth (every two faces beyond the
-//   vertex's link within the crease angle) — and short (under kBumpMaxSize of the model's
-//   diameter: a pyramid on a plaza keeps its lines). A real crease continues through the link, so
-//   faces of both its sides lie beyond it; a corner's faces beyond lie in its planes.
-// - a *crack*: a boundary edge with a face of the same component at its ends that continues its
-//   face's surface across it (within the crease angle, on the far side and within the edge's
-//   span): a T-junction or a seam of coplanar pieces, where the surface does not end.
-class MeshDefects {
- public:
-  MeshDefects(std::size_t vertexCount, const std::vector<std::uint32_t>& kept, const std::vector<Face>& faces,
-              const std::vector<glm::vec3>& positions, float cosCrease, float diameter)
-      : kept_(kept), faces_(faces), positions_(positions), cosCrease_(cosCrease),
-        maxBumpEdge2_(kBumpMaxSize * kBumpMaxSize * diameter * diameter), start_(vertexCount + 1, 0),
-        bump_(vertexCount, -1) {
-    for (const std::uint32_t t : kept)
-      for (const std::uint32_t v : faces[t].v) ++start_[v + 1];
-    for (std::size_t v = 0; v < vertexCount; ++v) start_[v + 1] += start_[v];
-    facesOf_.resize(start_.back());
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      for (const std::uint32_t v : faces[kept[i]].v) facesOf_[fill[v]++] = static_cast<std::uint32_t>(i);
-  }
-
-  // A short edge in a bump's closed star: at the bump (v0 or v1 is it) or on its link (the
-  // third corner of one of the edge's own faces is).
-  bool isBumpEdge(std::uint32_t v0, std::uint32_t v1, std::span<const std::uint32_t> own) const {
-    const glm::vec3 d = positions_[v1] - positions_[v0];
-    if (!(glm::dot(d, d) < maxBumpEdge2_)) return false;
-    if (isBump(v0) || isBump(v1)) return true;
-    for (const std::uint32_t g : own)
-      for (const std::uint32_t v : face(g).v)
-        if (v != v0 && v != v1 && isBump(v)) return true;
-    return false;
-  }
-
-  // A bump or dent of one vertex: without v's faces, the surface would be smooth there — every
-  // two of the faces beyond its link (across the edges opposite v) within the crease angle.
-  // Remembered per vertex (the edge loop that asks is sequential).
-  bool isBump(std::uint32_t v) const {
-    std::int8_t& known = bump_[v];
-    if (known < 0) known = findBump(v) ? 1 : 0;
-    return known == 1;
-  }
-
-  // A boundary edge of face `own` across which a face of its component at v0 or v1 continues
-  // its surface.
-  bool isCrack(std::uint32_t v0, std::uint32_t v1, std::uint32_t own) const {
-    const glm::vec3 p0 = positions_[v0], p1 = positions_[v1];
-    const float len = glm::length(p1 - p0);
-    if (!(len > 0.f)) return false;
-    const glm::vec3 t = (p1 - p0) / len;
-    const Face& f = face(own);
-    glm::vec3 d = glm::cross(f.normal, t);  // in the face's plane, across the edge
-    if (glm::dot(centroid(f) - p0, d) < 0.f) d = -d;
-    std::uint32_t ring[kMaxRing];
-    const std::size_t n = around(v0, v1, {&own, 1}, ring);
-    for (std::size_t k = 0; k < n; ++k) {
-      const Face& g = face(ring[k]);
-      if (g.component != f.component || std::abs(glm::dot(g.normal, f.normal)) < cosCrease_) continue;
-      const glm::vec3 c = centroid(g) - p0;
-      const float along = glm::dot(c, t);
-      if (along > 0.f && along < len && glm::dot(c, d) < 0.f) return true;
-    }
-    return false;
-  }
-
- private:
-  static constexpr std::size_t kMaxRing = 64, kMaxStar = 32;
-  static constexpr float kBumpMaxSize = 0.01f;
-
-  bool findBump(std::uint32_t v) const {
-    const std::uint32_t n = start_[v + 1] - start_[v];
-    if (n < 3 || n > kMaxStar) return false;
-    std::uint32_t beyond[kMaxStar];
-    std::size_t nb = 0;
-    for (std::uint32_t k = start_[v]; k < start_[v + 1]; ++k) {
-      const Face& f = face(facesOf_[k]);
-      const int c = f.v[0] == v ? 0 : f.v[1] == v ? 1 : 2;
-      const std::uint32_t a = f.v[(c + 1) % 3], b = f.v[(c + 2) % 3];
-      bool found = false;
-      for (std::uint32_t m = start_[a]; m < start_[a + 1]; ++m) {
-        const std::uint32_t g = facesOf_[m];
-        const Face& fg = face(g);
-        if (g == facesOf_[k] || fg.v[0] == v || fg.v[1] == v || fg.v[2] == v) continue;
-        if (fg.v[0] != b && fg.v[1] != b && fg.v[2] != b) continue;
-        found = true;
-        if (std::find(beyond, beyond + nb, g) != beyond + nb) continue;
-        if (nb == kMaxStar) return false;  // a non-manifold tangle: not a bump of the surface
-        beyond[nb++] = g;
-      }
-      if (!found) return false;  // v's star reaches a boundary: nothing to tell the surface by
-    }
-    for (std::size_t i = 0; i < nb; ++i)
-      for (std::size_t j = i + 1; j < nb; ++j)
-        if (glm::dot(face(beyond[i]).normal, face(beyond[j]).normal) < cosCrease_) return false;
-    return true;
-  }
-
-  const Face& face(std::uint32_t compacted) const { return faces_[kept_[compacted]]; }
-  glm::vec3 centroid(const Face& f) const {
-    return (positions_[f.v[0]] + positions_[f.v[1]] + positions_[f.v[2]]) / 3.f;
-  }
-  // The faces at v0 or v1 other than `own`, each once; at most kMaxRing.
-  std::size_t around(std::uint32_t v0, std::uint32_t v1, std::span<const std::uint32_t> own,
-                     std::uint32_t (&ring)[kMaxRing]) const {
-    std::size_t n = 0;
-    for (const std::uint32_t v : {v0, v1})
-      for (std::uint32_t k = start_[v]; k < start_[v + 1] && n < kMaxRing; ++k) {
-        const std::uint32_t g = facesOf_[k];
-        if (std::find(own.begin(), own.end(), g) != own.end()) continue;
-        if (std::find(ring, ring + n, g) != ring + n) continue;
-        ring[n++] = g;
-      }
-    return n;
-  }
-
-  const std::vector<std::uint32_t>& kept_;
-  const std::vector<Face>& faces_;
-  const std::vector<glm::vec3>& positions_;
-  float cosCrease_, maxBumpEdge2_;
-  std::vector<std::uint32_t> start_, facesOf_;  // per welded vertex, its faces (compacted indices)
-  mutable std::vector<std::int8_t> bump_;       // per welded vertex: -1 not looked at yet
-};
 
 }  // namespace
 
@@ -304,7 +173,7 @@ FeatureLines extractFeatureLines(const scene::Scene& s, const FeatureLineOptions
   auto faceOf = [&](std::uint32_t ci) -> const Face& { return faces[kept[ci]]; };
   scene::Bounds bounds;
   for (const glm::vec3& p : w.positions) bounds.extend(p);
-  const MeshDefects defects(w.positions.size(), kept, faces, w.positions, cosCrease, bounds.diameter());
+  const detail::MeshDefects defects(w.positions.size(), kept, faces, w.positions, cosCrease, bounds.diameter());
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;

@@ -5,6 +5,7 @@ list(APPEND SF_CORE_SOURCES
   lines/id_raster.cpp
   lines/line_cache.cpp
   lines/line_paths.cpp
+  lines/mesh_defects.cpp
   lines/path_matching.cpp
   lines/priority.cpp
   lines/screen_samples.cpp
