@@ -24,6 +24,7 @@ struct Welded {
   std::vector<glm::vec3> positions;
   std::vector<std::uint32_t> ofMesh;     // per mesh vertex
   std::vector<std::uint32_t> ofAuthored; // per authored-line point
+  float diameter = 0.f;                  // of the mesh and the authored lines together
 };
 
 // Quantizes positions to cells of weldTolerance × diameter (21 bits per axis) and merges equal
@@ -49,6 +50,7 @@ Welded weldVertices(const scene::Scene& s, float weldTolerance) {
   });
   tbb::parallel_sort(keys.begin(), keys.end());
   Welded w;
+  w.diameter = b.diameter();
   std::vector<std::uint32_t> of(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (i == 0 || keys[i].first != keys[i - 1].first) {
@@ -171,9 +173,7 @@ FeatureLines extractFeatureLines(const scene::Scene& s, const FeatureLineOptions
   std::vector<FeatureEdge> featureEdges;
   std::vector<std::uint32_t> silhouetteOfFeature;  // per feature edge: its silhouette-edge index or ~0
   auto faceOf = [&](std::uint32_t ci) -> const Face& { return faces[kept[ci]]; };
-  scene::Bounds bounds;
-  for (const glm::vec3& p : w.positions) bounds.extend(p);
-  const detail::MeshDefects defects(w.positions.size(), kept, faces, w.positions, cosCrease, bounds.diameter());
+  const detail::MeshDefects defects(w.positions.size(), kept, faces, w.positions, cosCrease, w.diameter);
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;

@@ -14,9 +14,10 @@
 #pragma once
 
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <span>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 namespace sf::lines::detail {
 

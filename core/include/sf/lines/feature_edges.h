@@ -22,9 +22,10 @@ struct FeatureLineOptions {
   bool componentBorders = true;
   bool materialBorders = true;
   bool authoredLines = true;
-  // Mesh defects are not drawn (beyond the paper; scanned and reconstructed meshes): a crease or
-  // non-manifold edge in smooth surroundings (a fin or fold at the mesh's resolution) and a
-  // boundary edge across which the surface continues (a crack). Borders are always kept.
+  // Mesh defects are not drawn (beyond the paper; scanned meshes, exported architecture): a
+  // short crease around a vertex that is a bump or dent of its own, and a boundary edge across
+  // which a face of its component continues the surface (a crack, a seam). Borders are always
+  // kept. The style's lines.mesh_defects turns this off.
   bool dropMeshDefects = true;
   ChainOptions chain;              // for the static paths
 
