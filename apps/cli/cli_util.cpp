@@ -4,11 +4,38 @@
 
 #include <unistd.h>
 
+#include "sf/backends/open_backend.h"
 #include "sf/base/input_file.h"
 #include "sf/base/library_quiet.h"
 #include "sf/base/strings.h"
+#include "sf/io/view_text.h"
 
 namespace sf::cli {
+
+Result<frame::Overrides> frameOverrides(const std::string& style, const std::vector<std::string>& set,
+                                        const std::string& size, const std::string& camera) {
+  frame::Overrides o;
+  if (!style.empty()) o.style = style;
+  for (const auto& kv : set) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) return Error{"--set \"" + kv + "\": expected key=value"};
+    o.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  if (!size.empty()) {
+    SF_ASSIGN(auto wh, io::parseSize(size));
+    o.width = wh.first;
+    o.height = wh.second;
+  }
+  if (!camera.empty()) { SF_ASSIGN(o.camera, io::parseCamera(camera)); }
+  return o;
+}
+
+Result<std::unique_ptr<frame::Renderer>> openRenderer(const std::string& backend) {
+  SF_ASSIGN(auto choice, backends::parseChoice(backend));
+  SF_ASSIGN(auto opened, backends::openBackend(choice));
+  if (commonOptions().verbose) std::fprintf(stderr, "backend: %s\n", opened.why.c_str());
+  return std::make_unique<frame::Renderer>(std::move(opened.backend));
+}
 
 CommonOptions& commonOptions() {
   static CommonOptions o;

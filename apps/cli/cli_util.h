@@ -3,11 +3,15 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "sf/base/result.h"
+#include "sf/frame/frame_setup.h"
+#include "sf/frame/renderer.h"
 #include "sf/video/video_compose.h"
 
 namespace sf::cli {
@@ -30,6 +34,14 @@ void addEncoderOptions(CLI::App* cmd, video::EncoderSettings& e);
 
 // `--up AXIS` on a subcommand: x, y or z, "-z" for a model stored upside down.
 CLI::Option* addUpOption(CLI::App* cmd, std::string& up, const std::string& help);
+
+// --style, --set KEY=VALUE (in order), --size WxH and --camera (each may be empty) as the overrides
+// of a frame; the error names the option.
+Result<frame::Overrides> frameOverrides(const std::string& style, const std::vector<std::string>& set,
+                                        const std::string& size, const std::string& camera = "");
+
+// A renderer on the backend --backend names (auto, cpu, gl); with --verbose, which and why.
+Result<std::unique_ptr<frame::Renderer>> openRenderer(const std::string& backend);
 
 // Prints "stylefocus: note: <message>" on stderr (one line), unless -q.
 void note(const std::string& message);

@@ -11,7 +11,6 @@
 #include "sf/base/paths.h"
 #include "sf/base/strings.h"
 #include "sf/focus/focus.h"
-#include "sf/backends/open_backend.h"
 #include "sf/frame/renderer.h"
 #include "sf/io/svg_lines.h"
 #include "sf/io/image_io.h"
@@ -48,20 +47,8 @@ struct RenderArgs {
 };
 
 Result<frame::Overrides> overridesFor(const RenderArgs& a) {
-  frame::Overrides o;
-  if (!a.style.empty()) o.style = a.style;
-  for (const auto& kv : a.set) {
-    auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) return Error{"--set \"" + kv + "\": expected key=value"};
-    o.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
+  SF_ASSIGN(frame::Overrides o, frameOverrides(a.style, a.set, a.size, a.camera));
   if (!a.focus.empty()) { SF_ASSIGN(o.focus, focus::parseFocus(a.focus)); }
-  if (!a.size.empty()) {
-    SF_ASSIGN(auto wh, io::parseSize(a.size));
-    o.width = wh.first;
-    o.height = wh.second;
-  }
-  if (!a.camera.empty()) { SF_ASSIGN(o.camera, io::parseCamera(a.camera)); }
   o.d0 = a.d0;
   o.d1 = a.d1;
   o.e0 = a.e0;
@@ -119,12 +106,9 @@ int runRender(const RenderArgs& a) {
       !st.ok())
     return fail(st.error());
 
-  auto choice = backends::parseChoice(a.backend);
-  if (!choice) return fail(choice.error());
-  auto opened = backends::openBackend(*choice);
+  auto opened = openRenderer(a.backend);
   if (!opened) return fail(opened.error());
-  if (commonOptions().verbose) std::fprintf(stderr, "backend: %s\n", opened->why.c_str());
-  frame::Renderer renderer(std::move(opened->backend));
+  frame::Renderer& renderer = **opened;
   const bool wantLines = !a.noLines && setup->style.linesEnabled;
   renderer.setScene(*model, {sceneFile->colourRules, cacheDir()});
 

@@ -2,7 +2,6 @@
 #include "pull_args.h"
 
 #include "cli_util.h"
-#include "sf/backends/open_backend.h"
 #include "sf/base/paths.h"
 #include "sf/base/input_file.h"
 #include "sf/frame/memory_estimate.h"
@@ -29,26 +28,13 @@ void addPullSceneOptions(CLI::App* cmd, PullSceneArgs& a) {
 
 Result<anim::PullScene> loadPullScene(const PullSceneArgs& a) {
   if (a.msaa < 1 || a.msaa > 16) return Error{"--msaa " + std::to_string(a.msaa) + ": must lie in 1..16"};
-  frame::Overrides over;
-  if (!a.style.empty()) over.style = a.style;
-  for (const auto& kv : a.set) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) return Error{"--set \"" + kv + "\": expected key=value"};
-    over.set.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  if (!a.size.empty()) {
-    SF_ASSIGN(auto wh, io::parseSize(a.size));
-    over.width = wh.first;
-    over.height = wh.second;
-  }
+  SF_ASSIGN(frame::Overrides over, frameOverrides(a.style, a.set, a.size));
   // --from / --to at:X,Y: the point under that pixel of the first frame, picked by a renderer of
   // the backend the pull will draw with.
   std::unique_ptr<frame::Renderer> picker;  // one for both ends
   auto pick = [&](const scene::Scene& s, const frame::RenderSetup& setup, int x, int y) -> Result<std::optional<glm::vec3>> {
     if (!picker) {
-      SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
-      SF_ASSIGN(auto opened, backends::openBackend(choice));
-      picker = std::make_unique<frame::Renderer>(std::move(opened.backend));
+      SF_ASSIGN(picker, openRenderer(a.backend));
       picker->setScene(s, {{}, cacheDir()});
     }
     frame::FrameSpec spec = frame::frameSpecFor(setup);
@@ -70,10 +56,7 @@ Result<anim::FrameRange> framesArg(const PullSceneArgs& a, const anim::Timeline&
 }
 
 Result<std::unique_ptr<frame::Renderer>> pullRenderer(const PullSceneArgs& a, const anim::PullScene& p) {
-  SF_ASSIGN(auto choice, backends::parseChoice(a.backend));
-  SF_ASSIGN(auto opened, backends::openBackend(choice));
-  if (commonOptions().verbose) std::fprintf(stderr, "backend: %s\n", opened.why.c_str());
-  auto r = std::make_unique<frame::Renderer>(std::move(opened.backend));
+  SF_ASSIGN(auto r, openRenderer(a.backend));
   r->setScene(*p.model, {p.file.colourRules, cacheDir()});
   return r;
 }

@@ -67,4 +67,37 @@ std::string jsonKind(const nlohmann::json& j) {
   }
 }
 
+std::vector<std::size_t> jsonArrayObjectOffsets(std::string_view text, std::initializer_list<std::string_view> keys) {
+  std::vector<std::size_t> out;
+  std::size_t p = 0;
+  for (std::string_view key : keys) {
+    p = text.find("\"" + std::string(key) + "\"", p);
+    if (p == std::string_view::npos) return out;
+  }
+  p = text.find('[', p);
+  if (p == std::string_view::npos) return out;
+  int depth = 0;
+  for (std::size_t i = p; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i)
+        if (text[i] == '\\') ++i;
+      continue;
+    }
+    if (ch == '[' || ch == '{') {
+      if (ch == '{' && depth == 1) out.push_back(i);
+      ++depth;
+    } else if (ch == ']' || ch == '}') {
+      if (--depth == 0) break;
+    }
+  }
+  return out;
+}
+
+int lineAtOffset(std::string_view text, std::size_t offset) {
+  int line = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
 }  // namespace sf

@@ -44,44 +44,12 @@ int Animation::frameCount() const {
 
 namespace {
 
-// Where each keyframe object of "animation" -> "keys" starts in the text (byte offsets), found
-// by scanning the JSON (strings skipped), so that messages can name its line.
-std::vector<std::size_t> keyOffsets(const std::string& text) {
-  std::vector<std::size_t> out;
-  std::size_t p = text.find("\"animation\"");
-  if (p == std::string::npos) return out;
-  p = text.find("\"keys\"", p);
-  if (p == std::string::npos) return out;
-  p = text.find('[', p);
-  if (p == std::string::npos) return out;
-  int depth = 0;
-  for (std::size_t i = p; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == '"') {
-      for (++i; i < text.size() && text[i] != '"'; ++i)
-        if (text[i] == '\\') ++i;
-      continue;
-    }
-    if (ch == '[' || ch == '{') {
-      if (ch == '{' && depth == 1) out.push_back(i);
-      ++depth;
-    } else if (ch == ']' || ch == '}') {
-      if (--depth == 0) break;
-    }
-  }
-  return out;
-}
-
 struct KeyCtx {
   const std::string& text;
   const std::string& where;
   std::vector<std::size_t> offsets;
 
-  int lineAt(std::size_t off) const {
-    int line = 1;
-    for (std::size_t i = 0; i < off && i < text.size(); ++i) line += text[i] == '\n';
-    return line;
-  }
+  int lineAt(std::size_t off) const { return lineAtOffset(text, off); }
   int lineOf(std::size_t k) const { return k < offsets.size() ? lineAt(offsets[k]) : 0; }
   // The line of `field` inside keyframe k (the keyframe's own line when not found).
   std::string loc(std::size_t k, const std::string& field = "") const {
@@ -144,7 +112,7 @@ Result<CameraKey> keyCamera(const KeyCtx& c, std::size_t k, const json& j) {
 }  // namespace
 
 Result<Animation> parseAnimation(const json& j, const std::string& text, const std::string& where) {
-  KeyCtx c{text, where, keyOffsets(text)};
+  KeyCtx c{text, where, jsonArrayObjectOffsets(text, {"animation", "keys"})};
   if (!j.is_object()) return Error::at(where, "\"animation\" must be an object {fps, frames, keys}");
   Animation a;
   for (auto it = j.begin(); it != j.end(); ++it)
