@@ -10,4 +10,6 @@ set(SF_FUZZ_HARNESSES
   fuzz_gradient
   fuzz_image
   fuzz_importance_map
-  fuzz_model)
+  fuzz_model
+  fuzz_study
+  fuzz_fixations)
