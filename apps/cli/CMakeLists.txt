@@ -9,6 +9,9 @@ add_executable(stylefocus
   cmd_pull.cpp
   cmd_encode.cpp
   cmd_coherence.cpp
+  cmd_study.cpp
+  cmd_evaluate.cpp
+  study_report.cpp
   pull_args.cpp
 )
 target_link_libraries(stylefocus PRIVATE sf::core sf::backends CLI11::CLI11 sf::warnings)

@@ -12,5 +12,7 @@ void addComposeCommand(CLI::App& app, int& exitCode);
 void addPullCommand(CLI::App& app, int& exitCode);
 void addEncodeCommand(CLI::App& app, int& exitCode);
 void addCoherenceCommand(CLI::App& app, int& exitCode);
+void addStudyCommand(CLI::App& app, int& exitCode);
+void addEvaluateCommand(CLI::App& app, int& exitCode);
 
 }  // namespace sf::cli

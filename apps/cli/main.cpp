@@ -27,6 +27,8 @@ constexpr const char* kOverview =
     "  pull     a stylized focus pull (keyframes) as a video or image sequence\n"
     "  encode   a numbered PNG sequence (a pull's shards) as one video\n"
     "  coherence  the temporal coherence of a pull's lines, measured\n"
+    "  study    the stimuli of the paper's eye-tracking study for a scene (Cole et al. 2006, 4.1)\n"
+    "  evaluate   whether emphasis drew the eye: E_f from fixation logs, or a proxy viewer\n"
     "  info     what a model file contains\n"
     "  params   every style parameter, with range, unit and help\n"
     "\n"
@@ -70,6 +72,8 @@ int run(int argc, char** argv) {
   sf::cli::addPullCommand(app, exitCode);
   sf::cli::addEncodeCommand(app, exitCode);
   sf::cli::addCoherenceCommand(app, exitCode);
+  sf::cli::addStudyCommand(app, exitCode);
+  sf::cli::addEvaluateCommand(app, exitCode);
   sf::cli::addInfoCommand(app, exitCode);
   sf::cli::addParamsCommand(app, exitCode);
   for (auto* sub : app.get_subcommands({})) sf::cli::addCommonOptions(sub);
@@ -79,8 +83,10 @@ int run(int argc, char** argv) {
     for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
     if (std::find(names.begin(), names.end(), args[1]) == names.end()) {
       auto near = sf::nearestWord(args[1], names);
-      std::fprintf(stderr, "stylefocus: error: unknown command \"%s\"%s (commands: render, compose, pull, encode, coherence, info, params)\n",
-                   args[1].c_str(), near ? (": did you mean \"" + *near + "\"?").c_str() : "");
+      std::string all;
+      for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+      std::fprintf(stderr, "stylefocus: error: unknown command \"%s\"%s (commands: %s)\n", args[1].c_str(),
+                   near ? (": did you mean \"" + *near + "\"?").c_str() : "", all.c_str());
       return 2;
     }
   }

@@ -77,3 +77,8 @@ add_test(NAME cli.PullOfSharedModels
   COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/pull_shared_models.sh $<TARGET_FILE:stylefocus>
           ${SF_SHARED_DIR}/assets/models ${CMAKE_BINARY_DIR}/test-output/cli_pull_shared)
 set_tests_properties(cli.PullOfSharedModels PROPERTIES LABELS "cpu;cli" SKIP_RETURN_CODE 77 ENVIRONMENT "STYLEFOCUS_CACHE=off")
+# The study of Cole et al. 2006, §4.1: stimuli, manifest, fixation log, E_f against the controls.
+add_test(NAME cli.StudyAndEvaluateFindTheEmphasis
+  COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/study_evaluate.sh $<TARGET_FILE:stylefocus>
+          ${CMAKE_BINARY_DIR}/test-output/cli_study)
+set_tests_properties(cli.StudyAndEvaluateFindTheEmphasis PROPERTIES LABELS "cpu;cli" ENVIRONMENT "STYLEFOCUS_CACHE=off")

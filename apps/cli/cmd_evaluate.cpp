@@ -1,0 +1,125 @@
+// stylefocus evaluate: whether emphasis drew the eye (Cole et al. 2006, §4.1) — E_f from real
+// fixation logs on the stimuli of `stylefocus study`, each test type against its control with a
+// permutation test; or, without logs, a proxy viewer's E_s. Arguments and printing only: the
+// measures are sf/eval/study.h's.
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_util.h"
+#include "commands.h"
+#include "study_report.h"
+#include "sf/eval/fixations.h"
+#include "sf/eval/study.h"
+#include "sf/io/output_set.h"
+
+namespace sf::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct EvaluateArgs {
+  std::vector<std::string> manifests;
+  std::string fixations, proxy, csv, pathsCsv;
+  int permutations = 10000;
+  long long seed = 1;
+};
+
+int runEvaluate(const EvaluateArgs& a) {
+  if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
+  if (a.permutations < 1 || a.permutations > 10'000'000) return fail("--permutations: 1 to 10000000");
+  if (a.fixations.empty() && a.proxy.empty())
+    return fail("evaluate: give --fixations LOG.csv (real viewers) or --proxy bms|spectral (a saliency model's prediction)");
+  if (a.fixations.empty() && !a.pathsCsv.empty()) return fail("--paths-csv needs --fixations");
+  std::optional<importance::SaliencyModel> proxy;
+  if (!a.proxy.empty()) {
+    auto m = importance::parseSaliencyModel(a.proxy);
+    if (!m) return fail("--proxy: " + m.error().message);
+    proxy = *m;
+  }
+  io::OutputSet outputs;
+  if (!a.csv.empty())
+    if (Status st = outputs.declare("--csv", a.csv, {".csv"}); !st.ok()) return fail(st.error());
+  if (!a.pathsCsv.empty())
+    if (Status st = outputs.declare("--paths-csv", a.pathsCsv, {".csv"}); !st.ok()) return fail(st.error());
+
+  std::vector<eval::LoadedStudy> studies;
+  for (const auto& m : a.manifests) {
+    auto s = eval::openStudy(m);
+    if (!s) return fail(s.error());
+    for (const auto& other : studies)
+      if (other.manifest.name == s->manifest.name)
+        return fail(m + ": a second study named \"" + s->manifest.name + "\" (" + other.manifestPath.string() +
+                    "); give them different names with `stylefocus study --name`");
+    studies.push_back(std::move(*s));
+  }
+
+  std::string csv;
+  if (!a.fixations.empty()) {
+    auto log = eval::loadFixationCsv(a.fixations);
+    if (!log) return fail(log.error());
+    auto res = eval::analyseFixations(studies, *log, a.permutations, static_cast<std::uint64_t>(a.seed));
+    if (!res) return fail(res.error());
+    if (res->paths.empty() && !res->emptyPaths.empty())
+      return fail(a.fixations + ": no fixation path spends time on its stimulus (" + res->emptyPaths.front() +
+                  (res->emptyPaths.size() > 1 ? " and " + std::to_string(res->emptyPaths.size() - 1) + " more" : "") +
+                  "); without a duration column a fixation lasts until the next");
+    if (res->paths.empty())
+      return fail(a.fixations + ": no fixation is on a stimulus of the studies given (the image column names a stimulus's file, "
+                  "or STUDY/FILE)");
+    if (!res->emptyPaths.empty())
+      warn(std::to_string(res->emptyPaths.size()) + " fixation path(s) spend no time on the image, left out (" +
+           res->emptyPaths.front() + (res->emptyPaths.size() > 1 ? ", ..." : "") + ")");
+    if (!res->unknownImages.empty())
+      warn(std::to_string(res->unknownImages.size()) + " image(s) of the log are no stimulus of these studies, left out (\"" +
+           res->unknownImages.front() + "\"" + (res->unknownImages.size() > 1 ? ", ..." : "") + ")");
+    if (!commonOptions().quiet) printConditionsTable(*res);
+    csv = eval::conditionsCsv(res->conditions);
+    if (!a.pathsCsv.empty())
+      if (Status st = outputs.stageText(a.pathsCsv, eval::pathMeasuresCsv(res->paths)); !st.ok()) return fail(st.error());
+  }
+  if (proxy) {
+    std::vector<eval::ProxyMeasure> rows;
+    for (const auto& s : studies) {
+      auto r = eval::analyseProxy(s, *proxy);
+      if (!r) return fail(r.error());
+      rows.insert(rows.end(), r->begin(), r->end());
+    }
+    if (!commonOptions().quiet) printProxyTable(rows, a.proxy);
+    if (a.fixations.empty()) csv = eval::proxyMeasuresCsv(rows);
+  }
+  if (!a.csv.empty())
+    if (Status st = outputs.stageText(a.csv, csv); !st.ok()) return fail(st.error());
+  if (Status st = outputs.commit(); !st.ok()) return fail(st.error());
+  if (!commonOptions().quiet)
+    for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app, int& exitCode) {
+  auto a = std::make_shared<EvaluateArgs>();
+  auto* cmd = app.add_subcommand("evaluate", "Whether emphasis drew the eye: E_f from fixation logs, or a proxy viewer");
+  cmd->footer(
+      "Cole et al. 2006, section 4.1: E_f = 1/(t1 - t0) * integral of E(p(t)) dt, the mean emphasis under a viewer's\n"
+      "fixations, compared between each emphasised stimulus (types 4-8) and its uniform control (1-3) under the same\n"
+      "E(p). The log is a CSV file with a header naming viewer, image, t, x and y (seconds; pixels of the stimulus) and\n"
+      "optionally duration; image is a stimulus's file name, or STUDY/FILE when several studies are given. Each\n"
+      "viewer should see one version of a scene; the test is one-sided (emphasis draws the eye), shuffling test and\n"
+      "control labels within each scene and focal point.\n"
+      "\nExamples:\n"
+      "  stylefocus evaluate study/manifest.json --fixations log.csv\n"
+      "  stylefocus evaluate a/manifest.json b/manifest.json --fixations log.csv --csv conditions.csv --paths-csv paths.csv\n"
+      "  stylefocus evaluate study/manifest.json --proxy spectral       (no viewers: a saliency model's prediction)");
+  cmd->add_option("manifests", a->manifests, "Study manifests (manifest.json, written by `stylefocus study`)")->required();
+  cmd->add_option("--fixations", a->fixations, "Fixation log (.csv): viewer,image,t,x,y[,duration]");
+  cmd->add_option("--proxy", a->proxy, "Also (or instead) the proxy viewer: bms or spectral saliency")
+      ->check(CLI::IsMember({"bms", "spectral"}));
+  cmd->add_option("--permutations", a->permutations, "Relabellings of the permutation test (default 10000)");
+  cmd->add_option("--seed", a->seed, "Seed of the permutation test's shuffles (the same seed, the same p)");
+  cmd->add_option("--csv", a->csv, "Also write the table as CSV");
+  cmd->add_option("--paths-csv", a->pathsCsv, "Also write E_f of every fixation path as CSV");
+  cmd->callback([a, &exitCode] { exitCode = runEvaluate(*a); });
+}
+
+}  // namespace sf::cli
