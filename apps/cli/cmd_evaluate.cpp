@@ -9,7 +9,10 @@
 #include "commands.h"
 #include "study_report.h"
 #include "sf/eval/fixations.h"
+#include "sf/eval/proxy_viewer.h"
 #include "sf/eval/study.h"
+#include "sf/importance/map_io.h"
+#include "sf/io/image_io.h"
 #include "sf/io/output_set.h"
 
 namespace sf::cli {
@@ -20,14 +23,55 @@ namespace {
 struct EvaluateArgs {
   std::vector<std::string> manifests;
   std::string fixations, proxy, csv, pathsCsv;
+  std::string image, control, emphasis;  // one picture against its control
   int permutations = 10000;
   long long seed = 1;
 };
 
+// The proxy viewer on one picture against its control under one E (a composition against its
+// photo, under the importance map that made it).
+int runPair(const EvaluateArgs& a, importance::SaliencyModel model, io::OutputSet& outputs) {
+  if (a.control.empty() || a.emphasis.empty())
+    return fail("--image needs --control (the picture without the emphasis) and --emphasis (E or the importance map)");
+  auto image = io::readBgr8(a.image, "--image");
+  if (!image) return fail(image.error());
+  auto control = io::readBgr8(a.control, "--control");
+  if (!control) return fail(control.error());
+  if (control->size() != image->size())
+    return fail("--control " + a.control + ": " + std::to_string(control->cols) + "x" + std::to_string(control->rows) +
+                ", --image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows));
+  auto e = importance::loadImportanceMap(a.emphasis, image->size());
+  if (!e) return fail(e.error());
+  auto test = eval::proxyEmphasis(*image, *e, model);
+  if (!test) return fail(a.image + ": " + test.error().message);
+  auto ctl = eval::proxyEmphasis(*control, *e, model);
+  if (!ctl) return fail(a.control + ": " + ctl.error().message);
+  if (!a.csv.empty()) {
+    char row[160];
+    std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g\n", *test, *ctl, *ctl > 0 ? *test / *ctl : 0.0);
+    if (Status st = outputs.stageText(a.csv, std::string("e_s_image,e_s_control,ratio\n") + row); !st.ok()) return fail(st.error());
+  }
+  if (Status st = outputs.commit(); !st.ok()) return fail(st.error());
+  if (!commonOptions().quiet) {
+    std::printf("proxy viewer (%s saliency; a prediction, not gaze): E_s = sum E(x) P(x) under %s\n",
+                a.proxy.empty() ? "bms" : a.proxy.c_str(),
+                a.emphasis.c_str());
+    std::printf("  %-40s %8.4f\n  %-40s %8.4f\n  ratio %42.3f\n", a.image.c_str(), *test, a.control.c_str(), *ctl,
+                *ctl > 0 ? *test / *ctl : 0.0);
+    for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
+  }
+  return 0;
+}
+
 int runEvaluate(const EvaluateArgs& a) {
   if (Status st = applyCommonOptions(); !st.ok()) return fail(st.error());
+  if (!a.image.empty() && (!a.manifests.empty() || !a.fixations.empty()))
+    return fail("--image compares one picture with its control; give it without manifests or --fixations");
+  if (a.image.empty() && a.manifests.empty())
+    return fail("evaluate: give study manifests (stylefocus study writes them), or --image with --control and --emphasis");
+  if (a.image.empty() && (!a.control.empty() || !a.emphasis.empty())) return fail("--control and --emphasis go with --image");
   if (a.permutations < 1 || a.permutations > 10'000'000) return fail("--permutations: 1 to 10000000");
-  if (a.fixations.empty() && a.proxy.empty())
+  if (a.fixations.empty() && a.proxy.empty() && a.image.empty())
     return fail("evaluate: give --fixations LOG.csv (real viewers) or --proxy bms|spectral (a saliency model's prediction)");
   if (a.fixations.empty() && !a.pathsCsv.empty()) return fail("--paths-csv needs --fixations");
   std::optional<importance::SaliencyModel> proxy;
@@ -41,6 +85,7 @@ int runEvaluate(const EvaluateArgs& a) {
     if (Status st = outputs.declare("--csv", a.csv, {".csv"}); !st.ok()) return fail(st.error());
   if (!a.pathsCsv.empty())
     if (Status st = outputs.declare("--paths-csv", a.pathsCsv, {".csv"}); !st.ok()) return fail(st.error());
+  if (!a.image.empty()) return runPair(a, proxy.value_or(importance::SaliencyModel::BooleanMap), outputs);
 
   std::vector<eval::LoadedStudy> studies;
   for (const auto& m : a.manifests) {
@@ -110,11 +155,17 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
       "\nExamples:\n"
       "  stylefocus evaluate study/manifest.json --fixations log.csv\n"
       "  stylefocus evaluate a/manifest.json b/manifest.json --fixations log.csv --csv conditions.csv --paths-csv paths.csv\n"
-      "  stylefocus evaluate study/manifest.json --proxy spectral       (no viewers: a saliency model's prediction)");
-  cmd->add_option("manifests", a->manifests, "Study manifests (manifest.json, written by `stylefocus study`)")->required();
+      "  stylefocus evaluate study/manifest.json --proxy spectral       (no viewers: a saliency model's prediction)\n"
+      "  stylefocus compose photo.jpg -o c.png --importance-out imp.png\n"
+      "  stylefocus evaluate --image c.png --control photo.jpg --emphasis imp.png --proxy spectral\n"
+      "                    (a composition against its photo; judge with a model other than the map's)");
+  cmd->add_option("manifests", a->manifests, "Study manifests (manifest.json, written by `stylefocus study`)");
   cmd->add_option("--fixations", a->fixations, "Fixation log (.csv): viewer,image,t,x,y[,duration]");
   cmd->add_option("--proxy", a->proxy, "Also (or instead) the proxy viewer: bms or spectral saliency")
       ->check(CLI::IsMember({"bms", "spectral"}));
+  cmd->add_option("--image", a->image, "The proxy viewer on this picture against --control, under --emphasis (default --proxy bms)");
+  cmd->add_option("--control", a->control, "With --image: the same picture without the emphasis (the photo a composition was made from)");
+  cmd->add_option("--emphasis", a->emphasis, "With --image: E(p) or an importance map (.pfm, .exr, 8/16-bit .png) of the picture's size");
   cmd->add_option("--permutations", a->permutations, "Relabellings of the permutation test (default 10000)");
   cmd->add_option("--seed", a->seed, "Seed of the permutation test's shuffles (the same seed, the same p)");
   cmd->add_option("--csv", a->csv, "Also write the table as CSV");

@@ -62,3 +62,14 @@ echo "ok   evaluate: $(sed -n 2p cond.csv)"
 "$SF" study -o study --size 160x90 --msaa 1 --focus 2d:0.5,0.5 -q || fail "study again"
 [ "$(grep -c '"file"' study/manifest.json)" -eq 8 ] || fail "the second study's manifest should list 3 + 5 stimuli"
 echo "ok   a second study over the first"
+
+# A composition against its photo (Chen et al.): the outer region smoothed under a radial
+# importance map moves the predicted viewer (spectral residual, which no map here came from)
+# toward the important centre: E_s above the photo's.
+ffmpeg -loglevel quiet -y -f lavfi -i testsrc2=size=320x240 -frames:v 1 photo.png || fail "ffmpeg test picture"
+"$SF" compose photo.png -o composed.png --styles original,smooth --importance radial:0.5,0.5,0.6,0.6 \
+  --importance-out importance.png -q || fail "compose"
+"$SF" evaluate --image composed.png --control photo.png --emphasis importance.png --proxy spectral --csv pair.csv >pair.out \
+  || fail "evaluate --image"
+awk -F, 'NR == 2 { exit !($3 > 1.05) }' pair.csv || fail "the smoothed surround did not move the predicted viewer in: $(cat pair.csv)"
+echo "ok   evaluate --image: $(sed -n 2p pair.csv)"

@@ -10,6 +10,7 @@ printf 'viewer,image,t,x,y\nv1,1-uniform.png,0,10,10\nv1,1-uniform.png,soon,20,2
 printf 'viewer,image,x,y\nv1,1-uniform.png,10,10\n' >"$GEN/log_no_t.csv"
 printf 'viewer,image,t,x,y\nv1,filler.png,0,10,10\nv1,filler.png,1,20,20\n' >"$GEN/log_fillers.csv"
 printf 'viewer,image,t,x,y\nv1,1-uniform.png,0,10,10\n' >"$GEN/log_one.csv"
+ffmpeg -loglevel quiet -y -f lavfi -i testsrc2=size=40x30 -frames:v 1 "$GEN/small.png"
 T='$DATA/two_triangles.obj'
 M='$GEN/study/manifest.json'
 
@@ -32,3 +33,9 @@ bad eval_only_fillers     "no fixation is on a stimulus of the studies given" --
 bad eval_no_time          'no fixation path spends time on its stimulus (viewer "v1" on "1-uniform.png")' -- evaluate "$M" --fixations '$GEN/log_one.csv'
 bad eval_csv_extension    "the extension must be one of .csv" -- evaluate "$M" --proxy bms --csv '$OUT/existing.png'
 bad eval_bad_permutations "--permutations"          -- evaluate "$M" --proxy bms --permutations 0
+bad eval_image_alone      "--image needs --control" -- evaluate --image '$GEN/study/1-uniform.png' --proxy bms
+bad eval_image_and_study  "give it without manifests" -- evaluate "$M" --image '$GEN/study/1-uniform.png'
+bad eval_control_alone    "--control and --emphasis go with --image" -- evaluate "$M" --proxy bms --control '$GEN/study/1-uniform.png'
+bad eval_nothing          "give study manifests"    -- evaluate --proxy bms
+bad eval_image_sizes      "--control" -- evaluate --image '$GEN/study/1-uniform.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
+bad eval_emphasis_size    "emphasis-a.pfm" -- evaluate --image '$GEN/small.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
