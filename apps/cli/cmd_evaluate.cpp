@@ -168,7 +168,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--emphasis", a->emphasis, "With --image: E(p) or an importance map (.pfm, .exr, 8/16-bit .png) of the picture's size");
   cmd->add_option("--permutations", a->permutations, "Relabellings of the permutation test (default 10000)");
   cmd->add_option("--seed", a->seed, "Seed of the permutation test's shuffles (the same seed, the same p)");
-  cmd->add_option("--csv", a->csv, "Also write the table as CSV");
+  cmd->add_option("--csv", a->csv, "Also write the table as CSV: E_f's with --fixations, else the proxy's");
   cmd->add_option("--paths-csv", a->pathsCsv, "Also write E_f of every fixation path as CSV");
   cmd->callback([a, &exitCode] { exitCode = runEvaluate(*a); });
 }
