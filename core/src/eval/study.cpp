@@ -187,6 +187,9 @@ Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studie
       if (fileCount[s.file] == 1) byName.emplace(s.file, m);
     }
 
+  std::size_t strataPerStudy = 1;  // a stratum is (study, focal point)
+  for (const auto& st : studies) strataPerStudy = std::max(strataPerStudy, st.manifest.focalPoints.size());
+
   FixationAnalysis out;
   // Values per condition (test type): the tests of that type and the controls of its control.
   std::map<int, std::vector<LabelledValue>> values;
@@ -209,7 +212,7 @@ Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studie
         break;  // no time under one focal point's map is no time under any
       }
       out.paths.push_back({man.name, p.viewer, p.image, man.focalPoints[f].name, type.number, *ef});
-      const int stratum = m.studyIndex * 1024 + static_cast<int>(f);
+      const int stratum = static_cast<int>(static_cast<std::size_t>(m.studyIndex) * strataPerStudy + f);
       for (const auto& t : stimulusTypes()) {
         if (isControl(t)) continue;
         if (test ? t.number == type.number : controlFor(t).number == type.number)
