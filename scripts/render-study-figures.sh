@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the figures of docs/evaluation.md: `stylefocus study` on models of different kinds
-# (two focal points each), a contact sheet of each study's stimuli in docs/images/eval/, and the
-# proxy viewer's E_s (BMS and spectral residual saliency) as a markdown table on stdout. Needs
+# (two focal points each), a contact sheet of each study's stimuli and one of the proxy viewer's
+# predicted fixation density (uniform against emphasised) in docs/images/eval/, and the proxy's E_s (BMS and spectral residual saliency) as a markdown table on stdout. Needs
 # ../shared/assets for every model but the embedded house (skipped without it).
 #   usage: scripts/render-study-figures.sh [BUILD_DIR]
 set -euo pipefail
@@ -31,6 +31,7 @@ for m in "${MODELS[@]}"; do
   # shellcheck disable=SC2086
   "$SF" study $model -q --backend cpu --size 640x360 --name "$name" --focus "$fa" --focus "$fb" -o "$dir"
   "$SF" evaluate "$dir/manifest.json" -q --proxy spectral --csv "$dir/proxy_spectral.csv"
+  "$SF" evaluate "$dir/manifest.json" -q --proxy bms --draw "$dir/drawn"
   # The table: E_s ratio (test / control) per type, BMS then spectral residual.
   for fp in "${fa%%=*}" "${fb%%=*}"; do
     row="| $name | $fp |"
@@ -62,6 +63,12 @@ for m in "${MODELS[@]}"; do
   stack=""; for k in $(seq 0 14); do stack+="[v$k]"; done
   ffmpeg -loglevel error -y "${inputs[@]}" -filter_complex "${filters}${stack}xstack=inputs=15:layout=${layout%|}" \
     -q:v 3 "$OUT/${name}_study.jpg"
+  # Where the proxy viewer (BMS) predicts the eye goes: the uniform control, then colour and lines
+  # emphasised at each focal point.
+  p=$dir/drawn/$name
+  ffmpeg -loglevel error -y -i "$p/1-uniform.predicted.png" -i "$p/4-emphasis-$a.predicted.png" -i "$p/4-emphasis-$b.predicted.png" \
+    -filter_complex "[0]scale=512:288,format=rgb24,$(label "1 uniform: predicted")[x];[1]scale=512:288,format=rgb24,$(label "4 $a: predicted")[y];[2]scale=512:288,format=rgb24,$(label "4 $b: predicted")[z];[x][y][z]hstack=3" \
+    -q:v 3 "$OUT/${name}_predicted.jpg"
   echo "rendered $name" >&2
 done
 echo "wrote $(ls "$OUT" | wc -l) sheets in docs/images/eval/" >&2

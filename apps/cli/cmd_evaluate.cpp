@@ -10,6 +10,7 @@
 #include "study_report.h"
 #include "sf/eval/fixations.h"
 #include "sf/eval/proxy_viewer.h"
+#include "sf/eval/scan_paths.h"
 #include "sf/eval/study.h"
 #include "sf/importance/map_io.h"
 #include "sf/io/image_io.h"
@@ -24,9 +25,20 @@ struct EvaluateArgs {
   std::vector<std::string> manifests;
   std::string fixations, proxy, csv, pathsCsv;
   std::string image, control, emphasis;  // one picture against its control
+  std::string draw;                      // a folder for pictures of where viewers looked
   int permutations = 10000;
   long long seed = 1;
 };
+
+// Each picture into the --draw folder, declared and staged (committed with the other outputs).
+Status stagePictures(io::OutputSet& outputs, const std::string& dir, const std::vector<eval::StudyPicture>& pictures) {
+  for (const auto& p : pictures) {
+    const fs::path path = fs::path(dir) / p.name;
+    SF_TRY(outputs.declare("--draw", path, {".png"}));
+    SF_TRY(outputs.stage(path, [&](const fs::path& tmp) { return io::writeImage(tmp, p.image); }));
+  }
+  return okStatus();
+}
 
 // The proxy viewer on one picture against its control under one E (a composition against its
 // photo, under the importance map that made it).
@@ -46,6 +58,15 @@ int runPair(const EvaluateArgs& a, importance::SaliencyModel model, io::OutputSe
   if (!test) return fail(a.image + ": " + test.error().message);
   auto ctl = eval::proxyEmphasis(*control, *e, model);
   if (!ctl) return fail(a.control + ": " + ctl.error().message);
+  if (!a.draw.empty()) {
+    std::vector<eval::StudyPicture> pictures;
+    for (const auto& [name, picture] : {std::pair{"image", &*image}, std::pair{"control", &*control}}) {
+      auto p = eval::predictedFixationDensity(*picture, model);
+      if (!p) return fail(std::string(name == std::string("image") ? a.image : a.control) + ": " + p.error().message);
+      pictures.push_back({std::string(name) + ".predicted.png", eval::drawDensity(*picture, *p)});
+    }
+    if (Status st = stagePictures(outputs, a.draw, pictures); !st.ok()) return fail(st.error());
+  }
   if (!a.csv.empty()) {
     char row[160];
     std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g\n", *test, *ctl, *ctl > 0 ? *test / *ctl : 0.0);
@@ -80,6 +101,9 @@ int runEvaluate(const EvaluateArgs& a) {
     if (!m) return fail("--proxy: " + m.error().message);
     proxy = *m;
   }
+  std::error_code ec;
+  if (!a.draw.empty() && fs::exists(a.draw, ec) && !fs::is_directory(a.draw, ec))
+    return fail("--draw " + a.draw + ": exists and is not a folder");
   io::OutputSet outputs;
   if (!a.csv.empty())
     if (Status st = outputs.declare("--csv", a.csv, {".csv"}); !st.ok()) return fail(st.error());
@@ -121,6 +145,11 @@ int runEvaluate(const EvaluateArgs& a) {
     csv = eval::conditionsCsv(res->conditions);
     if (!a.pathsCsv.empty())
       if (Status st = outputs.stageText(a.pathsCsv, eval::pathMeasuresCsv(res->paths)); !st.ok()) return fail(st.error());
+    if (!a.draw.empty()) {
+      auto pictures = eval::scanPathPictures(studies, *log);
+      if (!pictures) return fail(pictures.error());
+      if (Status st = stagePictures(outputs, a.draw, *pictures); !st.ok()) return fail(st.error());
+    }
   }
   if (proxy) {
     std::vector<eval::ProxyMeasure> rows;
@@ -128,6 +157,11 @@ int runEvaluate(const EvaluateArgs& a) {
       auto r = eval::analyseProxy(s, *proxy);
       if (!r) return fail(r.error());
       rows.insert(rows.end(), r->begin(), r->end());
+      if (!a.draw.empty()) {
+        auto pictures = eval::predictedPictures(s, *proxy);
+        if (!pictures) return fail(pictures.error());
+        if (Status st = stagePictures(outputs, a.draw, *pictures); !st.ok()) return fail(st.error());
+      }
     }
     if (!commonOptions().quiet) printProxyTable(rows, a.proxy);
     if (a.fixations.empty()) csv = eval::proxyMeasuresCsv(rows);
@@ -166,6 +200,9 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--image", a->image, "The proxy viewer on this picture against --control, under --emphasis (default --proxy bms)");
   cmd->add_option("--control", a->control, "With --image: the same picture without the emphasis (the photo a composition was made from)");
   cmd->add_option("--emphasis", a->emphasis, "With --image: E(p) or an importance map (.pfm, .exr, 8/16-bit .png) of the picture's size");
+  cmd->add_option("--draw", a->draw,
+                  "Also write pictures to this folder: each stimulus with its viewers' fixation paths (STUDY/STEM.fixations.png, "
+                  "as the paper's Fig. 7), and with --proxy the predicted fixation density over it (STEM.predicted.png)");
   cmd->add_option("--permutations", a->permutations, "Relabellings of the permutation test (default 10000)");
   cmd->add_option("--seed", a->seed, "Seed of the permutation test's shuffles (the same seed, the same p)");
   cmd->add_option("--csv", a->csv, "Also write the table as CSV: E_f's with --fixations, else the proxy's");

@@ -57,6 +57,15 @@ awk -F, 'NR > 1 { if (!($5 > $6 && $8 < 0.05)) { print "type " $1 ": E_f " $5 " 
 [ "$(wc -l <paths.csv)" -eq $((1 + 10 * 6 + 3 * 6 * 2)) ] || fail "paths.csv has $(wc -l <paths.csv) lines"
 echo "ok   evaluate: $(sed -n 2p cond.csv)"
 
+# Pictures to look at: each stimulus with its viewers' paths (13, every stimulus has viewers),
+# and with the proxy each with its predicted density (13).
+"$SF" evaluate study/manifest.json --fixations log.csv --permutations 100 --proxy bms --draw drawn -q || fail "evaluate --draw"
+nf=$(ls drawn/fzk_haus/*.fixations.png | wc -l); np=$(ls drawn/fzk_haus/*.predicted.png | wc -l)
+[ "$nf" -eq 13 ] && [ "$np" -eq 13 ] || fail "--draw wrote $nf path pictures and $np predicted ones, expected 13 and 13"
+[ "$(ffprobe -v error -select_streams v -show_entries stream=width,height -of csv=p=0 drawn/fzk_haus/4-emphasis-door.fixations.png)" = "320,180" ] \
+  || fail "a path picture is not the stimulus's size"
+echo "ok   evaluate --draw: $nf path pictures, $np predicted densities"
+
 # A second study into the same folder: its manifest names its own stimuli (files of the same
 # names are replaced, all together; others are left).
 "$SF" study -o study --size 160x90 --msaa 1 --focus 2d:0.5,0.5 -q || fail "study again"

@@ -7,4 +7,5 @@ list(APPEND SF_CORE_SOURCES
   eval/proxy_viewer.cpp
   eval/study.cpp
   eval/study_render.cpp
+  eval/scan_paths.cpp
 )

@@ -13,6 +13,7 @@
 #include "sf/base/input_file.h"
 #include "sf/base/json_input.h"
 #include "sf/eval/proxy_viewer.h"
+#include "sf/eval/scan_paths.h"
 #include "sf/importance/map_io.h"
 #include "sf/io/image_io.h"
 
@@ -171,11 +172,8 @@ struct Match {
   const Stimulus* stimulus;
 };
 
-}  // namespace
-
-Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studies, const std::vector<FixationPath>& paths,
-                                          int permutations, std::uint64_t seed) {
-  // Stimuli by "<study>/<file>", and by "<file>" where only one study has it.
+// Stimuli by "<study>/<file>", and by "<file>" where only one study has it.
+std::map<std::string, Match> stimuliByName(const std::vector<LoadedStudy>& studies) {
   std::map<std::string, Match> byName;
   std::map<std::string, int> fileCount;
   for (const auto& st : studies)
@@ -186,7 +184,27 @@ Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studie
       byName.emplace(studies[k].manifest.name + "/" + s.file, m);
       if (fileCount[s.file] == 1) byName.emplace(s.file, m);
     }
+  return byName;
+}
 
+Result<cv::Mat> readStimulus(const LoadedStudy& study, const Stimulus& s) {
+  SF_ASSIGN(auto path, resolveReferencedFile(study.manifestPath, s.file, "stimulus"));
+  SF_ASSIGN(cv::Mat image, io::readBgr8(path, "stimulus"));
+  if (image.cols != study.manifest.width || image.rows != study.manifest.height)
+    return Error{path.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) + ", the study's stimuli are " +
+                 std::to_string(study.manifest.width) + "x" + std::to_string(study.manifest.height)};
+  return image;
+}
+
+std::string pictureName(const LoadedStudy& study, const Stimulus& s, const char* what) {
+  return study.manifest.name + "/" + std::filesystem::path(s.file).stem().string() + "." + what + ".png";
+}
+
+}  // namespace
+
+Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studies, const std::vector<FixationPath>& paths,
+                                          int permutations, std::uint64_t seed) {
+  const std::map<std::string, Match> byName = stimuliByName(studies);
   std::size_t strataPerStudy = 1;  // a stratum is (study, focal point)
   for (const auto& st : studies) strataPerStudy = std::max(strataPerStudy, st.manifest.focalPoints.size());
 
@@ -239,19 +257,14 @@ Result<std::vector<ProxyMeasure>> analyseProxy(const LoadedStudy& study, importa
     if (isControl(*stimulusType(s.type))) controlOfType.emplace(s.type, &s);
   if (!images.empty() && images.size() != man.stimuli.size()) return Error{"analyseProxy: one image per stimulus"};
   auto es = [&](const Stimulus& s, std::size_t f) -> Result<double> {
-    std::filesystem::path path = study.manifestPath.parent_path() / s.file;
     cv::Mat image;
     if (!images.empty()) {
       image = images[static_cast<std::size_t>(&s - man.stimuli.data())];
     } else {
-      SF_ASSIGN(path, resolveReferencedFile(study.manifestPath, s.file, "stimulus"));
-      SF_ASSIGN(image, io::readBgr8(path, "stimulus"));
+      SF_ASSIGN(image, readStimulus(study, s));
     }
-    if (image.cols != man.width || image.rows != man.height)
-      return Error{path.string() + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-                   ", the study's stimuli are " + std::to_string(man.width) + "x" + std::to_string(man.height)};
     auto v = proxyEmphasis(image, study.emphasis[f], model);
-    if (!v) return Error{path.string() + ": " + v.error().message};
+    if (!v) return Error{s.file + ": " + v.error().message};
     return *v;
   };
   std::vector<ProxyMeasure> out;
@@ -270,6 +283,38 @@ Result<std::vector<ProxyMeasure>> analyseProxy(const LoadedStudy& study, importa
     }
     SF_ASSIGN(double testEs, es(s, f));
     out.push_back({man.name, s.focalPoint, t, c, testEs, controlEs[key]});
+  }
+  return out;
+}
+
+Result<std::vector<StudyPicture>> scanPathPictures(const std::vector<LoadedStudy>& studies,
+                                                   const std::vector<FixationPath>& paths) {
+  const std::map<std::string, Match> byName = stimuliByName(studies);
+  std::map<const Stimulus*, std::pair<const LoadedStudy*, std::vector<FixationPath>>> onStimulus;
+  std::vector<const Stimulus*> order;
+  for (const auto& p : paths) {
+    auto it = byName.find(p.image);
+    if (it == byName.end()) continue;
+    auto [entry, inserted] = onStimulus.try_emplace(it->second.stimulus, it->second.study, std::vector<FixationPath>{});
+    if (inserted) order.push_back(it->second.stimulus);
+    entry->second.second.push_back(p);
+  }
+  std::vector<StudyPicture> out;
+  for (const Stimulus* s : order) {
+    const auto& [study, onIt] = onStimulus.at(s);
+    SF_ASSIGN(cv::Mat image, readStimulus(*study, *s));
+    out.push_back({pictureName(*study, *s, "fixations"), drawScanPaths(image, onIt)});
+  }
+  return out;
+}
+
+Result<std::vector<StudyPicture>> predictedPictures(const LoadedStudy& study, importance::SaliencyModel model) {
+  std::vector<StudyPicture> out;
+  for (const auto& s : study.manifest.stimuli) {
+    SF_ASSIGN(cv::Mat image, readStimulus(study, s));
+    auto p = predictedFixationDensity(image, model);
+    if (!p) return Error{s.file + ": " + p.error().message};
+    out.push_back({pictureName(study, s, "predicted"), drawDensity(image, *p)});
   }
   return out;
 }

@@ -39,3 +39,4 @@ bad eval_control_alone    "--control and --emphasis go with --image" -- evaluate
 bad eval_nothing          "give study manifests"    -- evaluate --proxy bms
 bad eval_image_sizes      "--control" -- evaluate --image '$GEN/study/1-uniform.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
 bad eval_emphasis_size    "emphasis-a.pfm" -- evaluate --image '$GEN/small.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
+bad eval_draw_is_a_file   "--draw" -- evaluate "$M" --proxy bms --draw '$OUT/existing.png'

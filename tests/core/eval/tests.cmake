@@ -4,4 +4,5 @@ sf_add_test(NAME test_core_eval LABELS cpu SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/stimuli_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fixations_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/permutation_test_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/study_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/study_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scan_paths_test.cpp)

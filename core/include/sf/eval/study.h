@@ -102,6 +102,17 @@ struct ProxyMeasure {
 Result<std::vector<ProxyMeasure>> analyseProxy(const LoadedStudy& study, importance::SaliencyModel model,
                                                std::span<const cv::Mat> images = {});
 
+// Pictures of a study to look at (sf/eval/scan_paths.h), named "<study>/<stimulus stem>.<what>.png"
+// for the caller to write: each stimulus that has fixations with its viewers' paths over it
+// ("fixations"), or each stimulus with a proxy viewer's predicted density ("predicted").
+struct StudyPicture {
+  std::string name;
+  cv::Mat image;
+};
+Result<std::vector<StudyPicture>> scanPathPictures(const std::vector<LoadedStudy>& studies,
+                                                   const std::vector<FixationPath>& paths);
+Result<std::vector<StudyPicture>> predictedPictures(const LoadedStudy& study, importance::SaliencyModel model);
+
 // The tables as CSV, a header and a row per measure.
 std::string pathMeasuresCsv(const std::vector<PathMeasure>& rows);  // study,viewer,image,type,focal_point,e_f
 std::string conditionsCsv(const std::vector<ConditionResult>& rows);
