@@ -20,6 +20,7 @@ constexpr Row kScene[] = {
     {"right or middle drag", "pan"},
     {"wheel", "zoom"},
     {"F", "frame all"},
+    {"G", "predicted gaze: where a saliency model predicts the eye goes (View menu)"},
     {"click", "focal point (the 3D point under the cursor); the image point in the 2D model; "
               "a component in segmentation"},
     {"shift-click", "focal plane"},

@@ -127,6 +127,10 @@ bool ScriptPlayer::runStep(const studio::ScriptStep& s) {
     app_.frameAll();
     return true;
   }
+  if (s.step == "predicted_gaze") {
+    app_.setPredictedGaze(a.at("on").get<bool>());
+    return true;
+  }
   if (s.step == "undo") {
     if (!app_.undo()) return fail("nothing to undo");
     return true;

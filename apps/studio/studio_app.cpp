@@ -447,11 +447,25 @@ void StudioApp::pollWorker() {
     viewport.shown = f->image;
     // The worker made the display (BGRA, tinted where asked): a frame asked with the bands that
     // comes after they were let go shows untinted.
-    viewport.texture.upload(f->bands == viewport.bandsOverlay && !f->display.empty() ? f->display : f->image);
+    // A frame drawn with the predicted gaze after it was switched off shows without it.
+    const bool display = f->bands == viewport.bandsOverlay && (!f->predictedGaze || predictedGaze) && !f->display.empty();
+    viewport.texture.upload(display ? f->display : f->image);
+    viewport.gazeShown.reset();
+    if (display && f->predictedGaze) viewport.gazeShown = std::pair{f->predictedE, f->meanE};
     ++viewport.framesShown;
   }
   viewport.shownId = f->id;
   if (viewport.pendingPick && *viewport.pendingPick == f->id) finishPick(*f);
+}
+
+void StudioApp::togglePredictedGaze() {
+  record("predicted_gaze", {{"on", !predictedGaze}});
+  setPredictedGaze(!predictedGaze);
+}
+
+void StudioApp::setPredictedGaze(bool on) {
+  predictedGaze = on;
+  viewport.submittedVersion = 0;  // the frame again, with or without it
 }
 
 void StudioApp::submitIfChanged() {
@@ -473,6 +487,7 @@ void StudioApp::submitIfChanged() {
   r.id = viewport.nextId++;
   r.spec = frame::frameSpecFor(*setup);
   r.bands = bands;
+  r.predictedGaze = predictedGaze;
   // One sample + FXAA while the user works (the benchmarks' interactive setting); the worker
   // draws the still's samples once it has been idle a moment.
   r.interactive = true;
@@ -511,6 +526,7 @@ void StudioApp::handleKeys() {
     frameAll();
   }
   if (ImGui::IsKeyPressed(GLFW_KEY_F1)) showHelp = !showHelp;
+  if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_G) && doc().mode == studio::Mode::Scene) togglePredictedGaze();
   if (!ctrl && ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {  // play/pause: the pull, or the video shown
     if (imageIsVideo(*this)) image.playing = !image.playing;
     else timeline.playing = !timeline.playing;
@@ -566,6 +582,10 @@ void StudioApp::drawMenu() {
       record("frame_all");
       frameAll();
     }
+    if (ImGui::MenuItem("Predicted gaze", "G", predictedGaze, scene)) togglePredictedGaze();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Where a saliency model (BMS) predicts the eye goes in the frame: a prediction, not gaze.\n"
+                        "Drawn once the picture settles; docs/evaluation.md");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {

@@ -84,6 +84,8 @@ struct ViewportState {
   cv::Mat shown;                     // the newest finished frame (BGR)
   std::uint64_t nextId = 1, shownId = 0, submittedVersion = 0;
   bool bandsOverlay = false;         // d0/d1 being dragged: tint by E bands
+  // The frame shown carries the predicted gaze: E under it and E's mean, for the status line.
+  std::optional<std::pair<double, double>> gazeShown;
   std::uint64_t framesShown = 0;     // distinct worker frames displayed
   // A click waiting for its pick: the request id and whether shift was held.
   std::optional<std::uint64_t> pendingPick;
@@ -249,6 +251,9 @@ class StudioApp {
   bool emphasisWanted = false;  // a panel asks for the band overlay this frame
   bool quitRequested = false, quitConfirmed = false, showQuitModal = false;
   bool showHelp = false;  // Help > Controls (F1)
+  bool predictedGaze = false;  // View > Predicted gaze (G): the proxy viewer's density over the frame
+  void setPredictedGaze(bool on);  // the script's step; the UI's toggle records it
+  void togglePredictedGaze();
   std::vector<std::filesystem::path> pendingScreenshots;  // taken after this frame is drawn
   studio::FrameTimes frameTimes;  // every UI frame but the first three (they build fonts)
   double partMaxMs[5] = {0, 0, 0, 0, 0};  // the longest of each part of a UI frame (--stats)

@@ -89,10 +89,14 @@ void drawViewport(StudioApp& app) {
     const ImVec2 c(origin.x + fo->point2d.x * v.w, origin.y + fo->point2d.y * v.h);
     dl->AddCircle(c, 7, IM_COL32(255, 255, 255, 220), 0, 2.f);
   }
-  char status[160];
+  char status[200];
   const auto ws = app.worker->stats();
-  std::snprintf(status, sizeof status, "%d x %d   %.0f ms/frame%s", v.renderW, v.renderH, ws.lastMs,
-                v.bandsOverlay ? "   bands: green = in focus (f <= d0), amber = d0..d1, blue = beyond d1" : "");
+  char gaze[120] = "";
+  if (v.gazeShown)
+    std::snprintf(gaze, sizeof gaze, "   predicted gaze (a prediction): E under it %.2f, the picture's mean E %.2f",
+                  v.gazeShown->first, v.gazeShown->second);
+  std::snprintf(status, sizeof status, "%d x %d   %.0f ms/frame%s%s", v.renderW, v.renderH, ws.lastMs,
+                v.bandsOverlay ? "   bands: green = in focus (f <= d0), amber = d0..d1, blue = beyond d1" : "", gaze);
   dl->AddRectFilled(ImVec2(origin.x, origin.y + v.h - 22), ImVec2(origin.x + v.w, origin.y + v.h), IM_COL32(20, 20, 22, 170));
   dl->AddText(ImVec2(origin.x + 8, origin.y + v.h - 19), IM_COL32(220, 220, 220, 255), status);
 }

@@ -20,3 +20,10 @@ check_screenshots() {
     prev=$s
   done
 }
+# The viewport of a 1280x720 window (x 345-1280, y 23-545), well inside.
+VIEWPORT="360 40 900 480"
+# mean_diff A B: the mean difference (of 255) of two screenshots inside the viewport.
+mean_diff() {
+  # shellcheck disable=SC2086
+  "$CHECK" diff "$1" "$2" $VIEWPORT || fail "no diff of $1 and $2"
+}

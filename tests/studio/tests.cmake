@@ -5,7 +5,7 @@
 if(TARGET stylefocus-studio)
   add_executable(studio_check ${CMAKE_CURRENT_LIST_DIR}/studio_check.cpp)
   target_link_libraries(studio_check PRIVATE sf::core sf::warnings)
-  foreach(t ScriptedSceneSession ScriptedImageSession KillAndRestore BadInput UnsavedPrompt ReplayedDrags UnkeyedEdits)
+  foreach(t ScriptedSceneSession ScriptedImageSession KillAndRestore BadInput UnsavedPrompt ReplayedDrags UnkeyedEdits PredictedGaze)
     string(REGEX REPLACE "([a-z])([A-Z])" "\\1_\\2" snake ${t})
     string(TOLOWER ${snake} snake)
     add_test(NAME studio.${t}

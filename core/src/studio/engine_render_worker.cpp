@@ -13,6 +13,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sf/base/thread_priority.h"
+#include "sf/eval/proxy_viewer.h"
+#include "sf/eval/scan_paths.h"
 #include "sf/studio/bands.h"
 #include "sf/studio/view.h"
 
@@ -109,7 +111,7 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
       f.spec.width = resolved->width;
       f.spec.height = resolved->height;
     }
-    if (r.bands) f.spec.readEmphasis = true;
+    if (r.bands || r.predictedGaze) f.spec.readEmphasis = true;
     if (full) f.spec.msaa = std::max(f.spec.msaa, kStillMsaa);
     else if (r.interactive) {
       f.spec.msaa = 1;
@@ -144,8 +146,18 @@ FinishedFrame RenderWorker::State::run(const FrameRequest& r, bool full) {
     f.compositeMs = frame->compositeMs;
     if (!frame->emphasis.empty()) f.emphasis = frame->emphasis.clone();
     f.bands = r.bands;
+    cv::Mat gaze;
+    if (r.predictedGaze && !r.bands && (full || !r.interactive)) {
+      auto density = eval::predictedFixationDensity(f.image, importance::SaliencyModel::BooleanMap);
+      if (density) {
+        gaze = eval::drawDensity(f.image, *density);
+        f.predictedGaze = true;
+        f.predictedE = density->dot(f.emphasis);
+        f.meanE = cv::mean(f.emphasis)[0];
+      }
+    }
     if (r.bands) f.display = tintByEmphasisBands(f.image, f.emphasis, f.spec.style.e0, f.spec.style.e1);
-    else cv::cvtColor(f.image, f.display, cv::COLOR_BGR2BGRA);
+    else cv::cvtColor(f.predictedGaze ? gaze : f.image, f.display, cv::COLOR_BGR2BGRA);
   } catch (...) {
     f.error = describe(std::current_exception());
   }
@@ -243,6 +255,7 @@ void RenderWorker::State::loop() {
       q.id = f.id;
       q.spec = f.spec;
       q.bands = r.bands;
+      q.predictedGaze = r.predictedGaze;
       refine = std::move(q);
     }
     finished = std::move(f);

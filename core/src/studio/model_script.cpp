@@ -42,6 +42,7 @@ const std::vector<StepSpec>& stepSpecs() {
       {"pan", {{"dx", Kind::Number, true}, {"dy", Kind::Number, true}, {"gesture", Kind::Count, false}}},
       {"zoom", {{"amount", Kind::Positive, true}}},
       {"frame_all", {}},
+      {"predicted_gaze", {{"on", Kind::Bool, true}}},
       {"undo", {}},
       {"redo", {}},
       {"save", {{"path", Kind::Text, true}}},

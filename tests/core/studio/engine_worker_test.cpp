@@ -323,6 +323,47 @@ TEST(RenderWorker, AnInteractiveFrameIsDrawnAtOneSampleThenRefinedToTheStill) {
   EXPECT_EQ(w.stats().refined, 1u);
 }
 
+TEST(RenderWorker, ThePredictedGazeIsShownOnTheFullQualityFrameAndAnInteractiveOneStaysPlain) {
+  // The proxy viewer's density over the picture (Cole et al. 2006 §5.1's missing feedback): drawn
+  // on the worker, on the refined frame of a drag, never on the drag's own frames.
+  auto s = boxScene();
+  frame::FrameSpec spec = specOf(*s, 240, 160);
+  RenderWorker w(frame::makeCpuBackend());
+  w.setRefineDelay(std::chrono::seconds(60));
+  w.setScene(s);
+  FrameRequest r = request(3, spec, std::nullopt);
+  r.interactive = true;
+  r.predictedGaze = true;
+  w.submit(r);
+  auto f = nextFinished(w);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_FALSE(f->predictedGaze) << "a drag's frame is not slowed by the saliency model";
+  cv::Mat plain;
+  cv::cvtColor(f->image, plain, cv::COLOR_BGR2BGRA);
+  EXPECT_TRUE(sameBytes(f->display, plain));
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  ASSERT_TRUE(f->refined);
+  EXPECT_TRUE(f->predictedGaze);
+  cv::cvtColor(f->image, plain, cv::COLOR_BGR2BGRA);
+  EXPECT_GT(cv::norm(f->display, plain, cv::NORM_L1) / static_cast<double>(f->display.total()), 1.0)
+      << "the density is drawn over the picture";
+  EXPECT_GE(f->predictedE, 0.0);
+  EXPECT_LE(f->predictedE, 1.0);
+  EXPECT_NEAR(f->meanE, cv::mean(f->emphasis)[0], 1e-9);
+  // The bands, while d0/d1 are dragged, take precedence.
+  FrameRequest b = request(4, spec, std::nullopt);
+  b.predictedGaze = true;
+  b.bands = true;
+  w.submit(b);
+  w.waitIdle();
+  f = w.takeFinished();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_TRUE(f->bands);
+  EXPECT_FALSE(f->predictedGaze);
+}
+
 TEST(RenderWorker, ANewerRequestSupersedesTheRefinementAndAShortDelayRefinesUnasked) {
   auto s = boxScene();
   const frame::FrameSpec spec = specOf(*s, 160, 90);

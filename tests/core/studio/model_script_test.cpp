@@ -28,6 +28,7 @@ const char* kScript =
     "{\"step\": \"pan\", \"dx\": -3, \"dy\": 5.5}\n"
     "{\"step\": \"zoom\", \"amount\": 1.2}\n"
     "{\"step\": \"frame_all\"}\n"
+    "{\"step\": \"predicted_gaze\", \"on\": true}\n"
     "{\"step\": \"undo\"}\n"
     "{\"step\": \"redo\"}\n"
     "{\"step\": \"save\", \"path\": \"out.json\"}\n"
@@ -50,7 +51,7 @@ std::string errorOf(const std::string& text) {
 TEST(StudioScript, ParsesEveryStepWithItsLine) {
   auto steps = parseScript(kScript, "demo.script");
   ASSERT_TRUE(steps.ok()) << steps.error().message;
-  ASSERT_EQ(steps->size(), 18u);
+  ASSERT_EQ(steps->size(), 19u);
   EXPECT_EQ(steps->size(), scriptStepNames().size() + 1);  // every step kind, and open twice
   EXPECT_EQ((*steps)[0].step, "open");
   EXPECT_EQ((*steps)[0].line, 2);
@@ -59,7 +60,7 @@ TEST(StudioScript, ParsesEveryStepWithItsLine) {
   EXPECT_EQ((*steps)[1].line, 4);
   EXPECT_EQ((*steps)[1].args.at("shift"), true);
   EXPECT_EQ((*steps)[3].args.at("action").at("type"), "add_key");
-  EXPECT_EQ(steps->back().line, 20);
+  EXPECT_EQ(steps->back().line, 21);
 }
 
 TEST(StudioScript, ErrorsNameFileLineStepAndField) {

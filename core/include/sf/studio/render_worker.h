@@ -51,6 +51,10 @@ struct FrameRequest {
   // The display tinted by the emphasis bands of Figure 2 (sf/studio/bands.h; the spec's E is
   // read for it), while d0 or d1 is dragged.
   bool bands = false;
+  // The display overlaid with a proxy viewer's predicted fixation density (sf/eval/proxy_viewer.h,
+  // BMS; a prediction, not gaze: Cole et al. 2006 §5.1's "no feedback"), on frames drawn at full
+  // quality only, so that a drag stays as fast; the bands take precedence.
+  bool predictedGaze = false;
 };
 
 struct FinishedFrame {
@@ -61,6 +65,8 @@ struct FinishedFrame {
   // BGRA (CV_8UC4), tinted by the emphasis bands where the request asked for them.
   cv::Mat display;
   bool bands = false;             // the display is tinted by the bands
+  bool predictedGaze = false;     // the display shows the predicted fixation density
+  double predictedE = 0, meanE = 0;  // then: E under the predicted density (E_s), and E's mean
   std::optional<frame::Pick> pick;  // for a request with pickAt, on the model
   double milliseconds = 0;        // render time on the worker (with resolving a document)
   // The renderer's parts of it (frame::Frame's colourMs, linesMs, compositeMs).

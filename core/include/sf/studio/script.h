@@ -10,6 +10,7 @@
 //   {"step": "orbit", "dx": 40, "dy": 0}  "pan" {...}  "zoom" {"amount": 1.2}  "frame_all" {}
 //       (orbit and pan: one mouse drag's steps carry its "gesture": N, and replay as one undo
 //       step, as the drag was one; without it, consecutive steps of one kind are one drag)
+//   {"step": "predicted_gaze", "on": true}   View > Predicted gaze (a saliency model's density)
 //   {"step": "undo"}  {"step": "redo"}
 //   {"step": "save", "path": "out.json"}   {"step": "export", "path": "out.png"}
 //   {"step": "wait_frames", "count": 5}    {"step": "wait_idle"}   (the newest frame rendered)
