@@ -13,19 +13,21 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 [ -x "$SF" ] || { echo "render-study-figures: $SF is not built" >&2; exit 1; }
 FONT=/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf
-# name | model ("" = the embedded house) | focal point a | focal point b
+# name | model ("" = the embedded house) | focal point a | focal point b | pictures (no: the
+# model's licence is for tests only, ../shared/assets/MANIFEST.md; its numbers alone are kept)
 MODELS=(
-  "fzk_haus||door=2d:0.35,0.6|roof=2d:0.65,0.3"
-  "fallingwater|$ASSETS/architecture/dpix_fallingwater.dae|tower=2d:0.3,0.4|terrace=2d:0.62,0.62"
-  "city|$ASSETS/architecture/0ad_napata_city_247k.obj|left=2d:0.25,0.55|right=2d:0.75,0.5"
-  "kuka|$ASSETS/mechanical/kuka_kr16_links.obj|base=2d:0.12,0.55|flange=2d:0.88,0.7"
-  "teapot|$ASSETS/classic/npm_teapot.obj|handle=2d:0.3,0.5|spout=2d:0.8,0.45"
+  "fzk_haus||door=2d:0.35,0.6|roof=2d:0.65,0.3|yes"
+  "fallingwater|$ASSETS/architecture/dpix_fallingwater.dae|tower=2d:0.3,0.4|terrace=2d:0.62,0.62|no"
+  "temple|$ASSETS/architecture/0ad_hellenes_temple_epic.obj|front=2d:0.3,0.5|back=2d:0.7,0.45|yes"
+  "city|$ASSETS/architecture/0ad_napata_city_247k.obj|left=2d:0.25,0.55|right=2d:0.75,0.5|yes"
+  "kuka|$ASSETS/mechanical/kuka_kr16_links.obj|base=2d:0.12,0.55|flange=2d:0.88,0.7|yes"
+  "teapot|$ASSETS/classic/npm_teapot.obj|handle=2d:0.3,0.5|spout=2d:0.8,0.45|yes"
 )
 mkdir -p "$OUT"
 echo "| model | focal point | type 4 (colour + lines) | 5 (colour) | 6 (lines) | 7 (colour, no lines) | 8 (lines, no colour) |"
 echo "|---|---|---|---|---|---|---|"
 for m in "${MODELS[@]}"; do
-  IFS='|' read -r name model fa fb <<<"$m"
+  IFS='|' read -r name model fa fb pictures <<<"$m"
   if [ -n "$model" ] && [ ! -f "$model" ]; then echo "render-study-figures: skipping $name ($model is absent)" >&2; continue; fi
   dir=$WORK/$name
   # shellcheck disable=SC2086
@@ -42,6 +44,7 @@ for m in "${MODELS[@]}"; do
     done
     echo "$row"
   done
+  [ "$pictures" = yes ] || { echo "rendered $name (numbers only)" >&2; continue; }
   # The sheet: the controls and both E maps on top, each focal point's types 4-8 below it.
   label() { echo "drawtext=fontfile=$FONT:text='${1//:/\\:}':x=8:y=8:fontsize=18:fontcolor=black:box=1:boxcolor=white@0.7"; }
   a=${fa%%=*}; b=${fb%%=*}
