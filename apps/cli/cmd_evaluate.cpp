@@ -49,36 +49,27 @@ int runPair(const EvaluateArgs& a, importance::SaliencyModel model, io::OutputSe
   if (!image) return fail(image.error());
   auto control = io::readBgr8(a.control, "--control");
   if (!control) return fail(control.error());
-  if (control->size() != image->size())
-    return fail("--control " + a.control + ": " + std::to_string(control->cols) + "x" + std::to_string(control->rows) +
-                ", --image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows));
   auto e = importance::loadImportanceMap(a.emphasis, image->size());
   if (!e) return fail(e.error());
-  auto test = eval::proxyEmphasis(*image, *e, model);
-  if (!test) return fail(a.image + ": " + test.error().message);
-  auto ctl = eval::proxyEmphasis(*control, *e, model);
-  if (!ctl) return fail(a.control + ": " + ctl.error().message);
+  auto pair = eval::proxyPair(*image, *control, *e, model);
+  if (!pair) return fail("--image " + a.image + " against --control " + a.control + ": " + pair.error().message);
+  const double test = pair->imageEs, ctl = pair->controlEs;
   if (!a.draw.empty()) {
-    std::vector<eval::StudyPicture> pictures;
-    for (const auto& [name, picture] : {std::pair{"image", &*image}, std::pair{"control", &*control}}) {
-      auto p = eval::predictedFixationDensity(*picture, model);
-      if (!p) return fail(std::string(name == std::string("image") ? a.image : a.control) + ": " + p.error().message);
-      pictures.push_back({std::string(name) + ".predicted.png", eval::drawDensity(*picture, *p)});
-    }
+    const std::vector<eval::StudyPicture> pictures{{"image.predicted.png", eval::drawDensity(*image, pair->imageDensity)},
+                                                   {"control.predicted.png", eval::drawDensity(*control, pair->controlDensity)}};
     if (Status st = stagePictures(outputs, a.draw, pictures); !st.ok()) return fail(st.error());
   }
   if (!a.csv.empty()) {
     char row[160];
-    std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g\n", *test, *ctl, *ctl > 0 ? *test / *ctl : 0.0);
+    std::snprintf(row, sizeof row, "%.6g,%.6g,%.6g\n", test, ctl, ctl > 0 ? test / ctl : 0.0);
     if (Status st = outputs.stageText(a.csv, std::string("e_s_image,e_s_control,ratio\n") + row); !st.ok()) return fail(st.error());
   }
   if (Status st = outputs.commit(); !st.ok()) return fail(st.error());
   if (!commonOptions().quiet) {
-    std::printf("proxy viewer (%s saliency; a prediction, not gaze): E_s = sum E(x) P(x) under %s\n",
-                a.proxy.empty() ? "bms" : a.proxy.c_str(),
+    std::printf("proxy viewer (%s saliency; a prediction, not gaze): E_s = sum E(x) P(x) under %s\n", a.proxy.c_str(),
                 a.emphasis.c_str());
-    std::printf("  %-40s %8.4f\n  %-40s %8.4f\n  ratio %42.3f\n", a.image.c_str(), *test, a.control.c_str(), *ctl,
-                *ctl > 0 ? *test / *ctl : 0.0);
+    std::printf("  %-40s %8.4f\n  %-40s %8.4f\n  ratio %42.3f\n", a.image.c_str(), test, a.control.c_str(), ctl,
+                ctl > 0 ? test / ctl : 0.0);
     for (const auto& w : outputs.written()) std::printf("wrote %s\n", w.c_str());
   }
   return 0;
@@ -109,7 +100,12 @@ int runEvaluate(const EvaluateArgs& a) {
     if (Status st = outputs.declare("--csv", a.csv, {".csv"}); !st.ok()) return fail(st.error());
   if (!a.pathsCsv.empty())
     if (Status st = outputs.declare("--paths-csv", a.pathsCsv, {".csv"}); !st.ok()) return fail(st.error());
-  if (!a.image.empty()) return runPair(a, proxy.value_or(importance::SaliencyModel::BooleanMap), outputs);
+  if (!a.image.empty()) {
+    if (!proxy)
+      return fail("--image needs --proxy bms|spectral: judge with a model other than the one that made the map "
+                  "(compose's default importance is bms saliency, so judge it with spectral)");
+    return runPair(a, *proxy, outputs);
+  }
 
   std::vector<eval::LoadedStudy> studies;
   for (const auto& m : a.manifests) {
@@ -154,14 +150,11 @@ int runEvaluate(const EvaluateArgs& a) {
   if (proxy) {
     std::vector<eval::ProxyMeasure> rows;
     for (const auto& s : studies) {
-      auto r = eval::analyseProxy(s, *proxy);
+      std::vector<eval::StudyPicture> pictures;
+      auto r = eval::analyseProxy(s, *proxy, {}, a.draw.empty() ? nullptr : &pictures);
       if (!r) return fail(r.error());
       rows.insert(rows.end(), r->begin(), r->end());
-      if (!a.draw.empty()) {
-        auto pictures = eval::predictedPictures(s, *proxy);
-        if (!pictures) return fail(pictures.error());
-        if (Status st = stagePictures(outputs, a.draw, *pictures); !st.ok()) return fail(st.error());
-      }
+      if (Status st = stagePictures(outputs, a.draw, pictures); !st.ok()) return fail(st.error());
     }
     if (!commonOptions().quiet) printProxyTable(rows, a.proxy);
     if (a.fixations.empty()) csv = eval::proxyMeasuresCsv(rows);
@@ -197,7 +190,7 @@ void addEvaluateCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--fixations", a->fixations, "Fixation log (.csv): viewer,image,t,x,y[,duration]");
   cmd->add_option("--proxy", a->proxy, "Also (or instead) the proxy viewer: bms or spectral saliency")
       ->check(CLI::IsMember({"bms", "spectral"}));
-  cmd->add_option("--image", a->image, "The proxy viewer on this picture against --control, under --emphasis (default --proxy bms)");
+  cmd->add_option("--image", a->image, "The proxy viewer (--proxy, which must be given) on this picture against --control, under --emphasis");
   cmd->add_option("--control", a->control, "With --image: the same picture without the emphasis (the photo a composition was made from)");
   cmd->add_option("--emphasis", a->emphasis, "With --image: E(p) or an importance map (.pfm, .exr, 8/16-bit .png) of the picture's size");
   cmd->add_option("--draw", a->draw,

@@ -77,9 +77,9 @@ int runStudy(const StudyArgs& a) {
     }
     points.push_back({name, spec, ""});
   }
-  const std::string studyName = !a.name.empty() ? a.name : sceneFile->modelPath().stem().string();
+  const std::string studyName = !a.name.empty() ? a.name : eval::studyNameFor(sceneFile->modelPath());
   auto plan = eval::planStudy(studyName, points);
-  if (!plan) return fail(plan.error());
+  if (!plan) return fail((a.name.empty() ? "" : "--name: ") + plan.error().message);
   if (auto st = frame::resolveStyle(*sceneFile, over); !st.ok()) return fail(st.error());
 
   io::OutputSet outputs;

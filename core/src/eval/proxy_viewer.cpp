@@ -13,12 +13,39 @@ Result<cv::Mat> predictedFixationDensity(const cv::Mat& image, importance::Salie
   return cv::Mat(s / total);
 }
 
-Result<double> proxyEmphasis(const cv::Mat& image, const cv::Mat& emphasis, importance::SaliencyModel model) {
+namespace {
+
+Status checkEmphasis(const cv::Mat& image, const cv::Mat& emphasis) {
   if (emphasis.type() != CV_32FC1 || emphasis.size() != image.size())
     return Error{"the emphasis map must be one float channel of the image's size (" + std::to_string(image.cols) + "x" +
                  std::to_string(image.rows) + ")"};
+  return okStatus();
+}
+
+}  // namespace
+
+Result<double> proxyEmphasis(const cv::Mat& image, const cv::Mat& emphasis, importance::SaliencyModel model) {
+  SF_TRY(checkEmphasis(image, emphasis));
   SF_ASSIGN(cv::Mat p, predictedFixationDensity(image, model));
   return p.dot(emphasis);
+}
+
+Result<ProxyPair> proxyPair(const cv::Mat& image, const cv::Mat& control, const cv::Mat& emphasis,
+                            importance::SaliencyModel model) {
+  if (control.size() != image.size())
+    return Error{"the control is " + std::to_string(control.cols) + "x" + std::to_string(control.rows) + ", the image " +
+                 std::to_string(image.cols) + "x" + std::to_string(image.rows)};
+  SF_TRY(checkEmphasis(image, emphasis));
+  ProxyPair p;
+  auto d = predictedFixationDensity(image, model);
+  if (!d) return Error{"the image: " + d.error().message};
+  p.imageDensity = std::move(*d);
+  d = predictedFixationDensity(control, model);
+  if (!d) return Error{"the control: " + d.error().message};
+  p.controlDensity = std::move(*d);
+  p.imageEs = p.imageDensity.dot(emphasis);
+  p.controlEs = p.controlDensity.dot(emphasis);
+  return p;
 }
 
 }  // namespace sf::eval

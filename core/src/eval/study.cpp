@@ -31,7 +31,16 @@ const char* kFormat = "stylefocus-study";
 
 }  // namespace
 
+std::string studyNameFor(const std::filesystem::path& model) {
+  std::string n = model.stem().string();
+  for (char& c : n)
+    if (!isPlainName(std::string(1, c))) c = '_';
+  if (n.size() > 64) n.resize(64);
+  return n.empty() ? std::string("study") : n;
+}
+
 Result<StudyManifest> planStudy(std::string name, std::vector<FocalPoint> focalPoints) {
+  if (!isPlainName(name)) return Error{"study name \"" + name + "\": use letters, digits, '-' and '_' (at most 64)"};
   if (focalPoints.empty()) return Error{"a study needs at least one focal point (the paper used two per scene)"};
   std::set<std::string> names;
   for (auto& f : focalPoints) {
@@ -131,9 +140,9 @@ Result<StudyManifest> parseStudy(const std::string& text, const std::string& whe
     if (!o.is_object() || !readString(o, "file", s.file) || !o.contains("type") || !o["type"].is_number_integer())
       return Error::at(loc, what + ": needs \"file\" (a string) and \"type\" (1..8)");
     const double tn = o["type"].get<double>();  // an integer, maybe past int's range
-    auto t = stimulusType(tn >= 1 && tn <= 8 ? static_cast<int>(tn) : 0);
-    if (!t && !(tn >= 1 && tn <= 8)) t = Error{"stimulus type " + o["type"].dump() + ": the paper's types are 1 to 8"};
-    if (!t) return Error::at(loc, what + ": " + t.error().message);
+    if (!(tn >= 1 && tn <= static_cast<double>(stimulusTypes().size())))
+      return Error::at(loc, what + ": stimulus type " + o["type"].dump() + ": the paper's types are 1 to 8");
+    const StimulusType* t = &stimulusTypes()[static_cast<std::size_t>(tn) - 1];
     s.type = t->number;
     readString(o, "focal_point", s.focalPoint);
     if (isControl(*t) && !s.focalPoint.empty())
@@ -249,41 +258,50 @@ Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studie
 }
 
 Result<std::vector<ProxyMeasure>> analyseProxy(const LoadedStudy& study, importance::SaliencyModel model,
-                                               std::span<const cv::Mat> images) {
+                                               std::span<const cv::Mat> images, std::vector<StudyPicture>* pictures) {
   const auto& man = study.manifest;
-  std::map<std::string, double> controlEs;  // "<file>/<focal point>"
-  std::map<int, const Stimulus*> controlOfType;
-  for (const auto& s : man.stimuli)
-    if (isControl(*stimulusType(s.type))) controlOfType.emplace(s.type, &s);
   if (!images.empty() && images.size() != man.stimuli.size()) return Error{"analyseProxy: one image per stimulus"};
-  auto es = [&](const Stimulus& s, std::size_t f) -> Result<double> {
-    cv::Mat image;
-    if (!images.empty()) {
-      image = images[static_cast<std::size_t>(&s - man.stimuli.data())];
-    } else {
-      SF_ASSIGN(image, readStimulus(study, s));
+  // The predicted density of each stimulus, made once (a control's serves every focal point).
+  std::vector<cv::Mat> density(man.stimuli.size());
+  auto densityOf = [&](std::size_t i) -> Result<const cv::Mat*> {
+    if (density[i].empty()) {
+      const Stimulus& s = man.stimuli[i];
+      cv::Mat image;
+      if (!images.empty()) {
+        image = images[i];
+      } else {
+        SF_ASSIGN(image, readStimulus(study, s));
+      }
+      auto p = predictedFixationDensity(image, model);
+      if (!p) return Error{s.file + ": " + p.error().message};
+      density[i] = std::move(*p);
+      if (pictures) pictures->push_back({pictureName(study, s, "predicted"), drawDensity(image, density[i])});
     }
-    auto v = proxyEmphasis(image, study.emphasis[f], model);
-    if (!v) return Error{s.file + ": " + v.error().message};
-    return *v;
+    return &density[i];
+  };
+  auto indexOf = [&](auto&& pred) {
+    return static_cast<std::size_t>(std::find_if(man.stimuli.begin(), man.stimuli.end(), pred) - man.stimuli.begin());
   };
   std::vector<ProxyMeasure> out;
-  for (const auto& s : man.stimuli) {
+  for (std::size_t i = 0; i < man.stimuli.size(); ++i) {
+    const Stimulus& s = man.stimuli[i];
     const StimulusType t = *stimulusType(s.type);
     if (isControl(t)) continue;
     const StimulusType c = controlFor(t);
-    auto ctl = controlOfType.find(c.number);
-    if (ctl == controlOfType.end()) continue;  // a manifest without that control
+    const std::size_t ci = indexOf([&](const Stimulus& x) { return x.type == c.number; });
+    if (ci == man.stimuli.size()) continue;  // a manifest without that control
     const std::size_t f = static_cast<std::size_t>(
         std::find_if(man.focalPoints.begin(), man.focalPoints.end(), [&](const auto& x) { return x.name == s.focalPoint; }) -
         man.focalPoints.begin());
-    const std::string key = ctl->second->file + "/" + s.focalPoint;
-    if (!controlEs.count(key)) {
-      SF_ASSIGN(controlEs[key], es(*ctl->second, f));
-    }
-    SF_ASSIGN(double testEs, es(s, f));
-    out.push_back({man.name, s.focalPoint, t, c, testEs, controlEs[key]});
+    SF_ASSIGN(const cv::Mat* pt, densityOf(i));
+    SF_ASSIGN(const cv::Mat* pc, densityOf(ci));
+    out.push_back({man.name, s.focalPoint, t, c, pt->dot(study.emphasis[f]), pc->dot(study.emphasis[f])});
   }
+  if (pictures)  // every stimulus pictured, also one no test is compared with
+    for (std::size_t i = 0; i < man.stimuli.size(); ++i) {
+      SF_ASSIGN(const cv::Mat* unused, densityOf(i));
+      (void)unused;
+    }
   return out;
 }
 
@@ -304,17 +322,6 @@ Result<std::vector<StudyPicture>> scanPathPictures(const std::vector<LoadedStudy
     const auto& [study, onIt] = onStimulus.at(s);
     SF_ASSIGN(cv::Mat image, readStimulus(*study, *s));
     out.push_back({pictureName(*study, *s, "fixations"), drawScanPaths(image, onIt)});
-  }
-  return out;
-}
-
-Result<std::vector<StudyPicture>> predictedPictures(const LoadedStudy& study, importance::SaliencyModel model) {
-  std::vector<StudyPicture> out;
-  for (const auto& s : study.manifest.stimuli) {
-    SF_ASSIGN(cv::Mat image, readStimulus(study, s));
-    auto p = predictedFixationDensity(image, model);
-    if (!p) return Error{s.file + ": " + p.error().message};
-    out.push_back({pictureName(study, s, "predicted"), drawDensity(image, *p)});
   }
   return out;
 }

@@ -37,6 +37,8 @@ bad eval_image_alone      "--image needs --control" -- evaluate --image '$GEN/st
 bad eval_image_and_study  "give it without manifests" -- evaluate "$M" --image '$GEN/study/1-uniform.png'
 bad eval_control_alone    "--control and --emphasis go with --image" -- evaluate "$M" --proxy bms --control '$GEN/study/1-uniform.png'
 bad eval_nothing          "give study manifests"    -- evaluate --proxy bms
-bad eval_image_sizes      "--control" -- evaluate --image '$GEN/study/1-uniform.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
-bad eval_emphasis_size    "emphasis-a.pfm" -- evaluate --image '$GEN/small.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
+bad eval_image_sizes      "the control is 40x30, the image 96x64" -- evaluate --image '$GEN/study/1-uniform.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm' --proxy spectral
+bad eval_emphasis_size    "emphasis-a.pfm" -- evaluate --image '$GEN/small.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm' --proxy spectral
+bad eval_image_no_proxy   "--image needs --proxy bms|spectral" -- evaluate --image '$GEN/small.png' --control '$GEN/small.png' --emphasis '$GEN/study/emphasis-a.pfm'
+bad study_name_not_plain  '--name: study name "my house": use letters' -- study "$T" -o '$OUT/s' --focus 2d:0.5,0.5 --name 'my house'
 bad eval_draw_is_a_file   "--draw" -- evaluate "$M" --proxy bms --draw '$OUT/existing.png'

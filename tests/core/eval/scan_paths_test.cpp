@@ -3,6 +3,9 @@
 // density shows where it is high and leaves the picture alone where it is low.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include "sf/eval/proxy_viewer.h"
 #include "sf/eval/scan_paths.h"
 
 namespace sf::eval {
@@ -44,6 +47,39 @@ TEST(ScanPaths, ADensityShowsWhereItIsHighAndNothingWhereItIsLow) {
   EXPECT_NE(out.at<cv::Vec3b>(25, 25), in.at<cv::Vec3b>(25, 25));
   EXPECT_EQ(cv::norm(drawDensity(in, cv::Mat(in.size(), CV_32F, cv::Scalar(0.f))), in, cv::NORM_INF), 0.0)
       << "no density, no marks";
+}
+
+TEST(ProxyPair, APictureAgainstItselfIsEvenAndASmoothedSurroundDrawsTheEyeIn) {
+  // A busy picture (a checker of two colours), and the same with everything outside a centre disc
+  // blurred away; E is 1 on the disc. Judged by either model, the picture against itself is even
+  // and each E_s is the one proxyEmphasis gives. Under BMS the smoothed surround moves the
+  // predicted viewer onto the disc. (The spectral residual is not asked: on a periodic pattern it
+  // finds the blur's edge, not the disc; tests/cli/study_evaluate.sh asks it on a test picture.)
+  cv::Mat busy(120, 160, CV_8UC3);
+  for (int y = 0; y < busy.rows; ++y)
+    for (int x = 0; x < busy.cols; ++x)
+      busy.at<cv::Vec3b>(y, x) = ((x / 4 + y / 6) % 2) ? cv::Vec3b(200, 180, 40) : cv::Vec3b(30, 60, 170);
+  cv::Mat e(busy.size(), CV_32F, cv::Scalar(0));
+  cv::circle(e, {80, 60}, 30, cv::Scalar(1), cv::FILLED);
+  cv::Mat blurred, smoothed = busy.clone();
+  cv::GaussianBlur(busy, blurred, {0, 0}, 8);
+  blurred.copyTo(smoothed, e == 0);
+  for (auto model : {importance::SaliencyModel::BooleanMap, importance::SaliencyModel::SpectralResidual}) {
+    auto same = proxyPair(busy, busy, e, model);
+    ASSERT_TRUE(same.ok()) << same.error().message;
+    EXPECT_DOUBLE_EQ(same->imageEs, same->controlEs);
+    auto p = proxyPair(smoothed, busy, e, model);
+    ASSERT_TRUE(p.ok()) << p.error().message;
+    EXPECT_EQ(p->imageEs, *proxyEmphasis(smoothed, e, model));
+    EXPECT_EQ(p->controlEs, *proxyEmphasis(busy, e, model));
+    if (model == importance::SaliencyModel::BooleanMap) {
+      EXPECT_GT(p->imageEs, 1.1 * p->controlEs);
+    }
+    EXPECT_NEAR(cv::sum(p->imageDensity)[0], 1.0, 1e-4) << "a density sums to 1";
+  }
+  auto bad = proxyPair(busy, busy(cv::Rect(0, 0, 80, 60)), e, importance::SaliencyModel::BooleanMap);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("the control is 80x60, the image 160x120"), std::string::npos) << bad.error().message;
 }
 
 }  // namespace

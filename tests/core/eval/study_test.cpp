@@ -30,8 +30,23 @@ TEST(Study, ThePlanIsThePapersThirteenVersions) {
   EXPECT_EQ(m.stimuli[3].file, "4-emphasis-door.png");
   EXPECT_EQ(m.focalPoints[1].emphasis, "emphasis-roof.pfm");
   EXPECT_FALSE(planStudy("x", {}).ok());
+  EXPECT_FALSE(planStudy("my house", {{"a", "", ""}}).ok()) << "a name the manifest reader would refuse";
   EXPECT_FALSE(planStudy("x", {{"a", "", ""}, {"a", "", ""}}).ok());
   EXPECT_FALSE(planStudy("x", {{"a/b", "", ""}}).ok());
+}
+
+TEST(Study, AModelsFileNameMakesAStudyNameTheManifestReads) {
+  EXPECT_EQ(studyNameFor("models/Fallingwater (copy).dae"), "Fallingwater__copy_");
+  EXPECT_EQ(studyNameFor("0ad_napata_city_247k.obj"), "0ad_napata_city_247k");
+  EXPECT_EQ(studyNameFor(".obj"), "_obj");  // a dot file's stem is its whole name
+  EXPECT_EQ(studyNameFor(""), "study");
+  for (const char* file : {"a b.obj", "Haus-ä.ifc", "x.y.z.ply"}) {
+    auto m = planStudy(studyNameFor(file), {{"a", "", ""}});
+    ASSERT_TRUE(m.ok()) << file << ": " << m.error().message;
+    m->width = m->height = 8;
+    auto back = parseStudy(studyToJson(*m), "m.json");
+    EXPECT_TRUE(back.ok()) << file << ": " << (back.ok() ? "" : back.error().message);
+  }
 }
 
 TEST(Study, TheManifestReadsBackAsWritten) {

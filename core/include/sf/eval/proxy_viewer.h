@@ -20,4 +20,14 @@ Result<cv::Mat> predictedFixationDensity(const cv::Mat& image, importance::Salie
 // E_s of `image` under `emphasis` (CV_32F, the image's size).
 Result<double> proxyEmphasis(const cv::Mat& image, const cv::Mat& emphasis, importance::SaliencyModel model);
 
+// One picture against its control under one E (a composition against its photo, under the
+// importance map that made it): each one's density, made once, and its E_s.
+struct ProxyPair {
+  cv::Mat imageDensity, controlDensity;
+  double imageEs = 0, controlEs = 0;
+};
+// Errors: the control or E not of the image's size, a blank picture (naming which).
+Result<ProxyPair> proxyPair(const cv::Mat& image, const cv::Mat& control, const cv::Mat& emphasis,
+                            importance::SaliencyModel model);
+
 }  // namespace sf::eval

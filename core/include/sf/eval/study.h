@@ -47,9 +47,14 @@ struct StudyManifest {
   std::vector<Stimulus> stimuli;
 };
 
+// A study's name from its model's file: the stem, with every character that is not a letter,
+// digit, '-' or '_' made '_' ("Fallingwater (copy).dae" -> "Fallingwater__copy_").
+std::string studyNameFor(const std::filesystem::path& model);
+
 // The paper's plan for one scene: the three controls once, types 4-8 for each focal point (13
 // stimuli for two), named "<type>-<slug>[-<focal point>].png", the E maps "emphasis-<name>.pfm".
-// Errors: no focal point, two with one name, a name that is not a plain word.
+// Errors: a study name or focal point name that is not a plain word, no focal point, two with
+// one name.
 Result<StudyManifest> planStudy(std::string name, std::vector<FocalPoint> focalPoints);
 
 std::string studyToJson(const StudyManifest& m);
@@ -91,6 +96,13 @@ struct FixationAnalysis {
 Result<FixationAnalysis> analyseFixations(const std::vector<LoadedStudy>& studies, const std::vector<FixationPath>& paths,
                                           int permutations = 10000, std::uint64_t seed = 1);
 
+// Pictures of a study to look at (sf/eval/scan_paths.h), named "<study>/<stimulus stem>.<what>.png"
+// for the caller to write.
+struct StudyPicture {
+  std::string name;
+  cv::Mat image;
+};
+
 // The proxy viewer on each test stimulus and its control, under the test's focal point's E.
 struct ProxyMeasure {
   std::string study, focalPoint;
@@ -98,20 +110,15 @@ struct ProxyMeasure {
   double testEs = 0, controlEs = 0;  // E_s
 };
 // `images`: the stimuli in the manifest's order when they are at hand (just rendered); empty:
-// each is read from its file beside the manifest.
+// each is read from its file beside the manifest. Each stimulus's predicted density is made
+// once. `pictures` set: each stimulus with its density over it ("predicted") is added there.
 Result<std::vector<ProxyMeasure>> analyseProxy(const LoadedStudy& study, importance::SaliencyModel model,
-                                               std::span<const cv::Mat> images = {});
+                                               std::span<const cv::Mat> images = {},
+                                               std::vector<StudyPicture>* pictures = nullptr);
 
-// Pictures of a study to look at (sf/eval/scan_paths.h), named "<study>/<stimulus stem>.<what>.png"
-// for the caller to write: each stimulus that has fixations with its viewers' paths over it
-// ("fixations"), or each stimulus with a proxy viewer's predicted density ("predicted").
-struct StudyPicture {
-  std::string name;
-  cv::Mat image;
-};
+// Each stimulus that has fixations with its viewers' paths over it ("fixations").
 Result<std::vector<StudyPicture>> scanPathPictures(const std::vector<LoadedStudy>& studies,
                                                    const std::vector<FixationPath>& paths);
-Result<std::vector<StudyPicture>> predictedPictures(const LoadedStudy& study, importance::SaliencyModel model);
 
 // The tables as CSV, a header and a row per measure.
 std::string pathMeasuresCsv(const std::vector<PathMeasure>& rows);  // study,viewer,image,type,focal_point,e_f
